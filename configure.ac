@@ -1,0 +1,54 @@
+# configure.ac for mrlg, the magnetorheological landing-gear workbench.
+AC_PREREQ([2.69])
+AC_INIT([mrlg], [0.1.0], [], [mrlg])
+AC_CONFIG_SRCDIR([src/valve.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Wno-portability])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AC_USE_SYSTEM_EXTENSIONS
+AM_PROG_AR
+AC_PROG_RANLIB
+AC_PROG_AWK
+AC_REQUIRE_AUX_FILE([tap-driver.sh])
+PKG_PROG_PKG_CONFIG
+
+# Each dependency names the Debian package that provides it, so a missing one
+# tells the user exactly what to install.
+m4_define([MRLG_NEED], [PKG_CHECK_MODULES([$1], [$2], [],
+  [AC_MSG_ERROR([$2 not found: install the Debian package $3 (see ./bootstrap)])])])
+MRLG_NEED([GSL], [gsl >= 2.5], [libgsl-dev])
+MRLG_NEED([INIH], [inih], [libinih-dev])
+MRLG_NEED([CAIRO], [cairo >= 1.16 cairo-pdf cairo-png pangocairo >= 1.44], [libcairo2-dev libpango1.0-dev])
+MRLG_NEED([XLSX], [xlsxwriter >= 1.0], [libxlsxwriter-dev])
+MRLG_NEED([NCURSES], [ncursesw >= 6], [libncurses-dev])
+
+# udunits2 ships a .pc file on Debian but not everywhere; fall back to a search.
+PKG_CHECK_MODULES([UDUNITS], [udunits >= 2.2], [], [
+  AC_CHECK_HEADER([udunits2.h], [], [AC_MSG_ERROR([udunits2.h not found: install libudunits2-dev])])
+  AC_SEARCH_LIBS([ut_read_xml], [udunits2], [UDUNITS_LIBS="-ludunits2"],
+    [AC_MSG_ERROR([libudunits2 not found: install libudunits2-dev])])])
+AC_SEARCH_LIBS([sqrt], [m])
+AC_OPENMP
+
+AC_ARG_ENABLE([werror], [AS_HELP_STRING([--enable-werror], [treat warnings as errors])])
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UndefinedBehaviorSanitizer])])
+
+MRLG_WARN="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wformat=2 -Wvla"
+AS_IF([test "x$enable_werror" = xyes], [MRLG_WARN="$MRLG_WARN -Werror"])
+AS_IF([test "x$enable_sanitizers" = xyes],
+  [MRLG_SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"],
+  [MRLG_SAN=""])
+AC_SUBST([MRLG_WARN])
+AC_SUBST([MRLG_SAN])
+
+# The man pages carry the version and date of the build.
+MRLG_DATE=`date -u -d "@${SOURCE_DATE_EPOCH:-$(date +%s)}" +%Y-%m-%d 2>/dev/null || date -u +%Y-%m-%d`
+AC_SUBST([MRLG_DATE])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT

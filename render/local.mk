@@ -1,0 +1,1 @@
+# render/local.mk - mrlg-report: the headless design review.

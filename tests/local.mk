@@ -1,0 +1,5 @@
+# tests/local.mk - the test suite; every test speaks TAP.
+check_PROGRAMS += tests/test-valve
+tests_test_valve_SOURCES = tests/test-valve.c tests/check.h
+tests_test_valve_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-valve

@@ -1,0 +1,80 @@
+/* test-valve.c - Buckingham valve: analytic limits, round trips, monotonicity. */
+#include <config.h>
+
+#include "check.h"
+#include "valve.h"
+
+/* The seed's preliminary valve (§4.2): d 30 mm, α 0.5 of l = 45 mm, h 0.57 mm. */
+static const struct mrlg_valve prelim = {
+	.b = M_PI * 0.030, .h = 0.57e-3, .la = 0.0225, .li = 0.0225, .mu = 0.1,
+};
+
+static void
+test_newtonian(void)
+{
+	const struct mrlg_valve *v = &prelim;
+	double q = 2e-3, law = 12.0 * v->mu * (v->la + v->li) * q / (v->b * pow(v->h, 3));
+
+	check_rel(mrlg_valve_dp(v, q, 0.0), law, 1e-14, "tau_y = 0 gives the Newtonian slot law");
+	check_rel(mrlg_valve_q(v, law, 0.0), q, 1e-14, "Newtonian inverse");
+}
+
+static void
+test_round_trip(void)
+{
+	static const double taus[] = { 0.0, 1e3, 6e3, 55e3, 200e3 };
+	double worst = 0.0, q, dp, back;
+	size_t i;
+	int k;
+
+	for (i = 0; i < sizeof taus / sizeof taus[0]; i++) {
+		for (k = -60; k <= 60; k++) {
+			q = copysign(pow(10.0, -9.0 + 0.1 * abs(k)), k);
+			if (k == 0)
+				continue;
+			dp = mrlg_valve_dp(&prelim, q, taus[i]);
+			back = mrlg_valve_q(&prelim, dp, taus[i]);
+			worst = fmax(worst, fabs(back - q) / fabs(q));
+		}
+	}
+	check_abs(worst, 0.0, 1e-10, "Q(dP(Q)) round trip, worst relative error over 1e-9..1e-3 m3/s");
+}
+
+static void
+test_yield(void)
+{
+	double y = mrlg_valve_yield_dp(&prelim, 55e3), prev = 0.0, q;
+	int monotone = 1, k;
+
+	check_rel(y, 2.0 * 55e3 * 0.0225 / 0.57e-3, 1e-15, "yield pressure 2 tau_y la / h");
+	check_abs(mrlg_valve_q(&prelim, y, 55e3), 0.0, 0.0, "no flow at the yield pressure");
+	check_abs(mrlg_valve_q(&prelim, 0.5 * y, 55e3), 0.0, 0.0, "no flow inside the plug");
+	for (k = 1; k <= 2000; k++) {
+		q = mrlg_valve_q(&prelim, y * (1.0 + (k - 1000) * 1e-6), 55e3);
+		monotone &= q >= prev;
+		prev = q;
+	}
+	check_true(monotone, "Q(dP) monotone through the yield pressure (2000 points within 0.1 %)");
+	q = mrlg_valve_q(&prelim, y * (1.0 + 1e-9), 55e3);
+	check_true(q >= 0.0 && q < 1e-12, "Q(dP) continuous at the yield pressure");
+	check_rel(mrlg_valve_q(&prelim, -2e7, 55e3), -mrlg_valve_q(&prelim, 2e7, 55e3), 1e-15,
+	    "rebound flow mirrors compression flow");
+}
+
+static void
+test_preliminary(void)
+{
+	/* §4.2: the preliminary valve gives 12.2 MPa at 2e-3 m3/s and 55 kPa. */
+	check_rel(mrlg_valve_dp(&prelim, 2e-3, 55e3), 12.2e6, 0.01, "preliminary dP_max at Q_max (seed 12.2 MPa)");
+	check_rel(mrlg_valve_reynolds(&prelim, 2e-3, 3290), 3290 * 2e-3 / (0.1 * M_PI * 0.030), 1e-15, "Reynolds number Eq. 8");
+}
+
+int
+main(void)
+{
+	test_newtonian();
+	test_round_trip();
+	test_yield();
+	test_preliminary();
+	return check_done();
+}
