@@ -23,5 +23,6 @@ TESTS_ENVIRONMENT = top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_build
 
 include src/local.mk
 include render/local.mk
+include ui/local.mk
 include tests/local.mk
 include man/local.mk

@@ -1,0 +1,1 @@
+# ui/local.mk - mrlg-tui: the ncurses workbench.
