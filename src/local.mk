@@ -3,8 +3,27 @@ lib_LIBRARIES += src/libmrlg.a
 src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS)
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
-	src/valve.c src/valve.h
-pkginclude_HEADERS += src/error.h src/valve.h
+	src/valve.c src/valve.h \
+	src/units.c src/units.h \
+	src/case.c src/case-schema.c src/case.h \
+	src/material.c src/material.h \
+	src/geometry.c src/geometry.h \
+	src/magnet.c src/magnet.h \
+	src/sizing.c src/sizing.h \
+	src/design.c src/design.h
+nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
+pkginclude_HEADERS += src/error.h src/valve.h src/units.h src/case.h src/material.h \
+	src/geometry.h src/magnet.h src/sizing.h src/design.h
+
+# The default case and its data, built into the library.
+MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht
+dist_pkgdata_DATA += $(MRLG_BUILTIN_FILES)
+EXTRA_DIST += src/embed.sh
+BUILT_SOURCES += src/builtin-data.c
+CLEANFILES += src/builtin-data.c
+src/builtin-data.c: $(srcdir)/src/embed.sh $(MRLG_BUILTIN_FILES:%=$(srcdir)/%)
+	$(AM_V_GEN)$(MKDIR_P) src && $(SHELL) $(srcdir)/src/embed.sh \
+	    $(MRLG_BUILTIN_FILES:%=$(srcdir)/%) > $@-t && mv $@-t $@
 
 # What a program linking libmrlg needs besides it.
 MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS)

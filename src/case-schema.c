@@ -1,0 +1,109 @@
+/* case-schema.c - the one table of case-file keys.
+ *
+ * Section, key, kind, SI unit, the unit people read it in, legal range,
+ * default (NULL: required), symbol and help.  The reader, the writer, the TUI
+ * editor, mrlg-case(5) and the report's Table 1 all read this table; add a
+ * key here and everything else follows. */
+#include <config.h>
+
+#include <float.h>
+#include <stddef.h>
+#include <strings.h>
+#include <string.h>
+
+#include "case.h"
+
+#define AT(field) offsetof(struct mrlg_case, field)
+#define BIG DBL_MAX
+
+static const struct mrlg_key case_keys[] = {
+	{ "case", "name", MRLG_KEY_TEXT, "1", "", 0, 0, 0, NULL, "", "name of the design, shown on the report", AT(name) },
+
+	{ "strut", "Pa0", MRLG_KEY_REAL, "Pa", "bar", 0, BIG, 1, NULL, "<i>P</i><sub>a0</sub>", "initial gas pressure (Table 1)", AT(Pa0) },
+	{ "strut", "va0", MRLG_KEY_REAL, "m3", "cm3", 0, BIG, 1, NULL, "<i>v</i><sub>a0</sub>", "initial gas volume (Table 1)", AT(va0) },
+	{ "strut", "v10", MRLG_KEY_REAL, "m3", "cm3", 0, BIG, 0, NULL, "<i>v</i><sub>10</sub>", "initial fluid volume of chamber 1, above the valve (Table 1)", AT(v10) },
+	{ "strut", "v20", MRLG_KEY_REAL, "m3", "cm3", 0, BIG, 1, NULL, "<i>v</i><sub>20</sub>", "initial fluid volume of chamber 2, below the valve (Table 1)", AT(v20) },
+	{ "strut", "a2i", MRLG_KEY_REAL, "m2", "cm2", 0, BIG, 1, NULL, "<i>a</i><sub>2i</sub>", "inner area of the inner cylinder (piston area, Table 1)", AT(a2i) },
+	{ "strut", "a2o", MRLG_KEY_REAL, "m2", "cm2", 0, BIG, 1, NULL, "<i>a</i><sub>2o</sub>", "outer area of the inner cylinder (Table 1)", AT(a2o) },
+	{ "strut", "m", MRLG_KEY_REAL, "1", "", 1, 2, 0, NULL, "<i>m</i>", "polytropic gas exponent (Table 1)", AT(m) },
+	{ "strut", "stroke", MRLG_KEY_REAL, "m", "mm", 0, BIG, 0, "0", "<i>s</i><sub>max</sub>", "mechanical stroke limit; 0 leaves only the gas and chamber-2 volumes", AT(stroke) },
+
+	{ "impact", "mp", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, NULL, "<i>m</i><sub>p</sub>", "drop mass (Table 1)", AT(mp) },
+	{ "impact", "mw", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, NULL, "<i>m</i><sub>w</sub>", "wheel and tyre mass (Table 1)", AT(mw) },
+	{ "impact", "L", MRLG_KEY_REAL, "N", "N", 0, BIG, 0, NULL, "<i>L</i>", "lift force (Table 1)", AT(L) },
+	{ "impact", "Vsink", MRLG_KEY_REAL, "m/s", "m/s", 0, BIG, 1, NULL, "<i>V</i><sub>sink</sub>", "sink velocity (Table 1)", AT(Vsink) },
+	{ "impact", "c", MRLG_KEY_REAL, "1", "", 0, BIG, 1, NULL, "<i>c</i>", "tyre constant of Ft = c zw^r, SI (N per m^r) (Table 1)", AT(c) },
+	{ "impact", "r", MRLG_KEY_REAL, "1", "", 0.5, 5, 0, NULL, "<i>r</i>", "tyre exponent (Table 1)", AT(r) },
+	{ "impact", "g", MRLG_KEY_REAL, "m/s2", "m/s2", 0, BIG, 1, "9.81 m/s2", "<i>g</i>", "acceleration due to gravity (notation table)", AT(g) },
+
+	{ "fluid", "tau_y_max", MRLG_KEY_REAL, "Pa", "kPa", 0, BIG, 1, NULL, "τ<sub>y,max</sub>", "maximum yield stress (Table 1)", AT(tau_y_max) },
+	{ "fluid", "Bf", MRLG_KEY_REAL, "T", "T", 0, BIG, 1, NULL, "<i>B</i><sub>f</sub>", "flux density in the fluid at the maximum yield stress (Table 1)", AT(Bf) },
+	{ "fluid", "Hf", MRLG_KEY_REAL, "A/m", "kA/m", 0, BIG, 1, NULL, "<i>H</i><sub>f</sub>", "field strength in the fluid at the maximum yield stress (Table 1)", AT(Hf) },
+	{ "fluid", "beta", MRLG_KEY_REAL, "Pa", "GPa", 0, BIG, 1, NULL, "β", "bulk modulus (Table 1)", AT(beta) },
+	{ "fluid", "mu", MRLG_KEY_REAL, "Pa s", "Pa s", 0, BIG, 1, NULL, "μ", "plastic viscosity (Table 1)", AT(mu) },
+	{ "fluid", "rho", MRLG_KEY_REAL, "kg/m3", "kg/m3", 0, BIG, 1, "3290 kg/m3", "ρ", "density, for the Reynolds number (Eq. 8)", AT(rho) },
+	{ "fluid", "curve", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "mr-fluid.bht", "", "H, B, yield-stress data file of the fluid", AT(fluid_curve) },
+
+	{ "valve", "l", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, NULL, "<i>l</i>", "constrained total valve length, all stages (§4.2)", AT(l) },
+	{ "valve", "D", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, NULL, "<i>D</i>", "constrained valve diameter (§4.2, Table 2)", AT(D) },
+	{ "valve", "stages", MRLG_KEY_INT, "1", "", 1, 20, 0, NULL, "<i>n</i>", "stage number of the valve evaluated (Table 2)", AT(stages) },
+	{ "valve", "wraps", MRLG_KEY_INT, "1", "", 1, 200, 0, NULL, "", "coil wraps of the valve evaluated (Table 2)", AT(wraps) },
+	{ "valve", "h", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, NULL, "<i>h</i>", "valve gap of the valve evaluated (Table 2)", AT(h) },
+	{ "valve", "wire_d", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, "0.516 mm", "", "coil wire diameter (24 AWG, §3.3)", AT(wire_d) },
+	{ "valve", "resistivity", MRLG_KEY_REAL, "ohm m", "ohm m", 0, BIG, 1, "1.7241e-8 ohm m", "ρ<sub>Cu</sub>", "wire resistivity (annealed copper, 20 °C)", AT(resistivity) },
+	{ "valve", "steel", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "1018-steel.bh", "", "H, B data file of the valve steel", AT(steel_curve) },
+
+	{ "preliminary", "d", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, NULL, "<i>d</i>", "preliminary mean valve diameter (§4.2; see the template)", AT(d_pre) },
+	{ "preliminary", "alpha", MRLG_KEY_REAL, "1", "", 0, 1, 1, NULL, "α", "preliminary dimensionless valve length la / l (§4.2)", AT(alpha_pre) },
+	{ "preliminary", "h_min", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, "0.3 mm", "", "smallest gap of the preliminary gap search", AT(h_min) },
+	{ "preliminary", "h_max", MRLG_KEY_REAL, "m", "mm", 0, BIG, 1, "1.0 mm", "", "largest gap of the preliminary gap search", AT(h_max) },
+
+	{ "limits", "Bs_max", MRLG_KEY_REAL, "T", "T", 0, BIG, 1, "1.3 T", "<i>B</i><sub>s,max</sub>", "saturation limit of the steel (§4.3)", AT(Bs_max) },
+	{ "limits", "I_rating", MRLG_KEY_REAL, "A", "A", 0, BIG, 1, "2.5 A", "<i>I</i><sub>max</sub>", "continuous current rating of the wire (§3.3)", AT(I_rating) },
+	{ "limits", "I_short", MRLG_KEY_REAL, "A", "A", 0, BIG, 1, "2.65 A", "", "current allowed for short periods (§4.3 accepts 2.6 A)", AT(I_short) },
+	{ "limits", "Re_max", MRLG_KEY_REAL, "1", "", 0, BIG, 1, "1000", "<i>Re</i><sub>c</sub>", "critical Reynolds number (§3.3)", AT(Re_max) },
+
+	{ "sizing", "wraps_min", MRLG_KEY_INT, "1", "", 1, 200, 0, "4", "", "fewest wraps of the Figure 8 sweep", AT(wraps_min) },
+	{ "sizing", "wraps_max", MRLG_KEY_INT, "1", "", 1, 200, 0, "16", "", "most wraps of the Figure 8 sweep", AT(wraps_max) },
+	{ "sizing", "stages_min", MRLG_KEY_INT, "1", "", 1, 20, 0, "1", "", "fewest stages of the Figure 8 sweep", AT(stages_min) },
+	{ "sizing", "stages_max", MRLG_KEY_INT, "1", "", 1, 20, 0, "4", "", "most stages of the Figure 8 sweep", AT(stages_max) },
+	{ "sizing", "gaps", MRLG_KEY_LIST, "m", "mm", 0, BIG, 1, "0.57 mm, 0.59 mm", "", "gaps of the Figure 8 sweep (§4.3)", AT(gaps) },
+	{ "sizing", "Q_max", MRLG_KEY_REAL, "m3/s", "m3/s", 0, BIG, 0, "0", "<i>Q</i><sub>max</sub>", "design flow of the sizing; 0 takes it from the preliminary impact", AT(Q_max) },
+	{ "sizing", "dP_target", MRLG_KEY_REAL, "Pa", "MPa", 0, BIG, 0, "0", "Δ<i>P</i><sub>max</sub>", "design drop at Q_max; 0 takes it from the preliminary impact", AT(dP_target) },
+
+	{ "soft", "mp", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, "473 kg", "", "drop mass of the soft impact (§4.4)", AT(soft.mp) },
+	{ "soft", "Vsink", MRLG_KEY_REAL, "m/s", "m/s", 0, BIG, 1, "1 m/s", "", "sink velocity of the soft impact (§4.4)", AT(soft.Vsink) },
+	{ "soft", "L", MRLG_KEY_REAL, "N", "N", -1, BIG, 0, "-1", "", "lift of the soft impact; -1 keeps the worst case's", AT(soft.L) },
+	{ "vsoft", "mp", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, "284 kg", "", "drop mass of the very soft impact (§4.4)", AT(vsoft.mp) },
+	{ "vsoft", "Vsink", MRLG_KEY_REAL, "m/s", "m/s", 0, BIG, 1, "1 m/s", "", "sink velocity of the very soft impact (§4.4)", AT(vsoft.Vsink) },
+	{ "vsoft", "L", MRLG_KEY_REAL, "N", "N", -1, BIG, 0, "-1", "", "lift of the very soft impact; -1 keeps the worst case's", AT(vsoft.L) },
+	{ "control", "tau_levels", MRLG_KEY_LIST, "Pa", "kPa", 0, BIG, 0, "0, 6, 55 kPa", "", "constant yield stresses of the less severe impacts (Figure 11)", AT(tau_levels) },
+
+	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
+	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "0.5 s", "", "longest simulated impact time", AT(t_end) },
+};
+
+const struct mrlg_key *
+mrlg_case_keys(size_t *n)
+{
+	*n = sizeof case_keys / sizeof case_keys[0];
+	return case_keys;
+}
+
+const struct mrlg_key *
+mrlg_case_key_find(const char *dotted)
+{
+	const char *dot = strchr(dotted, '.');
+	size_t i, slen;
+
+	if (dot == NULL)
+		return NULL;
+	slen = (size_t)(dot - dotted);
+	for (i = 0; i < sizeof case_keys / sizeof case_keys[0]; i++) {
+		if (strlen(case_keys[i].section) == slen &&
+		    strncasecmp(case_keys[i].section, dotted, slen) == 0 &&
+		    strcasecmp(case_keys[i].name, dot + 1) == 0)
+			return &case_keys[i];
+	}
+	return NULL;
+}

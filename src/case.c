@@ -1,0 +1,563 @@
+/* case.c - reading, checking and writing case files.
+ *
+ * inih does the INI syntax, fed through ini_parse_stream by a reader of our
+ * own: Debian's inih gives the handler no line numbers and silently splits
+ * lines longer than 199 characters, so the reader counts lines itself and
+ * refuses long ones.  Values go through the schema table and units.c. */
+#include <config.h>
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <ini.h>
+
+#include "case.h"
+#include "error.h"
+#include "geometry.h"
+#include "material.h"
+#include "units.h"
+
+#define CASE_LINE_MAX 199	/* inih's INI_MAX_LINE less the NUL */
+
+_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 55,
+    "struct mrlg_case.line must have a slot per schema key");
+
+struct case_reader {
+	struct mrlg_case *c;
+	const char *file;
+	const char *text, *end, *pos;	/* the input, and where the reader is */
+	int lineno;
+	int err_line;			/* line of the first error, 0 if none */
+	char *cause;			/* its message, "key: reason" */
+	int seen_section;
+};
+
+static void *
+key_slot(struct mrlg_case *c, const struct mrlg_key *k)
+{
+	return (char *)c + k->offset;
+}
+
+static size_t
+key_index(const struct mrlg_key *k)
+{
+	size_t n;
+
+	return (size_t)(k - mrlg_case_keys(&n));
+}
+
+/* Check one converted value against the key's range. */
+static int
+check_range(const struct mrlg_key *k, double v, char **cause)
+{
+	char lo[64], hi[64];
+
+	if ((k->min_open ? v > k->min : v >= k->min) && v <= k->max)
+		return 0;
+	snprintf(lo, sizeof lo, "%g", k->min);
+	snprintf(hi, sizeof hi, "%g", k->max);
+	if (k->max == 1.79769313486231570815e308)
+		return mrlg_error(cause, "must be %s %s %s", k->min_open ? "greater than" :
+		    "at least", lo, k->unit[0] == '1' ? "" : k->unit);
+	return mrlg_error(cause, "must be %s %s and at most %s%s%s",
+	    k->min_open ? "greater than" : "at least", lo, hi,
+	    k->unit[0] == '1' ? "" : " ", k->unit[0] == '1' ? "" : k->unit);
+}
+
+/* The unit written after the last number of a list ("0, 6, 55 kPa"), or "". */
+static const char *
+list_unit(const char *text)
+{
+	const char *last = strrchr(text, ','), *p;
+
+	p = last ? last + 1 : text;
+	while (isspace((unsigned char)*p))
+		p++;
+	strtod(p, (char **)&p);
+	while (isspace((unsigned char)*p))
+		p++;
+	return p;
+}
+
+static int
+parse_list(const struct mrlg_key *k, const char *text, struct mrlg_list *out, char **cause)
+{
+	const char *unit = list_unit(text), *p = text, *comma;
+	char item[128], *end;
+	size_t len;
+	double v;
+
+	out->n = 0;
+	for (;;) {
+		comma = strchr(p, ',');
+		len = comma ? (size_t)(comma - p) : strlen(p);
+		if (out->n == MRLG_LIST_MAX)
+			return mrlg_error(cause, "more than %d values", MRLG_LIST_MAX);
+		if (len + strlen(unit) + 2 > sizeof item)
+			return mrlg_error(cause, "list item too long");
+		memcpy(item, p, len);
+		item[len] = '\0';
+		/* A bare number in a list takes the unit written at its end. */
+		strtod(item, &end);
+		while (isspace((unsigned char)*end))
+			end++;
+		if (*end == '\0' && end != item && *unit != '\0') {
+			strcat(item, " ");
+			strcat(item, unit);
+		}
+		if (mrlg_units_to_si(item, k->unit, &v, cause) != 0 || check_range(k, v, cause) != 0)
+			return -1;
+		out->v[out->n++] = v;
+		if (comma == NULL)
+			return 0;
+		p = comma + 1;
+	}
+}
+
+/* Convert text for key k and store it in c. */
+static int
+store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, char **cause)
+{
+	struct mrlg_list list;
+	double v;
+	char *end;
+	long n;
+
+	switch (k->kind) {
+	case MRLG_KEY_TEXT:
+		if (strlen(text) >= MRLG_TEXT_MAX)
+			return mrlg_error(cause, "longer than %d bytes", MRLG_TEXT_MAX - 1);
+		if (*text == '\0')
+			return mrlg_error(cause, "missing value");
+		strcpy(key_slot(c, k), text);
+		return 0;
+	case MRLG_KEY_INT:
+		errno = 0;
+		n = strtol(text, &end, 10);
+		while (isspace((unsigned char)*end))
+			end++;
+		if (end == text || *end != '\0' || errno != 0)
+			return mrlg_error(cause, "'%s' is not a whole number", text);
+		if (check_range(k, (double)n, cause) != 0)
+			return -1;
+		*(int *)key_slot(c, k) = (int)n;
+		return 0;
+	case MRLG_KEY_LIST:
+		if (parse_list(k, text, &list, cause) != 0)
+			return -1;
+		*(struct mrlg_list *)key_slot(c, k) = list;
+		return 0;
+	case MRLG_KEY_REAL:
+		if (mrlg_units_to_si(text, k->unit, &v, cause) != 0 || check_range(k, v, cause) != 0)
+			return -1;
+		*(double *)key_slot(c, k) = v;
+		return 0;
+	}
+	return mrlg_error(cause, "unknown kind of key");
+}
+
+/* Record the first error at the current line, as "section.key: reason". */
+static int
+reader_fail(struct case_reader *r, const char *section, const char *name, char *reason)
+{
+	if (r->err_line == 0) {
+		r->err_line = r->lineno;
+		if (asprintf(&r->cause, "%s%s%s: %s", section, *section ? "." : "", name,
+		    reason ? reason : "invalid") < 0)
+			r->cause = NULL;
+	}
+	free(reason);
+	return 0;
+}
+
+static int
+section_known(const char *section)
+{
+	const struct mrlg_key *keys;
+	size_t n, i;
+
+	keys = mrlg_case_keys(&n);
+	for (i = 0; i < n; i++)
+		if (strcasecmp(keys[i].section, section) == 0)
+			return 1;
+	return 0;
+}
+
+static int
+case_handler(void *arg, const char *section, const char *name, const char *value)
+{
+	struct case_reader *r = arg;
+	const struct mrlg_key *k;
+	char dotted[256], *why = NULL;
+	size_t idx;
+
+	snprintf(dotted, sizeof dotted, "%s.%s", section, name);
+	if (*section == '\0')
+		return reader_fail(r, "", name, strdup("key before any [section]"));
+	if ((k = mrlg_case_key_find(dotted)) == NULL)
+		return reader_fail(r, section, name,
+		    strdup(section_known(section) ? "unknown key" : "unknown section"));
+	idx = key_index(k);
+	if (r->c->line[idx] > 0) {
+		mrlg_error(&why, "given twice (first on line %d)", r->c->line[idx]);
+		return reader_fail(r, k->section, k->name, why);
+	}
+	if (store_value(r->c, k, value, &why) != 0)
+		return reader_fail(r, k->section, k->name, why);
+	r->c->line[idx] = r->lineno;
+	return 1;
+}
+
+/* inih's line reader: hands over one line at a time, counting lines,
+ * refusing long lines and stripping leading blanks (so an indented line is
+ * never taken as a continuation) and comments after a blank. */
+static char *
+case_read_line(char *buf, int size, void *arg)
+{
+	struct case_reader *r = arg;
+	const char *nl, *p;
+	size_t len;
+	char *q;
+
+	if (r->pos >= r->end || r->err_line != 0)
+		return NULL;
+	r->lineno++;
+	nl = memchr(r->pos, '\n', (size_t)(r->end - r->pos));
+	len = nl ? (size_t)(nl - r->pos) : (size_t)(r->end - r->pos);
+	p = r->pos;
+	r->pos += len + (nl != NULL);
+	if (len > 0 && p[len - 1] == '\r')
+		len--;
+	if (memchr(p, '\0', len) != NULL) {
+		reader_fail(r, "", "line", strdup("contains a NUL byte"));
+		return NULL;
+	}
+	if (len > CASE_LINE_MAX || len + 2 > (size_t)size) {
+		char *why = NULL;
+
+		mrlg_error(&why, "line is %zu characters long, more than %d", len, CASE_LINE_MAX);
+		reader_fail(r, "", "line", why);
+		return NULL;
+	}
+	while (len > 0 && isspace((unsigned char)*p)) {
+		p++;
+		len--;
+	}
+	memcpy(buf, p, len);
+	buf[len] = '\0';
+	for (q = buf + 1; *q != '\0'; q++) {
+		if (*q == '#' && isspace((unsigned char)q[-1])) {
+			*q = '\0';
+			break;
+		}
+	}
+	strcat(buf, "\n");
+	return buf;
+}
+
+static void
+set_defaults(struct mrlg_case *c)
+{
+	const struct mrlg_key *keys;
+	size_t n, i;
+
+	memset(c, 0, sizeof *c);
+	keys = mrlg_case_keys(&n);
+	for (i = 0; i < n; i++)
+		if (keys[i].def != NULL)
+			store_value(c, &keys[i], keys[i].def, NULL);
+}
+
+int
+mrlg_case_read_text(struct mrlg_case *out, const char *text, size_t len, const char *file,
+    const char *dir, char **cause)
+{
+	struct case_reader r = { 0 };
+	const struct mrlg_key *keys;
+	struct mrlg_case *c;
+	size_t n, i;
+	int rc;
+
+	if ((c = malloc(sizeof *c)) == NULL)
+		return mrlg_error(cause, "%s: out of memory", file);
+	set_defaults(c);
+	snprintf(c->file, sizeof c->file, "%s", file);
+	snprintf(c->dir, sizeof c->dir, "%s", dir);
+	r.c = c;
+	r.file = file;
+	r.text = r.pos = text;
+	r.end = text + len;
+	rc = ini_parse_stream(case_read_line, &r, case_handler, &r);
+	if (r.err_line != 0) {
+		mrlg_error(cause, "%s:%d: %s", file, r.err_line, r.cause ? r.cause : "invalid");
+		goto fail;
+	}
+	if (rc > 0) {
+		mrlg_error(cause, "%s:%d: expected '[section]' or 'key = value'", file, rc);
+		goto fail;
+	}
+	if (rc < 0) {
+		mrlg_error(cause, "%s: cannot parse (out of memory)", file);
+		goto fail;
+	}
+	keys = mrlg_case_keys(&n);
+	for (i = 0; i < n; i++) {
+		if (keys[i].def == NULL && c->line[i] == 0) {
+			mrlg_error(cause, "%s: %s.%s: missing (required: %s)", file, keys[i].section,
+			    keys[i].name, keys[i].help);
+			goto fail;
+		}
+	}
+	if (mrlg_case_check(c, cause) != 0)
+		goto fail;
+	*out = *c;
+	free(r.cause);
+	free(c);
+	return 0;
+fail:
+	free(r.cause);
+	free(c);
+	return -1;
+}
+
+/* Fail with "file:line: section.key: reason" for the key named dotted. */
+static int __attribute__((format(printf, 4, 5)))
+case_fail(char **cause, const struct mrlg_case *c, const char *dotted, const char *fmt, ...)
+{
+	const struct mrlg_key *k = mrlg_case_key_find(dotted);
+	int line = k ? c->line[key_index(k)] : 0;
+	char *why = NULL;
+	va_list ap;
+
+	va_start(ap, fmt);
+	if (vasprintf(&why, fmt, ap) < 0)
+		why = NULL;
+	va_end(ap);
+	if (line > 0)
+		mrlg_error(cause, "%s:%d: %s: %s", c->file, line, dotted, why ? why : "invalid");
+	else
+		mrlg_error(cause, "%s: %s: %s", c->file, dotted, why ? why : "invalid");
+	free(why);
+	return -1;
+}
+
+/* The valve of c must have a geometry (Eq. 6a root, room for a coil). */
+static int
+check_valve(const struct mrlg_case *c, char **cause)
+{
+	struct mrlg_geometry g = {
+		.D = c->D, .l = c->l, .h = c->h, .wire_d = c->wire_d,
+		.stages = c->stages, .wraps = c->wraps,
+	};
+	char *why = NULL;
+	int rc = 0;
+
+	if (mrlg_geometry_solve(&g, &why) != 0)
+		rc = case_fail(cause, c, "valve.wraps", "%d wraps, %d stages: %s", c->wraps,
+		    c->stages, why);
+	free(why);
+	return rc;
+}
+
+static int
+check_lists(const struct mrlg_case *c, char **cause)
+{
+	int i;
+
+	if (c->gaps.n < 1)
+		return case_fail(cause, c, "sizing.gaps", "needs at least one gap");
+	for (i = 0; i < c->tau_levels.n; i++)
+		if (c->tau_levels.v[i] > c->tau_y_max)
+			return case_fail(cause, c, "control.tau_levels", "%g kPa exceeds "
+			    "fluid.tau_y_max = %g kPa", c->tau_levels.v[i] * 1e-3,
+			    c->tau_y_max * 1e-3);
+	return 0;
+}
+
+int
+mrlg_case_check(const struct mrlg_case *c, char **cause)
+{
+	struct mrlg_materials mat;
+
+	if (c->a2o <= c->a2i)
+		return case_fail(cause, c, "strut.a2o", "must exceed strut.a2i (%g cm2)", c->a2i * 1e4);
+	if (c->stroke > 0 && c->stroke * c->a2i >= c->v20)
+		return case_fail(cause, c, "strut.stroke", "%g mm would empty chamber 2 "
+		    "(v20 / a2i = %g mm)", c->stroke * 1e3, c->v20 / c->a2i * 1e3);
+	if (c->stroke > 0 && c->stroke * c->a2o >= c->va0)
+		return case_fail(cause, c, "strut.va0", "%g cm3 of gas is exhausted by the "
+		    "%g mm stroke at zero load (a2o stroke = %g cm3)", c->va0 * 1e6,
+		    c->stroke * 1e3, c->stroke * c->a2o * 1e6);
+	if (c->d_pre >= c->D)
+		return case_fail(cause, c, "preliminary.d", "must be less than valve.D (%g mm)",
+		    c->D * 1e3);
+	if (c->h_min >= c->h_max)
+		return case_fail(cause, c, "preliminary.h_max", "must exceed preliminary.h_min");
+	if (c->I_short < c->I_rating)
+		return case_fail(cause, c, "limits.I_short", "must be at least limits.I_rating");
+	if (c->wraps_min > c->wraps_max)
+		return case_fail(cause, c, "sizing.wraps_max", "must be at least sizing.wraps_min");
+	if (c->stages_min > c->stages_max)
+		return case_fail(cause, c, "sizing.stages_max", "must be at least sizing.stages_min");
+	if ((c->Q_max > 0) != (c->dP_target > 0))
+		return case_fail(cause, c, c->Q_max > 0 ? "sizing.dP_target" : "sizing.Q_max",
+		    "sizing.Q_max and sizing.dP_target are given together or not at all");
+	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0)
+		return -1;
+	if (mrlg_materials_load(&mat, c, cause) != 0)
+		return -1;
+	mrlg_materials_free(&mat);
+	return 0;
+}
+
+int
+mrlg_case_builtin(struct mrlg_case *c, char **cause)
+{
+	size_t len;
+	const char *text = mrlg_builtin_file("i23-nose.ini", &len);
+
+	if (text == NULL)
+		return mrlg_error(cause, "the built-in case is missing");
+	return mrlg_case_read_text(c, text, len, "(built-in i23-nose.ini)", "", cause);
+}
+
+/* The largest case file read: far beyond any real case. */
+#define CASE_MAX_BYTES (1 << 20)
+
+int
+mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
+{
+	struct stat st;
+	char *text, *dir, *slash;
+	size_t got;
+	FILE *fp;
+	int rc;
+
+	if ((fp = fopen(path, "r")) == NULL)
+		return mrlg_error(cause, "%s: %s", path, strerror(errno));
+	if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
+		fclose(fp);
+		return mrlg_error(cause, "%s: not a regular file", path);
+	}
+	if (st.st_size > CASE_MAX_BYTES) {
+		fclose(fp);
+		return mrlg_error(cause, "%s: %lld bytes is too large for a case file "
+		    "(at most %d)", path, (long long)st.st_size, CASE_MAX_BYTES);
+	}
+	if ((text = malloc((size_t)st.st_size + 1)) == NULL) {
+		fclose(fp);
+		return mrlg_error(cause, "%s: out of memory", path);
+	}
+	got = fread(text, 1, (size_t)st.st_size, fp);
+	fclose(fp);
+	text[got] = '\0';
+	if ((dir = strdup(path)) == NULL) {
+		free(text);
+		return mrlg_error(cause, "%s: out of memory", path);
+	}
+	if ((slash = strrchr(dir, '/')) != NULL)
+		slash[slash == dir] = '\0';
+	else
+		strcpy(dir, ".");
+	rc = mrlg_case_read_text(c, text, got, path, dir, cause);
+	free(dir);
+	free(text);
+	return rc;
+}
+
+int
+mrlg_case_set(struct mrlg_case *c, const char *dotted, const char *value, char **cause)
+{
+	const struct mrlg_key *k = mrlg_case_key_find(dotted);
+	struct mrlg_case *copy;
+	char *why = NULL;
+	int rc = -1;
+
+	if (k == NULL)
+		return mrlg_error(cause, "%s: unknown key", dotted);
+	if ((copy = malloc(sizeof *copy)) == NULL)
+		return mrlg_error(cause, "out of memory");
+	*copy = *c;
+	if (store_value(copy, k, value, &why) != 0) {
+		mrlg_error(cause, "%s.%s: %s", k->section, k->name, why ? why : "invalid");
+	} else if (mrlg_case_check(copy, cause) == 0) {
+		copy->line[key_index(k)] = -1;	/* set by hand, not from the file */
+		*c = *copy;
+		rc = 0;
+	}
+	free(why);
+	free(copy);
+	return rc;
+}
+
+/* A number in the unit people read it in, to 15 significant digits. */
+static void
+format_real(double si, const struct mrlg_key *k, char *buf, size_t size)
+{
+	double v;
+
+	if (k->shown[0] == '\0' || mrlg_units_from_si(si, k->unit, k->shown, &v, NULL) != 0)
+		snprintf(buf, size, "%.15g", si);
+	else
+		snprintf(buf, size, "%.15g %s", v, k->shown);
+}
+
+void
+mrlg_case_format(const struct mrlg_case *c, const struct mrlg_key *k, char *buf, size_t size)
+{
+	const void *slot = (const char *)c + k->offset;
+	const struct mrlg_list *list;
+	size_t used;
+	int i;
+
+	switch (k->kind) {
+	case MRLG_KEY_TEXT:
+		snprintf(buf, size, "%s", (const char *)slot);
+		return;
+	case MRLG_KEY_INT:
+		snprintf(buf, size, "%d", *(const int *)slot);
+		return;
+	case MRLG_KEY_REAL:
+		format_real(*(const double *)slot, k, buf, size);
+		return;
+	case MRLG_KEY_LIST:
+		list = slot;
+		buf[0] = '\0';
+		for (i = 0, used = 0; i < list->n && used < size; i++) {
+			if (i > 0)
+				used += (size_t)snprintf(buf + used, size - used, ", ");
+			if (used < size)
+				format_real(list->v[i], k, buf + used, size - used);
+			used = strlen(buf);
+		}
+		return;
+	}
+}
+
+int
+mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause)
+{
+	const struct mrlg_key *keys;
+	const char *section = "";
+	char value[512];
+	size_t n, i;
+
+	keys = mrlg_case_keys(&n);
+	fprintf(fp, "# mrlg case file; see mrlg-case(5).\n");
+	for (i = 0; i < n; i++) {
+		if (strcmp(section, keys[i].section) != 0) {
+			section = keys[i].section;
+			fprintf(fp, "%s[%s]\n", i ? "\n" : "", section);
+		}
+		mrlg_case_format(c, &keys[i], value, sizeof value);
+		fprintf(fp, "%s = %s\n", keys[i].name, value);
+	}
+	if (ferror(fp))
+		return mrlg_error(cause, "write error");
+	return 0;
+}

@@ -1,0 +1,279 @@
+/* material.c - monotone material curves from whitespace-separated data files.
+ *
+ * A file holds one row per point, '#' starts a comment; the steel file has
+ * columns H (A/m) and B (T), the fluid file H (A/m), B (T) and tau_y (Pa).
+ * Every column must increase strictly, so each curve can be inverted; GSL's
+ * Steffen interpolation keeps the interpolant monotone between the points. */
+#include <config.h>
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_interp.h>
+
+#include "case.h"
+#include "error.h"
+#include "material.h"
+
+#define MATERIAL_MAX_POINTS 4096
+#define MATERIAL_MAX_COLS 3
+#define MATERIAL_MAX_BYTES (1 << 20)
+
+struct mrlg_curve {
+	gsl_interp *interp;
+	double *x, *y;
+	size_t n;
+};
+
+struct table {
+	double *col[MATERIAL_MAX_COLS];
+	int line[MATERIAL_MAX_POINTS];
+	size_t n;
+};
+
+static void
+curve_free(struct mrlg_curve *curve)
+{
+	if (curve == NULL)
+		return;
+	if (curve->interp != NULL)
+		gsl_interp_free(curve->interp);
+	free(curve->x);
+	free(curve->y);
+	free(curve);
+}
+
+static struct mrlg_curve *
+curve_new(const double *x, const double *y, size_t n)
+{
+	struct mrlg_curve *curve = calloc(1, sizeof *curve);
+
+	if (curve == NULL)
+		return NULL;
+	curve->n = n;
+	curve->x = malloc(n * sizeof *curve->x);
+	curve->y = malloc(n * sizeof *curve->y);
+	curve->interp = gsl_interp_alloc(gsl_interp_steffen, n);
+	if (curve->x == NULL || curve->y == NULL || curve->interp == NULL) {
+		curve_free(curve);
+		return NULL;
+	}
+	memcpy(curve->x, x, n * sizeof *x);
+	memcpy(curve->y, y, n * sizeof *y);
+	gsl_interp_init(curve->interp, curve->x, curve->y, n);
+	return curve;
+}
+
+double
+mrlg_curve_eval(const struct mrlg_curve *curve, double x, int *inside)
+{
+	const double *cx = curve->x, *cy = curve->y;
+	size_t n = curve->n;
+
+	if (inside != NULL)
+		*inside = x >= cx[0] && x <= cx[n - 1];
+	if (x < cx[0])
+		return cy[0] + (x - cx[0]) * (cy[1] - cy[0]) / (cx[1] - cx[0]);
+	if (x > cx[n - 1])
+		return cy[n - 1] + (x - cx[n - 1]) * (cy[n - 1] - cy[n - 2]) / (cx[n - 1] - cx[n - 2]);
+	/* A NULL accelerator keeps evaluation thread-safe. */
+	return gsl_interp_eval(curve->interp, cx, cy, x, NULL);
+}
+
+double
+mrlg_curve_x_max(const struct mrlg_curve *curve)
+{
+	return curve->x[curve->n - 1];
+}
+
+/* Parse the rows of a data file into t, ncol columns each. */
+static int
+table_parse(struct table *t, const char *text, size_t len, size_t ncol, const char *file,
+    char **cause)
+{
+	const char *p = text, *end = text + len, *eol;
+	char row[512], *q, *next;
+	int lineno = 0;
+	size_t i;
+
+	memset(t, 0, sizeof *t);
+	for (i = 0; i < ncol; i++)
+		if ((t->col[i] = malloc(MATERIAL_MAX_POINTS * sizeof(double))) == NULL)
+			return mrlg_error(cause, "%s: out of memory", file);
+	while (p < end) {
+		lineno++;
+		eol = memchr(p, '\n', (size_t)(end - p));
+		if (eol == NULL)
+			eol = end;
+		if ((size_t)(eol - p) >= sizeof row)
+			return mrlg_error(cause, "%s:%d: line too long", file, lineno);
+		memcpy(row, p, (size_t)(eol - p));
+		row[eol - p] = '\0';
+		p = eol + 1;
+		if ((q = strchr(row, '#')) != NULL)
+			*q = '\0';
+		for (q = row; isspace((unsigned char)*q); q++)
+			;
+		if (*q == '\0')
+			continue;
+		if (t->n == MATERIAL_MAX_POINTS)
+			return mrlg_error(cause, "%s:%d: more than %d points", file, lineno,
+			    MATERIAL_MAX_POINTS);
+		for (i = 0; i < ncol; i++) {
+			errno = 0;
+			t->col[i][t->n] = strtod(q, &next);
+			if (next == q || errno == ERANGE || !isfinite(t->col[i][t->n]) ||
+			    (*next != '\0' && !isspace((unsigned char)*next)))
+				return mrlg_error(cause, "%s:%d: expected %zu numbers", file, lineno, ncol);
+			q = next;
+		}
+		while (isspace((unsigned char)*q))
+			q++;
+		if (*q != '\0')
+			return mrlg_error(cause, "%s:%d: expected %zu numbers", file, lineno, ncol);
+		t->line[t->n++] = lineno;
+	}
+	if (t->n < 3)
+		return mrlg_error(cause, "%s: needs at least 3 points, has %zu", file, t->n);
+	for (i = 0; i < ncol; i++) {
+		size_t j;
+
+		for (j = 1; j < t->n; j++)
+			if (!(t->col[i][j] > t->col[i][j - 1]))
+				return mrlg_error(cause, "%s:%d: curve is not monotone: column %zu "
+				    "must increase strictly (%g after %g)", file, t->line[j], i + 1,
+				    t->col[i][j], t->col[i][j - 1]);
+	}
+	return 0;
+}
+
+static void
+table_free(struct table *t)
+{
+	size_t i;
+
+	for (i = 0; i < MATERIAL_MAX_COLS; i++)
+		free(t->col[i]);
+}
+
+/* Read a data file named by a case: relative to the case's directory, or a
+ * file built into mrlg when a bare name is not found there.  *text is heap. */
+static int
+data_read(const struct mrlg_case *c, const char *name, char **text, size_t *len, char *shown,
+    size_t shown_size, char **cause)
+{
+	const char *builtin;
+	struct stat st;
+	FILE *fp;
+	char path[2 * MRLG_TEXT_MAX + 2];
+	size_t got;
+
+	if (name[0] == '/' || c->dir[0] == '\0')
+		snprintf(path, sizeof path, "%s", name);
+	else
+		snprintf(path, sizeof path, "%s/%s", c->dir, name);
+	snprintf(shown, shown_size, "%s", path);
+	if (stat(path, &st) != 0 && strchr(name, '/') == NULL &&
+	    (builtin = mrlg_builtin_file(name, len)) != NULL) {
+		snprintf(shown, shown_size, "%s (built-in)", name);
+		if ((*text = malloc(*len + 1)) == NULL)
+			return mrlg_error(cause, "%s: out of memory", shown);
+		memcpy(*text, builtin, *len + 1);
+		return 0;
+	}
+	if (stat(path, &st) != 0)
+		return mrlg_error(cause, "%s: %s", path, strerror(errno));
+	if (!S_ISREG(st.st_mode))
+		return mrlg_error(cause, "%s: not a regular file", path);
+	if (st.st_size > MATERIAL_MAX_BYTES)
+		return mrlg_error(cause, "%s: larger than %d bytes", path, MATERIAL_MAX_BYTES);
+	if ((fp = fopen(path, "r")) == NULL)
+		return mrlg_error(cause, "%s: %s", path, strerror(errno));
+	*text = malloc((size_t)st.st_size + 1);
+	if (*text == NULL) {
+		fclose(fp);
+		return mrlg_error(cause, "%s: out of memory", path);
+	}
+	got = fread(*text, 1, (size_t)st.st_size, fp);
+	fclose(fp);
+	(*text)[got] = '\0';
+	*len = got;
+	return 0;
+}
+
+static int
+load_table(const struct mrlg_case *c, const char *name, size_t ncol, struct table *t,
+    char *shown, size_t shown_size, char **cause)
+{
+	char *text = NULL;
+	size_t len = 0;
+	int rc;
+
+	if (data_read(c, name, &text, &len, shown, shown_size, cause) != 0)
+		return -1;
+	rc = table_parse(t, text, len, ncol, shown, cause);
+	free(text);
+	return rc;
+}
+
+static int
+fluid_agrees(const struct mrlg_materials *m, const struct mrlg_case *c, const char *shown,
+    char **cause)
+{
+	double B = mrlg_curve_eval(m->fluid_B_of_H, c->Hf, NULL);
+	double tau = mrlg_curve_eval(m->fluid_tau_of_H, c->Hf, NULL);
+
+	if (fabs(B - c->Bf) > 0.02 * c->Bf)
+		return mrlg_error(cause, "%s: gives B = %.4g T at Hf = %.4g kA/m, but fluid.Bf is "
+		    "%.4g T", shown, B, c->Hf * 1e-3, c->Bf);
+	if (fabs(tau - c->tau_y_max) > 0.02 * c->tau_y_max)
+		return mrlg_error(cause, "%s: gives tau_y = %.4g kPa at Hf = %.4g kA/m, but "
+		    "fluid.tau_y_max is %.4g kPa", shown, tau * 1e-3, c->Hf * 1e-3,
+		    c->tau_y_max * 1e-3);
+	return 0;
+}
+
+int
+mrlg_materials_load(struct mrlg_materials *m, const struct mrlg_case *c, char **cause)
+{
+	struct table steel = { 0 }, fluid = { 0 };
+	char shown[2 * MRLG_TEXT_MAX + 16];
+	int rc = -1;
+
+	memset(m, 0, sizeof *m);
+	gsl_set_error_handler_off();
+	if (load_table(c, c->steel_curve, 2, &steel, shown, sizeof shown, cause) == 0) {
+		m->steel_H_of_B = curve_new(steel.col[1], steel.col[0], steel.n);
+		if (load_table(c, c->fluid_curve, 3, &fluid, shown, sizeof shown, cause) == 0) {
+			m->fluid_B_of_H = curve_new(fluid.col[0], fluid.col[1], fluid.n);
+			m->fluid_tau_of_H = curve_new(fluid.col[0], fluid.col[2], fluid.n);
+			m->fluid_H_of_tau = curve_new(fluid.col[2], fluid.col[0], fluid.n);
+			if (!m->steel_H_of_B || !m->fluid_B_of_H || !m->fluid_tau_of_H ||
+			    !m->fluid_H_of_tau)
+				mrlg_error(cause, "out of memory");
+			else
+				rc = fluid_agrees(m, c, shown, cause);
+		}
+		table_free(&fluid);
+	}
+	table_free(&steel);
+	if (rc != 0)
+		mrlg_materials_free(m);
+	return rc;
+}
+
+void
+mrlg_materials_free(struct mrlg_materials *m)
+{
+	curve_free(m->steel_H_of_B);
+	curve_free(m->fluid_B_of_H);
+	curve_free(m->fluid_tau_of_H);
+	curve_free(m->fluid_H_of_tau);
+	memset(m, 0, sizeof *m);
+}

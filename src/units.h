@@ -1,0 +1,19 @@
+/* units.h - engineering quantities ("0.59 mm", "9.5 bar") to SI, through udunits2.
+ *
+ * The only module that knows udunits2.  Thread-safe after the first call. */
+#ifndef MRLG_UNITS_H
+#define MRLG_UNITS_H
+
+/* Parse text as a finite number with an optional unit and store its value in
+ * si_unit (a udunits2 spelling such as "m", "Pa", "m3", "A/m"; "1" for a pure
+ * number).  A bare number is taken as already in si_unit.  Returns 0, or -1
+ * with *cause saying what was wrong (malformed number, NaN or infinity,
+ * unknown unit, unit of the wrong kind). */
+int mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **cause);
+
+/* Convert value from SI unit si_unit to the unit named by to (e.g. "mm");
+ * returns 0, or -1 with *cause if the units are unknown or not convertible. */
+int mrlg_units_from_si(double value, const char *si_unit, const char *to, double *out,
+    char **cause);
+
+#endif
