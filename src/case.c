@@ -167,8 +167,8 @@ reader_fail(struct case_reader *r, const char *section, const char *name, char *
 {
 	if (r->err_line == 0) {
 		r->err_line = r->lineno;
-		if (asprintf(&r->cause, "%s%s%s: %s", section, *section ? "." : "", name,
-		    reason ? reason : "invalid") < 0)
+		if (asprintf(&r->cause, "%s%s%s%s%s", section, *section ? "." : "", name,
+		    *name ? ": " : "", reason ? reason : "invalid") < 0)
 			r->cause = NULL;
 	}
 	free(reason);
@@ -234,14 +234,14 @@ case_read_line(char *buf, int size, void *arg)
 	if (len > 0 && p[len - 1] == '\r')
 		len--;
 	if (memchr(p, '\0', len) != NULL) {
-		reader_fail(r, "", "line", strdup("contains a NUL byte"));
+		reader_fail(r, "", "", strdup("contains a NUL byte"));
 		return NULL;
 	}
 	if (len > CASE_LINE_MAX || len + 2 > (size_t)size) {
 		char *why = NULL;
 
 		mrlg_error(&why, "line is %zu characters long, more than %d", len, CASE_LINE_MAX);
-		reader_fail(r, "", "line", why);
+		reader_fail(r, "", "", why);
 		return NULL;
 	}
 	while (len > 0 && isspace((unsigned char)*p)) {

@@ -2,6 +2,8 @@
 #include <config.h>
 
 #include "check.h"
+#include <stdlib.h>
+
 #include "valve.h"
 
 /* The seed's preliminary valve (§4.2): d 30 mm, α 0.5 of l = 45 mm, h 0.57 mm. */

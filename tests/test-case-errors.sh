@@ -1,0 +1,76 @@
+#!/bin/sh
+# test-case-errors.sh - every kind of bad case file is refused with
+# "file:line: key: reason", exit status 1 and nothing on stdout.
+. "${top_srcdir:-$(dirname "$0")/..}/tests/tap.sh"
+
+cp "$top_srcdir/templates/1018-steel.bh" "$top_srcdir/templates/mr-fluid.bht" "$work/"
+
+# refuse NAME 'EXPECTED MESSAGE' SED-EXPRESSION: edit the template, expect the message.
+refuse() {
+	local name=$1 want=$2 expr=$3 f="$work/$1.ini"
+	sed -e "$expr" "$template" > "$f"
+	expect_error "$name" "$want" "$f"
+}
+
+# expect_error NAME 'EXPECTED MESSAGE' ARGS...: run mrlg-report --summary ARGS.
+expect_error() {
+	local name=$1 want=$2 got rc; shift 2
+	got=$("$report" --summary "$@" 2>&1 >"$work/stdout"); rc=$?
+	if [ "$rc" = 1 ] && [ "$got" = "mrlg-report: $want" ] && [ ! -s "$work/stdout" ]; then
+		ok "$name: $want"
+	else
+		not_ok "$name: want exit 1 and '$want', got exit $rc and '$got'"
+	fi
+}
+
+line_of() { grep -n "^$1 *=" "$template" | head -n1 | cut -d: -f1; }
+L_h=$(line_of h); L_va0=$(line_of va0); L_mp=$(line_of mp); L_stages=$(line_of stages)
+L_wraps=$(line_of wraps); L_Pa0=$(line_of Pa0)
+
+W=$work
+refuse unknown-key "$W/unknown-key.ini:$L_Pa0: strut.Pa00: unknown key" 's/^Pa0 =/Pa00 =/'
+refuse unknown-section "$W/unknown-section.ini:$((L_Pa0)): strutt.Pa0: unknown section" 's/^\[strut\]/[strutt]/'
+refuse missing "$W/missing.ini: strut.Pa0: missing (required: initial gas pressure (Table 1))" '/^Pa0 =/d'
+refuse malformed "$W/malformed.ini:$L_h: valve.h: 'abc' is not a number" 's/^h = .*/h = abc/'
+refuse nan "$W/nan.ini:$L_h: valve.h: 'nan mm' is not a number" 's/^h = .*/h = nan mm/'
+refuse inf "$W/inf.ini:$L_h: valve.h: 'inf' is not a number" 's/^h = .*/h = inf/'
+refuse huge "$W/huge.ini:$L_h: valve.h: '1e999 mm' is out of range" 's/^h = .*/h = 1e999 mm/'
+refuse wrong-unit "$W/wrong-unit.ini:$L_h: valve.h: unit 'kg' cannot be converted to m" 's/^h = .*/h = 5 kg/'
+refuse unknown-unit "$W/unknown-unit.ini:$L_h: valve.h: unknown unit 'furlongz'" 's/^h = .*/h = 3 furlongz/'
+refuse zero-gap "$W/zero-gap.ini:$L_h: valve.h: must be greater than 0 m" 's/^h = .*/h = 0 mm/'
+refuse negative-volume "$W/negative-volume.ini:$L_va0: strut.va0: must be greater than 0 m3" 's/^va0 = .*/va0 = -170 cm3/'
+refuse negative-mass "$W/negative-mass.ini:$L_mp: impact.mp: must be greater than 0 kg" '0,/^mp = .*/s//mp = -473 kg/'
+refuse zero-stages "$W/zero-stages.ini:$L_stages: valve.stages: must be at least 1 and at most 20" 's/^stages = .*/stages = 0/'
+refuse fractional-stages "$W/fractional-stages.ini:$L_stages: valve.stages: '2.5' is not a whole number" 's/^stages = .*/stages = 2.5/'
+refuse no-root "$W/no-root.ini:$L_wraps: valve.wraps: 40 wraps, 3 stages: Eq. 6a has no positive root: coil width 20.6 mm plus gap 0.59 mm must be less than D/2 = 18 mm" 's/^wraps = .*/wraps = 40/'
+refuse no-coil "$W/no-coil.ini:$L_wraps: valve.wraps: 4 wraps, 4 stages: no room for a coil: stage length 11.2 mm is less than the two flanges, 2 tb = 11.3 mm" 's/^wraps = .*/wraps = 4/; s/^stages = .*/stages = 4/'
+refuse gas-exhausted "$W/gas-exhausted.ini:$L_va0: strut.va0: 170 cm3 of gas is exhausted by the 125 mm stroke at zero load (a2o stroke = 173.125 cm3)" 's/^m = 1.1 .*/&\nstroke = 125 mm/'
+refuse areas "$W/areas.ini:$(line_of a2o): strut.a2o: must exceed strut.a2i (10.18 cm2)" 's/^a2o = .*/a2o = 9 cm2/'
+refuse duplicate "$W/duplicate.ini:$((L_h + 1)): valve.h: given twice (first on line $L_h)" 's/^h = .*/&\nh = 0.6 mm/'
+refuse syntax "$W/syntax.ini:$((L_h + 1)): expected '[section]' or 'key = value'" 's/^h = .*/&\nthis line has no equals sign/'
+refuse tau-level "$W/tau-level.ini:$(line_of tau_levels): control.tau_levels: 80 kPa exceeds fluid.tau_y_max = 55 kPa" 's/^tau_levels = .*/tau_levels = 0, 80 kPa/'
+long=$(printf 'name = %0210d' 0)
+refuse long-line "$W/long-line.ini:$(line_of name): line is 217 characters long, more than 199" "s/^name = .*/$long/"
+
+# Files that are not case files at all.
+expect_error missing-file "$W/nope.ini: No such file or directory" "$W/nope.ini"
+expect_error directory "$W: not a regular file" "$W"
+
+# A B-H curve that is not monotone.
+sed -e 's/^795.775		0.925/795.775		0.2/' "$top_srcdir/templates/1018-steel.bh" > "$W/bad.bh"
+sed -e 's/^steel = .*/steel = bad.bh/' "$template" > "$W/bad-steel.ini"
+expect_error non-monotone "$W/bad.bh:5: curve is not monotone: column 2 must increase strictly (0.2 after 0.2503)" "$W/bad-steel.ini"
+
+# --set goes through the same checks.
+expect_error set-unit "valve.h: unit 'kg' cannot be converted to m" --set valve.h=5kg
+expect_error set-key "valve.hh: unknown key" --set valve.hh=1mm
+expect_error set-syntax "--set valve.h: expected section.key=value" --set valve.h
+
+# The template itself is accepted, from another directory too (its data files are built in).
+check "the template is accepted" sh -c "'$report' --summary '$template' >/dev/null"
+cp "$template" "$W/copy.ini"; rm "$W/1018-steel.bh" "$W/mr-fluid.bht"
+check "a copy without its data files uses the built-in curves" sh -c "'$report' --summary '$W/copy.ini' >/dev/null"
+# CRLF line ends read the same.
+sed -e 's/$/\r/' "$template" > "$W/crlf.ini"
+check "CRLF line ends give the same summary" sh -c "'$report' --summary '$W/crlf.ini' | cut -f1,2 > '$W/a'; '$report' --summary '$template' | cut -f1,2 > '$W/b'; cmp -s '$W/a' '$W/b'"
+done_testing
