@@ -1,1 +1,13 @@
 # man/local.mk - manual pages, version and date filled in at build time.
+man_MANS += man/mrlg-case.5
+EXTRA_DIST += man/mrlg-case.5.in man/keys.awk
+CLEANFILES += man/mrlg-case.5
+
+MAN_SUBST = sed -e 's|@VERSION@|$(PACKAGE_VERSION)|g' -e 's|@DATE@|$(MRLG_DATE)|g' \
+	-e 's|@PKGDATADIR@|$(pkgdatadir)|g'
+
+# The key reference comes from the schema table itself, through mrlg-report --keys.
+man/mrlg-case.5: $(srcdir)/man/mrlg-case.5.in $(srcdir)/man/keys.awk render/mrlg-report$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) man && render/mrlg-report --keys | $(AWK) -f $(srcdir)/man/keys.awk > $@-keys && \
+	$(MAN_SUBST) $(srcdir)/man/mrlg-case.5.in | sed -e '/@KEYS@/{r $@-keys' -e 'd;}' > $@-t && \
+	rm -f $@-keys && mv $@-t $@

@@ -17,6 +17,7 @@ enum { EXIT_INVALID = 1, EXIT_OUTPUT = 2 };
 struct options {
 	int summary;
 	int table;
+	int keys;
 	const char *sets[MAX_SETS];
 	int n_sets;
 	const char *case_path;
@@ -25,7 +26,7 @@ struct options {
 static void
 usage(FILE *fp)
 {
-	fprintf(fp, "usage: mrlg-report [--summary | --table 1|2] [--set section.key=value]... [CASE]\n"
+	fprintf(fp, "usage: mrlg-report [--summary | --table 1|2 | --keys] [--set section.key=value]... [CASE]\n"
 	    "Runs the MR landing-gear design flow on CASE (default: the built-in I-23 case).\n"
 	    "See mrlg-report(1) and mrlg-case(5).\n");
 }
@@ -36,6 +37,7 @@ parse_options(int argc, char **argv, struct options *o)
 	static const struct option longopts[] = {
 		{ "summary", no_argument, NULL, 's' },
 		{ "table", required_argument, NULL, 't' },
+		{ "keys", no_argument, NULL, 'k' },
 		{ "set", required_argument, NULL, 'S' },
 		{ "help", no_argument, NULL, 'h' },
 		{ "version", no_argument, NULL, 'V' },
@@ -55,6 +57,9 @@ parse_options(int argc, char **argv, struct options *o)
 				return -1;
 			}
 			o->table = atoi(optarg);
+			break;
+		case 'k':
+			o->keys = 1;
 			break;
 		case 'S':
 			if (o->n_sets == MAX_SETS) {
@@ -115,6 +120,10 @@ main(int argc, char **argv)
 
 	if (parse_options(argc, argv, &o) != 0)
 		return EXIT_INVALID;
+	if (o.keys) {
+		text_keys(stdout);
+		return fflush(stdout) == 0 ? 0 : EXIT_OUTPUT;
+	}
 	rc = o.case_path ? mrlg_case_read_file(&c, o.case_path, &cause) :
 	    mrlg_case_builtin(&c, &cause);
 	if (rc != 0 || apply_sets(&c, &o, &cause) != 0) {

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "text-out.h"
+#include "units.h"
 
 #define MAX_QUANTITIES 256
 
@@ -98,4 +99,42 @@ text_table2(FILE *fp, const struct mrlg_flow *f)
 	fprintf(fp, "%-44s %-10s %10.3g\n", "Time constant, tau", "ms", d->mag.tau * 1e3);
 	fprintf(fp, "\nIndicators at Q_max = %.4g m3/s and tau_y,max = %.4g kPa.\n", d->Q,
 	    c->tau_y_max * 1e-3);
+}
+
+/* A range bound in the unit people read the key in. */
+static void
+format_bound(const struct mrlg_key *k, double si, char *buf, size_t size)
+{
+	double v = si;
+
+	if (si >= 1e300) {
+		snprintf(buf, size, "-");
+		return;
+	}
+	if (k->shown[0] != '\0')
+		mrlg_units_from_si(si, k->unit, k->shown, &v, NULL);
+	snprintf(buf, size, "%s%.6g", k->min_open && si == k->min ? ">" : "", v);
+}
+
+void
+text_keys(FILE *fp)
+{
+	const struct mrlg_key *keys;
+	char lo[32], hi[32];
+	size_t n, i;
+
+	keys = mrlg_case_keys(&n);
+	fprintf(fp, "key\tunit\tdefault\tmin\tmax\thelp\n");
+	for (i = 0; i < n; i++) {
+		if (keys[i].kind == MRLG_KEY_TEXT) {
+			snprintf(lo, sizeof lo, "-");
+			snprintf(hi, sizeof hi, "-");
+		} else {
+			format_bound(&keys[i], keys[i].min, lo, sizeof lo);
+			format_bound(&keys[i], keys[i].max, hi, sizeof hi);
+		}
+		fprintf(fp, "%s.%s\t%s\t%s\t%s\t%s\t%s\n", keys[i].section, keys[i].name,
+		    keys[i].shown[0] ? keys[i].shown : "-", keys[i].def ? keys[i].def : "(required)",
+		    lo, hi, keys[i].help);
+	}
 }
