@@ -3,3 +3,9 @@ check_PROGRAMS += tests/test-valve
 tests_test_valve_SOURCES = tests/test-valve.c tests/check.h
 tests_test_valve_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-valve
+
+check_PROGRAMS += tests/test-canvas
+tests_test_canvas_SOURCES = tests/test-canvas.c tests/check.h
+tests_test_canvas_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui
+tests_test_canvas_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS)
+TESTS += tests/test-canvas
