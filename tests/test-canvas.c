@@ -41,6 +41,18 @@ dot_at(const struct canvas *c, int dx, int dy)
 	return m > 0 && (m & bit[dy % 4][dx % 2]) != 0;
 }
 
+/* Print a dump as TAP comments, then free it. */
+static void
+show(const char *what, char *dump)
+{
+	char *line;
+
+	printf("# %s:\n", what);
+	for (line = strtok(dump, "\n"); line != NULL; line = strtok(NULL, "\n"))
+		printf("#   %s\n", line);
+	free(dump);
+}
+
 static const char *
 row_text(const struct canvas *c, int y)
 {
@@ -263,10 +275,21 @@ test_fitted_axes(void)
 	check_true(strstr(dump, "Fs kN") != NULL && strstr(dump, "t ms") != NULL,
 	    "both axis labels are in the dump");
 	check_true(strstr(dump, "\u2514") != NULL, "the axes meet in a corner");
-	printf("# fitted plot, 60 x 20 braille:\n");
-	for (char *line = strtok(dump, "\n"); line != NULL; line = strtok(NULL, "\n"))
-		printf("#   %s\n", line);
-	free(dump);
+	show("fitted plot, 60 x 20 braille", dump);
+
+	/* Widening -2..150 to whole steps of 100 would waste half the axis. */
+	y[0] = -2.0;
+	y[1] = 150.0;
+	canvas_resize(c, 64, 10, NULL);
+	all = (struct canvas_rect){ 0, 0, 64, 10 };
+	textplot_draw(c, &all, &p, &l);
+	check_true(l.ymin <= -2.0 && l.ymax >= 150.0, "a fitted axis covers the data");
+	check_true(l.ymax - l.ymin <= 1.25 * 152.0,
+	    "and wastes no more than a fifth of itself on a short axis");
+	dump = canvas_dump(c, NULL);
+	check_true(strstr(dump, "100 \u2524") != NULL && strstr(dump, "  0 \u2524") != NULL,
+	    "the ticks inside it are still labelled");
+	show("-2..150, 64 x 10 braille", dump);
 	canvas_free(c);
 }
 
@@ -422,7 +445,7 @@ test_tiny(void)
 	struct canvas_rect r;
 	int w, h, lines_ok = 1, outside = 0, drew = 0, ok;
 	size_t m;
-	char *dump, *q;
+	char *dump;
 
 	c = canvas_new(20, 6, CANVAS_BRAILLE, NULL);
 	r = (struct canvas_rect){ 0, 0, 20, 6 };
@@ -430,10 +453,7 @@ test_tiny(void)
 	dump = canvas_dump(c, NULL);
 	check_true(l.area.w > 0 && l.area.h > 0, "a 20 x 6 plot still has a data area");
 	check_true(strstr(dump, "tiny") != NULL, "and its title");
-	printf("# 20 x 6 braille:\n");
-	for (q = strtok(dump, "\n"); q != NULL; q = strtok(NULL, "\n"))
-		printf("#   %s\n", q);
-	free(dump);
+	show("20 x 6 braille", dump);
 	canvas_free(c);
 
 	c = canvas_new(1, 1, CANVAS_BRAILLE, NULL);
@@ -475,6 +495,32 @@ test_tiny(void)
 	textplot_draw(c, &r, &p, &l);
 	check_true(l.area.x + l.area.w <= 30 && l.area.y + l.area.h <= 12,
 	    "a rectangle hanging off the canvas is cut to it");
+	canvas_free(c);
+}
+
+static void
+test_big(void)
+{
+	struct canvas *c = canvas_new(200, 60, CANVAS_BRAILLE, NULL);
+	double x[] = { 0, 50, 100 }, y[] = { 0, 1, 0 };
+	struct textplot_series s = { .name = "Fs", .x = x, .y = y, .n = 3 };
+	struct textplot p = { .title = "big", .xlabel = "N", .ylabel = "B T",
+	    .series = &s, .nseries = 1 };
+	struct textplot_layout l;
+	char *dump, *q;
+	int lines = 0;
+
+	textplot_draw(c, NULL, &p, &l);
+	check_true(l.area.w >= 190 && l.area.h == 57, "a 200 x 60 plot has a 57-row data area");
+	check_true(l.ystep > 0 && l.xstep > 0, "with ticks on both axes");
+	dump = canvas_dump(c, NULL);
+	for (q = dump; *q != '\0'; q++)
+		lines += *q == '\n';
+	check_true(lines == 60, "the dump has one line per row");
+	check_true(canvas_resize(c, 3, 2, NULL) == 0 && canvas_width(c) == 3 &&
+	    canvas_height(c) == 2 && strcmp(canvas_cell(c, 2, 1)->glyph, " ") == 0,
+	    "resizing gives a blank canvas of the new size");
+	free(dump);
 	canvas_free(c);
 }
 
@@ -564,10 +610,7 @@ test_ascii(void)
 	    strchr(dump, '|') && strstr(dump, "-+-"), "with series glyphs, mark and axes");
 	check_true(strstr(dump, "Bs = 1.3 T") != NULL && strstr(dump, "o ?y") != NULL,
 	    "and a readable legend and limit label");
-	printf("# 60 x 20 ASCII:\n");
-	for (char *line = strtok(dump, "\n"); line != NULL; line = strtok(NULL, "\n"))
-		printf("#   %s\n", line);
-	free(dump);
+	show("60 x 20 ASCII", dump);
 	canvas_free(c);
 }
 
@@ -648,6 +691,7 @@ main(void)
 	test_nan_gap();
 	test_clipping();
 	test_tiny();
+	test_big();
 	test_legend_and_styles();
 	test_ascii();
 	test_text();

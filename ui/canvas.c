@@ -277,6 +277,13 @@ utf8_next(const char *s, long *cp)
 	return len;
 }
 
+/* Whether code point cp can go into a cell as it is. */
+static int
+printable(long cp)
+{
+	return cp >= 0x20 && cp != 0x7f && !(cp >= 0x80 && cp < 0xa0);
+}
+
 int
 canvas_text_width(const char *s)
 {
@@ -308,13 +315,12 @@ canvas_text(struct canvas *c, const struct canvas_rect *clip, int x, int y,
     const char *s, int style)
 {
 	struct canvas_rect r = canvas_clip(c, clip);
-	int n = 0, len, printable;
+	int n = 0, len;
 	long cp;
 
 	while ((len = utf8_next(s, &cp)) > 0 && cp != '\n') {
 		if (x <= INT_MAX - n && rect_has(&r, x + n, y)) {
-			printable = cp >= 0x20 && cp != 0x7f && !(cp >= 0x80 && cp < 0xa0);
-			if (!printable || (c->mode == CANVAS_ASCII && cp > 0x7f))
+			if (!printable(cp) || (c->mode == CANVAS_ASCII && cp > 0x7f))
 				put_bytes(c, x + n, y, "?", 1, style);
 			else
 				put_bytes(c, x + n, y, s, len, style);
@@ -336,7 +342,7 @@ canvas_glyph(struct canvas *c, int x, int y, const char *utf8, char ascii, int s
 		return;
 	if (utf8 != NULL && c->mode != CANVAS_ASCII) {
 		len = utf8_next(utf8, &cp);
-		if (len > 0 && cp >= 0xa0) {
+		if (len > 0 && printable(cp)) {
 			put_bytes(c, x, y, utf8, len, style);
 			return;
 		}

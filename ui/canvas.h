@@ -104,8 +104,8 @@ int canvas_text(struct canvas *c, const struct canvas_rect *clip, int x, int y,
     const char *s, int style);
 
 /* Put one glyph into cell (x, y): the first code point of utf8 (borrowed) in
- * the UTF-8 modes, or ascii in ASCII mode and whenever utf8 is NULL or not a
- * printable non-ASCII character. */
+ * the UTF-8 modes, or ascii in ASCII mode and whenever utf8 is NULL or does
+ * not start with a printable character; an unprintable ascii becomes '?'. */
 void canvas_glyph(struct canvas *c, int x, int y, const char *utf8, char ascii, int style);
 
 /* Number of cells text occupies: its code points up to a newline or NUL. */

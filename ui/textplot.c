@@ -6,6 +6,7 @@
  * cannot overflow an int or reach outside the rectangle. */
 #include <config.h>
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -75,20 +76,18 @@ textplot_nice_step(double lo, double hi, int maxn)
 int
 textplot_ticks(double lo, double hi, double step, double *ticks, int cap)
 {
-	double k0, k1, k;
-	int n = 0;
+	double k0, k1;
+	int i, n;
 
 	if (!(step > 0.0) || !isfinite(lo) || !isfinite(hi) || !(hi >= lo))
 		return 0;
 	k0 = ceil(lo / step - TEXTPLOT_TICK_EPS);
 	k1 = floor(hi / step + TEXTPLOT_TICK_EPS);
-	if (!isfinite(k0) || !isfinite(k1) || k1 - k0 > 1e6)
+	if (!isfinite(k0) || !isfinite(k1) || k1 < k0)
 		return 0;
-	for (k = k0; k <= k1; k++) {
-		if (n < cap)
-			ticks[n] = k == 0.0 ? 0.0 : k * step;
-		n++;
-	}
+	n = k1 - k0 >= INT_MAX - 1 ? INT_MAX : (int)(k1 - k0) + 1;
+	for (i = 0; i < n && i < cap; i++)
+		ticks[i] = k0 + i == 0.0 ? 0.0 : (k0 + i) * step;
 	return n;
 }
 
@@ -105,6 +104,19 @@ textplot_tick_label(double v, double step, char *buf, size_t len)
 		return snprintf(buf, len, "%.3g", v);
 	dec = e < 0.0 ? (int)-e : 0;
 	return snprintf(buf, len, "%.*f", dec, v);
+}
+
+/* How many series and limits there are, counting a NULL array as none. */
+static size_t
+nseries(const struct textplot *p)
+{
+	return p->series == NULL ? 0 : p->nseries;
+}
+
+static size_t
+nlimits(const struct textplot *p)
+{
+	return p->limits == NULL ? 0 : p->nlimits;
 }
 
 /* Widen [*lo, *hi] to cover v. */
@@ -129,7 +141,7 @@ data_extent(const struct textplot *p, const struct axis *xa, double x[2], double
 
 	x[0] = y[0] = INFINITY;
 	x[1] = y[1] = -INFINITY;
-	for (i = 0; i < p->nseries; i++) {
+	for (i = 0; i < nseries(p); i++) {
 		s = &p->series[i];
 		if (s->x == NULL || s->y == NULL)
 			continue;
@@ -141,7 +153,7 @@ data_extent(const struct textplot *p, const struct axis *xa, double x[2], double
 				extend(&y[0], &y[1], s->y[j]);
 		}
 	}
-	for (i = 0; i < p->nlimits; i++)
+	for (i = 0; i < nlimits(p); i++)
 		extend(&y[0], &y[1], p->limits[i].y);
 	if (p->has_mark && isfinite(p->mark_x) && isfinite(p->mark_y)) {
 		extend(&x[0], &x[1], p->mark_x);
@@ -151,13 +163,14 @@ data_extent(const struct textplot *p, const struct axis *xa, double x[2], double
 		extend(&y[0], &y[1], 0.0);
 }
 
-/* Set up an axis: the caller's range if it has one, else [dlo, dhi] widened
- * to whole steps, with at most about maxn ticks. */
+/* Set up an axis: the caller's range if it has one, else [dlo, dhi] with
+ * a step giving at most maxn ticks inside it, its ends widened to whole steps
+ * when that wastes at most a quarter of the axis, else to whole fifths of a
+ * step (quarters if the step is a 2). */
 static void
 axis_fit(struct axis *a, double dlo, double dhi, int maxn)
 {
-	double d, s, lo, hi;
-	int n;
+	double d, s, lo, hi, minor, mant;
 
 	if (a->given) {
 		a->step = textplot_nice_step(a->lo, a->hi, maxn);
@@ -176,20 +189,22 @@ axis_fit(struct axis *a, double dlo, double dhi, int maxn)
 	}
 	a->lo = dlo;
 	a->hi = dhi;
-	a->step = 0.0;
-	for (n = maxn < 2 ? 2 : maxn; n >= 2; n--) {
-		if ((s = textplot_nice_step(dlo, dhi, n)) == 0.0)
-			return;
-		lo = floor(dlo / s + TEXTPLOT_TICK_EPS) * s;
-		hi = ceil(dhi / s - TEXTPLOT_TICK_EPS) * s;
+	if ((a->step = s = textplot_nice_step(dlo, dhi, maxn)) == 0.0)
+		return;
+	lo = floor(dlo / s + TEXTPLOT_TICK_EPS) * s;
+	hi = ceil(dhi / s - TEXTPLOT_TICK_EPS) * s;
+	if (!isfinite(lo) || !isfinite(hi) || !(hi > lo))
+		return;
+	if ((dlo - lo) + (hi - dhi) > 0.25 * (hi - lo)) {
+		mant = s / pow(10.0, floor(log10(s) + TEXTPLOT_TICK_EPS));
+		minor = s / (fabs(mant - 2.0) < 0.5 ? 4.0 : 5.0);
+		lo = floor(dlo / minor + TEXTPLOT_TICK_EPS) * minor;
+		hi = ceil(dhi / minor - TEXTPLOT_TICK_EPS) * minor;
 		if (!isfinite(lo) || !isfinite(hi) || !(hi > lo))
 			return;
-		a->lo = lo;
-		a->hi = hi;
-		a->step = s;
-		if ((hi - lo) / s + 1.0 <= maxn + TEXTPLOT_TICK_EPS)
-			return;
 	}
+	a->lo = lo;
+	a->hi = hi;
 }
 
 /* Width of the widest tick label of an axis. */
@@ -211,19 +226,19 @@ axis_label_width(const struct axis *a)
 	return w;
 }
 
-/* Dot coordinates (canvas-wide, as doubles) of data values. */
+/* Dot coordinates (canvas-wide, as doubles) of data values.  draw_series()
+ * repeats these with the scale hoisted out of its loop; keep them the same
+ * operations so that both round alike. */
 static double
 map_x(const struct textplot_layout *l, int dpx, double v)
 {
-	return (double)l->area.x * dpx +
-	    (v - l->xmin) / (l->xmax - l->xmin) * (l->dots_x - 1);
+	return (double)l->area.x * dpx + (v - l->xmin) * ((l->dots_x - 1) / (l->xmax - l->xmin));
 }
 
 static double
 map_y(const struct textplot_layout *l, int dpy, double v)
 {
-	return (double)l->area.y * dpy +
-	    (l->ymax - v) / (l->ymax - l->ymin) * (l->dots_y - 1);
+	return (double)l->area.y * dpy + (l->ymax - v) * ((l->dots_y - 1) / (l->ymax - l->ymin));
 }
 
 static void
@@ -290,7 +305,7 @@ draw_limits(struct plotter *pl)
 	int style;
 	size_t i;
 
-	for (i = 0; i < pl->p->nlimits; i++) {
+	for (i = 0; i < nlimits(pl->p); i++) {
 		lim = &pl->p->limits[i];
 		if (textplot_row(l, canvas_mode(pl->c), lim->y) < 0)
 			continue;
@@ -328,22 +343,26 @@ draw_limit_labels(struct plotter *pl)
 {
 	const struct textplot_layout *l = &pl->l;
 	const struct textplot_limit *lim;
-	int row, n, right, style;
+	int row, n, x, style;
 	size_t i;
 
-	for (i = 0; i < pl->p->nlimits; i++) {
+	for (i = 0; i < nlimits(pl->p); i++) {
 		lim = &pl->p->limits[i];
 		if (lim->name == NULL || *lim->name == '\0')
 			continue;
 		if ((row = textplot_row(l, canvas_mode(pl->c), lim->y)) < 0)
 			continue;
 		style = lim->style > 0 ? lim->style : CANVAS_STYLE_LIMIT;
-		n = canvas_text_width(lim->name);
-		right = l->area.x + l->area.w - n;
-		if (right > l->area.x &&
-		    busy_cells(pl, l->area.x, row, n) < busy_cells(pl, right, row, n))
-			right = l->area.x;
-		canvas_text(pl->c, &l->area, right, row, lim->name, style);
+		/* The label and a blank cell between it and the line. */
+		n = canvas_text_width(lim->name) + 1;
+		x = l->area.x + l->area.w - n;
+		if (x > l->area.x &&
+		    busy_cells(pl, l->area.x, row, n) < busy_cells(pl, x, row, n)) {
+			x = l->area.x;
+			canvas_text(pl->c, &l->area, x + n - 1, row, " ", style);
+		} else
+			canvas_text(pl->c, &l->area, x++, row, " ", style);
+		canvas_text(pl->c, &l->area, x, row, lim->name, style);
 	}
 }
 
@@ -363,7 +382,7 @@ draw_series(struct plotter *pl)
 	oy = (double)l->area.y * pl->dpy;
 	kx = (l->dots_x - 1) / (l->xmax - l->xmin);
 	ky = (l->dots_y - 1) / (l->ymax - l->ymin);
-	for (i = 0; i < pl->p->nseries; i++) {
+	for (i = 0; i < nseries(pl->p); i++) {
 		s = &pl->p->series[i];
 		if (s->x == NULL || s->y == NULL)
 			continue;
@@ -502,7 +521,7 @@ legend_entries(const struct plotter *pl, struct legend_entry *e, size_t cap)
 	const struct textplot *p = pl->p;
 	size_t i, n = 0;
 
-	for (i = 0; i < p->nseries && n < cap; i++) {
+	for (i = 0; i < nseries(p) && n < cap; i++) {
 		if (p->series[i].name == NULL || *p->series[i].name == '\0')
 			continue;
 		e[n].name = p->series[i].name;
@@ -645,7 +664,7 @@ textplot_draw(struct canvas *c, const struct canvas_rect *r,
 	axis_fit(&xa, xe[0], xe[1], cols / 8 + 1);
 	xlw = axis_label_width(&xa);
 	if (xaxis && xlw > 0)
-		axis_fit(&xa, xe[0], xe[1], (cols - 1) / (xlw + 2) + 1);
+		axis_fit(&xa, xe[0], xe[1], (cols - 1) / (xlw + 4) + 1);
 
 	pl.l.area.x = box.x + gutter;
 	pl.l.area.y = box.y + header;

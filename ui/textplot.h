@@ -5,26 +5,29 @@
  * canvas in whatever mode the canvas is in.  The layout, inside the
  * rectangle:
  *
- *	Fs kN  Title of the plot                 ━ Fs  ━ prev  ◆ design
- *	  200 ┤            ⢀⠔⠉⠉⠢⡀
- *	      │          ⢀⠎      ⠘⢄          Bs 1.3 T
- *	  100 ┤ ⠒⠒  ⠒⠒  ⡠⠃⠒⠒  ⠒⠒  ⠒⠒⠑⡄⠒  ⠒⠒  ⠒⠒  ⠒⠒
- *	    0 ┼⠤⠤⠔⠊
- *	      └┬──────────┬──────────┬──────────┬
- *	       0         10         20         30   t ms
+ *	Fs kN  Strut force                      ━ prev  ━ Fs  ◆ design
+ *	100 ┤⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉⢀⣉⣠⠭⠤⠭⠤⠭⠤⠭⠤⠭⣄◆⣀⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉ ⠉Fmax
+ *	    │        ⢀⣠⠴⠒⣋⣉⡤⠤⠤⠤⠒⠒⠒⠒⠒⠤⠤⠤⠤⣌⣉⣉⠒⠲⠤⣄⣀
+ *	    │     ⣀⡤⣚⡭⠖⠚⠉⠁                ⠈⠉⠉⠓⠒⠮⠭⣑⣲⠤⣄⣀
+ *	    │  ⢀⣤⡾⠓⠉                              ⠈⠉⠙⠚⠯⠷⣦⣤⣀⡀
+ *	    │⣠⠴⠛⠁                                         ⠉⠙⠛⠲⠶⢤⣄⣀⡀
+ *	  0 ┤⠁                                                    ⠉⠉⠓⠒
+ *	    └┬──────┬──────┬──────┬──────┬──────┬──────┬──────┬──────┬
+ *	     0      5      10     15     20     25     30     35  t ms
  *
  * The header row holds the y axis label, the title and, if it fits there,
  * the legend; otherwise the legend goes into the top-right corner of the
- * data area.  Ticks are "nice" (1, 2 or 5 times a power of ten), and an
- * axis fitted to the data is widened to whole ticks.  Small rectangles
+ * data area.  Ticks are "nice" (1, 2 or 5 times a power of ten); an axis
+ * fitted to the data is widened to whole ticks, or to fifths of a tick when
+ * whole ticks would waste more than a quarter of it.  Small rectangles
  * drop the legend, then the axes, then the header, and always draw the data;
  * nothing is ever written outside the rectangle.
  *
  * Draw order, later over earlier: limit lines, the series in array order,
  * the limit labels (at whichever end of their line hides less data), the
- * mark, the legend.  Where two series share a cell the
- * later one gives the cell its style (see canvas.h), so put a faint previous
- * run before the current one.
+ * mark, the legend.  Where two series share a cell the later one gives the
+ * cell its style (see canvas.h), so put a faint previous run before the
+ * current one.
  *
  * Nothing here allocates, so drawing cannot fail. */
 #ifndef MRLG_TEXTPLOT_H
