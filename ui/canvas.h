@@ -30,8 +30,10 @@ enum canvas_mode {
 	CANVAS_BRAILLE,		/* braille patterns, 2 x 4 dots per cell */
 };
 
-/* Style indices; the TUI maps each to a colour pair and attributes.  Series
- * use CANVAS_STYLE_SERIES + i; anything up to CANVAS_STYLE_MAX - 1 is kept. */
+/* Style indices; the TUI maps each to a colour pair and attributes (the
+ * comments say what each is for, not how it must look).  Series use
+ * CANVAS_STYLE_SERIES + i; any style from 0 to CANVAS_STYLE_MAX - 1 is kept
+ * as given, anything else is stored as CANVAS_STYLE_NORMAL. */
 enum canvas_style {
 	CANVAS_STYLE_NORMAL = 0,	/* plain text */
 	CANVAS_STYLE_AXIS,		/* axis lines and tick marks */
@@ -44,7 +46,9 @@ enum canvas_style {
 	CANVAS_STYLE_MAX = 32
 };
 
-/* One cell: a NUL-terminated UTF-8 glyph one column wide, and its style. */
+/* One cell: a NUL-terminated UTF-8 glyph, and its style.  The canvas takes
+ * every code point to be one column wide (it has no wcwidth()), so text for it
+ * should keep to narrow characters; everything it draws itself is. */
 struct canvas_cell {
 	char		glyph[7];
 	unsigned char	style;

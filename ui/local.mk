@@ -2,6 +2,7 @@
 
 # The text plots: cells, dots and plot layout, with no curses in them, so
 # that tests and headless snapshots can draw exactly what the TUI shows.
+# Programs linking it also need $(MRLG_LIBS) (for mrlg_error).
 noinst_LIBRARIES += ui/libmrlgcanvas.a
 ui_libmrlgcanvas_a_SOURCES = \
 	ui/canvas.c ui/canvas.h \
