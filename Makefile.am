@@ -8,6 +8,7 @@ AM_LDFLAGS = $(MRLG_SAN)
 
 bin_PROGRAMS =
 lib_LIBRARIES =
+noinst_LIBRARIES =
 pkginclude_HEADERS =
 check_PROGRAMS =
 check_SCRIPTS =

@@ -22,7 +22,7 @@ m4_define([MRLG_NEED], [PKG_CHECK_MODULES([$1], [$2], [],
   [AC_MSG_ERROR([$2 not found: install the Debian package $3 (see ./bootstrap)])])])
 MRLG_NEED([GSL], [gsl >= 2.5], [libgsl-dev])
 MRLG_NEED([INIH], [inih], [libinih-dev])
-MRLG_NEED([CAIRO], [cairo >= 1.16 cairo-pdf cairo-png pangocairo >= 1.44], [libcairo2-dev libpango1.0-dev])
+MRLG_NEED([CAIRO], [cairo >= 1.16 cairo-pdf cairo-png pangocairo >= 1.44 fontconfig], [libcairo2-dev libpango1.0-dev libfontconfig-dev])
 MRLG_NEED([XLSX], [xlsxwriter >= 1.0], [libxlsxwriter-dev])
 MRLG_NEED([NCURSES], [ncursesw >= 6], [libncurses-dev])
 

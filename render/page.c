@@ -1,0 +1,812 @@
+/* page.c - PDF and PNG documents with flowed text, tables and figures, for
+ * the report's cover, tables, findings and figure pages.
+ *
+ * Output goes to a temporary file beside the target (mkstemp), renamed into
+ * place by page_doc_close only when cairo and stdio both succeeded. */
+#include <config.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cairo-pdf.h>
+
+#include "error.h"
+#include "page.h"
+
+#define TABLE_PADX	6.0	/* cell padding left and right, pt */
+#define TABLE_PADY	2.5	/* cell padding above and below */
+#define TABLE_MAXCOLS	32
+#define PNG_MARGIN	12.0
+
+struct page_table {
+	size_t		  ncols, nrows, cap;
+	char		**header;	/* ncols */
+	enum text_align	 *align;	/* ncols */
+	char		**cells;	/* nrows × ncols, row-major */
+	char		 *caption;
+};
+
+enum page_kind {
+	PAGE_PDF,
+	PAGE_PNG
+};
+
+struct page_doc {
+	enum page_kind	  kind;
+	char		 *path;
+	char		 *tmp;		/* what we write; renamed to path */
+	FILE		 *fp;
+	int		  write_errno;	/* first failed write, 0 if none */
+	cairo_surface_t	 *surface;
+	cairo_t		 *cr;
+	double		  w, h, margin;
+	double		  y;		/* top of the free space on the page */
+	int		  page;		/* 1-based */
+	char		 *footer;
+};
+
+/* ---- tables ---- */
+
+struct page_table *
+page_table_new(size_t ncols, char **cause)
+{
+	struct page_table *t;
+
+	if (ncols < 1 || ncols > TABLE_MAXCOLS) {
+		mrlg_error(cause, "a table of %zu columns", ncols);
+		return NULL;
+	}
+	if ((t = calloc(1, sizeof *t)) == NULL ||
+	    (t->header = calloc(ncols, sizeof *t->header)) == NULL ||
+	    (t->align = calloc(ncols, sizeof *t->align)) == NULL) {
+		if (t != NULL)
+			free(t->header);
+		free(t);
+		mrlg_error(cause, "table: out of memory");
+		return NULL;
+	}
+	t->ncols = ncols;
+	return t;
+}
+
+void
+page_table_free(struct page_table *t)
+{
+	size_t i;
+
+	if (t == NULL)
+		return;
+	for (i = 0; i < t->ncols; i++)
+		free(t->header[i]);
+	for (i = 0; i < t->nrows * t->ncols; i++)
+		free(t->cells[i]);
+	free(t->header);
+	free(t->align);
+	free(t->cells);
+	free(t->caption);
+	free(t);
+}
+
+/* A checked copy of markup ("" for NULL) in *out. */
+static int
+page_copy_markup(const char *markup, const char *what, char **out, char **cause)
+{
+	*out = NULL;
+	if (markup == NULL)
+		markup = "";
+	if (text_markup_check(markup, what, cause) != 0)
+		return -1;
+	if ((*out = strdup(markup)) == NULL)
+		return mrlg_error(cause, "%s: out of memory", what);
+	return 0;
+}
+
+int
+page_table_set_column(struct page_table *t, size_t col, const char *header,
+    enum text_align align, char **cause)
+{
+	char *copy;
+
+	if (col >= t->ncols)
+		return mrlg_error(cause, "table column %zu of %zu", col, t->ncols);
+	if (page_copy_markup(header, "table header", &copy, cause) != 0)
+		return -1;
+	free(t->header[col]);
+	t->header[col] = copy;
+	t->align[col] = align;
+	return 0;
+}
+
+int
+page_table_set_caption(struct page_table *t, const char *markup, char **cause)
+{
+	char *copy = NULL;
+
+	if (markup != NULL &&
+	    page_copy_markup(markup, "table caption", &copy, cause) != 0)
+		return -1;
+	free(t->caption);
+	t->caption = copy;
+	return 0;
+}
+
+int
+page_table_add_row(struct page_table *t, const char *const *cells, char **cause)
+{
+	char **grown;
+	size_t i, cap, base;
+
+	if (t->nrows == t->cap) {
+		cap = t->cap ? 2 * t->cap : 16;
+		grown = realloc(t->cells, cap * t->ncols * sizeof *t->cells);
+		if (grown == NULL)
+			return mrlg_error(cause, "table: out of memory");
+		t->cells = grown;
+		t->cap = cap;
+	}
+	base = t->nrows * t->ncols;
+	for (i = 0; i < t->ncols; i++) {
+		if (page_copy_markup(cells[i], "table cell", &t->cells[base + i],
+		    cause) != 0) {
+			while (i-- > 0)
+				free(t->cells[base + i]);
+			return -1;
+		}
+	}
+	t->nrows++;
+	return 0;
+}
+
+int
+page_table_add(struct page_table *t, char **cause, ...)
+{
+	const char *cells[TABLE_MAXCOLS];
+	va_list ap;
+	size_t i;
+
+	va_start(ap, cause);
+	for (i = 0; i < t->ncols; i++)
+		cells[i] = va_arg(ap, const char *);
+	va_end(ap);
+	return page_table_add_row(t, cells, cause);
+}
+
+size_t
+page_table_rows(const struct page_table *t)
+{
+	return t->nrows;
+}
+
+/* Natural (unwrapped) width of markup in a table cell, pt. */
+static int
+table_natural(cairo_t *cr, const char *markup, int bold, double *w, char **cause)
+{
+	PangoLayout *l;
+
+	if ((l = text_layout(cr, markup, TEXT_LABEL, bold, 0, TEXT_LEFT, cause)) == NULL)
+		return -1;
+	text_size(l, w, NULL);
+	g_object_unref(l);
+	return 0;
+}
+
+/* Column widths (content, without padding) that share w. */
+static int
+table_widths(const struct page_table *t, cairo_t *cr, double w, double *colw,
+    char **cause)
+{
+	double need = 0, fair, narrow = 0, wide = 0, space, cw;
+	size_t i, r, nwide = 0;
+
+	for (i = 0; i < t->ncols; i++) {
+		if (table_natural(cr, t->header[i] ? t->header[i] : "", 1, &colw[i],
+		    cause) != 0)
+			return -1;
+		for (r = 0; r < t->nrows; r++) {
+			if (table_natural(cr, t->cells[r * t->ncols + i], 0, &cw,
+			    cause) != 0)
+				return -1;
+			colw[i] = fmax(colw[i], cw);
+		}
+		colw[i] += 0.5;		/* so rounding never wraps a cell */
+		need += colw[i] + 2 * TABLE_PADX;
+	}
+	if (need <= w)
+		return 0;
+	/* Too wide: the columns wider than a fair share give up the excess, in
+	 * proportion to their widths, and wrap. */
+	fair = w / t->ncols - 2 * TABLE_PADX;
+	for (i = 0; i < t->ncols; i++) {
+		if (colw[i] <= fair)
+			narrow += colw[i] + 2 * TABLE_PADX;
+		else {
+			wide += colw[i];
+			nwide++;
+		}
+	}
+	space = w - narrow - 2 * TABLE_PADX * nwide;
+	for (i = 0; i < t->ncols; i++) {
+		if (colw[i] > fair)
+			colw[i] = space * colw[i] / wide;
+	}
+	for (i = 0; i < t->ncols; i++) {
+		if (colw[i] < 12)
+			return mrlg_error(cause, "a table of %zu columns does not fit "
+			    "in %.0f pt", t->ncols, w);
+	}
+	return 0;
+}
+
+/* Layouts of one row (header if cells is NULL) and its height. */
+static int
+table_row_layouts(const struct page_table *t, cairo_t *cr, char *const *cells,
+    const double *colw, PangoLayout **out, double *height, char **cause)
+{
+	double h;
+	size_t i;
+
+	*height = 0;
+	for (i = 0; i < t->ncols; i++) {
+		out[i] = text_layout(cr, cells != NULL ? cells[i] :
+		    (t->header[i] != NULL ? t->header[i] : ""), TEXT_LABEL,
+		    cells == NULL, colw[i], t->align[i], cause);
+		if (out[i] == NULL) {
+			while (i-- > 0)
+				g_object_unref(out[i]);
+			return -1;
+		}
+		text_size(out[i], NULL, &h);
+		*height = fmax(*height, h + 2 * TABLE_PADY);
+	}
+	return 0;
+}
+
+static void
+table_row_draw(const struct page_table *t, cairo_t *cr, PangoLayout **row,
+    const double *colw, double x, double y)
+{
+	size_t i;
+
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	for (i = 0; i < t->ncols; i++) {
+		text_draw(cr, row[i], x + TABLE_PADX, y + TABLE_PADY, 0, 0, 0);
+		x += colw[i] + 2 * TABLE_PADX;
+	}
+}
+
+static void
+table_rule(cairo_t *cr, double x, double y, double w, double width)
+{
+	cairo_new_path(cr);
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	cairo_set_line_width(cr, width);
+	cairo_set_dash(cr, NULL, 0, 0);
+	cairo_move_to(cr, x, y);
+	cairo_line_to(cr, x + w, y);
+	cairo_stroke(cr);
+}
+
+int
+page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
+    double w, double avail, size_t first_row, size_t *next_row, double *used,
+    char **cause)
+{
+	double colw[TABLE_MAXCOLS], tw = 0, top = y, ch = 0, hh, rh;
+	PangoLayout *head[TABLE_MAXCOLS], *row[TABLE_MAXCOLS], *cap = NULL;
+	char *captext = NULL;
+	size_t i, r;
+	int status = -1;
+
+	*next_row = first_row;
+	*used = 0;
+	cairo_save(cr);
+	if (table_widths(t, cr, w, colw, cause) != 0)
+		goto out;
+	for (i = 0; i < t->ncols; i++)
+		tw += colw[i] + 2 * TABLE_PADX;
+	x += (w - tw) / 2;	/* tables sit in the middle of the column */
+
+	if (t->caption != NULL) {
+		if (first_row > 0 && asprintf(&captext, "%s (continued)", t->caption) < 0) {
+			captext = NULL;
+			mrlg_error(cause, "table: out of memory");
+			goto out;
+		}
+		cap = text_layout(cr, captext != NULL ? captext : t->caption,
+		    TEXT_LABEL, 0, tw, TEXT_LEFT, cause);
+		if (cap == NULL)
+			goto out;
+		text_size(cap, NULL, &ch);
+		ch += 4;
+	}
+	if (table_row_layouts(t, cr, NULL, colw, head, &hh, cause) != 0)
+		goto out;
+
+	r = first_row;
+	if (r < t->nrows) {
+		if (table_row_layouts(t, cr, t->cells + r * t->ncols, colw, row,
+		    &rh, cause) != 0)
+			goto out_head;
+		for (i = 0; i < t->ncols; i++)
+			g_object_unref(row[i]);
+		if (ch + hh + rh + 2 > avail) {	/* not even one row fits */
+			status = 0;
+			goto out_head;
+		}
+	} else if (ch + hh + 2 > avail) {
+		status = 0;
+		goto out_head;
+	}
+
+	if (cap != NULL) {
+		cairo_set_source_rgb(cr, 0, 0, 0);
+		text_draw(cr, cap, x, y, 0, 0, 0);
+		y += ch;
+	}
+	table_rule(cr, x, y, tw, 0.9);
+	table_row_draw(t, cr, head, colw, x, y);
+	y += hh;
+	table_rule(cr, x, y, tw, 0.5);
+	for (; r < t->nrows; r++) {
+		if (table_row_layouts(t, cr, t->cells + r * t->ncols, colw, row,
+		    &rh, cause) != 0)
+			goto out_head;
+		if (y + rh + 1 - top > avail) {
+			for (i = 0; i < t->ncols; i++)
+				g_object_unref(row[i]);
+			break;
+		}
+		if ((r - first_row) % 2 == 1) {	/* light bands guide the eye */
+			cairo_new_path(cr);
+			cairo_rectangle(cr, x, y + 0.3, tw, rh - 0.6);
+			cairo_set_source_rgb(cr, 0.93, 0.93, 0.93);
+			cairo_fill(cr);
+		}
+		table_row_draw(t, cr, row, colw, x, y);
+		for (i = 0; i < t->ncols; i++)
+			g_object_unref(row[i]);
+		y += rh;
+	}
+	table_rule(cr, x, y, tw, 0.9);
+	*next_row = r;
+	*used = y + 1 - top;
+	status = 0;
+
+out_head:
+	for (i = 0; i < t->ncols; i++)
+		g_object_unref(head[i]);
+out:
+	if (cap != NULL)
+		g_object_unref(cap);
+	free(captext);
+	if (status == 0 && cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+		status = mrlg_error(cause, "drawing a table: %s",
+		    cairo_status_to_string(cairo_status(cr)));
+	cairo_restore(cr);
+	return status;
+}
+
+/* ---- documents ---- */
+
+static cairo_status_t
+page_doc_write(void *closure, const unsigned char *data, unsigned int length)
+{
+	struct page_doc *d = closure;
+
+	if (d->write_errno != 0)
+		return CAIRO_STATUS_WRITE_ERROR;
+	if (fwrite(data, 1, length, d->fp) != length) {
+		d->write_errno = errno != 0 ? errno : EIO;
+		return CAIRO_STATUS_WRITE_ERROR;
+	}
+	return CAIRO_STATUS_SUCCESS;
+}
+
+/* The temporary file beside path, with the permissions a plain fopen
+ * would give. */
+static struct page_doc *
+page_doc_open(const char *path, enum page_kind kind, double w, double h,
+    char **cause)
+{
+	struct page_doc *d;
+	mode_t mask;
+	int fd;
+
+	if (!(w >= 36 && h >= 36 && w <= 14400 && h <= 14400)) {
+		mrlg_error(cause, "%s: page size %g × %g pt", path, w, h);
+		return NULL;
+	}
+	if ((d = calloc(1, sizeof *d)) == NULL ||
+	    (d->path = strdup(path)) == NULL ||
+	    asprintf(&d->tmp, "%s.XXXXXX", path) < 0) {
+		if (d != NULL) {
+			free(d->path);
+			free(d);
+		}
+		mrlg_error(cause, "%s: out of memory", path);
+		return NULL;
+	}
+	if ((fd = mkstemp(d->tmp)) < 0) {
+		mrlg_error(cause, "cannot create %s: %s", path, strerror(errno));
+		free(d->tmp);
+		d->tmp = NULL;
+		page_doc_free(d);
+		return NULL;
+	}
+	mask = umask(0);
+	umask(mask);
+	(void)fchmod(fd, 0666 & ~mask);
+	if ((d->fp = fdopen(fd, "wb")) == NULL) {
+		mrlg_error(cause, "cannot write %s: %s", path, strerror(errno));
+		close(fd);
+		page_doc_free(d);
+		return NULL;
+	}
+	d->kind = kind;
+	d->w = w;
+	d->h = h;
+	d->page = 1;
+	return d;
+}
+
+/* White paper, for surfaces that start transparent. */
+static void
+page_doc_blank(struct page_doc *d)
+{
+	cairo_save(d->cr);
+	cairo_set_source_rgb(d->cr, 1, 1, 1);
+	cairo_paint(d->cr);
+	cairo_restore(d->cr);
+	d->y = d->margin;
+}
+
+struct page_doc *
+page_doc_new_pdf(const char *path, double w, double h, const char *title,
+    char **cause)
+{
+	struct page_doc *d;
+	const char *epoch;
+	char date[32];
+	struct tm tm;
+	time_t when;
+
+	if ((d = page_doc_open(path, PAGE_PDF, w, h, cause)) == NULL)
+		return NULL;
+	d->margin = PAGE_MARGIN;
+	d->surface = cairo_pdf_surface_create_for_stream(page_doc_write, d, w, h);
+	d->cr = cairo_create(d->surface);
+	if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
+		mrlg_error(cause, "%s: %s", path,
+		    cairo_status_to_string(cairo_status(d->cr)));
+		page_doc_free(d);
+		return NULL;
+	}
+	cairo_pdf_surface_set_metadata(d->surface, CAIRO_PDF_METADATA_CREATOR,
+	    PACKAGE_NAME " " PACKAGE_VERSION);
+	if (title != NULL)
+		cairo_pdf_surface_set_metadata(d->surface,
+		    CAIRO_PDF_METADATA_TITLE, title);
+	/* Reproducible builds: the date of the sources, not of the run. */
+	if ((epoch = getenv("SOURCE_DATE_EPOCH")) != NULL && *epoch != '\0') {
+		when = (time_t)strtoll(epoch, NULL, 10);
+		if (gmtime_r(&when, &tm) != NULL &&
+		    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm) > 0)
+			cairo_pdf_surface_set_metadata(d->surface,
+			    CAIRO_PDF_METADATA_CREATE_DATE, date);
+	}
+	d->y = d->margin;
+	return d;
+}
+
+struct page_doc *
+page_doc_new_png(const char *path, double w, double h, double dpi,
+    char **cause)
+{
+	struct page_doc *d;
+	double px, py;
+
+	if (!(dpi >= 10 && dpi <= 2400)) {
+		mrlg_error(cause, "%s: %g dpi is out of range (10 to 2400)", path, dpi);
+		return NULL;
+	}
+	px = round(w * dpi / 72);
+	py = round(h * dpi / 72);
+	if (px > 32767 || py > 32767 || px * py > 400e6) {
+		mrlg_error(cause, "%s: %.0f × %.0f pixels is too large", path, px, py);
+		return NULL;
+	}
+	if ((d = page_doc_open(path, PAGE_PNG, w, h, cause)) == NULL)
+		return NULL;
+	d->margin = PNG_MARGIN;
+	d->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)px, (int)py);
+	d->cr = cairo_create(d->surface);
+	if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
+		mrlg_error(cause, "%s: %s", path,
+		    cairo_status_to_string(cairo_status(d->cr)));
+		page_doc_free(d);
+		return NULL;
+	}
+	cairo_scale(d->cr, px / w, py / h);
+	page_doc_blank(d);
+	return d;
+}
+
+cairo_t *
+page_doc_cairo(struct page_doc *d)
+{
+	return d->cr;
+}
+
+void
+page_doc_column(const struct page_doc *d, double *x, double *y, double *w,
+    double *bottom)
+{
+	if (x != NULL)
+		*x = d->margin;
+	if (y != NULL)
+		*y = d->y;
+	if (w != NULL)
+		*w = d->w - 2 * d->margin;
+	if (bottom != NULL)
+		*bottom = d->h - d->margin;
+}
+
+void
+page_doc_advance(struct page_doc *d, double dy)
+{
+	d->y += dy;
+}
+
+int
+page_doc_set_footer(struct page_doc *d, const char *markup, char **cause)
+{
+	char *copy = NULL;
+
+	if (markup != NULL &&
+	    page_copy_markup(markup, "footer", &copy, cause) != 0)
+		return -1;
+	free(d->footer);
+	d->footer = copy;
+	return 0;
+}
+
+/* The footer and page number in the bottom margin. */
+static int
+page_doc_footer(struct page_doc *d, char **cause)
+{
+	PangoLayout *l;
+	char num[16];
+	double y = d->h - d->margin + 14, x0 = d->margin, x1 = d->w - d->margin;
+
+	if (d->footer == NULL)
+		return 0;
+	cairo_save(d->cr);
+	table_rule(d->cr, x0, y - 3, x1 - x0, 0.4);
+	cairo_set_source_rgb(d->cr, 0.25, 0.25, 0.25);
+	if ((l = text_layout(d->cr, d->footer, TEXT_SMALL, 0, x1 - x0 - 40,
+	    TEXT_LEFT, cause)) == NULL) {
+		cairo_restore(d->cr);
+		return -1;
+	}
+	text_draw(d->cr, l, x0, y, 0, 0, 0);
+	g_object_unref(l);
+	snprintf(num, sizeof num, "%d", d->page);
+	if ((l = text_layout(d->cr, num, TEXT_SMALL, 0, 0, TEXT_LEFT, cause)) == NULL) {
+		cairo_restore(d->cr);
+		return -1;
+	}
+	text_draw(d->cr, l, x1, y, 1, 0, 0);
+	g_object_unref(l);
+	cairo_restore(d->cr);
+	return 0;
+}
+
+int
+page_doc_new_page(struct page_doc *d, char **cause)
+{
+	if (d->kind == PAGE_PNG)
+		return mrlg_error(cause, "%s: a PNG holds one page", d->path);
+	if (page_doc_footer(d, cause) != 0)
+		return -1;
+	cairo_show_page(d->cr);
+	d->page++;
+	d->y = d->margin;
+	return 0;
+}
+
+/* Room for h pt below the flow, starting a new page if needed and possible. */
+static int
+page_doc_room(struct page_doc *d, double h, const char *what, char **cause)
+{
+	double bottom = d->h - d->margin;
+
+	if (d->y + h <= bottom + 0.01)
+		return 0;
+	if (d->y > d->margin + 0.01 && d->kind == PAGE_PDF) {
+		if (page_doc_new_page(d, cause) != 0)
+			return -1;
+		if (d->y + h <= bottom + 0.01)
+			return 0;
+	}
+	return mrlg_error(cause, "%s: %.0f pt tall, %.0f pt left on page %d",
+	    what, h, bottom - d->y, d->page);
+}
+
+/* Lay out, make room for and draw one block of text. */
+static int
+page_doc_text(struct page_doc *d, const char *markup, double size, int bold,
+    double indent, double before, double after, double keep, const char *what,
+    char **cause)
+{
+	PangoLayout *l;
+	double w = d->w - 2 * d->margin, h;
+
+	if ((l = text_layout(d->cr, markup, size, bold, w - indent, TEXT_LEFT,
+	    cause)) == NULL)
+		return -1;
+	if (!bold)
+		pango_layout_set_justify(l, TRUE);
+	text_size(l, NULL, &h);
+	if (d->y <= d->margin + 0.01)
+		before = 0;
+	if (page_doc_room(d, before + h + keep, what, cause) != 0) {
+		g_object_unref(l);
+		return -1;
+	}
+	if (d->y > d->margin + 0.01)
+		d->y += before;
+	cairo_save(d->cr);
+	cairo_set_source_rgb(d->cr, 0, 0, 0);
+	if (indent > 0) {
+		PangoLayout *bullet = text_layout(d->cr, "\xe2\x80\xa2", size, 0,
+		    0, TEXT_LEFT, NULL);
+
+		if (bullet != NULL) {
+			text_draw(d->cr, bullet, d->margin + indent / 3, d->y, 0, 0, 0);
+			g_object_unref(bullet);
+		}
+	}
+	text_draw(d->cr, l, d->margin + indent, d->y, 0, 0, 0);
+	cairo_restore(d->cr);
+	g_object_unref(l);
+	d->y += h + after;
+	return 0;
+}
+
+int
+page_doc_heading(struct page_doc *d, int level, const char *markup, char **cause)
+{
+	/* A heading keeps about three lines of what follows on its page. */
+	if (level <= 1)
+		return page_doc_text(d, markup, TEXT_HEAD1, 1, 0, 12, 10, 40,
+		    "heading", cause);
+	return page_doc_text(d, markup, TEXT_HEAD2, 1, 0, 10, 5, 40, "heading",
+	    cause);
+}
+
+int
+page_doc_paragraph(struct page_doc *d, const char *markup, char **cause)
+{
+	return page_doc_text(d, markup, TEXT_BODY, 0, 0, 0, 6, 0, "paragraph",
+	    cause);
+}
+
+int
+page_doc_bullet(struct page_doc *d, const char *markup, char **cause)
+{
+	return page_doc_text(d, markup, TEXT_BODY, 0, 14, 0, 4, 0, "bullet",
+	    cause);
+}
+
+int
+page_doc_table(struct page_doc *d, const struct page_table *t, char **cause)
+{
+	double x, w, bottom, used;
+	size_t row = 0, next;
+
+	page_doc_column(d, &x, NULL, &w, &bottom);
+	if (d->y > d->margin + 0.01)
+		d->y += 6;
+	for (;;) {
+		if (page_table_draw(t, d->cr, x, d->y, w, bottom - d->y, row,
+		    &next, &used, cause) != 0)
+			return -1;
+		if (used > 0 && next >= t->nrows) {
+			d->y += used + 10;
+			return 0;
+		}
+		if (used == 0 && d->y <= d->margin + 0.01)
+			return mrlg_error(cause, "table row %zu is taller than a page",
+			    row + 1);
+		if (page_doc_new_page(d, cause) != 0)
+			return -1;
+		row = next;
+	}
+}
+
+int
+page_doc_figure(struct page_doc *d, const struct plot_figure *f, double h,
+    char **cause)
+{
+	double x, w, bottom;
+
+	page_doc_column(d, &x, NULL, &w, &bottom);
+	if (h <= 0)
+		h = bottom - d->y;
+	if (page_doc_room(d, h, "figure", cause) != 0)
+		return -1;
+	if (plot_figure_draw(f, d->cr, x, d->y, w, h, cause) != 0)
+		return -1;
+	d->y += h + 10;
+	return 0;
+}
+
+int
+page_doc_close(struct page_doc *d, char **cause)
+{
+	cairo_status_t st;
+	int status = 0;
+
+	if (page_doc_footer(d, cause) != 0)
+		status = -1;
+	if (status == 0 && cairo_status(d->cr) != CAIRO_STATUS_SUCCESS)
+		status = mrlg_error(cause, "%s: %s", d->path,
+		    cairo_status_to_string(cairo_status(d->cr)));
+	cairo_destroy(d->cr);
+	d->cr = NULL;
+	if (d->kind == PAGE_PNG) {
+		st = status == 0 ? cairo_surface_write_to_png_stream(d->surface,
+		    page_doc_write, d) : CAIRO_STATUS_SUCCESS;
+	} else {
+		cairo_surface_finish(d->surface);
+		st = cairo_surface_status(d->surface);
+	}
+	cairo_surface_destroy(d->surface);
+	d->surface = NULL;
+	if (status == 0 && st != CAIRO_STATUS_SUCCESS)
+		status = mrlg_error(cause, "cannot write %s: %s", d->path,
+		    d->write_errno != 0 ? strerror(d->write_errno) :
+		    cairo_status_to_string(st));
+	if (fclose(d->fp) != 0 && status == 0)
+		status = mrlg_error(cause, "cannot write %s: %s", d->path,
+		    strerror(errno));
+	d->fp = NULL;
+	if (status == 0 && rename(d->tmp, d->path) != 0)
+		status = mrlg_error(cause, "cannot rename to %s: %s", d->path,
+		    strerror(errno));
+	if (status == 0) {
+		free(d->tmp);
+		d->tmp = NULL;
+	}
+	page_doc_free(d);
+	return status;
+}
+
+void
+page_doc_free(struct page_doc *d)
+{
+	if (d == NULL)
+		return;
+	if (d->cr != NULL)
+		cairo_destroy(d->cr);
+	if (d->surface != NULL) {
+		cairo_surface_finish(d->surface);
+		cairo_surface_destroy(d->surface);
+	}
+	if (d->fp != NULL)
+		fclose(d->fp);
+	if (d->tmp != NULL) {
+		unlink(d->tmp);
+		free(d->tmp);
+	}
+	free(d->path);
+	free(d->footer);
+	free(d);
+}

@@ -1,0 +1,170 @@
+/* text.c - Pango layouts in one font at absolute point sizes, for plot.c
+ * and page.c. */
+#include <config.h>
+
+#include <string.h>
+
+#include <fontconfig/fontconfig.h>
+
+#include "error.h"
+#include "text.h"
+
+int
+text_markup_check(const char *markup, const char *what, char **cause)
+{
+	GError *gerr = NULL;
+	int status;
+
+	if (markup == NULL)
+		return mrlg_error(cause, "%s: no text", what);
+	if (pango_parse_markup(markup, -1, 0, NULL, NULL, NULL, &gerr))
+		return 0;
+	status = mrlg_error(cause, "%s: bad markup \"%s\": %s", what, markup,
+	    gerr != NULL ? gerr->message : "unknown error");
+	if (gerr != NULL)
+		g_error_free(gerr);
+	return status;
+}
+
+/* Hinting off and unrounded positions: the same layout at every dpi. */
+static void
+text_setup_context(PangoContext *ctx)
+{
+	cairo_font_options_t *fo;
+
+	fo = cairo_font_options_create();
+	cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+	cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+	cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+	pango_cairo_context_set_font_options(ctx, fo);
+	cairo_font_options_destroy(fo);
+	pango_context_set_round_glyph_positions(ctx, FALSE);
+	pango_cairo_context_set_resolution(ctx, 72.0);
+}
+
+PangoLayout *
+text_layout(cairo_t *cr, const char *markup, double size, int bold,
+    double width, enum text_align align, char **cause)
+{
+	PangoFontDescription *fd;
+	PangoContext *ctx;
+	PangoLayout *layout;
+
+	(void)cr;
+	if (text_markup_check(markup, "text", cause) != 0)
+		return NULL;
+	/*
+	 * Lay out in points with an identity matrix and let cairo's CTM scale
+	 * and rotate the glyphs when they are shown.  Besides keeping the
+	 * layout independent of the surface, this avoids Pango 1.50 sizing
+	 * <sub> and <sup> wrongly under a scaled matrix (PNG at 144 dpi drew
+	 * "Fs" with a full-size "s").
+	 */
+	ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
+	text_setup_context(ctx);
+	layout = pango_layout_new(ctx);
+	g_object_unref(ctx);
+
+	fd = pango_font_description_new();
+	pango_font_description_set_family(fd, TEXT_FAMILY);
+	pango_font_description_set_absolute_size(fd, size * PANGO_SCALE);
+	pango_font_description_set_weight(fd,
+	    bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
+	pango_layout_set_font_description(layout, fd);
+	pango_font_description_free(fd);
+
+	if (width > 0) {
+		pango_layout_set_width(layout, (int)(width * PANGO_SCALE));
+		pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
+	}
+	switch (align) {
+	case TEXT_CENTRE:
+		pango_layout_set_alignment(layout, PANGO_ALIGN_CENTER);
+		break;
+	case TEXT_RIGHT:
+		pango_layout_set_alignment(layout, PANGO_ALIGN_RIGHT);
+		break;
+	case TEXT_LEFT:
+		pango_layout_set_alignment(layout, PANGO_ALIGN_LEFT);
+		break;
+	}
+	pango_layout_set_markup(layout, markup, -1);
+	return layout;
+}
+
+void
+text_size(PangoLayout *layout, double *w, double *h)
+{
+	PangoRectangle logical;
+
+	pango_layout_get_extents(layout, NULL, &logical);
+	if (w != NULL)
+		*w = (double)logical.width / PANGO_SCALE;
+	if (h != NULL)
+		*h = (double)logical.height / PANGO_SCALE;
+}
+
+double
+text_baseline(PangoLayout *layout)
+{
+	return (double)pango_layout_get_baseline(layout) / PANGO_SCALE;
+}
+
+void
+text_draw(cairo_t *cr, PangoLayout *layout, double x, double y, double ax,
+    double ay, double angle)
+{
+	PangoRectangle logical;
+	double w, h;
+
+	pango_layout_get_extents(layout, NULL, &logical);
+	w = (double)logical.width / PANGO_SCALE;
+	h = (double)logical.height / PANGO_SCALE;
+	cairo_save(cr);
+	cairo_translate(cr, x, y);
+	if (angle != 0)
+		cairo_rotate(cr, angle);
+	/* A wrapped, centred layout's ink starts at logical.x, not at 0. */
+	cairo_move_to(cr, -ax * w - (double)logical.x / PANGO_SCALE, -ay * h);
+	pango_cairo_show_layout(cr, layout);
+	cairo_restore(cr);
+}
+
+int
+text_font_check(char **cause)
+{
+	PangoFontMap *map;
+	PangoContext *ctx;
+	PangoFontDescription *fd, *got;
+	PangoFont *font;
+	const char *family;
+	int status = 0;
+
+	map = pango_cairo_font_map_get_default();
+	ctx = pango_font_map_create_context(map);
+	fd = pango_font_description_from_string(TEXT_FAMILY " 10");
+	font = pango_font_map_load_font(map, ctx, fd);
+	if (font == NULL) {
+		status = mrlg_error(cause, "no font at all for \"%s\"", TEXT_FAMILY);
+	} else {
+		got = pango_font_describe(font);
+		family = pango_font_description_get_family(got);
+		if (family == NULL || strcmp(family, TEXT_FAMILY) != 0)
+			status = mrlg_error(cause, "font \"%s\" is not installed "
+			    "(fontconfig substitutes \"%s\"; install fonts-dejavu-core)",
+			    TEXT_FAMILY, family != NULL ? family : "?");
+		pango_font_description_free(got);
+		g_object_unref(font);
+	}
+	pango_font_description_free(fd);
+	g_object_unref(ctx);
+	return status;
+}
+
+void
+text_cleanup(void)
+{
+	pango_cairo_font_map_set_default(NULL);
+	cairo_debug_reset_static_data();
+	FcFini();
+}
