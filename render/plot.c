@@ -163,10 +163,11 @@ plot_ticks_compute(double lo, double hi, int target, int flags, double step,
 		return mrlg_error(cause, "tick step %g too small for range [%g, %g]",
 		    step, lo, hi);
 
+	/* Round out; an ulp of rounding error must not cut into the data. */
 	if (!(flags & PLOT_TICKS_FIX_LO))
-		lo = floor(lo / step + eps) * step;
+		lo = fmin(lo, floor(lo / step + eps) * step);
 	if (!(flags & PLOT_TICKS_FIX_HI))
-		hi = ceil(hi / step - eps) * step;
+		hi = fmax(hi, ceil(hi / step - eps) * step);
 	t->lo = lo;
 	t->hi = hi;
 	t->step = step;
@@ -760,13 +761,19 @@ panel_extent(const struct plot_panel *p, int axis, double *lo, double *hi)
 	}
 }
 
+/* Ticks for axis 0 (x) or 1 (y) of p over the data extent [dlo, dhi].  A
+ * reference line that would fall on an automatic end of the axis, and so
+ * vanish into the frame, gets half a step of room (one more tick). */
 static int
-axis_ticks(const struct plot_axis *a, double dlo, double dhi, int target,
-    struct plot_ticks *t, char **cause)
+axis_ticks(const struct plot_panel *p, int axis, double dlo, double dhi,
+    int target, struct plot_ticks *t, char **cause)
 {
+	const struct plot_axis *a = axis == 0 ? &p->ax : &p->ay;
 	double lo = isnan(a->lo) ? dlo : a->lo;
 	double hi = isnan(a->hi) ? dhi : a->hi;
-	int flags = 0;
+	double v, tol;
+	int flags = 0, grow_lo, grow_hi;
+	size_t i;
 
 	if (!isnan(a->lo))
 		flags |= PLOT_TICKS_FIX_LO;
@@ -778,7 +785,24 @@ axis_ticks(const struct plot_axis *a, double dlo, double dhi, int target,
 		else
 			lo = hi;
 	}
-	return plot_ticks_compute(lo, hi, target, flags, a->step, t, cause);
+	if (plot_ticks_compute(lo, hi, target, flags, a->step, t, cause) != 0)
+		return -1;
+	grow_lo = grow_hi = 0;
+	tol = 1e-9 * t->step;
+	for (i = 0; i < p->nmarks; i++) {
+		if (p->marks[i].kind != (axis == 0 ? MARK_VLINE : MARK_HLINE))
+			continue;
+		v = axis == 0 ? p->marks[i].x : p->marks[i].y;
+		grow_lo |= !(flags & PLOT_TICKS_FIX_LO) && fabs(v - t->lo) < tol;
+		grow_hi |= !(flags & PLOT_TICKS_FIX_HI) && fabs(v - t->hi) < tol;
+	}
+	if (!grow_lo && !grow_hi)
+		return 0;
+	/* The same spacing, one more tick at each crowded end. */
+	lo = grow_lo ? t->lo - t->step : t->lo;
+	hi = grow_hi ? t->hi + t->step : t->hi;
+	return plot_ticks_compute(lo, hi, target,
+	    PLOT_TICKS_FIX_LO | PLOT_TICKS_FIX_HI, t->step, t, cause);
 }
 
 /* The common "×10^e" of an axis as markup, or "" if there is none. */
@@ -921,9 +945,11 @@ legend_measure(cairo_t *cr, const struct plot_panel *p, double avail,
 	return 0;
 }
 
-/* How much drawn data a legend box at b would cover. */
+/* How bad a legend or annotation at b would be: the drawn data it covers
+ * (about one count per 3 pt of line), plus much more for each box of
+ * labels[] it overlaps and for leaving the plot area. */
 static double
-legend_cost(const struct plot_panel *p, const struct frame *f,
+cover_cost(const struct plot_panel *p, const struct frame *f,
     const struct box *b, const struct box *labels, size_t nlabels)
 {
 	double ax, ay, bx, by, len, t, cost = 0;
@@ -957,6 +983,9 @@ legend_cost(const struct plot_panel *p, const struct frame *f,
 		if (box_overlap(b, &labels[i]))
 			cost += 1000;
 	}
+	if (b->x < f->x0 + 1 || b->y < f->y0 + 1 || b->x + b->w > f->x1 - 1 ||
+	    b->y + b->h > f->y1 - 1)
+		cost += 5000;
 	return cost;
 }
 
@@ -1019,47 +1048,59 @@ marks_draw_lines(cairo_t *cr, const struct plot_panel *p, const struct frame *f)
 	}
 }
 
-/* Where the annotation of mark m goes (its layout is l), inside the area. */
-static void
-mark_place(const struct plot_mark *m, const struct frame *f, PangoLayout *l,
-    struct box *b)
+/* Candidate k for the box (w × h) of the annotation of m: at either end
+ * of a reference line, above or below it; around a marked point.  0 when
+ * there is no candidate k. */
+static int
+mark_candidate(const struct plot_mark *m, const struct frame *f, double w,
+    double h, int k, struct box *b)
 {
-	double w, h, px, py, r;
+	double px, py, r;
 
-	text_size(l, &w, &h);
 	b->w = w;
 	b->h = h;
 	switch (m->kind) {
 	case MARK_HLINE:
+		if (k > 3)
+			return 0;
 		py = frame_y(f, m->y);
-		b->x = f->x1 - 4 - w;
-		b->y = py - 1.5 - h;
-		if (b->y < f->y0 + 1)
-			b->y = py + 1.5;
-		break;
+		b->x = k % 2 == 0 ? f->x1 - 4 - w : f->x0 + 4;
+		b->y = k < 2 ? py - 1.5 - h : py + 1.5;
+		return 1;
 	case MARK_VLINE:
+		if (k > 3)
+			return 0;
 		px = frame_x(f, m->x);
-		b->x = px + 3;
-		b->y = f->y0 + 3;
-		if (b->x + w > f->x1 - 2)
-			b->x = px - 3 - w;
-		break;
+		b->x = k % 2 == 0 ? px + 3 : px - 3 - w;
+		b->y = k < 2 ? f->y0 + 3 : f->y1 - 3 - h;
+		return 1;
 	case MARK_POINT:
+		if (k > 5)
+			return 0;
 		px = frame_x(f, m->x);
 		py = frame_y(f, m->y);
 		r = (m->style.marker_size > 0 ? m->style.marker_size : 5) / 2 + 2;
-		b->x = px + r;
-		b->y = py - r - h;
-		if (b->x + w > f->x1 - 2)
-			b->x = px - r - w;
-		if (b->y < f->y0 + 1)
-			b->y = py + r;
-		break;
+		if (k < 4) {	/* the four diagonals, right-above first */
+			b->x = k % 2 == 0 ? px + r : px - r - w;
+			b->y = k < 2 ? py - r - h + 2 : py + r - 2;
+		} else {	/* straight above, straight below */
+			b->x = px - w / 2;
+			b->y = k == 4 ? py - r - h : py + r;
+		}
+		return 1;
 	}
-	if (b->x < f->x0 + 2)
-		b->x = f->x0 + 2;
-	if (b->y + b->h > f->y1 - 1)
-		b->y = f->y1 - 1 - b->h;
+	return 0;
+}
+
+/* Box around the marker of a marked point, so labels keep off it. */
+static void
+mark_marker_box(const struct plot_mark *m, const struct frame *f, struct box *b)
+{
+	double r = (m->style.marker_size > 0 ? m->style.marker_size : 5) / 2 + 1;
+
+	b->x = frame_x(f, m->x) - r;
+	b->y = frame_y(f, m->y) - r;
+	b->w = b->h = 2 * r;
 }
 
 /* Measure everything, find the plot area, then draw. */
@@ -1076,7 +1117,7 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 	double lastw, top, bottom, left, right, v, cost, best_cost, lw, lh;
 	char buf[64];
 	int i, target, status = -1, corner;
-	size_t j;
+	size_t j, nbox = 0;
 
 	memset(&lg, 0, sizeof lg);
 	cairo_save(cr);
@@ -1116,12 +1157,12 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 		goto out;
 	}
 	target = (int)fmin(fmax((bottom - top) / 36, 2), 10);
-	if (axis_ticks(&p->ay, dylo, dyhi, target, &f.ty, cause) != 0)
+	if (axis_ticks(p, 1, dylo, dyhi, target, &f.ty, cause) != 0)
 		goto out;
 	if (f.ty.exponent != 0)
 		top += tickh + 1;
 	target = (int)fmin(fmax((bottom - top) / 36, 2), 10);
-	if (axis_ticks(&p->ay, dylo, dyhi, target, &f.ty, cause) != 0)
+	if (axis_ticks(p, 1, dylo, dyhi, target, &f.ty, cause) != 0)
 		goto out;
 	ticks_measure(cr, &f.ty, &tickw, &lh, NULL);
 
@@ -1134,9 +1175,9 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 			    w, h);
 			goto out;
 		}
-		target = (int)fmin(fmax((right - left) / 55, 2), 10);
+		target = (int)fmin(fmax((right - left) / 45, 2), 10);
 		for (;;) {
-			if (axis_ticks(&p->ax, dxlo, dxhi, target, &f.tx, cause) != 0)
+			if (axis_ticks(p, 0, dxlo, dxhi, target, &f.tx, cause) != 0)
 				goto out;
 			if (p->ax.step > 0 || target <= 2 ||
 			    xticks_fit(cr, &f.tx, (right - left) / (f.tx.hi - f.tx.lo)))
@@ -1256,10 +1297,10 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 	if (title != NULL)
 		text_draw(cr, title, x + w / 2, y, 0.5, 0, 0);
 
-	/* Annotations and their marked points. */
+	/* Marked points, then annotations where they cover the least. */
 	if (p->nmarks > 0) {
 		mark_text = calloc(p->nmarks, sizeof *mark_text);
-		mark_box = calloc(p->nmarks, sizeof *mark_box);
+		mark_box = calloc(2 * p->nmarks, sizeof *mark_box);
 		if (mark_text == NULL || mark_box == NULL) {
 			mrlg_error(cause, "annotations: out of memory");
 			goto out;
@@ -1268,28 +1309,42 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 	for (j = 0; j < p->nmarks; j++) {
 		const struct plot_mark *m = &p->marks[j];
 
-		if (m->kind == MARK_POINT) {
-			v = frame_x(&f, m->x);
-			lw = frame_y(&f, m->y);
-			if (v >= f.x0 - 0.5 && v <= f.x1 + 0.5 &&
-			    lw >= f.y0 - 0.5 && lw <= f.y1 + 0.5) {
-				draw_marker(cr, &m->style, v, lw);
-				if (p->marks[j].style.marker == PLOT_MARK_CIRCLE &&
-				    !m->style.marker_filled) {
-					cairo_new_path(cr);
-					cairo_arc(cr, v, lw, 1.3, 0, 2 * M_PI);
-					cairo_fill(cr);
-				}
-			}
+		if (m->kind != MARK_POINT)
+			continue;
+		v = frame_x(&f, m->x);
+		lw = frame_y(&f, m->y);
+		if (v < f.x0 - 0.5 || v > f.x1 + 0.5 || lw < f.y0 - 0.5 ||
+		    lw > f.y1 + 0.5)
+			continue;
+		draw_marker(cr, &m->style, v, lw);
+		if (m->style.marker == PLOT_MARK_CIRCLE && !m->style.marker_filled) {
+			cairo_new_path(cr);	/* a ring with a dot: "this one" */
+			cairo_arc(cr, v, lw, 1.3, 0, 2 * M_PI);
+			cairo_fill(cr);
 		}
+		mark_marker_box(m, &f, &mark_box[nbox++]);
+	}
+	for (j = 0; j < p->nmarks; j++) {
+		const struct plot_mark *m = &p->marks[j];
+
 		if (m->label == NULL)
 			continue;
 		mark_text[j] = text_layout(cr, m->label, TEXT_SMALL, 0,
 		    (f.x1 - f.x0) * 0.6, TEXT_LEFT, cause);
 		if (mark_text[j] == NULL)
 			goto out;
-		mark_place(m, &f, mark_text[j], &mark_box[j]);
-		draw_label(cr, mark_text[j], mark_box[j].x, mark_box[j].y);
+		text_size(mark_text[j], &lw, &lh);
+		best_cost = INFINITY;
+		memset(&best, 0, sizeof best);
+		for (corner = 0; mark_candidate(m, &f, lw, lh, corner, &cand); corner++) {
+			cost = cover_cost(p, &f, &cand, mark_box, nbox);
+			if (cost < best_cost) {
+				best_cost = cost;
+				best = cand;
+			}
+		}
+		mark_box[nbox++] = best;
+		draw_label(cr, mark_text[j], best.x, best.y);
 	}
 
 	/* Legend. */
@@ -1309,8 +1364,7 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 			    corner == PLOT_LEGEND_BOTTOM_RIGHT ? f.x1 - 4 - lg.w : f.x0 + 4;
 			cand.y = corner == PLOT_LEGEND_TOP_RIGHT ||
 			    corner == PLOT_LEGEND_TOP_LEFT ? f.y0 + 4 : f.y1 - 4 - lg.h;
-			cost = legend_cost(p, &f, &cand, mark_box,
-			    mark_box != NULL ? p->nmarks : 0);
+			cost = cover_cost(p, &f, &cand, mark_box, nbox);
 			if (cost < best_cost) {
 				best_cost = cost;
 				best = cand;

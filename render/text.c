@@ -164,7 +164,32 @@ text_font_check(char **cause)
 void
 text_cleanup(void)
 {
+	PangoFontMap *map;
+	int ms;
+
+	/*
+	 * Pango 1.50 reads the fontconfig configuration in a worker thread
+	 * that holds a reference to the font map for a while.  If that thread
+	 * dropped the last reference, the map and the cairo fonts it caches
+	 * would be finalized there, perhaps while cairo's static data is being
+	 * reset here (which aborts if any font is alive).  So keep a reference
+	 * of our own, wait (at most two seconds) until it is the only one, and
+	 * finalize the map on this thread before tearing down.
+	 */
+	map = g_object_ref(pango_cairo_font_map_get_default());
 	pango_cairo_font_map_set_default(NULL);
+	for (ms = 0; ms < 2000 &&
+	    g_atomic_int_get(&G_OBJECT(map)->ref_count) > 1; ms++) {
+		while (g_main_context_iteration(NULL, FALSE))
+			;
+		g_usleep(1000);
+	}
+	if (g_atomic_int_get(&G_OBJECT(map)->ref_count) > 1) {
+		/* Still in use: leave the caches alone rather than crash. */
+		g_object_unref(map);
+		return;
+	}
+	g_object_unref(map);
 	cairo_debug_reset_static_data();
 	FcFini();
 }

@@ -16,4 +16,4 @@ tests_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot tests/test-plot-output.sh
-EXTRA_DIST += tests/test-plot-output.sh tests/lsan.supp
+EXTRA_DIST += tests/test-plot-output.sh
