@@ -299,6 +299,7 @@ page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
     char **cause)
 {
 	double colw[TABLE_MAXCOLS], tw = 0, top = y, ch = 0, hh, rh;
+	double left, capw, capx = x;
 	PangoLayout *head[TABLE_MAXCOLS], *row[TABLE_MAXCOLS], *cap = NULL;
 	char *captext = NULL;
 	size_t i, r;
@@ -311,6 +312,7 @@ page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
 		goto out;
 	for (i = 0; i < t->ncols; i++)
 		tw += colw[i] + 2 * TABLE_PADX;
+	left = x;
 	x += (w - tw) / 2;	/* tables sit in the middle of the column */
 
 	if (t->caption != NULL) {
@@ -319,10 +321,22 @@ page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
 			mrlg_error(cause, "table: out of memory");
 			goto out;
 		}
+		/* As wide as it needs, up to the column; from the table's left
+		 * edge, moved left if it would run out of the column. */
 		cap = text_layout(cr, captext != NULL ? captext : t->caption,
-		    TEXT_LABEL, 0, tw, TEXT_LEFT, cause);
+		    TEXT_LABEL, 0, 0, TEXT_LEFT, cause);
 		if (cap == NULL)
 			goto out;
+		text_size(cap, &capw, NULL);
+		if (capw > w) {
+			g_object_unref(cap);
+			cap = text_layout(cr, captext != NULL ? captext : t->caption,
+			    TEXT_LABEL, 0, w, TEXT_LEFT, cause);
+			if (cap == NULL)
+				goto out;
+			capw = w;
+		}
+		capx = fmin(x, left + w - capw);
 		text_size(cap, NULL, &ch);
 		ch += 4;
 	}
@@ -347,7 +361,7 @@ page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
 
 	if (cap != NULL) {
 		cairo_set_source_rgb(cr, 0, 0, 0);
-		text_draw(cr, cap, x, y, 0, 0, 0);
+		text_draw(cr, cap, capx, y, 0, 0, 0);
 		y += ch;
 	}
 	table_rule(cr, x, y, tw, 0.9);

@@ -115,17 +115,28 @@ text_draw(cairo_t *cr, PangoLayout *layout, double x, double y, double ax,
     double ay, double angle)
 {
 	PangoRectangle logical;
-	double w, h;
+	double w, h, dx;
+	int width;
 
 	pango_layout_get_extents(layout, NULL, &logical);
-	w = (double)logical.width / PANGO_SCALE;
 	h = (double)logical.height / PANGO_SCALE;
+	/*
+	 * A layout with a width is a box of that width, and Pango aligns the
+	 * text inside it; without one, the box is the text itself (which may
+	 * start a little off 0).
+	 */
+	if ((width = pango_layout_get_width(layout)) > 0) {
+		w = (double)width / PANGO_SCALE;
+		dx = 0;
+	} else {
+		w = (double)logical.width / PANGO_SCALE;
+		dx = (double)logical.x / PANGO_SCALE;
+	}
 	cairo_save(cr);
 	cairo_translate(cr, x, y);
 	if (angle != 0)
 		cairo_rotate(cr, angle);
-	/* A wrapped, centred layout's ink starts at logical.x, not at 0. */
-	cairo_move_to(cr, -ax * w - (double)logical.x / PANGO_SCALE, -ay * h);
+	cairo_move_to(cr, -ax * w - dx, -ay * h);
 	pango_cairo_show_layout(cr, layout);
 	cairo_restore(cr);
 }

@@ -38,7 +38,8 @@ int text_markup_check(const char *markup, const char *what, char **cause);
 PangoLayout *text_layout(cairo_t *cr, const char *markup, double size,
     int bold, double width, enum text_align align, char **cause);
 
-/* Logical size of a layout, pt. */
+/* Logical size of a layout's text, pt (narrower than its wrap width when
+ * the lines are short). */
 void text_size(PangoLayout *layout, double *w, double *h);
 
 /* Baseline of the first line below the layout's top, pt. */
@@ -46,7 +47,8 @@ double text_baseline(PangoLayout *layout);
 
 /* Draw layout with the point (ax, ay) of its box (fractions: 0 left/top,
  * 0.5 centre, 1 right/bottom) at (x, y), rotated by angle radians about
- * that point, in the current source colour. */
+ * that point, in the current source colour.  The box of a layout made with
+ * a width is that width, with the text aligned inside it. */
 void text_draw(cairo_t *cr, PangoLayout *layout, double x, double y,
     double ax, double ay, double angle);
 
