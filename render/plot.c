@@ -1113,7 +1113,7 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 	struct box *mark_box = NULL, cand, best;
 	struct legend lg;
 	struct frame f;
-	double dxlo, dxhi, dylo, dyhi, th = 0, xlh = 0, ylh = 0, tw, tickh, tickw;
+	double dxlo, dxhi, dylo, dyhi, th = 0, xlh = 0, ylh = 0, tickh, tickw;
 	double lastw, top, bottom, left, right, v, cost, best_cost, lw, lh;
 	char buf[64];
 	int i, target, status = -1, corner;
@@ -1288,10 +1288,8 @@ plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x, double y,
 	}
 
 	/* Axis labels and title. */
-	if (xlabel != NULL) {
-		text_size(xlabel, &tw, NULL);
+	if (xlabel != NULL)
 		text_draw(cr, xlabel, (f.x0 + f.x1) / 2, v, 0.5, 0, 0);
-	}
 	if (ylabel != NULL)
 		text_draw(cr, ylabel, x, (f.y0 + f.y1) / 2, 0.5, 0, -M_PI / 2);
 	if (title != NULL)
@@ -1502,7 +1500,12 @@ plot_figure_draw(const struct plot_figure *f, cairo_t *cr, double x, double y,
 	cairo_restore(cr);
 	for (r = 0; r < f->rows; r++) {
 		for (c = 0; c < f->cols; c++) {
-			if (plot_panel_draw(f->panels[r * f->cols + c], cr,
+			const struct plot_panel *p = f->panels[r * f->cols + c];
+
+			if (p->nseries == 0 && p->nmarks == 0 && p->title == NULL &&
+			    p->ax.label == NULL && p->ay.label == NULL)
+				continue;	/* an unused cell of the grid */
+			if (plot_panel_draw(p, cr,
 			    x + c * (pw + hgap), top + r * (ph + vgap), pw, ph,
 			    cause) != 0)
 				goto out;

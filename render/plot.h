@@ -167,7 +167,8 @@ struct plot_panel *plot_figure_panel(struct plot_figure *f, int row, int col);
 int plot_figure_set_title(struct plot_figure *f, const char *markup, char **cause);
 int plot_figure_set_caption(struct plot_figure *f, const char *markup, char **cause);
 
-/* Draw title, panels and caption inside the box (x, y, w, h), pt. */
+/* Draw title, panels and caption inside the box (x, y, w, h), pt.  A panel
+ * left untouched (no series, marks, title or labels) stays blank. */
 int plot_figure_draw(const struct plot_figure *f, cairo_t *cr, double x,
     double y, double w, double h, char **cause);
 

@@ -368,6 +368,45 @@ test_errors(void)
 	page_table_free(t);
 }
 
+/* A figure of 1 × 2 with only the left panel used leaves the right blank. */
+static void
+test_figure_blank(void)
+{
+	struct plot_figure *f = plot_figure_new(1, 2, NULL);
+	cairo_surface_t *s;
+	cairo_t *cr;
+	double x[2] = { 0, 1 }, y[2] = { 0, 1 };
+	unsigned char *data;
+	int status, ink_left = 0, ink_right = 0, px, py, stride;
+	uint32_t v;
+
+	plot_panel_add_series(plot_figure_panel(f, 0, 0), x, y, 2, NULL, NULL, NULL);
+	s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 200);
+	cr = cairo_create(s);
+	cairo_set_source_rgb(cr, 1, 1, 1);
+	cairo_paint(cr);
+	status = plot_figure_draw(f, cr, 0, 0, 400, 200, NULL);
+	cairo_destroy(cr);
+	cairo_surface_flush(s);
+	data = cairo_image_surface_get_data(s);
+	stride = cairo_image_surface_get_stride(s);
+	for (py = 0; py < 200; py++) {
+		for (px = 0; px < 400; px++) {
+			memcpy(&v, data + (size_t)py * stride + 4 * (size_t)px, 4);
+			if ((v & 0xffffff) != 0xffffff) {
+				if (px < 200)
+					ink_left++;
+				else
+					ink_right++;
+			}
+		}
+	}
+	cairo_surface_destroy(s);
+	plot_figure_free(f);
+	check_true(status == 0 && ink_left > 500 && ink_right == 0,
+	    "figure: the used panel is drawn, the unused one left blank");
+}
+
 int
 main(void)
 {
@@ -381,6 +420,7 @@ main(void)
 	test_nan();
 	test_png_dpi();
 	test_errors();
+	test_figure_blank();
 	if (text_font_check(&cause) == 0)
 		check_true(1, "font " TEXT_FAMILY " is installed and used");
 	else
