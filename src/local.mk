@@ -3,8 +3,10 @@ lib_LIBRARIES += src/libmrlg.a
 src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS)
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
-	src/valve.c src/valve.h
-pkginclude_HEADERS += src/error.h src/valve.h
+	src/valve.c src/valve.h \
+	src/strut.c src/strut.h \
+	src/impact.c src/impact.h
+pkginclude_HEADERS += src/error.h src/valve.h src/strut.h src/impact.h
 
 # What a program linking libmrlg needs besides it.
 MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS)

@@ -1,0 +1,178 @@
+/* strut.c - the MR shock strut: gas spring, compressible chamber 2 and the
+ * MR valve between them, evaluated at one instant for the impact integrator. */
+#include <config.h>
+
+#include <math.h>
+
+#include "error.h"
+#include "strut.h"
+
+void
+mrlg_strut_set_i23(struct mrlg_strut *st)
+{
+	st->Pa0 = 9.5e5;	/* 9.5 bar */
+	st->va0 = 170e-6;	/* 170 cm³ */
+	st->v10 = 201e-6;	/* 201 cm³ */
+	st->v20 = 132e-6;	/* 132 cm³ */
+	st->a2i = 10.18e-4;	/* 10.18 cm² */
+	st->a2o = 13.85e-4;	/* 13.85 cm² */
+	st->m = 1.1;
+	st->beta = 1.7e9;	/* 1.7 GPa */
+	st->stroke = 0.0;
+	mrlg_strut_valve_set(&st->valve, 45e-3, 30e-3, 0.5, 0.57e-3, 0.1);
+}
+
+void
+mrlg_strut_valve_set(struct mrlg_valve *v, double l, double d, double alpha,
+    double h, double mu)
+{
+	v->b = M_PI * d;
+	v->h = h;
+	v->la = alpha * l;
+	v->li = l - v->la;
+	v->mu = mu;
+}
+
+/* A parameter that must be finite and strictly positive. */
+static int
+positive(double x)
+{
+	return isfinite(x) && x > 0.0;
+}
+
+int
+mrlg_strut_check(const struct mrlg_strut *st, char **cause)
+{
+	const struct mrlg_valve *v = &st->valve;
+
+	if (!positive(st->Pa0))
+		return mrlg_error(cause, "strut: Pa0 must be positive (got %g Pa)", st->Pa0);
+	if (!positive(st->va0))
+		return mrlg_error(cause, "strut: va0 must be positive (got %g m3)", st->va0);
+	if (!positive(st->v20))
+		return mrlg_error(cause, "strut: v20 must be positive (got %g m3)", st->v20);
+	if (!positive(st->a2i) || !positive(st->a2o) || st->a2o < st->a2i)
+		return mrlg_error(cause, "strut: need 0 < a2i <= a2o (got a2i %g, a2o %g m2)",
+		    st->a2i, st->a2o);
+	if (!positive(st->m))
+		return mrlg_error(cause, "strut: gas exponent m must be positive (got %g)", st->m);
+	if (!positive(st->beta))
+		return mrlg_error(cause, "strut: bulk modulus must be positive and finite (got %g Pa)",
+		    st->beta);
+	if (!isfinite(st->stroke) || st->stroke < 0.0)
+		return mrlg_error(cause, "strut: stroke must be 0 or positive (got %g m)", st->stroke);
+	if (!positive(v->b) || !positive(v->h) || !positive(v->mu) ||
+	    !isfinite(v->la) || !isfinite(v->li) || v->la < 0.0 || v->li < 0.0 ||
+	    v->la + v->li <= 0.0)
+		return mrlg_error(cause, "strut: valve needs b, h, mu > 0 and la, li >= 0 "
+		    "(got b %g, h %g, la %g, li %g m, mu %g Pa s)", v->b, v->h, v->la, v->li, v->mu);
+	return 0;
+}
+
+double
+mrlg_strut_gas_pressure(const struct mrlg_strut *st, double va)
+{
+	return st->Pa0 * pow(st->va0 / va, st->m);
+}
+
+double
+mrlg_strut_gas_work(const struct mrlg_strut *st, double va)
+{
+	double pv = st->Pa0 * st->va0, ratio = st->va0 / va;
+
+	/* ∫ P dv from va to va0 for P v^m = Pa0 va0^m. */
+	if (fabs(st->m - 1.0) < 1e-12)
+		return pv * log(ratio);
+	return pv / (st->m - 1.0) * expm1((st->m - 1.0) * log(ratio));
+}
+
+double
+mrlg_strut_preload(const struct mrlg_strut *st)
+{
+	return st->Pa0 * st->a2o;
+}
+
+double
+mrlg_strut_stroke_limit(const struct mrlg_strut *st)
+{
+	if (st->stroke > 0.0)
+		return st->stroke;
+	return fmin(st->va0 / st->a2o, st->v20 / st->a2i);
+}
+
+void
+mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_prep *p)
+{
+	const struct mrlg_valve *v = &st->valve;
+	double bh3 = v->b * v->h * v->h * v->h;
+
+	p->Pa0 = st->Pa0;
+	p->va0 = st->va0;
+	p->v20 = st->v20;
+	p->a2i = st->a2i;
+	p->aann = st->a2o - st->a2i;
+	p->m = st->m;
+	p->beta = st->beta;
+	p->ka = 12.0 * v->mu * v->la / bh3;
+	p->ki = 12.0 * v->mu * v->li / bh3;
+	p->y = mrlg_valve_yield_dp(v, fabs(tau_y));
+}
+
+/* Over the active length, with u = |w| - y the excess over the yield
+ * pressure, Buckingham's equation is ka Q = u² (u + 3y/2) / (u + y)² (see
+ * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³. */
+int
+mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
+    double X, struct mrlg_strut_rates *r)
+{
+	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
+	double y = p->y, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, inv, iva;
+
+	if (!(va > 0.0) || !(v2 > 0.0))
+		return -1;
+	if (u > 0.0) {
+		inv = 1.0 / (p->ka * (u + y));
+		Q = copysign(u * u * (u + 1.5 * y) * inv * inv * p->ka, w);
+		dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) * inv * inv * inv * p->ka * p->ka;
+	}
+	iva = 1.0 / va;
+	r->va = va;
+	r->v2 = v2;
+	r->P1 = p->Pa0 * exp(p->m * log(p->va0 * iva));			/* polytropic */
+	r->Q = Q;
+	r->dP = w + p->ki * Q;
+	r->P2 = r->P1 + r->dP;
+	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
+	r->P1dot = p->m * r->P1 * (p->aann * sdot + Q) * iva;
+	r->P2dot = p->beta / v2 * (p->a2i * sdot - Q);			/* continuity */
+	r->wdot = (r->P2dot - r->P1dot) / (1.0 + p->ki * dQdw);
+	return 0;
+}
+
+double
+mrlg_strut_w_of_dp(const struct mrlg_strut *st, double tau_y, double dp)
+{
+	struct mrlg_strut_prep p;
+
+	mrlg_strut_prepare(st, tau_y, &p);
+	return dp - p.ki * mrlg_valve_q(&st->valve, dp, tau_y);
+}
+
+int
+mrlg_strut_eval(const struct mrlg_strut *st, double s, double sdot, double P2,
+    double X, double tau_y, struct mrlg_strut_eval *e)
+{
+	double va = st->va0 - (st->a2o - st->a2i) * s - X;
+	double v2 = st->v20 - st->a2i * s;
+
+	if (!(va > 0.0) || !(v2 > 0.0))
+		return -1;
+	e->va = va;
+	e->v2 = v2;
+	e->P1 = mrlg_strut_gas_pressure(st, va);
+	e->dP = P2 - e->P1;
+	e->Q = mrlg_valve_q(&st->valve, e->dP, tau_y);
+	e->Fs = P2 * st->a2i + e->P1 * (st->a2o - st->a2i);
+	e->dP2 = st->beta / v2 * (st->a2i * sdot - e->Q);
+	return 0;
+}

@@ -1,0 +1,119 @@
+/* strut.h - the MR shock strut with a compressible fluid (seed §3.1, Fig. 4).
+ *
+ * Fig. 4 is not in the seed's text; mrlg uses this reconstruction.  Chamber 2
+ * is the fluid inside the inner cylinder below the MR valve (area a2i);
+ * chamber 1 is above the valve, in contact with the gas.  With the stroke
+ * s = zp - zw >= 0 and the volume X that has passed the valve,
+ *
+ *	dP2/dt = β / v2 (a2i ds/dt - Q),	v2 = v20 - a2i s	(continuity)
+ *	Q = mrlg_valve_q(valve, P2 - P1, τy),	dX/dt = Q
+ *	va = va0 - (a2o - a2i) s - X,	P1 = Pa = Pa0 (va0 / va)^m	(polytropic)
+ *	Fs = P2 a2i + P1 (a2o - a2i)		(pressure/area balance, no friction)
+ *
+ * Chamber 1's own compressibility is negligible against the gas, so v10 is
+ * carried for the case file but does not enter the dynamics.  SI units. */
+#ifndef MRLG_STRUT_H
+#define MRLG_STRUT_H
+
+#include "valve.h"
+
+struct mrlg_strut {
+	double Pa0;	/* initial gas pressure, Pa */
+	double va0;	/* initial gas volume, m³ */
+	double v10;	/* initial fluid volume of chamber 1, m³ (not in the dynamics) */
+	double v20;	/* initial fluid volume of chamber 2, m³ */
+	double a2i;	/* piston area: inner area of the inner cylinder, m² */
+	double a2o;	/* outer cross-sectional area of the inner cylinder, m² */
+	double m;	/* polytropic gas exponent, - */
+	double beta;	/* bulk modulus of the fluid β, Pa (finite) */
+	double stroke;	/* available stroke, m; 0: until gas or chamber 2 runs out */
+	struct mrlg_valve valve;	/* the MR valve between chambers 2 and 1 */
+};
+
+/* The strut at one instant: what follows from (s, ds/dt, P2, X). */
+struct mrlg_strut_eval {
+	double va;	/* gas volume, m³ */
+	double v2;	/* chamber-2 fluid volume, m³ */
+	double P1;	/* chamber-1 (= gas) pressure, Pa */
+	double dP;	/* pressure drop across the valve P2 - P1, Pa */
+	double Q;	/* valve flow from chamber 2 to chamber 1, m³/s */
+	double Fs;	/* strut force, N (positive pushing the masses apart) */
+	double dP2;	/* dP2/dt, Pa/s */
+};
+
+/* One strut at one yield stress with its constants worked out, for the hot
+ * loop of the impact integrator; fill with mrlg_strut_prepare. */
+struct mrlg_strut_prep {
+	double Pa0;	/* initial gas pressure, Pa */
+	double va0;	/* initial gas volume, m³ */
+	double v20;	/* initial chamber-2 volume, m³ */
+	double a2i;	/* piston area, m² */
+	double aann;	/* annulus a2o - a2i, m² */
+	double m;	/* gas exponent */
+	double beta;	/* bulk modulus, Pa */
+	double ka;	/* active-length slot resistance 12 μ la / (b h³), Pa s/m³ */
+	double ki;	/* inactive-length slot resistance 12 μ li / (b h³), Pa s/m³ */
+	double y;	/* yield pressure 2 τy la / h, Pa */
+};
+
+/* The strut at one instant in the integrator's variables, with the rates
+ * the equations of motion need. */
+struct mrlg_strut_rates {
+	double va;	/* gas volume, m³ */
+	double v2;	/* chamber-2 volume, m³ */
+	double P1;	/* gas pressure, Pa */
+	double P2;	/* chamber-2 pressure, Pa */
+	double dP;	/* valve drop P2 - P1, Pa */
+	double Q;	/* valve flow, m³/s */
+	double Fs;	/* strut force, N */
+	double P1dot;	/* dP1/dt, Pa/s */
+	double P2dot;	/* dP2/dt (continuity), Pa/s */
+	double wdot;	/* dw/dt, Pa/s */
+};
+
+/* Work out p from st at yield stress tau_y (Pa). */
+void mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_prep *p);
+
+/* The strut with its valve state given not by P2 but by w, the pressure drop
+ * across the active length alone (|w| <= y in the plug, Q = 0).  Then Q and
+ * the whole drop dP = w + ki Q follow from w in closed form, with no
+ * equation to solve; dw/dt = d(dP)/dt / (1 + ki dQ/dw).  Same model, other
+ * coordinates.  Returns 0, or -1 if the gas or chamber 2 is used up. */
+int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
+    double X, struct mrlg_strut_rates *r);
+
+/* The active-length drop w that goes with a whole valve drop dp, Pa. */
+double mrlg_strut_w_of_dp(const struct mrlg_strut *st, double tau_y, double dp);
+
+/* Fill st with the I-23 nose gear of Table 1 and the preliminary valve
+ * (l 45 mm, d 30 mm, α 0.5, h 0.57 mm, μ 0.1 Pa s). */
+void mrlg_strut_set_i23(struct mrlg_strut *st);
+
+/* Check that every parameter is finite and physical; -1 and *cause if not. */
+int mrlg_strut_check(const struct mrlg_strut *st, char **cause);
+
+/* Evaluate the strut at stroke s (m), stroke rate sdot (m/s), chamber-2
+ * pressure P2 (Pa) and transferred volume X (m³) with yield stress tau_y (Pa).
+ * Returns 0, or -1 (leaving *e undefined) if the gas or chamber 2 is used up. */
+int mrlg_strut_eval(const struct mrlg_strut *st, double s, double sdot, double P2,
+    double X, double tau_y, struct mrlg_strut_eval *e);
+
+/* Polytropic gas pressure at gas volume va (m³), Pa. */
+double mrlg_strut_gas_pressure(const struct mrlg_strut *st, double va);
+
+/* Work done on the gas compressing it from va0 to va, J (negative if va > va0). */
+double mrlg_strut_gas_work(const struct mrlg_strut *st, double va);
+
+/* Extension force at rest Pa0 a2o, N: what must be overcome to deflect the strut. */
+double mrlg_strut_preload(const struct mrlg_strut *st);
+
+/* The usable stroke: st->stroke if set, otherwise the stroke at which the
+ * incompressible strut would use up the gas (va0 / a2o) or chamber 2 (v20 / a2i). */
+double mrlg_strut_stroke_limit(const struct mrlg_strut *st);
+
+/* Fill v with a single-stage valve of total length l, mean diameter d and
+ * active fraction alpha (la = alpha l, li = l - la), gap h, viscosity mu. */
+void mrlg_strut_valve_set(struct mrlg_valve *v, double l, double d, double alpha,
+    double h, double mu);
+
+#endif
