@@ -322,7 +322,7 @@ locate(struct mrlg_impact_ws *ws, int k, const struct point *a, const struct poi
 	gsl_function F = { step_event_fn, &sf };
 	double lo = a->t, hi = b->t, t, g, dg, eps, tn;
 	struct point p, q;
-	int i, status;
+	int i, j, status, have;
 
 	/* Brent on the Hermite interpolant, to well below 1e-9 s. */
 	if (!(step_event_fn(lo, &sf) * step_event_fn(hi, &sf) < 0.0)) {
@@ -341,18 +341,31 @@ locate(struct mrlg_impact_ws *ws, int k, const struct point *a, const struct poi
 		if (status == GSL_SUCCESS)
 			break;
 	}
-	/* One Newton correction on the stepper's own solution: the value
-	 * there, and its rate along the flow by a directional difference. */
-	if (step_to(ws, a, t, &p) == 0) {
+	/* Newton on the stepper's own solution: one step from a to the
+	 * estimate gives the state there to the stepper's local error, and
+	 * the event's rate along the flow comes from a directional
+	 * difference.  It stops once the correction is below 1e-13 s, or
+	 * falls back to the last good point if it would leave the step. */
+	have = 0;
+	for (i = 0; i < 4; i++) {
+		if (step_to(ws, a, t, &p) != 0)
+			break;
+		have = 1;
 		g = event_value(ws, k, p.y);
 		eps = 1e-7 * (b->t - a->t);
-		for (i = 0; i < NY; i++)
-			q.y[i] = p.y[i] + eps * p.f[i];
+		for (j = 0; j < NY; j++)
+			q.y[j] = p.y[j] + eps * p.f[j];
 		dg = (event_value(ws, k, q.y) - g) / eps;
 		tn = dg != 0.0 ? t - g / dg : t;
-		if (isfinite(tn) && tn >= a->t && tn <= b->t && fabs(tn - t) < 1e-6 * (b->t - a->t) + 1e-9 &&
-		    step_to(ws, a, tn, ev) == 0)
-			return;
+		if (!isfinite(tn) || tn < a->t || tn > b->t ||
+		    fabs(tn - t) > 0.1 * (b->t - a->t) || fabs(tn - t) < 1e-13)
+			break;
+		t = tn;
+		have = 0;
+	}
+	if (!have && step_to(ws, a, t, &p) == 0)
+		have = 1;
+	if (have) {
 		*ev = p;
 		return;
 	}
@@ -605,10 +618,17 @@ account_step(struct run *r, const struct point *a, const struct point *b,
 	if (sb->Fs > res->Fs_max) {
 		res->Fs_max = sb->Fs;
 		res->t_Fs_max = b->t;
+		res->s_Fs_max = sb->s;
 	}
 	if (r->Fs_rate > 0.0 && Fs_rate <= 0.0 && b->t > a->t &&
-	    fmax(r->Fs_prev, sb->Fs) > 0.9 * res->Fs_max)
+	    fmax(r->Fs_prev, sb->Fs) > 0.9 * res->Fs_max) {
+		tq = res->t_Fs_max;
 		refine_peak(ws, -1, a, b, &res->Fs_max, &res->t_Fs_max);
+		if (res->t_Fs_max != tq) {
+			hermite(a, b, res->t_Fs_max, y);
+			res->s_Fs_max = ws->mode == FREE ? y[Y_ZP] - y[Y_ZW] : 0.0;
+		}
+	}
 	q = res->Q_max;
 	tq = res->t_Qmax;
 	if (sb->Q > q) {

@@ -79,6 +79,7 @@ struct mrlg_impact_result {
 	/* Metrics; times from first contact. */
 	double Fs_max;		/* peak strut force, N */
 	double t_Fs_max;	/* its time, s */
+	double s_Fs_max;	/* the stroke then, m */
 	double Ft_max;		/* peak tyre force (largest on the steps), N */
 	double s_max;		/* maximum stroke, m */
 	double t_s_max;		/* end of the compression stroke, s (-1 if not reached) */
