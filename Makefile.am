@@ -26,3 +26,4 @@ include render/local.mk
 include ui/local.mk
 include tests/local.mk
 include man/local.mk
+include bench/local.mk

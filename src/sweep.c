@@ -127,6 +127,8 @@ mrlg_sweep_run(const struct mrlg_strut *st, const struct mrlg_impact_params *bas
 	work(&sw, progress, arg);
 	for (i = 1; i <= started; i++)
 		pthread_join(tid[i], NULL);
+	if (progress != NULL)
+		progress(arg, 1.0);
 
 	if (atomic_load(&sw.nomem) && atomic_load(&sw.done) < n) {
 		free(st_own);
