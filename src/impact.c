@@ -4,31 +4,39 @@
  * accepted steps, metrics gathered as the run goes.
  *
  * The state is y = (zp, dzp/dt, zw, dzw/dt, w, X, D, Ef): the two masses,
- * the chamber-2 pressure, the volume passed by the valve, and two running
- * integrals for the energy balance, the valve dissipation D = ∫ Q dP dt and
+ * the drop across the valve's active length (standing for P2), the volume
+ * passed by the valve, and two running integrals for the energy balance, the valve dissipation D = ∫ Q dP dt and
  * the fluid compression work Ef = ∫ P2 v2 dP2/β dt.  While the gear is locked
  * (before break-out and after a top-out) zp = zw and both masses get the
  * same acceleration, so the two stay bit-for-bit equal and s is exactly 0;
  * the strut's inner state keeps evolving (it relaxes through the valve).
  *
- * The integrator.  The RHS is cheap (one valve Newton solve and one pow) and
- * the problem is only mildly stiff: the fastest mode is the chamber-2
- * pressure relaxing through the valve, v2 (ka + ki) / β ≈ 0.25 ms, beside the
- * wheel ringing on the fluid spring at ~270 Hz; the impact lasts ~0.3 s.
- * Explicit high order wins: measured on the worst case at rtol 1e-6 (make
- * bench), rk8pd needs fewest RHS calls and time, rkck and rkf45 take more
- * steps, and an implicit BDF costs ~10x more because each step needs a
- * Jacobian.  The tolerance is scaled per component (below) so that 1e-6
- * means the same thing for metres, pascals and cubic metres; the peak force
- * then moves by far less than 0.05 % when the tolerance is halved.
+ * The integrator.  The RHS is cheap (no equation to solve: the valve state is
+ * w, see strut.h; two exp/log pairs) and the problem is mildly stiff: the
+ * chamber-2 pressure relaxes through the valve with time constant
+ * v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs near full stroke, beside the
+ * wheel ringing on the fluid spring at 270-560 Hz, in an impact of ~0.2 s.
+ * Explicit steps are limited by stability more than accuracy, so the stepper
+ * with the most stability per stage wins.  Measured (make bench, worst case,
+ * rtol 1e-6, to the end of the compression stroke): rkck 300 steps, 2085 RHS,
+ * 0.14 ms; rkf45 2283 RHS, 0.15 ms; rk8pd 202 steps but 3092 RHS, 0.19 ms;
+ * all within 1e-6 of the peak force at rtol 1e-12.  An implicit BDF needs a
+ * Jacobian and was ~10x slower on a similar problem.  Hence rkck at 1e-6:
+ * below 1e-5 the step count hardly depends on the tolerance, so the accuracy
+ * is nearly free (halving it moves the peak force by ~1e-7).  The tolerance
+ * is scaled per component (abs_scale) so 1e-6 means the same for metres,
+ * pascals and cubic metres.
  *
  * Events.  After each accepted step the event functions are evaluated at its
  * end; a sign change (in the event's direction) is bracketed by the step, the
  * crossing is found on the cubic Hermite interpolant of the step with GSL's
- * Brent root solver, and then polished by one Newton correction on the exact
- * solution (a single stepper step from the start of the step to the
- * estimate), which takes the event times to ~1e-11 s.  The run restarts
- * from the event with the stepper reset. */
+ * Brent root solver, and then polished by Newton on the stepper's own
+ * solution (one stepper step from the start of the step to the estimate)
+ * until the correction is below 1e-13 s: the Hermite estimate alone was up
+ * to 2e-8 s off.  The run restarts from the event with the stepper reset.
+ *
+ * The end of a run, re-locking at top-out and the failure diagnostics are
+ * described in impact.h and mrlg-model(7). */
 #include <config.h>
 
 #include <math.h>
@@ -73,22 +81,12 @@ static const double abs_scale[NY] = {
 
 #define MAX_EVENTS	1000	/* a run with more is chattering */
 #define H_FIRST		1e-4	/* first trial step, s */
-#ifndef GROWTH
-#define GROWTH 5.0
-#endif
 
 /* One accepted point of the solution with its derivative. */
 struct point {
 	double t;
 	double y[NY];
 	double f[NY];
-};
-
-/* A running maximum, with the steps around it kept for refinement. */
-struct peak {
-	double v;		/* largest value so far */
-	double t;		/* where */
-	int mode;		/* the mode there */
 };
 
 struct mrlg_impact_ws {
@@ -908,7 +906,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			if (k_ev == EV_SMAX)
 				r.side[EV_APEX] = sign_of(nxt->y[Y_VP], 1);
 		} else if (hadj == GSL_ODEIV_HADJ_INC) {
-			h = fmin(hnew, GROWTH * h);
+			h = hnew;
 		}
 		{
 			struct point *tmp = cur;
