@@ -11,3 +11,9 @@ man/mrlg-case.5: $(srcdir)/man/mrlg-case.5.in $(srcdir)/man/keys.awk render/mrlg
 	$(AM_V_GEN)$(MKDIR_P) man && render/mrlg-report --keys | $(AWK) -f $(srcdir)/man/keys.awk > $@-keys && \
 	$(MAN_SUBST) $(srcdir)/man/mrlg-case.5.in | sed -e '/@KEYS@/{r $@-keys' -e 'd;}' > $@-t && \
 	rm -f $@-keys && mv $@-t $@
+
+man_MANS += man/mrlg-model.7
+EXTRA_DIST += man/mrlg-model.7.in
+CLEANFILES += man/mrlg-model.7
+man/mrlg-model.7: $(srcdir)/man/mrlg-model.7.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-model.7.in > $@-t && mv $@-t $@

@@ -1,6 +1,6 @@
 # src/local.mk - libmrlg, the engine: physics and case files, no terminal or drawing.
 lib_LIBRARIES += src/libmrlg.a
-src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS)
+src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) -pthread
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
 	src/valve.c src/valve.h \
@@ -10,10 +10,15 @@ src_libmrlg_a_SOURCES = \
 	src/geometry.c src/geometry.h \
 	src/magnet.c src/magnet.h \
 	src/sizing.c src/sizing.h \
-	src/design.c src/design.h
+	src/design.c src/design.h \
+	src/strut.c src/strut.h \
+	src/impact.c src/impact.h \
+	src/gaptune.c src/gaptune.h \
+	src/impact-sweep.c src/impact-sweep.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/valve.h src/units.h src/case.h src/material.h \
-	src/geometry.h src/magnet.h src/sizing.h src/design.h
+	src/geometry.h src/magnet.h src/sizing.h src/design.h \
+	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h
 
 # The default case and its data, built into the library.
 MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht
@@ -26,4 +31,4 @@ src/builtin-data.c: $(srcdir)/src/embed.sh $(MRLG_BUILTIN_FILES:%=$(srcdir)/%)
 	    $(MRLG_BUILTIN_FILES:%=$(srcdir)/%) > $@-t && mv $@-t $@
 
 # What a program linking libmrlg needs besides it.
-MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS)
+MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS) -lpthread

@@ -31,3 +31,13 @@ tests_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
+
+check_PROGRAMS += tests/test-impact
+tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
+tests_test_impact_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact
+
+check_PROGRAMS += tests/test-sweep
+tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
+tests_test_sweep_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-sweep
