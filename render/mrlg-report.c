@@ -18,7 +18,7 @@ struct options {
 	int summary;
 	int table;
 	int keys;
-	const char *sets[MAX_SETS];
+	const char *sets[MAX_SETS];	/* "section.key=value", applied together */
 	int n_sets;
 	const char *case_path;
 };
@@ -87,28 +87,6 @@ parse_options(int argc, char **argv, struct options *o)
 	return 0;
 }
 
-/* Apply "section.key=value" overrides in order. */
-static int
-apply_sets(struct mrlg_case *c, const struct options *o, char **cause)
-{
-	char key[128];
-	const char *eq;
-	int i;
-
-	for (i = 0; i < o->n_sets; i++) {
-		eq = strchr(o->sets[i], '=');
-		if (eq == NULL || eq == o->sets[i] || (size_t)(eq - o->sets[i]) >= sizeof key) {
-			fprintf(stderr, "mrlg-report: --set %s: expected section.key=value\n", o->sets[i]);
-			return -1;
-		}
-		memcpy(key, o->sets[i], (size_t)(eq - o->sets[i]));
-		key[eq - o->sets[i]] = '\0';
-		if (mrlg_case_set(c, key, eq + 1, cause) != 0)
-			return -1;
-	}
-	return 0;
-}
-
 int
 main(int argc, char **argv)
 {
@@ -126,7 +104,7 @@ main(int argc, char **argv)
 	}
 	rc = o.case_path ? mrlg_case_read_file(&c, o.case_path, &cause) :
 	    mrlg_case_builtin(&c, &cause);
-	if (rc != 0 || apply_sets(&c, &o, &cause) != 0) {
+	if (rc != 0 || mrlg_case_set_all(&c, o.sets, (size_t)o.n_sets, &cause) != 0) {
 		if (cause != NULL)
 			fprintf(stderr, "mrlg-report: %s\n", cause);
 		free(cause);
@@ -136,7 +114,7 @@ main(int argc, char **argv)
 		text_table1(stdout, &c);
 		return fflush(stdout) == 0 ? 0 : EXIT_OUTPUT;
 	}
-	if (mrlg_flow_run(&f, &c, &cause) != 0) {
+	if (mrlg_flow_run(&f, &c, NULL, &cause) != 0) {
 		fprintf(stderr, "mrlg-report: %s\n", cause ? cause : "design flow failed");
 		free(cause);
 		mrlg_flow_free(&f);

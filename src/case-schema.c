@@ -80,7 +80,7 @@ static const struct mrlg_key case_keys[] = {
 	{ "control", "tau_levels", MRLG_KEY_LIST, "Pa", "kPa", 0, BIG, 0, "0, 6, 55 kPa", "", "constant yield stresses of the less severe impacts (Figure 11)", AT(tau_levels) },
 
 	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
-	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "0.5 s", "", "longest simulated impact time", AT(t_end) },
+	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "1 s", "", "longest simulated impact time", AT(t_end) },
 };
 
 const struct mrlg_key *

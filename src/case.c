@@ -473,24 +473,57 @@ mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 int
 mrlg_case_set(struct mrlg_case *c, const char *dotted, const char *value, char **cause)
 {
-	const struct mrlg_key *k = mrlg_case_key_find(dotted);
-	struct mrlg_case *copy;
-	char *why = NULL;
-	int rc = -1;
+	char *assignment = NULL;
+	int rc;
 
-	if (k == NULL)
+	if (asprintf(&assignment, "%s=%s", dotted, value) < 0)
+		return mrlg_error(cause, "out of memory");
+	rc = mrlg_case_set_all(c, (const char *const *)&assignment, 1, cause);
+	free(assignment);
+	return rc;
+}
+
+/* Store one "section.key=value" into c without the checks between keys. */
+static int
+case_assign(struct mrlg_case *c, const char *assignment, char **cause)
+{
+	const char *eq = strchr(assignment, '=');
+	const struct mrlg_key *k;
+	char dotted[128], *why = NULL;
+	size_t len;
+
+	len = eq ? (size_t)(eq - assignment) : 0;
+	if (eq == NULL || len == 0 || len >= sizeof dotted)
+		return mrlg_error(cause, "%s: expected section.key=value", assignment);
+	memcpy(dotted, assignment, len);
+	dotted[len] = '\0';
+	if ((k = mrlg_case_key_find(dotted)) == NULL)
 		return mrlg_error(cause, "%s: unknown key", dotted);
+	if (store_value(c, k, eq + 1, &why) != 0) {
+		mrlg_error(cause, "%s.%s: %s", k->section, k->name, why ? why : "invalid");
+		free(why);
+		return -1;
+	}
+	c->line[key_index(k)] = -1;	/* set by hand, not from the file */
+	return 0;
+}
+
+int
+mrlg_case_set_all(struct mrlg_case *c, const char *const *assignments, size_t n, char **cause)
+{
+	struct mrlg_case *copy;
+	int rc = 0;
+	size_t i;
+
 	if ((copy = malloc(sizeof *copy)) == NULL)
 		return mrlg_error(cause, "out of memory");
 	*copy = *c;
-	if (store_value(copy, k, value, &why) != 0) {
-		mrlg_error(cause, "%s.%s: %s", k->section, k->name, why ? why : "invalid");
-	} else if (mrlg_case_check(copy, cause) == 0) {
-		copy->line[key_index(k)] = -1;	/* set by hand, not from the file */
+	for (i = 0; i < n && rc == 0; i++)
+		rc = case_assign(copy, assignments[i], cause);
+	if (rc == 0)
+		rc = mrlg_case_check(copy, cause);
+	if (rc == 0)
 		*c = *copy;
-		rc = 0;
-	}
-	free(why);
 	free(copy);
 	return rc;
 }

@@ -126,6 +126,11 @@ int mrlg_case_builtin(struct mrlg_case *c, char **cause);
  * would, then re-check the whole case; on failure the case is unchanged. */
 int mrlg_case_set(struct mrlg_case *c, const char *dotted, const char *value, char **cause);
 
+/* Apply "section.key=value" assignments in order, then check the case once
+ * (so keys that must change together can); on failure c is unchanged. */
+int mrlg_case_set_all(struct mrlg_case *c, const char *const *assignments, size_t n,
+    char **cause);
+
 /* The value of key k in case c as case-file text in its shown unit. */
 void mrlg_case_format(const struct mrlg_case *c, const struct mrlg_key *k, char *buf,
     size_t size);

@@ -2,48 +2,227 @@
  * design and its gap tuned to the (ΔPmax, Qmax) target. */
 #include <config.h>
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "case-model.h"
 #include "design.h"
 #include "error.h"
 
-int
-mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c, char **cause)
+/* Progress of one step of the flow, mapped into [lo, hi] of the whole. */
+struct flow_progress {
+	const struct mrlg_flow_opts *o;
+	double lo, hi;
+};
+
+static void
+flow_progress_cb(void *arg, double x)
 {
-	memset(f, 0, sizeof *f);
-	f->c = *c;
-	if (mrlg_materials_load(&f->mat, c, cause) != 0)
+	const struct flow_progress *p = arg;
+
+	if (p->o != NULL && p->o->progress != NULL)
+		p->o->progress(p->o->arg, p->lo + (p->hi - p->lo) * x);
+}
+
+static void
+flow_progress(struct flow_progress *p, double lo, double hi)
+{
+	p->lo = lo;
+	p->hi = hi;
+	flow_progress_cb(p, 0.0);
+}
+
+/* One impact of case kind with valve v at tau_y, into res. */
+static int
+flow_impact(struct mrlg_impact_ws *ws, const struct mrlg_flow *f, const struct mrlg_valve *v,
+    enum mrlg_case_impact_kind kind, double tau_y, struct mrlg_impact_result *res, char **cause)
+{
+	struct mrlg_impact_params ip;
+	struct mrlg_strut st;
+
+	mrlg_case_strut(&f->c, v, &st);
+	mrlg_case_impact(&f->c, kind, tau_y, &ip);
+	return mrlg_impact_run(ws, &st, &ip, &f->opts, res, cause);
+}
+
+/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target. */
+static int
+flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
+    char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+	struct mrlg_gaptune_spec spec;
+	struct mrlg_impact_params ip;
+	struct mrlg_strut st;
+
+	mrlg_strut_valve_set(&f->prelim_valve, c->l, c->d_pre, c->alpha_pre, c->h_min, c->mu);
+	mrlg_case_strut(c, &f->prelim_valve, &st);
+	mrlg_case_impact(c, MRLG_WORST, c->tau_y_max, &ip);
+	mrlg_case_gaptune_spec(c, &spec);
+	if (mrlg_gaptune_run(ws, &st, &ip, &spec, flow_progress_cb, p, &f->prelim, cause) != 0)
 		return -1;
-	if (c->Q_max <= 0)
-		return mrlg_error(cause, "%s: sizing.Q_max: the preliminary impact is not "
-		    "available yet; give sizing.Q_max and sizing.dP_target", c->file);
-	f->Q_max = c->Q_max;
-	f->dP_target = c->dP_target;
-	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
-	if (mrlg_sweep_run(&f->sweep, c, &f->mat, f->Q_max, cause) != 0)
+	f->prelim_valve.h = f->prelim.h;
+	if (flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max, &f->prelim_run,
+	    cause) != 0)
 		return -1;
-	if (mrlg_sweep_select(&f->sweep, &f->sel_stages, &f->sel_wraps, cause) != 0)
-		return -1;
-	if (mrlg_sizing_tune_gap(c, f->sel_stages, f->sel_wraps, f->Q_max, f->dP_target,
+	f->target_given = c->Q_max > 0;
+	f->Q_max = f->target_given ? c->Q_max : f->prelim.Q_max;
+	f->dP_target = f->target_given ? c->dP_target : f->prelim.dP_Qmax;
+	return 0;
+}
+
+/* Steps F-I: sweep, choose, tune the gap, repeat the worst case. */
+static int
+flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+	struct mrlg_valve v;
+
+	if (mrlg_sweep_run(&f->sweep, c, &f->mat, f->Q_max, cause) != 0 ||
+	    mrlg_sweep_select(&f->sweep, &f->sel_stages, &f->sel_wraps, cause) != 0 ||
+	    mrlg_sizing_tune_gap(c, f->sel_stages, f->sel_wraps, f->Q_max, f->dP_target,
 	    &f->sel_h, cause) != 0)
 		return -1;
 	mrlg_design_eval(&f->selected, c, &f->mat, f->sel_stages, f->sel_wraps, f->sel_h,
 	    f->Q_max);
+	v = mrlg_geometry_valve(&f->selected.geo, c->mu);
+	return flow_impact(ws, f, &v, MRLG_WORST, c->tau_y_max, &f->final_run, cause);
+}
+
+/* Figure 11: a less severe impact at each level and at its best yield stress. */
+static int
+flow_soft(struct mrlg_flow *f, struct mrlg_impact_ws *ws, const struct mrlg_valve *v,
+    enum mrlg_case_impact_kind kind, struct mrlg_flow_soft *out, struct flow_progress *p,
+    char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+	struct mrlg_strut st;
+	int i;
+
+	mrlg_case_strut(c, v, &st);
+	mrlg_case_impact(c, kind, 0.0, &out->ip);
+	out->n = c->tau_levels.n;
+	for (i = 0; i < out->n; i++) {
+		out->tau[i] = c->tau_levels.v[i];
+		if (flow_impact(ws, f, v, kind, out->tau[i], &out->level[i], cause) != 0)
+			return -1;
+	}
+	/* 1 Pa is far below what a current driver can resolve. */
+	if (mrlg_gaptune_best_tau(ws, &st, &out->ip, c->tau_y_max, 1.0, flow_progress_cb, p,
+	    &out->best, cause) != 0)
+		return -1;
+	out->ip.tau_y = out->best.tau_y;
+	out->best_current = mrlg_magnet_current_for(&f->valve.geo, &f->mat, out->best.tau_y);
+	return flow_impact(ws, f, v, kind, out->best.tau_y, &out->best_run, cause);
+}
+
+/* The case's own valve: Table 2, the worst case, Figure 11, the fail-safe case. */
+static int
+flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
+    char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+	struct mrlg_valve v;
+	char *why = NULL;
+
+	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
+	v = mrlg_geometry_valve(&f->valve.geo, c->mu);
+	if (flow_impact(ws, f, &v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
+		return -1;
+	flow_progress(p, 0.65, 0.8);
+	if (flow_soft(f, ws, &v, MRLG_SOFT, &f->soft, p, cause) != 0)
+		return -1;
+	flow_progress(p, 0.8, 0.95);
+	if (flow_soft(f, ws, &v, MRLG_VSOFT, &f->vsoft, p, cause) != 0)
+		return -1;
+	/* Power lost: a strut that bottoms is a finding here, not a failure. */
+	if (flow_impact(ws, f, &v, MRLG_WORST, 0.0, &f->failsafe_run, &why) != 0) {
+		if (!f->failsafe_run.bottomed) {
+			mrlg_error(cause, "fail-safe case: %s", why ? why : "failed");
+			free(why);
+			return -1;
+		}
+		f->failsafe_bottoms = 1;
+		snprintf(f->failsafe_cause, sizeof f->failsafe_cause, "%s", why ? why : "");
+	}
+	free(why);
 	return 0;
+}
+
+static void
+flow_results_init(struct mrlg_flow *f)
+{
+	int i;
+
+	mrlg_impact_result_init(&f->prelim_run);
+	mrlg_impact_result_init(&f->final_run);
+	mrlg_impact_result_init(&f->worst_run);
+	mrlg_impact_result_init(&f->failsafe_run);
+	mrlg_impact_result_init(&f->soft.best_run);
+	mrlg_impact_result_init(&f->vsoft.best_run);
+	for (i = 0; i < MRLG_LIST_MAX; i++) {
+		mrlg_impact_result_init(&f->soft.level[i]);
+		mrlg_impact_result_init(&f->vsoft.level[i]);
+	}
+}
+
+int
+mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
+    const struct mrlg_flow_opts *opts, char **cause)
+{
+	struct flow_progress p = { opts, 0.0, 0.0 };
+	struct mrlg_impact_ws *ws;
+	int rc = -1;
+
+	memset(f, 0, sizeof *f);
+	f->c = *c;
+	flow_results_init(f);
+	mrlg_case_impact_opts(c, opts != NULL && opts->series, &f->opts);
+	if (mrlg_materials_load(&f->mat, c, cause) != 0)
+		return -1;
+	if ((ws = mrlg_impact_ws_new()) == NULL)
+		return mrlg_error(cause, "out of memory");
+	flow_progress(&p, 0.0, 0.5);
+	if (flow_preliminary(f, ws, &p, cause) != 0)
+		goto done;
+	flow_progress(&p, 0.5, 0.6);
+	if (flow_optimal(f, ws, cause) != 0)
+		goto done;
+	flow_progress(&p, 0.6, 0.65);
+	if (flow_case_valve(f, ws, &p, cause) != 0)
+		goto done;
+	flow_progress(&p, 1.0, 1.0);
+	rc = 0;
+done:
+	mrlg_impact_ws_free(ws);
+	return rc;
 }
 
 void
 mrlg_flow_free(struct mrlg_flow *f)
 {
+	int i;
+
 	mrlg_materials_free(&f->mat);
 	mrlg_sweep_free(&f->sweep);
+	mrlg_impact_result_free(&f->prelim_run);
+	mrlg_impact_result_free(&f->final_run);
+	mrlg_impact_result_free(&f->worst_run);
+	mrlg_impact_result_free(&f->failsafe_run);
+	mrlg_impact_result_free(&f->soft.best_run);
+	mrlg_impact_result_free(&f->vsoft.best_run);
+	for (i = 0; i < MRLG_LIST_MAX; i++) {
+		mrlg_impact_result_free(&f->soft.level[i]);
+		mrlg_impact_result_free(&f->vsoft.level[i]);
+	}
 }
-
 
 size_t
 mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_t max)
 {
 	const struct mrlg_design *v = &f->valve, *s = &f->selected;
+	const struct mrlg_impact_result *w = &f->worst_run;
 	const struct mrlg_quantity all[] = {
 		{ "valve.stages", v->geo.stages, "1", "stage number" },
 		{ "valve.wraps", v->geo.wraps, "1", "coil wraps" },
@@ -72,6 +251,11 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 		{ "valve.dp0", v->dp0, "Pa", "pressure drop at Q_max and zero field" },
 		{ "valve.control_ratio", v->control_ratio, "1", "control ratio (Eq. 7)" },
 		{ "valve.reynolds", v->reynolds, "1", "Reynolds number (Eq. 8)" },
+		{ "prelim.gap", f->prelim.h, "m", "preliminary gap of least worst-case peak force" },
+		{ "prelim.peak_force", f->prelim.Fs_max, "N", "preliminary worst-case peak strut force" },
+		{ "prelim.q_max", f->prelim.Q_max, "m3/s", "preliminary peak valve flow Q_max" },
+		{ "prelim.dp_at_q_max", f->prelim.dP_Qmax, "Pa", "preliminary valve drop at Q_max" },
+		{ "prelim.max_stroke", f->prelim.s_max, "m", "preliminary maximum stroke" },
 		{ "sizing.q_max", f->Q_max, "m3/s", "design flow Q_max" },
 		{ "sizing.dp_target", f->dP_target, "Pa", "design pressure drop at Q_max" },
 		{ "sizing.stages", s->geo.stages, "1", "chosen stage number" },
@@ -80,6 +264,34 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 		{ "sizing.current", s->mag.current, "A", "current of the chosen design" },
 		{ "sizing.control_ratio", s->control_ratio, "1", "control ratio of the chosen design" },
 		{ "sizing.dp_max", s->dp_max, "Pa", "pressure drop of the chosen design at Q_max" },
+		{ "sizing.target_given", f->target_given, "1", "1: target from the case, 0: from the preliminary" },
+		{ "final.peak_force", f->final_run.Fs_max, "N", "final valve: worst-case peak strut force" },
+		{ "final.max_stroke", f->final_run.s_max, "m", "final valve: maximum stroke" },
+		{ "final.efficiency", f->final_run.eta, "1", "final valve: shock-strut efficiency" },
+		{ "final.q_max", f->final_run.Q_max, "m3/s", "final valve: peak valve flow" },
+		{ "final.dp_at_q_max", f->final_run.dP_Qmax, "Pa", "final valve: drop at peak flow" },
+		{ "worst.peak_force", w->Fs_max, "N", "case valve, worst case: peak strut force" },
+		{ "worst.peak_force_time", w->t_Fs_max, "s", "case valve, worst case: time of the peak force" },
+		{ "worst.peak_tyre_force", w->Ft_max, "N", "case valve, worst case: peak tyre force" },
+		{ "worst.max_stroke", w->s_max, "m", "case valve, worst case: maximum stroke" },
+		{ "worst.peak_decel", w->decel_max, "1", "case valve, worst case: peak deceleration, g" },
+		{ "worst.q_max", w->Q_max, "m3/s", "case valve, worst case: peak valve flow" },
+		{ "worst.dp_at_q_max", w->dP_Qmax, "Pa", "case valve, worst case: drop at peak flow" },
+		{ "worst.breakout_time", w->td, "s", "case valve, worst case: break-out time td" },
+		{ "worst.efficiency", w->eta, "1", "case valve, worst case: shock-strut efficiency" },
+		{ "worst.energy_absorbed", w->E_absorbed, "J", "case valve, worst case: work of Fs, compression" },
+		{ "worst.energy_dissipated", w->E_dissipated, "J", "case valve, worst case: valve dissipation" },
+		{ "soft.best_yield_stress", f->soft.best.tau_y, "Pa", "soft impact: best constant yield stress" },
+		{ "soft.best_current", f->soft.best_current, "A", "soft impact: current for it" },
+		{ "soft.best_peak_force", f->soft.best.Fs_max, "N", "soft impact: peak force at it" },
+		{ "soft.peak_force_zero_field", f->soft.best.Fs_zero, "N", "soft impact: peak force at zero field" },
+		{ "soft.peak_force_max_field", f->soft.best.Fs_top, "N", "soft impact: peak force at tau_y_max" },
+		{ "vsoft.best_yield_stress", f->vsoft.best.tau_y, "Pa", "very soft impact: best constant yield stress" },
+		{ "vsoft.best_current", f->vsoft.best_current, "A", "very soft impact: current for it" },
+		{ "vsoft.best_peak_force", f->vsoft.best.Fs_max, "N", "very soft impact: peak force at it" },
+		{ "failsafe.peak_force", f->failsafe_run.Fs_max, "N", "fail-safe (zero field) worst case: peak strut force" },
+		{ "failsafe.max_stroke", f->failsafe_run.s_max, "m", "fail-safe worst case: maximum stroke" },
+		{ "failsafe.bottoms", f->failsafe_bottoms, "1", "fail-safe worst case: 1 if the strut bottoms" },
 	};
 	size_t i, n = sizeof all / sizeof all[0];
 

@@ -770,6 +770,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			if (h < hmin) {
 				double s = cur->y[Y_ZP] - cur->y[Y_ZW];
 
+				res->bottomed = 1;
 				rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s "
 				    "(stroke %.2f mm): the %s is used up", cur->t, 1e3 * s,
 				    st->va0 - (st->a2o - st->a2i) * s - cur->y[Y_X] <
@@ -828,6 +829,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			}
 		}
 		if (sample(ws, ws->mode, nxt->t, nxt->y, nxt->f, &so, &Fs_rate, &dP_rate) != 0) {
+			res->bottomed = 1;
 			rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
 			break;
 		}
@@ -882,6 +884,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 				done = 1;
 				break;
 			case EV_BOTTOM:
+				res->bottomed = 1;
 				rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s "
 				    "(stroke %.2f mm reaches the usable %.2f mm)", nxt->t,
 				    1e3 * (nxt->y[Y_ZP] - nxt->y[Y_ZW]),

@@ -102,6 +102,7 @@ struct mrlg_impact_result {
 	double E_topout;	/* kinetic energy lost in top-out locks, J */
 	double E_residual;	/* E_strut - E_dissipated - E_gas - E_fluid, J */
 	enum mrlg_impact_stop stop;	/* why the run stopped */
+	int bottomed;		/* 1: the run failed because the strut bottomed */
 	/* Work counts. */
 	unsigned long nsteps;	/* accepted steps */
 	unsigned long nrejected;	/* rejected step attempts */

@@ -11,6 +11,7 @@ src_libmrlg_a_SOURCES = \
 	src/magnet.c src/magnet.h \
 	src/sizing.c src/sizing.h \
 	src/design.c src/design.h \
+	src/case-model.c src/case-model.h \
 	src/strut.c src/strut.h \
 	src/impact.c src/impact.h \
 	src/gaptune.c src/gaptune.h \
@@ -18,7 +19,7 @@ src_libmrlg_a_SOURCES = \
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/valve.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/sizing.h src/design.h \
-	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h
+	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h
 
 # The default case and its data, built into the library.
 MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht

@@ -64,7 +64,7 @@ expect_error non-monotone "$W/bad.bh:5: curve is not monotone: column 2 must inc
 # --set goes through the same checks.
 expect_error set-unit "valve.h: unit 'kg' cannot be converted to m" --set valve.h=5kg
 expect_error set-key "valve.hh: unknown key" --set valve.hh=1mm
-expect_error set-syntax "--set valve.h: expected section.key=value" --set valve.h
+expect_error set-syntax "valve.h: expected section.key=value" --set valve.h
 
 # The template itself is accepted, from another directory too (its data files are built in).
 check "the template is accepted" sh -c "'$report' --summary '$template' >/dev/null"

@@ -63,8 +63,8 @@ test_figure8(const struct mrlg_flow *f)
 	check_true(rising, "Figure 8(b): the control ratio rises with the stage number");
 	check_abs(f->sel_stages, 3, 0, "selection: stages");
 	check_abs(f->sel_wraps, 12, 0, "selection: wraps");
-	check_abs(f->sel_h * 1e3, 0.59, 0.01, "Figure 8(f): gap tuned to 12.2 MPa, mm");
-	check_rel(f->selected.dp_max, 12.2e6, 1e-9, "tuned design meets the target drop");
+	check_abs(f->sel_h * 1e3, 0.59, 0.01, "Figure 8(f): gap tuned to the preliminary target, mm");
+	check_rel(f->selected.dp_max, f->dP_target, 1e-9, "tuned design meets the target drop");
 }
 
 static void
@@ -77,6 +77,28 @@ test_areas(const struct mrlg_flow *f)
 	check_rel(a[2], a[0], 1e-12, "Eq. 6: housing area equals core area");
 }
 
+/* With the seed's stated target instead of the preliminary simulation's. */
+static void
+test_seed_target(const struct mrlg_case *builtin)
+{
+	static const char *const seed[] = { "sizing.Q_max=2e-3 m3/s", "sizing.dP_target=12.2 MPa" };
+	struct mrlg_case c = *builtin;
+	struct mrlg_flow f;
+	char *cause = NULL;
+
+	if (mrlg_case_set_all(&c, seed, 2, &cause) != 0 || mrlg_flow_run(&f, &c, NULL, &cause) != 0) {
+		printf("Bail out! %s\n", cause);
+		exit(1);
+	}
+	check_true(f.target_given, "the seed's target is taken as given");
+	check_abs(f.sel_stages * 100 + f.sel_wraps, 312, 0, "seed target: 3 stages, 12 wraps");
+	check_abs(f.sel_h * 1e3, 0.59, 0.01, "seed target: gap tuned to 12.2 MPa at 2e-3 m3/s, mm");
+	check_rel(f.selected.dp_max, 12.2e6, 1e-9, "seed target: the tuned design gives 12.2 MPa");
+	check_rel(f.valve.dp_max * 1e-6, 12.3, 0.02, "seed target: Table 2 dP_max at 2e-3 m3/s, MPa");
+	check_rel(f.valve.reynolds, 680, 0.02, "seed target: Table 2 Re at 2e-3 m3/s");
+	mrlg_flow_free(&f);
+}
+
 int
 main(void)
 {
@@ -84,7 +106,7 @@ main(void)
 	struct mrlg_flow f;
 	char *cause = NULL;
 
-	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_flow_run(&f, &c, &cause) != 0) {
+	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_flow_run(&f, &c, NULL, &cause) != 0) {
 		printf("Bail out! %s\n", cause);
 		return 1;
 	}
@@ -92,5 +114,6 @@ main(void)
 	test_figure8(&f);
 	test_areas(&f);
 	mrlg_flow_free(&f);
+	test_seed_target(&c);
 	return check_done();
 }
