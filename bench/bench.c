@@ -14,6 +14,7 @@
 #include <time.h>
 
 #include "gaptune.h"
+#include "design.h"
 #include "impact.h"
 #include "impact-sweep.h"
 
@@ -122,45 +123,36 @@ bench_impact(struct mrlg_impact_ws *ws)
 	mrlg_impact_result_free(&ref);
 }
 
+/* The whole design flow of Figure 3 on the built-in I-23 case. */
 static void
-bench_design(struct mrlg_impact_ws *ws)
+bench_design(void)
 {
-	struct mrlg_strut st, fin;
-	struct mrlg_impact_params ip, soft, vsoft;
-	struct mrlg_gaptune_spec spec;
-	struct mrlg_gaptune_result g;
-	struct mrlg_tau_result ts, tv;
+	struct mrlg_case c;
+	struct mrlg_flow f;
 	char *cause = NULL;
-	double t[21], tg[21], t0, t1;
+	double t[21], t0;
 	int i;
 
-	mrlg_strut_set_i23(&st);
-	mrlg_impact_params_set_i23(&ip);
-	mrlg_gaptune_spec_default(&spec);
-	fin = st;
-	mrlg_strut_valve_set(&fin.valve, 45e-3, 30.72e-3, 26.63 / 45.0, 0.59e-3, 0.1);
-	soft = ip;
-	soft.vsink = 1.0;
-	vsoft = soft;
-	vsoft.mp = 284.0;
+	if (mrlg_case_builtin(&c, &cause) != 0)
+		die("built-in case", cause);
 	for (i = 0; i < 21; i++) {
 		t0 = now();
-		if (mrlg_gaptune_run(ws, &st, &ip, &spec, NULL, NULL, &g, &cause) != 0)
-			die("gap tuning", cause);
-		t1 = now();
-		if (mrlg_gaptune_best_tau(ws, &fin, &soft, 55e3, 10.0, NULL, NULL, &ts, &cause) != 0 ||
-		    mrlg_gaptune_best_tau(ws, &fin, &vsoft, 55e3, 10.0, NULL, NULL, &tv, &cause) != 0)
-			die("best tau_y", cause);
+		if (mrlg_flow_run(&f, &c, NULL, &cause) != 0)
+			die("design flow", cause);
 		t[i] = now() - t0;
-		tg[i] = t1 - t0;
+		if (i < 20)
+			mrlg_flow_free(&f);
 	}
-	printf("\nDesign flow, median of 21:\n"
-	    "  gap tuning (0.3-1.0 mm, Brent to 0.1 um): %.1f ms, %u impacts: h %.4f mm, "
-	    "Fs,max %.0f N, Qmax %.4g m3/s, dP %.2f MPa\n"
-	    "  + soft best tau_y (%u impacts): %.0f Pa, very soft (%u impacts): %.0f Pa\n"
-	    "  whole flow: %.1f ms (target 50 ms)\n",
-	    1e3 * median(tg, 21), g.evals, 1e3 * g.h, g.Fs_max, g.Q_max, 1e-6 * g.dP_Qmax,
-	    ts.evals, ts.tau_y, tv.evals, tv.tau_y, 1e3 * median(t, 21));
+	printf("\nDesign flow of Figure 3 (mrlg_flow_run, built-in case), median of 21: %.1f ms "
+	    "(target 50 ms)\n"
+	    "  preliminary: %u impacts, h %.4f mm, Fs,max %.0f N, Qmax %.4g m3/s, dP %.2f MPa\n"
+	    "  sizing: %d stages, %d wraps, h %.4f mm; final Fs,max %.0f N\n"
+	    "  soft best tau_y %.0f Pa (%u impacts), very soft %.0f Pa (%u impacts)\n",
+	    1e3 * median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
+	    f.prelim.Q_max, 1e-6 * f.prelim.dP_Qmax, f.sel_stages, f.sel_wraps, 1e3 * f.sel_h,
+	    f.final_run.Fs_max, f.soft.best.tau_y, f.soft.best.evals, f.vsoft.best.tau_y,
+	    f.vsoft.best.evals);
+	mrlg_flow_free(&f);
 }
 
 static void
@@ -214,7 +206,7 @@ main(void)
 	if (ws == NULL)
 		die("workspace", NULL);
 	bench_impact(ws);
-	bench_design(ws);
+	bench_design();
 	bench_sweep(MRLG_IMPACT_END_STROKE, "to the end of the compression stroke (design map)");
 	bench_sweep(MRLG_IMPACT_END_REBOUND, "to the end of the first rebound (default)");
 	mrlg_impact_ws_free(ws);

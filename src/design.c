@@ -173,6 +173,7 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 {
 	struct flow_progress p = { opts, 0.0, 0.0 };
 	struct mrlg_impact_ws *ws;
+	const char *step = "";
 	int rc = -1;
 
 	memset(f, 0, sizeof *f);
@@ -183,18 +184,29 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 		return -1;
 	if ((ws = mrlg_impact_ws_new()) == NULL)
 		return mrlg_error(cause, "out of memory");
+	step = "preliminary design (steps A-E)";
 	flow_progress(&p, 0.0, 0.5);
 	if (flow_preliminary(f, ws, &p, cause) != 0)
 		goto done;
+	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.5, 0.6);
 	if (flow_optimal(f, ws, cause) != 0)
 		goto done;
+	step = "the case's valve";
 	flow_progress(&p, 0.6, 0.65);
 	if (flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	flow_progress(&p, 1.0, 1.0);
 	rc = 0;
 done:
+	/* Say which step of which case failed. */
+	if (rc != 0 && cause != NULL && *cause != NULL) {
+		char *inner = *cause;
+
+		*cause = NULL;
+		mrlg_error(cause, "%s: %s: %s", c->file, step, inner);
+		free(inner);
+	}
 	mrlg_impact_ws_free(ws);
 	return rc;
 }

@@ -41,3 +41,8 @@ check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
 tests_test_sweep_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-sweep
+
+check_PROGRAMS += tests/test-flow
+tests_test_flow_SOURCES = tests/test-flow.c tests/check.h
+tests_test_flow_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-flow
