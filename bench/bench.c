@@ -16,6 +16,7 @@
 #include "gaptune.h"
 #include "design.h"
 #include "impact.h"
+#include "i23.h"
 #include "impact-sweep.h"
 
 #define NSWEEP	10000
@@ -87,8 +88,7 @@ bench_impact(struct mrlg_impact_ws *ws)
 	double t;
 	size_t e, m;
 
-	mrlg_strut_set_i23(&st);
-	mrlg_impact_params_set_i23(&ip);
+	i23_load(&st, &ip, 0.57e-3, NULL);
 	mrlg_impact_result_init(&res);
 	mrlg_impact_result_init(&ref);
 	printf("One worst-case impact (Table 1, h 0.57 mm, tau_y 55 kPa), metrics only,\n"
@@ -167,8 +167,7 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 	double t[3], ts, steps = 0, rhs = 0;
 	int i, k, same = 1;
 
-	mrlg_strut_set_i23(&st);
-	mrlg_impact_params_set_i23(&ip);
+	i23_load(&st, &ip, 0.57e-3, NULL);
 	mrlg_impact_opts_default(&opts);
 	opts.end = end;
 	/* 25 sink speeds x 20 masses x 20 yield stresses. */

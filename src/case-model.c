@@ -44,10 +44,10 @@ mrlg_case_impact_opts(const struct mrlg_case *c, int series, struct mrlg_impact_
 void
 mrlg_case_gaptune_spec(const struct mrlg_case *c, struct mrlg_gaptune_spec *spec)
 {
-	mrlg_gaptune_spec_default(spec);
 	spec->l = c->l;
 	spec->d = c->d_pre;
 	spec->alpha = c->alpha_pre;
 	spec->h_lo = c->h_min;
 	spec->h_hi = c->h_max;
+	spec->h_tol = 1e-7;	/* 0.1 µm: far below any machining tolerance */
 }

@@ -30,17 +30,6 @@ struct search {
 	char *first_cause;		/* why the first of them failed */
 };
 
-void
-mrlg_gaptune_spec_default(struct mrlg_gaptune_spec *spec)
-{
-	spec->l = 45e-3;
-	spec->d = 30e-3;
-	spec->alpha = 0.5;
-	spec->h_lo = 0.3e-3;
-	spec->h_hi = 1.0e-3;
-	spec->h_tol = 1e-7;
-}
-
 int
 mrlg_gaptune_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double *Fs_max,

@@ -46,10 +46,6 @@ struct mrlg_tau_result {
 	unsigned evals;		/* impact runs used */
 };
 
-/* The preliminary spec of §4.2 as the brief gives it: l 45 mm, d 30 mm,
- * α 0.5, gap bracket 0.3-1.0 mm, tolerance 0.1 µm. */
-void mrlg_gaptune_spec_default(struct mrlg_gaptune_spec *spec);
-
 /* Tune the gap of st's valve (its viscosity is kept, its geometry replaced by
  * spec) for the impact ip (at ip->tau_y, normally τy,max).  ws is the
  * caller's workspace; progress may be NULL.  0, or -1 and *cause. */

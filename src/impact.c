@@ -468,19 +468,6 @@ mrlg_impact_ws_free(struct mrlg_impact_ws *ws)
 	free(ws);
 }
 
-void
-mrlg_impact_params_set_i23(struct mrlg_impact_params *ip)
-{
-	ip->mp = 473.0;
-	ip->mw = 4.7;
-	ip->lift = 3120.0;
-	ip->vsink = 2.43;
-	ip->c = 8e6;
-	ip->r = 2.26;
-	ip->g = 9.81;
-	ip->tau_y = 55e3;
-}
-
 int
 mrlg_impact_params_check(const struct mrlg_impact_params *ip, char **cause)
 {

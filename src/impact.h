@@ -117,9 +117,6 @@ struct mrlg_impact_result {
 /* Opaque, caller-owned workspace; one per thread for repeated runs. */
 struct mrlg_impact_ws;
 
-/* Table 1's worst-case drop test (473 kg, 2.43 m/s, 3120 N lift) at τy,max 55 kPa. */
-void mrlg_impact_params_set_i23(struct mrlg_impact_params *ip);
-
 /* Check that every parameter is finite and physical; -1 and *cause if not. */
 int mrlg_impact_params_check(const struct mrlg_impact_params *ip, char **cause);
 

@@ -8,21 +8,6 @@
 #include "strut.h"
 
 void
-mrlg_strut_set_i23(struct mrlg_strut *st)
-{
-	st->Pa0 = 9.5e5;	/* 9.5 bar */
-	st->va0 = 170e-6;	/* 170 cm³ */
-	st->v10 = 201e-6;	/* 201 cm³ */
-	st->v20 = 132e-6;	/* 132 cm³ */
-	st->a2i = 10.18e-4;	/* 10.18 cm² */
-	st->a2o = 13.85e-4;	/* 13.85 cm² */
-	st->m = 1.1;
-	st->beta = 1.7e9;	/* 1.7 GPa */
-	st->stroke = 0.0;
-	mrlg_strut_valve_set(&st->valve, 45e-3, 30e-3, 0.5, 0.57e-3, 0.1);
-}
-
-void
 mrlg_strut_valve_set(struct mrlg_valve *v, double l, double d, double alpha,
     double h, double mu)
 {

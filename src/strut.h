@@ -85,10 +85,6 @@ int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, dou
 /* The active-length drop w that goes with a whole valve drop dp, Pa. */
 double mrlg_strut_w_of_dp(const struct mrlg_strut *st, double tau_y, double dp);
 
-/* Fill st with the I-23 nose gear of Table 1 and the preliminary valve
- * (l 45 mm, d 30 mm, α 0.5, h 0.57 mm, μ 0.1 Pa s). */
-void mrlg_strut_set_i23(struct mrlg_strut *st);
-
 /* Check that every parameter is finite and physical; -1 and *cause if not. */
 int mrlg_strut_check(const struct mrlg_strut *st, char **cause);
 

@@ -46,3 +46,4 @@ check_PROGRAMS += tests/test-flow
 tests_test_flow_SOURCES = tests/test-flow.c tests/check.h
 tests_test_flow_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-flow
+EXTRA_DIST += tests/i23.h

@@ -11,6 +11,7 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include "check.h"
+#include "i23.h"
 #include "gaptune.h"
 #include "impact.h"
 #include "strut.h"
@@ -35,9 +36,7 @@ run(const struct mrlg_strut *st, const struct mrlg_impact_params *ip,
 static void
 setup(struct mrlg_strut *st, struct mrlg_impact_params *ip, double h)
 {
-	mrlg_strut_set_i23(st);
-	mrlg_impact_params_set_i23(ip);
-	st->valve.h = h;
+	i23_load(st, ip, h, NULL);
 }
 
 /* §4.2, Fig. 7: the preliminary gap and its (ΔPmax, Qmax). */
@@ -52,8 +51,7 @@ test_gap_tuning(void)
 	char *cause = NULL;
 	int rc;
 
-	setup(&st, &ip, 0.57e-3);
-	mrlg_gaptune_spec_default(&spec);
+	i23_load(&st, &ip, 0.57e-3, &spec);
 	rc = mrlg_gaptune_run(ws, &st, &ip, &spec, NULL, NULL, &g, &cause);
 	check_true(rc == 0, "gap tuning succeeds");
 	if (rc != 0) {

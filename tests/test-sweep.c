@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "i23.h"
 #include "impact-sweep.h"
 
 #define N 240
@@ -40,8 +41,7 @@ main(void)
 	char *cause = NULL;
 	int i, rc1, rc2, all_same = 1, all_ok = 1;
 
-	mrlg_strut_set_i23(&st);
-	mrlg_impact_params_set_i23(&base);
+	i23_load(&st, &base, 0.57e-3, NULL);
 	for (i = 0; i < N; i++) {
 		pts[i].vsink = 1.0 + 1.43 * (i % 10) / 9.0;
 		pts[i].mp = 284.0 + 189.0 * ((i / 10) % 4) / 3.0;
