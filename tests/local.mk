@@ -11,3 +11,9 @@ tests_test_case_SOURCES = tests/test-case.c tests/check.h
 tests_test_case_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-sizing tests/test-case tests/test-case-errors.sh
 EXTRA_DIST += tests/tap.sh tests/test-case-errors.sh
+
+check_PROGRAMS += tests/test-canvas
+tests_test_canvas_SOURCES = tests/test-canvas.c tests/check.h
+tests_test_canvas_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui
+tests_test_canvas_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS)
+TESTS += tests/test-canvas
