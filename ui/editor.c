@@ -63,7 +63,7 @@ dotted_name(const struct mrlg_key *k, char *buf, size_t size)
 
 /* Move the selection by delta key rows, skipping headings. */
 static void
-move(struct tui_editor *ed, int delta)
+select_by(struct tui_editor *ed, int delta)
 {
 	int step = delta < 0 ? -1 : 1, r = ed->cur, left = abs(delta);
 
@@ -108,26 +108,26 @@ editor_key_normal(struct tui *t, int key)
 	switch (key) {
 	case KEY_UP:
 	case 'k':
-		move(&t->ed, -1);
+		select_by(&t->ed, -1);
 		return TUI_REDRAW;
 	case KEY_DOWN:
 	case 'j':
-		move(&t->ed, 1);
+		select_by(&t->ed, 1);
 		return TUI_REDRAW;
 	case KEY_PPAGE:
-		move(&t->ed, -(t->ed.height > 2 ? t->ed.height - 2 : 1));
+		select_by(&t->ed, -(t->ed.height > 2 ? t->ed.height - 2 : 1));
 		return TUI_REDRAW;
 	case KEY_NPAGE:
 	case ' ':
-		move(&t->ed, t->ed.height > 2 ? t->ed.height - 2 : 1);
+		select_by(&t->ed, t->ed.height > 2 ? t->ed.height - 2 : 1);
 		return TUI_REDRAW;
 	case KEY_HOME:
 	case 'g':
-		move(&t->ed, -t->ed.nrows);
+		select_by(&t->ed, -t->ed.nrows);
 		return TUI_REDRAW;
 	case KEY_END:
 	case 'G':
-		move(&t->ed, t->ed.nrows);
+		select_by(&t->ed, t->ed.nrows);
 		return TUI_REDRAW;
 	case '\r':
 	case '\n':
@@ -253,11 +253,29 @@ draw_help(const struct tui *t, int y, int x, int w)
 	const struct mrlg_key *k = editor_key(t);
 	char line[TUI_LINE_MAX], lo[32], hi[32];
 
+	const char *p;
+	int row, len;
+
 	snprintf(line, sizeof line, "%s.%s: %s", k->section, k->name, k->help);
 	attrset(term_attr(TERM_HEADING));
-	mvhline(y, x, ' ', w);
-	put(y, x, w, line);
+	/* Two rows of help, broken at a space. */
+	for (p = line, row = 0; row < 2; row++) {
+		mvhline(y + row, x, ' ', w);
+		len = (int)strlen(p);
+		if (len > w) {
+			len = w;
+			while (len > w / 2 && p[len] != ' ')
+				len--;
+			if (p[len] != ' ')
+				len = w;
+		}
+		mvaddnstr(y + row, x, p, len);
+		p += len;
+		while (*p == ' ')
+			p++;
+	}
 	attrset(term_attr(TERM_NORMAL));
+	y++;
 	mvhline(y + 1, x, ' ', w);
 	if (k->kind == MRLG_KEY_REAL || k->kind == MRLG_KEY_INT || k->kind == MRLG_KEY_LIST) {
 		bound(k, k->min, lo, sizeof lo);
@@ -269,15 +287,13 @@ draw_help(const struct tui *t, int y, int x, int w)
 	}
 }
 
-void editor_draw(struct tui *t, int y, int x, int h, int w);
-
 void
 editor_draw(struct tui *t, int y, int x, int h, int w)
 {
 	const struct mrlg_key *keys;
 	struct tui_editor *ed = &t->ed;
-	char value[TUI_LINE_MAX], line[TUI_LINE_MAX];
-	int list_h = h - 2, r, row, namew = 12, sel, cx = -1;
+	char value[TUI_LINE_MAX], line[TUI_LINE_MAX + 64];
+	int list_h = h - 3, r, row, namew = 12, sel, cx = -1;
 	size_t n;
 
 	keys = mrlg_case_keys(&n);
@@ -332,6 +348,7 @@ editor_draw(struct tui *t, int y, int x, int h, int w)
 	attrset(term_attr(TERM_NORMAL));
 	draw_help(t, y + list_h, x, w);
 	if (cx >= 0) {
-		move(y + (ed->cur - ed->top), cx);
+		t->cursor_y = y + (ed->cur - ed->top);
+		t->cursor_x = cx;
 	}
 }

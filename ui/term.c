@@ -19,7 +19,7 @@ volatile sig_atomic_t term_sig_winch;
 volatile sig_atomic_t term_sig_end;
 
 static int started, colour;
-static int role_attr[TERM_ROLE_MAX];
+static attr_t role_attr[TERM_ROLE_MAX];
 static struct term_glyphs glyphs;
 
 static void
@@ -79,7 +79,7 @@ setup_roles(void)
 		return;
 	for (i = 1; i < TERM_ROLE_MAX; i++) {
 		init_pair((short)i, fg[i], bg[i] ? bg[i] : -1);
-		role_attr[i] = (int)COLOR_PAIR(i) | (i == TERM_HEADING || i == TERM_ERROR ||
+		role_attr[i] = (attr_t)COLOR_PAIR(i) | (i == TERM_HEADING || i == TERM_ERROR ||
 		    i == TERM_KEY ? A_BOLD : 0);
 	}
 }
@@ -141,7 +141,7 @@ term_resize(void)
 		resizeterm(ws.ws_row, ws.ws_col);
 }
 
-int
+attr_t
 term_attr(enum term_role role)
 {
 	return role >= 0 && role < TERM_ROLE_MAX ? role_attr[role] : A_NORMAL;

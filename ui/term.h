@@ -4,6 +4,7 @@
 #ifndef MRLG_TERM_H
 #define MRLG_TERM_H
 
+#include <curses.h>
 #include <signal.h>
 
 /* Set by the signal handlers, read and cleared by the loop. */
@@ -37,7 +38,7 @@ void term_restore(void);
 void term_resize(void);
 
 /* The curses attribute of a role. */
-int term_attr(enum term_role role);
+attr_t term_attr(enum term_role role);
 
 /* Whether colours are in use. */
 int term_has_colour(void);

@@ -74,6 +74,8 @@ struct tui {
 	int ascii;			/* no characters beyond 7 bits */
 	int colour;			/* the terminal has colours */
 
+	int cursor_y, cursor_x;		/* where text is typed, or -1 */
+	int quit_after_save;		/* the save as was asked for by q */
 	char msg[TUI_LINE_MAX];		/* the status line */
 	int msg_error;			/* msg is an error */
 
@@ -116,6 +118,14 @@ int editor_key_normal(struct tui *t, int key);
 int editor_key_edit(struct tui *t, int key);
 /* Step the selected value by dir (+1 or -1) units of its last shown digit. */
 int editor_step(struct tui *t, int dir);
+
+/* Draw the editor into the rectangle at (y, x), h rows by w columns. */
+void editor_draw(struct tui *t, int y, int x, int h, int w);
+
+/* screen.c: draw the whole screen (not yet shown: the loop calls doupdate). */
+void screen_draw(struct tui *t);
+/* Draw the title bar alone (with the last edit-to-redraw time). */
+void screen_title(struct tui *t);
 
 /* field.c: edit a text field; returns 1 if the key was used. */
 void field_set(struct tui_field *f, const char *text);

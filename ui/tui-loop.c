@@ -1,0 +1,128 @@
+/* tui-loop.c - the main loop of mrlg-tui.
+ *
+ * Each pass: wait for a key, a signal or (while an export runs) a tick;
+ * read every key that is waiting and hand each to its handler, which
+ * returns TUI_* bits; recompute once if any key changed the case; draw once.
+ * Signals only set flags (term.c); they are acted on here, at the top of a
+ * pass.  The time from a key that changed the case to the end of the redraw
+ * it caused is measured and shown in the title bar. */
+#include <config.h>
+
+#include <curses.h>
+#include <errno.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "term.h"
+#include "tui.h"
+
+/* A session ends on a signal (or the terminal going away): keep unsaved
+ * work in the recovery file, put the terminal back, and die of the signal. */
+static int
+end_on_signal(struct tui *t, int sig)
+{
+	char *cause = NULL, *path = recovery_path();
+	int saved = -1;
+
+	if (t->gen != t->saved_gen)
+		saved = recovery_write(t, &cause);
+	term_restore();
+	if (saved == 0)
+		fprintf(stderr, "mrlg-tui: %s: the unsaved case is in %s\n", strsignal(sig),
+		    path ? path : "the recovery file");
+	else if (t->gen != t->saved_gen)
+		fprintf(stderr, "mrlg-tui: %s: the unsaved case is lost: %s\n", strsignal(sig),
+		    cause ? cause : "no recovery file");
+	free(cause);
+	free(path);
+	return 128 + sig;
+}
+
+/* The full design flow, with its progress on the status line. */
+static void
+full_run(struct tui *t)
+{
+	const struct workbench_run *r;
+
+	tui_message(t, 0, "running the design flow...");
+	screen_draw(t);
+	wnoutrefresh(stdscr);
+			doupdate();
+	workbench_update(&t->wb, &t->c);
+	r = workbench_cur(&t->wb);
+	if (r->rc == 0)
+		tui_message(t, 0, "design flow done in %.1f ms: n=%d, %d wraps, gap %.4g mm",
+		    r->ms, r->f.sel_stages, r->f.sel_wraps, r->f.sel_h * 1e3);
+	else
+		tui_message(t, 1, "design flow: %s", r->cause);
+}
+
+int
+tui_loop(struct tui *t)
+{
+	struct pollfd pfd = { .fd = STDIN_FILENO, .events = POLLIN };
+	int bits = TUI_RECOMPUTE | TUI_REDRAW, key, n, sig;
+
+	nodelay(stdscr, TRUE);
+	for (;;) {
+		if ((sig = term_sig_end) != 0)
+			return end_on_signal(t, sig);
+		if (term_sig_winch) {
+			term_sig_winch = 0;
+			term_resize();
+			bits |= TUI_REDRAW;
+		}
+		if (t->export_pid != 0)
+			bits |= export_poll(t);
+		if (bits & TUI_QUIT)
+			return 0;
+		if (bits & TUI_FULL_RUN)
+			full_run(t);
+		else if (bits & TUI_RECOMPUTE)
+			workbench_update(&t->wb, &t->c);
+		if (bits & TUI_EXPORT)
+			bits |= export_start(t);
+		if (bits & (TUI_REDRAW | TUI_RECOMPUTE | TUI_FULL_RUN)) {
+			screen_draw(t);
+			wnoutrefresh(stdscr);
+			doupdate();
+			if (t->lat_pending) {
+				t->lat_last = (tui_now() - t->t_key) * 1e3;
+				if (t->lat_last > t->lat_max)
+					t->lat_max = t->lat_last;
+				t->lat_count++;
+				t->lat_pending = 0;
+				/* Show the measurement in the title bar alone. */
+				screen_title(t);
+				wnoutrefresh(stdscr);
+			doupdate();
+			}
+		}
+		bits = 0;
+
+		n = poll(&pfd, 1, t->export_pid != 0 ? 100 : -1);
+		if (n < 0) {
+			if (errno == EINTR)
+				continue;
+			return end_on_signal(t, SIGHUP);
+		}
+		if (n == 0)
+			continue;
+		if (pfd.revents & (POLLHUP | POLLERR | POLLNVAL) && !(pfd.revents & POLLIN))
+			return end_on_signal(t, SIGHUP);
+		t->t_key = tui_now();
+		while ((key = getch()) != ERR) {
+			int got = tui_key_normal(t, key);
+
+			if (got & TUI_RECOMPUTE)
+				t->lat_pending = 1;
+			bits |= got;
+			if (bits & TUI_QUIT)
+				break;
+		}
+	}
+}

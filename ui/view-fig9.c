@@ -1,0 +1,109 @@
+/* view-fig9.c - Figure 9: the quasi-steady pressure-flow characteristics of
+ * the preliminary valve and of the case's valve at zero field and at the
+ * maximum yield stress, with the (Q_max, dP_max) target marked and the
+ * previous run's valve faintly behind. */
+#include <config.h>
+
+#include <math.h>
+#include <stdio.h>
+
+#include "geometry.h"
+#include "textplot.h"
+#include "valve.h"
+#include "views.h"
+
+#define NPTS 48
+
+/* The preliminary valve of steps A-E: one stage of mean diameter d and
+ * active fraction alpha over the whole length, at the first swept gap
+ * (the preliminary gap of §4.2). */
+static struct mrlg_valve
+preliminary(const struct mrlg_case *c)
+{
+	return (struct mrlg_valve){
+		.b = M_PI * c->d_pre, .h = c->gaps.v[0], .la = c->alpha_pre * c->l,
+		.li = (1 - c->alpha_pre) * c->l, .mu = c->mu,
+	};
+}
+
+static void
+curve(const struct mrlg_valve *v, double tau, double qmax, double *x, double *y)
+{
+	int i;
+
+	for (i = 0; i < NPTS; i++) {
+		x[i] = qmax * i / (NPTS - 1) * 1e3;
+		y[i] = mrlg_valve_dp(v, qmax * i / (NPTS - 1), tau) * 1e-6;
+	}
+}
+
+void
+view_fig9_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
+{
+	const struct workbench_run *cur = workbench_cur(&t->wb), *prev = workbench_prev(&t->wb);
+	const struct mrlg_case *c = &t->c;
+	static double x[6][NPTS], y[6][NPTS];
+	struct textplot_series s[6];
+	struct mrlg_valve pre, val, old;
+	struct textplot p = { 0 };
+	struct canvas_rect plot = *r;
+	char foot[160];
+	double qmax, tmax = c->tau_y_max;
+	size_t n = 0;
+
+	if (cur == NULL || !cur->have_valve || !cur->f.valve.feasible) {
+		views_text(cv, r, 0, "Figure 9: the valve has no geometry", CANVAS_STYLE_TITLE);
+		views_text(cv, r, 1, cur && cur->have_valve ? cur->f.valve.why :
+		    cur ? cur->cause : "", CANVAS_STYLE_LIMIT);
+		return;
+	}
+	qmax = 1.25 * cur->f.Q_max;
+	pre = preliminary(c);
+	val = mrlg_geometry_valve(&cur->f.valve.geo, c->mu);
+	if (prev != NULL && prev->have_valve && prev->f.valve.feasible) {
+		old = mrlg_geometry_valve(&prev->f.valve.geo, prev->f.c.mu);
+		curve(&old, prev->f.c.tau_y_max, qmax, x[n], y[n]);
+		s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS,
+		    .style = CANVAS_STYLE_FAINT, .glyph = '.' };
+		n++;
+		curve(&old, 0, qmax, x[n], y[n]);
+		s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS,
+		    .style = CANVAS_STYLE_FAINT, .glyph = '.', .name = "prev" };
+		n++;
+	}
+	curve(&pre, tmax, qmax, x[n], y[n]);
+	s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS, .name = "prelim",
+	    .style = CANVAS_STYLE_SERIES + 1, .glyph = 'p' };
+	n++;
+	curve(&pre, 0, qmax, x[n], y[n]);
+	s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS,
+	    .style = CANVAS_STYLE_SERIES + 1, .glyph = 'p' };
+	n++;
+	curve(&val, tmax, qmax, x[n], y[n]);
+	s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS, .name = "valve",
+	    .style = CANVAS_STYLE_SERIES, .glyph = 'v' };
+	n++;
+	curve(&val, 0, qmax, x[n], y[n]);
+	s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS,
+	    .style = CANVAS_STYLE_SERIES, .glyph = 'v' };
+	n++;
+
+	p.title = "Fig 9 P-Q";
+	p.xlabel = "Q L/s";
+	p.ylabel = "dP MPa";
+	p.series = s;
+	p.nseries = n;
+	p.xmin = 0;
+	p.xmax = qmax * 1e3;
+	p.yzero = 1;
+	p.has_mark = 1;
+	p.mark_x = cur->f.Q_max * 1e3;
+	p.mark_y = cur->f.dP_target * 1e-6;
+	p.mark_name = "target";
+	plot.h -= 1;
+	textplot_draw(cv, &plot, &p, NULL);
+	snprintf(foot, sizeof foot, "upper: tau_y %.3g kPa, lower: 0; valve n=%d w=%d h=%.3g mm; "
+	    "prelim d=%.3g mm alpha=%.2g h=%.3g mm", tmax * 1e-3, c->stages, c->wraps, c->h * 1e3,
+	    c->d_pre * 1e3, c->alpha_pre, pre.h * 1e3);
+	views_text(cv, r, r->h - 1, foot, CANVAS_STYLE_LABEL);
+}
