@@ -36,6 +36,7 @@ editor_init(struct tui_editor *ed)
 	}
 	ed->nrows = r;
 	ed->cur = 1;
+	ed->step_row = -1;
 	return 0;
 }
 
@@ -78,6 +79,7 @@ select_by(struct tui_editor *ed, int delta)
 		left--;
 	}
 	ed->cur = r;
+	ed->step_row = -1;
 }
 
 /* Apply text to the selected key; 0, or -1 with the reason on the status line. */
@@ -162,6 +164,7 @@ editor_key_edit(struct tui *t, int key)
 		}
 		if (apply(t, t->field.buf) != 0)
 			return TUI_REDRAW;	/* stays in the field, with the reason */
+		t->ed.step_row = -1;
 		t->mode = TUI_MODE_NORMAL;
 		return TUI_REDRAW | TUI_RECOMPUTE;
 	}
@@ -170,7 +173,8 @@ editor_key_edit(struct tui *t, int key)
 }
 
 /* One unit of the last digit that "%.6g" shows of v, at least 1e-3 of |v|
- * so that stepping 3120 N moves by 10 N, not 1 N. */
+ * so that stepping 3120 N moves by 10 N, not 1 N.  The step is kept while
+ * the same row is stepped, so 0.59 mm goes to 0.60 and 0.61 mm. */
 static double
 step_of(double v)
 {
@@ -208,7 +212,11 @@ editor_step(struct tui *t, int dir)
 		v = *(const double *)slot;
 		if (k->shown[0] != '\0' && mrlg_units_from_si(v, k->unit, k->shown, &v, NULL) != 0)
 			v = *(const double *)slot;
-		step = step_of(v);
+		if (t->ed.step_row != t->ed.cur) {
+			t->ed.step_row = t->ed.cur;
+			t->ed.step = step_of(v);
+		}
+		step = t->ed.step;
 		/* Round to the step so that repeated steps stay on the grid. */
 		v = (round(v / step) + dir) * step;
 		snprintf(text, sizeof text, "%.10g%s%s", v, k->shown[0] ? " " : "", k->shown);

@@ -153,22 +153,39 @@ draw_keys(int y)
 	}
 }
 
-void
-screen_title(struct tui *t)
+static void
+draw_title(const struct tui *t)
+{
+	char left[TUI_LINE_MAX];
+
+	snprintf(left, sizeof left, "mrlg-tui  %.200s%s  %.200s", t->path[0] ? t->path :
+	    "(built-in case)", t->gen != t->saved_gen ? " [modified]" : "", t->c.name);
+	bar(0, left, "");
+}
+
+/* The last edit-to-redraw time, at the right of the status line. */
+static void
+draw_latency(const struct tui *t, int y)
 {
 	const struct term_glyphs *g = term_glyphs();
-	char left[TUI_LINE_MAX], right[96];
+	char right[96];
+	int len;
 
-	if (COLS < MIN_COLS || LINES < MIN_LINES)
+	if (t->lat_count == 0 || t->mode == TUI_MODE_SAVE_AS || t->mode == TUI_MODE_QUIT ||
+	    t->mode == TUI_MODE_RECOVER)
 		return;
-	snprintf(left, sizeof left, "mrlg-tui  %.200s%s  %.200s", t->path[0] ? t->path : "(built-in case)",
-	    t->gen != t->saved_gen ? " [modified]" : "", t->c.name);
-	if (t->lat_count > 0)
-		snprintf(right, sizeof right, "edit%sredraw %.1f ms (max %.1f)", g->to, t->lat_last,
-		    t->lat_max);
-	else
-		right[0] = '\0';
-	bar(0, left, right);
+	len = snprintf(right, sizeof right, " edit%sredraw %.1f ms, max %.1f", g->to, t->lat_last,
+	    t->lat_max);
+	attrset(A_NORMAL);
+	mvaddstr(y, COLS - len - 1, right);
+}
+
+void
+screen_status(struct tui *t)
+{
+	if (COLS < MIN_COLS || LINES < MIN_LINES || t->mode == TUI_MODE_HELP)
+		return;
+	draw_latency(t, LINES - 2);
 	if (t->cursor_y >= 0)
 		move(t->cursor_y, t->cursor_x);
 }
@@ -185,7 +202,7 @@ screen_draw(struct tui *t)
 		draw_too_small();
 		return;
 	}
-	screen_title(t);
+	draw_title(t);
 
 	ew = COLS / 3;
 	if (ew < 34)
@@ -198,6 +215,7 @@ screen_draw(struct tui *t)
 	views_draw(t, 1, ew + 1, body, COLS - ew - 1);
 
 	cx = draw_status(t, LINES - 2);
+	draw_latency(t, LINES - 2);
 	draw_keys(LINES - 1);
 	if (t->mode == TUI_MODE_HELP)
 		draw_help();

@@ -96,8 +96,8 @@ tui_loop(struct tui *t)
 					t->lat_max = t->lat_last;
 				t->lat_count++;
 				t->lat_pending = 0;
-				/* Show the measurement in the title bar alone. */
-				screen_title(t);
+				/* Show the measurement alone, on the status line. */
+				screen_status(t);
 				wnoutrefresh(stdscr);
 			doupdate();
 			}

@@ -49,6 +49,8 @@ struct tui_editor {
 	int *rows;		/* schema index per row, -1 for a section heading */
 	int nrows;
 	int cur;		/* the selected row (always a key) */
+	int step_row;		/* the row +/- stepped last, or -1 */
+	double step;		/* its step, kept while the same row is stepped */
 	int top;		/* first row shown */
 	int height;		/* rows shown at the last draw */
 };
@@ -124,8 +126,8 @@ void editor_draw(struct tui *t, int y, int x, int h, int w);
 
 /* screen.c: draw the whole screen (not yet shown: the loop calls doupdate). */
 void screen_draw(struct tui *t);
-/* Draw the title bar alone (with the last edit-to-redraw time). */
-void screen_title(struct tui *t);
+/* Draw the last edit-to-redraw time alone, on the status line. */
+void screen_status(struct tui *t);
 
 /* field.c: edit a text field; returns 1 if the key was used. */
 void field_set(struct tui_field *f, const char *text);

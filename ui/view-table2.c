@@ -49,30 +49,30 @@ build(const struct tui *t, const struct workbench_run *run, struct table *tb)
 		add(tb, TERM_ERROR, "no geometry: %s", d->why);
 		return;
 	}
-	add(tb, TERM_NORMAL, "%-22s %9.4g mm", "Stage length, l/n", d->geo.stage_l * 1e3);
-	add(tb, TERM_NORMAL, "%-22s %9d", "Stage number, n", d->geo.stages);
-	add(tb, TERM_NORMAL, "%-22s %9d", "Wrap number", d->geo.wraps);
-	add(tb, TERM_NORMAL, "%-22s %9.4g mm", "Gap height, h", d->geo.h * 1e3);
-	add(tb, TERM_NORMAL, "%-22s %9.4g mm", "Bobbin core radius, ta", d->geo.ta * 1e3);
-	add(tb, TERM_NORMAL, "%-22s %9.4g mm", "Flange height, tb", d->geo.tb * 1e3);
-	add(tb, TERM_NORMAL, "%-22s %9.4g mm", "Mean diameter, d", d->geo.d * 1e3);
-	add(tb, TERM_NORMAL, "%-22s %9.4g mm", "Valve diameter, D", d->geo.D * 1e3);
-	add(tb, TERM_NORMAL, "%-22s %9d", "Turns per stage, N", d->geo.turns);
-	add(tb, TERM_NORMAL, "%-22s %9.3g", "Dimensionless l, alpha", d->geo.alpha);
-	add(tb, d->Bs_ok ? TERM_OK : TERM_ERROR, "%-22s %9.3g T   %s < %.3g", "Steel flux, Bs",
-	    d->mag.Bs, d->Bs_ok ? "met" : "NOT MET", c->Bs_max);
+	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Stage length, l/n", d->geo.stage_l * 1e3);
+	add(tb, TERM_NORMAL, "%-21s %7d", "Stage number, n", d->geo.stages);
+	add(tb, TERM_NORMAL, "%-21s %7d", "Wrap number", d->geo.wraps);
+	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Gap height, h", d->geo.h * 1e3);
+	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Bobbin core radius, ta", d->geo.ta * 1e3);
+	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Flange height, tb", d->geo.tb * 1e3);
+	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Mean diameter, d", d->geo.d * 1e3);
+	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Valve diameter, D", d->geo.D * 1e3);
+	add(tb, TERM_NORMAL, "%-21s %7d", "Turns per stage, N", d->geo.turns);
+	add(tb, TERM_NORMAL, "%-21s %7.3g", "Dimensionless l, alpha", d->geo.alpha);
+	add(tb, d->Bs_ok ? TERM_OK : TERM_ERROR, "%-21s %7.3g T   %s <%.3g", "Steel flux, Bs",
+	    d->mag.Bs, d->Bs_ok ? "ok" : "NOT MET", c->Bs_max);
 	add(tb, d->current == MRLG_CURRENT_RATED ? TERM_OK : d->current ==
-	    MRLG_CURRENT_SHORT_TIME ? TERM_WARN : TERM_ERROR, "%-22s %9.3g A   %s", "Current, I",
-	    d->mag.current, d->current == MRLG_CURRENT_RATED ? "met" :
-	    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time only" : "NOT MET");
-	add(tb, TERM_NORMAL, "%-22s %9.3g W", "Power, P", d->mag.power);
-	add(tb, TERM_NORMAL, "%-22s %9.3g V", "Voltage, in series", d->mag.v_series);
-	add(tb, TERM_NORMAL, "%-22s %9.3g V", "Voltage, in parallel", d->mag.v_parallel);
-	add(tb, TERM_NORMAL, "%-22s %9.3g MPa", "dPmax at tau_y,max", d->dp_max * 1e-6);
-	add(tb, TERM_NORMAL, "%-22s %9.3g", "Control ratio, lambda", d->control_ratio);
-	add(tb, d->Re_ok ? TERM_OK : TERM_ERROR, "%-22s %9.3g     %s < %.4g", "Reynolds, Re",
-	    d->reynolds, d->Re_ok ? "met" : "NOT MET", c->Re_max);
-	add(tb, TERM_NORMAL, "%-22s %9.3g ms", "Time constant, tau", d->mag.tau * 1e3);
+	    MRLG_CURRENT_SHORT_TIME ? TERM_WARN : TERM_ERROR, "%-21s %7.3g A   %s", "Current, I",
+	    d->mag.current, d->current == MRLG_CURRENT_RATED ? "ok" :
+	    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time" : "NOT MET");
+	add(tb, TERM_NORMAL, "%-21s %7.3g W", "Power, P", d->mag.power);
+	add(tb, TERM_NORMAL, "%-21s %7.3g V", "Voltage, in series", d->mag.v_series);
+	add(tb, TERM_NORMAL, "%-21s %7.3g V", "Voltage, in parallel", d->mag.v_parallel);
+	add(tb, TERM_NORMAL, "%-21s %7.3g MPa", "dPmax at tau_y,max", d->dp_max * 1e-6);
+	add(tb, TERM_NORMAL, "%-21s %7.3g", "Control ratio, lambda", d->control_ratio);
+	add(tb, d->Re_ok ? TERM_OK : TERM_ERROR, "%-21s %7.3g     %s <%.4g", "Reynolds, Re",
+	    d->reynolds, d->Re_ok ? "ok" : "NOT MET", c->Re_max);
+	add(tb, TERM_NORMAL, "%-21s %7.3g ms", "Time constant, tau", d->mag.tau * 1e3);
 	add(tb, TERM_NORMAL, "%s", "");
 	if (run->have_sel) {
 		add(tb, TERM_HEADING, "Sweep's choice: n=%d, %d wraps, h %.4g mm", run->f.sel_stages,
