@@ -4,6 +4,8 @@ src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAG
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
 	src/valve.c src/valve.h \
+	src/strut.c src/strut.h \
+	src/impact.c src/impact.h \
 	src/units.c src/units.h \
 	src/case.c src/case-schema.c src/case.h \
 	src/material.c src/material.h \
@@ -13,7 +15,8 @@ src_libmrlg_a_SOURCES = \
 	src/design.c src/design.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/valve.h src/units.h src/case.h src/material.h \
-	src/geometry.h src/magnet.h src/sizing.h src/design.h
+	src/geometry.h src/magnet.h src/sizing.h src/design.h \
+	src/strut.h src/impact.h
 
 # The default case and its data, built into the library.
 MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht
