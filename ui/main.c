@@ -126,7 +126,10 @@ main(int argc, char **argv)
 		return 1;
 	}
 	t.report_prog = find_report();
-	workbench_init(&t.wb);
+	if (workbench_init(&t.wb) != 0) {
+		fprintf(stderr, "mrlg-tui: out of memory\n");
+		return 1;
+	}
 	tui_message(&t, 0, "? shows the keys");
 	offer_recovery(&t);
 

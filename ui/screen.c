@@ -176,6 +176,8 @@ draw_latency(const struct tui *t, int y)
 		return;
 	len = snprintf(right, sizeof right, " edit%sredraw %.1f ms, max %.1f", g->to, t->lat_last,
 	    t->lat_max);
+	if ((int)strlen(t->msg) + len + 1 > COLS)
+		return;	/* the message comes first */
 	attrset(A_NORMAL);
 	mvaddstr(y, COLS - len - 1, right);
 }

@@ -42,21 +42,51 @@ end_on_signal(struct tui *t, int sig)
 	return 128 + sig;
 }
 
-/* The full design flow, with its progress on the status line. */
+/* Progress of the full run on the status line; like ncdu, the long
+ * computation calls back into the loop, so Esc stops it and a resize or a
+ * signal is noticed while it runs. */
+static int
+full_progress(void *arg, double done, const char *what)
+{
+	struct tui *t = arg;
+	const struct term_glyphs *g = term_glyphs();
+	char bar[41];
+	int i, n = (int)(done * 40 + 0.5), key, stop = 0;
+
+	for (i = 0; i < 40; i++)
+		bar[i] = i < n ? '#' : '.';
+	bar[40] = '\0';
+	tui_message(t, 0, "full run [%s] %3.0f%% %s %s (Esc stops)", bar, done * 100, g->to,
+	    what);
+	if (term_sig_winch) {
+		term_sig_winch = 0;
+		term_resize();
+	}
+	screen_draw(t);
+	wnoutrefresh(stdscr);
+	doupdate();
+	while ((key = getch()) != ERR)
+		if (key == 27)
+			stop = 1;
+	return stop || term_sig_end != 0;
+}
+
+/* The full design flow and every impact, with progress. */
 static void
 full_run(struct tui *t)
 {
 	const struct workbench_run *r;
+	double t0 = tui_now();
 
-	tui_message(t, 0, "running the design flow...");
-	screen_draw(t);
-	wnoutrefresh(stdscr);
-			doupdate();
-	workbench_update(&t->wb, &t->c);
+	if (workbench_update(&t->wb, &t->c, full_progress, t) != 0) {
+		tui_message(t, 1, "full run stopped; the views show what was done");
+		return;
+	}
 	r = workbench_cur(&t->wb);
 	if (r->rc == 0)
-		tui_message(t, 0, "design flow done in %.1f ms: n=%d, %d wraps, gap %.4g mm",
-		    r->ms, r->f.sel_stages, r->f.sel_wraps, r->f.sel_h * 1e3);
+		tui_message(t, 0, "full run done in %.1f ms: n=%d, %d wraps, gap %.4g mm, "
+		    "%d impacts", (tui_now() - t0) * 1e3, r->f.sel_stages, r->f.sel_wraps,
+		    r->f.sel_h * 1e3, r->nimp);
 	else
 		tui_message(t, 1, "design flow: %s", r->cause);
 }
@@ -83,7 +113,7 @@ tui_loop(struct tui *t)
 		if (bits & TUI_FULL_RUN)
 			full_run(t);
 		else if (bits & TUI_RECOMPUTE)
-			workbench_update(&t->wb, &t->c);
+			workbench_update(&t->wb, &t->c, NULL, NULL);
 		if (bits & TUI_EXPORT)
 			bits |= export_start(t);
 		if (bits & (TUI_REDRAW | TUI_RECOMPUTE | TUI_FULL_RUN)) {
@@ -99,7 +129,7 @@ tui_loop(struct tui *t)
 				/* Show the measurement alone, on the status line. */
 				screen_status(t);
 				wnoutrefresh(stdscr);
-			doupdate();
+				doupdate();
 			}
 		}
 		bits = 0;

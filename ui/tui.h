@@ -71,6 +71,7 @@ struct tui {
 	enum tui_pane focus;
 	enum tui_view view;
 	int fig8_ind;			/* indicator (a)-(f) of Figure 8 shown */
+	int impact_group;		/* worst, soft or very soft impacts shown */
 	int table_top;			/* first line of Table 2 shown */
 
 	int ascii;			/* no characters beyond 7 bits */

@@ -1,16 +1,176 @@
 /* view-impact.c - the landing impact: strut force against time and against
- * stroke, with the previous run faintly behind, and its metrics.  The
- * impact engine (src/impact.h) is not part of this build yet, so the view
- * says so instead of drawing anything. */
+ * stroke, the previous run faintly behind, and the key metrics (peak force,
+ * stroke, efficiency, Qmax, dP at Qmax).  Up and Down choose the worst case
+ * (at tau_y,max) or the soft or very soft impacts (at each tau level). */
 #include <config.h>
 
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "textplot.h"
 #include "views.h"
+
+#define SERIES_MAX (2 * WORKBENCH_IMPACTS)
+
+static const char *const group_name[VIEWS_IMPACT_GROUPS] = {
+	"worst case", "soft", "very soft",
+};
+
+/* The time series of one impact as plot arrays: t ms, Fs kN, stroke mm. */
+struct arrays {
+	double *t, *f, *s;
+	size_t n;
+};
+
+static int
+fill(struct arrays *a, const struct mrlg_impact_result *res)
+{
+	size_t i;
+
+	a->n = res->n;
+	a->t = malloc((res->n + 1) * sizeof *a->t);
+	a->f = malloc((res->n + 1) * sizeof *a->f);
+	a->s = malloc((res->n + 1) * sizeof *a->s);
+	if (a->t == NULL || a->f == NULL || a->s == NULL)
+		return -1;
+	for (i = 0; i < res->n; i++) {
+		a->t[i] = res->series[i].t * 1e3;
+		a->f[i] = res->series[i].Fs * 1e-3;
+		a->s[i] = res->series[i].s * 1e3;
+	}
+	return 0;
+}
+
+static int
+in_group(const struct workbench_impact *im, int group)
+{
+	return (int)im->kind == group;
+}
+
+/* The metrics of one impact on one line. */
+static void
+metrics(char *buf, size_t size, const struct workbench_impact *im)
+{
+	const struct mrlg_impact_result *r = &im->res;
+
+	snprintf(buf, size, "tau %-4.3g Fs %.4g kN s %.4g mm eta %.0f%% Q %.3g L/s",
+	    im->tau_y * 1e-3, r->Fs_max * 1e-3, r->s_max * 1e3, r->eta * 100, r->Q_max * 1e3);
+}
 
 void
 view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 {
-	(void)t;
-	views_text(cv, r, 0, "Impact", CANVAS_STYLE_TITLE);
-	views_text(cv, r, 2, "The impact simulation is not in this build yet:", CANVAS_STYLE_LABEL);
-	views_text(cv, r, 3, "see Fig 8, Fig 9 and Table 2 (keys 2-4).", CANVAS_STYLE_LABEL);
+	const struct workbench_run *cur = workbench_cur(&t->wb), *prev = workbench_prev(&t->wb);
+	const struct workbench_run *runs[2] = { prev, cur };
+	struct textplot_series ft[SERIES_MAX], fs[SERIES_MAX];
+	struct arrays arr[SERIES_MAX] = { { 0 } };
+	char names[SERIES_MAX][24], line[192], title[64];
+	struct textplot p = { 0 };
+	struct canvas_rect top, bottom;
+	int group = t->impact_group, n = 0, i, k, nlines, row, failed = 0;
+	int nm = 0, wide = group == WORKBENCH_WORST;
+
+	if (cur == NULL || cur->nimp == 0 || cur->imp[0].rc == -2) {
+		views_text(cv, r, 0, "Impact: not computed", CANVAS_STYLE_TITLE);
+		views_text(cv, r, 1, cur ? cur->imp[0].cause : "", CANVAS_STYLE_LIMIT);
+		return;
+	}
+	/* The previous run first, so that the current one draws over it. */
+	for (i = 0; i < 2; i++) {
+		if (runs[i] == NULL)
+			continue;
+		for (k = 0; k < runs[i]->nimp && n < SERIES_MAX; k++) {
+			const struct workbench_impact *im = &runs[i]->imp[k];
+
+			if (!in_group(im, group) || im->rc == -2 || im->res.n == 0)
+				continue;
+			if (fill(&arr[n], &im->res) != 0)
+				goto done;
+			ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n };
+			if (i == 0) {
+				ft[n].style = CANVAS_STYLE_FAINT;
+				ft[n].glyph = '.';
+			} else {
+				ft[n].style = CANVAS_STYLE_SERIES + (wide ? 0 : nm);
+				ft[n].glyph = wide ? '*' : (char)('a' + nm);
+				if (!wide) {
+					snprintf(names[n], sizeof names[n], "%.3g kPa", im->tau_y * 1e-3);
+					ft[n].name = names[n];
+				}
+				nm++;
+			}
+			fs[n] = ft[n];
+			fs[n].x = arr[n].s;
+			n++;
+		}
+	}
+	nlines = wide ? 3 : nm;
+	if (nlines > 3)
+		nlines = 3;
+	top = bottom = *r;
+	top.h = (r->h - nlines) / 2;
+	bottom.y = r->y + top.h;
+	bottom.h = r->h - nlines - top.h;
+
+	snprintf(title, sizeof title, "Impact, %s: Fs(t)", group_name[group]);
+	p.title = title;
+	p.xlabel = "t ms";
+	p.ylabel = "Fs kN";
+	p.series = ft;
+	p.nseries = (size_t)n;
+	p.yzero = 1;
+	p.no_legend = wide;
+	textplot_draw(cv, &top, &p, NULL);
+	p.title = "Fs(stroke)";
+	p.xlabel = "s mm";
+	p.series = fs;
+	p.no_legend = 1;
+	textplot_draw(cv, &bottom, &p, NULL);
+
+	row = r->h - nlines;
+	if (wide) {
+		const struct workbench_impact *im = &cur->imp[0];
+		const struct mrlg_impact_result *m = &im->res;
+
+		snprintf(line, sizeof line, "Fs,max %.4g kN  stroke %.4g mm  eta %.1f%%",
+		    m->Fs_max * 1e-3, m->s_max * 1e3, m->eta * 100);
+		views_text(cv, r, row, line, im->rc == 0 ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
+		snprintf(line, sizeof line, "Qmax %.3g L/s  dP@Qmax %.3g MPa  tau_y %.3g kPa",
+		    m->Q_max * 1e3, m->dP_Qmax * 1e-6, im->tau_y * 1e-3);
+		views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
+		if (im->rc != 0)
+			snprintf(line, sizeof line, "%s", im->cause);
+		else if (prev != NULL && prev->nimp > 0 && prev->imp[0].rc == 0)
+			snprintf(line, sizeof line, "before: Fs,max %.4g kN, stroke %.4g mm, eta %.1f%%",
+			    prev->imp[0].res.Fs_max * 1e-3, prev->imp[0].res.s_max * 1e3,
+			    prev->imp[0].res.eta * 100);
+		else
+			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts");
+		views_text(cv, r, row + 2, line, im->rc != 0 ? CANVAS_STYLE_LIMIT :
+		    CANVAS_STYLE_FAINT);
+	} else {
+		for (k = 0, i = 0; k < cur->nimp && i < nlines; k++) {
+			const struct workbench_impact *im = &cur->imp[k];
+
+			if (!in_group(im, group))
+				continue;
+			if (im->rc != 0) {
+				failed = 1;
+				snprintf(line, sizeof line, "tau %.3g: %s", im->tau_y * 1e-3, im->cause);
+			} else {
+				metrics(line, sizeof line, im);
+			}
+			views_text(cv, r, row + i, line, failed ? CANVAS_STYLE_LIMIT :
+			    CANVAS_STYLE_SERIES + i);
+			failed = 0;
+			i++;
+		}
+	}
+done:
+	for (i = 0; i < SERIES_MAX; i++) {
+		free(arr[i].t);
+		free(arr[i].f);
+		free(arr[i].s);
+	}
 }

@@ -167,6 +167,9 @@ views_key(struct tui *t, int key)
 	case 'k':
 		if (t->view == TUI_VIEW_FIG8)
 			t->fig8_ind = (t->fig8_ind + VIEWS_FIG8_COUNT - 1) % VIEWS_FIG8_COUNT;
+		else if (t->view == TUI_VIEW_IMPACT)
+			t->impact_group = (t->impact_group + VIEWS_IMPACT_GROUPS - 1) %
+			    VIEWS_IMPACT_GROUPS;
 		else if (t->view == TUI_VIEW_TABLE2 && t->table_top > 0)
 			t->table_top--;
 		return TUI_REDRAW;
@@ -174,6 +177,8 @@ views_key(struct tui *t, int key)
 	case 'j':
 		if (t->view == TUI_VIEW_FIG8)
 			t->fig8_ind = (t->fig8_ind + 1) % VIEWS_FIG8_COUNT;
+		else if (t->view == TUI_VIEW_IMPACT)
+			t->impact_group = (t->impact_group + 1) % VIEWS_IMPACT_GROUPS;
 		else if (t->view == TUI_VIEW_TABLE2)
 			t->table_top++;
 		return TUI_REDRAW;

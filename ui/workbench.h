@@ -1,5 +1,8 @@
 /* workbench.h - what mrlg-tui computes from a case, kept for the current and
- * the previous run so that the views can show the last change faintly.
+ * the previous run so that the views can show the last change faintly:
+ * the design flow (the case's valve, the Figure 8 sweep, the chosen design
+ * and its tuned gap) and the landing impacts of the case's valve (the worst
+ * case at tau_y,max, the soft and very soft cases at each tau level).
  *
  * No curses here: a test or another front end can drive it. */
 #ifndef MRLG_WORKBENCH_H
@@ -7,8 +10,23 @@
 
 #include "case.h"
 #include "design.h"
+#include "impact.h"
 
-/* One run of the design flow on one state of the case. */
+/* The impacts of one run: the worst case, then soft and very soft at each
+ * of the case's tau levels. */
+#define WORKBENCH_IMPACTS (1 + 2 * MRLG_LIST_MAX)
+
+enum workbench_impact_kind { WORKBENCH_WORST, WORKBENCH_SOFT, WORKBENCH_VSOFT };
+
+struct workbench_impact {
+	enum workbench_impact_kind kind;
+	double tau_y;			/* yield stress held through the run, Pa */
+	int rc;				/* mrlg_impact_run's status; -2: not run */
+	char cause[192];
+	struct mrlg_impact_result res;	/* metrics and time series, owned */
+};
+
+/* One run of everything on one state of the case. */
 struct workbench_run {
 	struct mrlg_flow f;
 	int rc;			/* mrlg_flow_run's status */
@@ -16,24 +34,41 @@ struct workbench_run {
 	int have_valve;		/* f.valve is evaluated */
 	int have_sweep;		/* f.sweep holds the Figure 8 grid */
 	int have_sel;		/* f.selected is the chosen, tuned design */
-	double ms;		/* how long it took */
+	struct workbench_impact imp[WORKBENCH_IMPACTS];
+	int nimp;		/* impacts run: 1 + 2 x tau levels */
+	double ms_flow, ms_impact;	/* how long each part took */
 };
 
 struct workbench {
 	struct workbench_run run[2];
 	int cur;		/* run[cur] is current, the other the previous */
 	int nruns;		/* runs done, so 1 has no previous */
+	struct mrlg_impact_ws *ws;
 };
 
-void workbench_init(struct workbench *wb);
+/* Called between the steps of a run with the fraction done and what runs
+ * next; a non-zero return stops the run there (the rest is marked not run). */
+typedef int (*workbench_progress_fn)(void *arg, double done, const char *what);
+
+/* 0, or -1 when out of memory. */
+int workbench_init(struct workbench *wb);
 
 void workbench_free(struct workbench *wb);
 
-/* Run the flow on c; the current run becomes the previous one. */
-void workbench_update(struct workbench *wb, const struct mrlg_case *c);
+/* Run everything on c (progress may be NULL); the current run becomes the
+ * previous one.  Returns 0, or 1 if progress stopped it. */
+int workbench_update(struct workbench *wb, const struct mrlg_case *c,
+    workbench_progress_fn progress, void *arg);
 
 /* The current run, and the previous one (NULL before the second run). */
 const struct workbench_run *workbench_cur(const struct workbench *wb);
 const struct workbench_run *workbench_prev(const struct workbench *wb);
+
+/* The strut and the impact parameters of case c with valve v, for impact
+ * kind k at yield stress tau_y. */
+void workbench_strut(const struct mrlg_case *c, const struct mrlg_valve *v,
+    struct mrlg_strut *st);
+void workbench_impact_params(const struct mrlg_case *c, enum workbench_impact_kind k,
+    double tau_y, struct mrlg_impact_params *ip);
 
 #endif
