@@ -17,3 +17,7 @@ tests_test_canvas_SOURCES = tests/test-canvas.c tests/check.h
 tests_test_canvas_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui
 tests_test_canvas_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS)
 TESTS += tests/test-canvas
+
+# mrlg-tui driven in a private tmux server.
+TESTS += tests/test-tui.sh
+EXTRA_DIST += tests/test-tui.sh

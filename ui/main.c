@@ -67,8 +67,8 @@ offer_recovery(struct tui *t)
 		snprintf(t->recovery, sizeof t->recovery, "%s", path);
 		strftime(when, sizeof when, "%Y-%m-%d %H:%M", localtime(&st.st_mtime));
 		t->mode = TUI_MODE_RECOVER;
-		tui_message(t, 0, "Unsaved case of %s in %s: l load it, d discard it, "
-		    "other keys keep it", when, path);
+		tui_message(t, 0, "Unsaved case found: l load it, d discard it, other keys "
+		    "keep it (%s, %s)", when, path);
 	}
 	free(path);
 }

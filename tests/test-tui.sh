@@ -1,0 +1,234 @@
+#!/bin/sh
+# test-tui.sh - drive the real mrlg-tui in a private tmux server: the
+# built-in case's Table 2, an edit of the gap against mrlg-report --set, the
+# edit-to-redraw time, a refused value, resizes and the "too small" screen,
+# ASCII mode, save and reload, quit restoring the terminal, and SIGHUP
+# leaving a recovery file that the next start offers.
+#
+# Every wait polls capture-pane for the text expected, up to a bound; no
+# fixed sleeps.  Runs without a terminal (setsid env -i), as in CI.
+. "${top_srcdir:-$(cd "$(dirname "$0")/.." && pwd)}/tests/tap.sh"
+
+tui="$top_builddir/ui/mrlg-tui"
+sock="mrlg-test-$$"
+T() { tmux -L "$sock" -f /dev/null "$@"; }
+trap 'T kill-server 2>/dev/null; rm -rf "$work"' EXIT
+
+if ! command -v tmux >/dev/null 2>&1; then
+	echo "1..0 # SKIP tmux is not installed"
+	exit 0
+fi
+
+state="$work/state"
+# The pane's environment: nothing from the caller's but what is named here.
+penv="env -i PATH=/usr/bin:/bin HOME=$work XDG_STATE_HOME=$state TERM=screen TMPDIR=$work"
+
+# The program runs under a shell that notes the terminal's modes before and
+# after, and how it ended; the pane stays for capture after it exits.
+cat > "$work/run.sh" <<'EOF'
+out=$1
+shift
+trap '' INT	# ^C is for mrlg-tui; this shell goes on to note how it ended
+stty -g > "$out.before"
+echo $$ > "$out.shpid"
+"$@"
+echo "EXIT $?" > "$out.exit"
+stty -g > "$out.after"
+echo "SHELL-AGAIN"
+sleep 60
+EOF
+
+# start NAME COLSxLINES LANG ARGS...: a session running mrlg-tui.
+start() {
+	local name=$1 size=$2 lang=$3 cols lines
+	shift 3
+	cols=${size%x*} lines=${size#*x}
+	T start-server \; set -g remain-on-exit on \; set -g default-terminal screen \; \
+	    new-session -d -s "$name" -x "$cols" -y "$lines" \
+	    "$penv LANG=$lang sh $work/run.sh $work/$name $tui $*"
+}
+
+screen() { T capture-pane -p -t "$1"; }
+
+# wait_for NAME TEXT [SECONDS]: poll the pane until it shows TEXT (grep -E).
+wait_for() {
+	local i=0 n=$(( ${3:-10} * 20 ))
+	while [ $i -lt $n ]; do
+		if screen "$1" | grep -Eq -- "$2"; then
+			return 0
+		fi
+		sleep 0.05
+		i=$((i + 1))
+	done
+	echo "# timed out waiting for '$2'; the screen was:"
+	screen "$1" | sed 's/^/#   /'
+	return 1
+}
+
+# wait_file PATH [SECONDS]
+wait_file() {
+	local i=0 n=$(( ${2:-10} * 20 ))
+	while [ $i -lt $n ]; do
+		[ -s "$1" ] && return 0
+		sleep 0.05
+		i=$((i + 1))
+	done
+	return 1
+}
+
+keys() { local name=$1; shift; T send-keys -t "$name" "$@"; }
+
+# The pid of the mrlg-tui that the run.sh of session NAME started.
+tui_pid() {
+	local sh p
+	sh=$(cat "$work/$1.shpid")
+	for p in /proc/[0-9]*; do
+		if [ "$(awk '{ print $4 }' "$p/stat" 2>/dev/null)" = "$sh" ]; then
+			echo "${p#/proc/}"
+			return 0
+		fi
+	done
+	return 1
+}
+
+# The valve.h row is the 28th key of the schema: 27 rows below case.name.
+to_gap() { keys "$1" j j j j j j j j j j j j j j j j j j j j j j j j j j j; }
+
+summary() { "$report" "$@" --summary; }
+value_of() { awk -F'\t' -v k="$1" '$1 == k { print $2 }'; }
+fmt3() { printf '%.3g' "$1"; }
+
+# 1. The built-in case, in UTF-8: Table 2's numbers as mrlg-report prints them.
+start a 80x24 C.UTF-8
+check "starts on the built-in case" wait_for a "built-in case"
+keys a 4
+check "Table 2 is shown" wait_for a "Table 2: the valve"
+s=$(summary)
+cur=$(fmt3 "$(echo "$s" | value_of valve.current)")
+dpm=$(fmt3 "$(echo "$s" | value_of valve.dp_max | awk '{ print $1 * 1e-6 }')")
+re=$(fmt3 "$(echo "$s" | value_of valve.reynolds)")
+check "Table 2: current $cur A as mrlg-report" wait_for a "Current, I +$cur A"
+check "Table 2: dPmax $dpm MPa as mrlg-report" wait_for a "dPmax at tau_y,max +$dpm MPa"
+check "Table 2: Re $re as mrlg-report" wait_for a "Reynolds, Re +$re "
+check "Table 2: 3 stages, 12 wraps, 0.59 mm" sh -c "screen() { tmux -L $sock -f /dev/null capture-pane -p -t a; }; \
+    screen | grep -Eq 'Stage number, n +3\$' && screen | grep -Eq 'Wrap number +12\$' && \
+    screen | grep -Eq 'Gap height, h +0.59 mm'"
+check "UTF-8 locale: box drawing used" wait_for a "│"
+
+# 2. Change the gap and see the valve and the impact follow.
+to_gap a
+check "valve.h selected, with its help" wait_for a "valve.h: valve gap"
+keys a Enter C-u "0.62 mm" Enter
+s=$(summary --set valve.h=0.62mm)
+cur=$(fmt3 "$(echo "$s" | value_of valve.current)")
+dpm=$(fmt3 "$(echo "$s" | value_of valve.dp_max | awk '{ print $1 * 1e-6 }')")
+check "valve.h = 0.62 mm accepted" wait_for a "valve.h = 0.62 mm"
+check "current $cur A as mrlg-report --set valve.h=0.62mm" wait_for a "Current, I +$cur A"
+check "dPmax $dpm MPa as mrlg-report --set valve.h=0.62mm" wait_for a "dPmax at tau_y,max +$dpm MPa"
+lat=$(screen a | sed -n 's/.*edit.*redraw \([0-9.]*\) ms, max \([0-9.]*\).*/\1 \2/p')
+echo "# edit to redraw: ${lat:-not shown} ms (last, max)"
+check "edit to redraw under 50 ms (${lat:-?})" sh -c "[ -n '$lat' ] && echo '$lat' | awk '{ exit !(\$2 < 50) }'"
+
+keys a 1
+check "impact view: peak force shown" wait_for a "Fs,max [0-9.]+ kN"
+check "impact view: the previous run kept (before: ...)" wait_for a "before: Fs,max [0-9.]+ kN"
+fs_now=$(screen a | sed -n 's/^.*│Fs,max \([0-9.]*\) kN.*/\1/p' | head -1)
+fs_before=$(screen a | sed -n 's/.*before: Fs,max \([0-9.]*\) kN.*/\1/p' | head -1)
+check "peak force changed with the gap ($fs_before -> $fs_now kN)" \
+    sh -c "[ -n '$fs_now' ] && [ -n '$fs_before' ] && [ '$fs_now' != '$fs_before' ]"
+# mrlg-report gains the impact metrics with the impact engine; compare when it has them.
+key=$(summary | awk -F'\t' '$1 ~ /(Fs_max|peak_force)/ { print $1; exit }')
+if [ -n "$key" ]; then
+	want=$(summary --set valve.h=0.62mm | value_of "$key" | awk '{ printf "%.4g", $1 * 1e-3 }')
+	check "peak force $want kN as mrlg-report --set valve.h=0.62mm ($key)" \
+	    [ "$fs_now" = "$want" ]
+else
+	ok "# SKIP mrlg-report --summary prints no impact peak force yet"
+fi
+
+# A value that is not a length is refused in place, with the reason.
+keys a Enter C-u "12 kg" Enter
+check "a wrong unit is refused with the reason" wait_for a "refused: valve.h"
+keys a Escape
+check "Esc leaves the field; the value stays 0.62 mm" wait_for a "h +0.62 mm"
+
+# 3. Resize: larger, too small, and back.
+T resize-window -t a -x 120 -y 40
+check "resized to 120x40: the views follow" wait_for a "Fs,max"
+check "resized to 120x40: drawn to the new width" sh -c \
+    "tmux -L $sock -f /dev/null capture-pane -p -t a | awk 'length > 100 { f = 1 } END { exit !f }'"
+T resize-window -t a -x 60 -y 20
+check "60x20: terminal too small" wait_for a "terminal too small: 60x20"
+T resize-window -t a -x 80 -y 24
+check "back at 80x24: the workbench again" wait_for a "Fs,max [0-9.]+ kN"
+
+# 4. Save as, then quit: nothing unsaved, so no question; the terminal is restored.
+keys a S C-u "$work/saved.ini" Enter
+check "saved" wait_for a "saved $work/saved.ini"
+check "the saved case reads back with the edited gap" sh -c \
+    "'$report' --table 1 '$work/saved.ini' | grep -Eq '^valve.h +h +0.62 mm'"
+check "the saved case gives mrlg-report's results for the same edit" sh -c \
+    "[ \"\$('$report' --summary '$work/saved.ini')\" = \"\$('$report' --summary --set valve.h=0.62mm)\" ]"
+keys a q
+check "q quits when everything is saved" wait_file "$work/a.exit"
+check "exit status 0" grep -qx "EXIT 0" "$work/a.exit"
+check "q: terminal modes restored" cmp -s "$work/a.before" "$work/a.after"
+check "q: the shell's screen is back" wait_for a "SHELL-AGAIN"
+
+# 5. Reload the saved case; an edit makes q ask.
+start b 80x24 C.UTF-8 "$work/saved.ini"
+check "the saved case loads" wait_for b "saved.ini"
+keys b 4
+check "reloaded: gap 0.62 mm" wait_for b "Gap height, h +0.62 mm"
+keys b +
+check "+ steps the first key's value? no: case.name is text" wait_for b "step numbers"
+keys b j j +
+check "+ steps strut.va0 (170 -> 171 cm3)" wait_for b "strut.va0 = 171 cm3"
+keys b q
+check "q with unsaved changes asks" wait_for b "Unsaved changes"
+keys b Escape
+check "Esc keeps working" wait_for b "not quitting"
+
+# 6. SIGHUP, as when an SSH connection drops: the unsaved case goes to the
+# recovery file and the terminal is restored.
+pid=$(tui_pid b)
+check "found mrlg-tui's pid ($pid)" [ -n "$pid" ]
+[ -n "$pid" ] && kill -HUP "$pid"
+check "SIGHUP ends the program" wait_file "$work/b.exit"
+check "SIGHUP: terminal modes restored" cmp -s "$work/b.before" "$work/b.after"
+rec="$state/mrlg/recovery.ini"
+check "SIGHUP: recovery file written in \$XDG_STATE_HOME/mrlg" [ -s "$rec" ]
+check "the recovery file holds the unsaved value" grep -Eq '^va0 = 171 cm3' "$rec"
+check "the recovery file names the case it came from" grep -q "saved.ini" "$rec"
+
+# 7. The next start offers it; l loads it.
+start c 80x24 C.UTF-8
+check "next start offers the recovery file" wait_for c "l load it"
+keys c l
+check "l loads it" wait_for c "recovered the unsaved case"
+check "the recovered value is back" wait_for c "va0 +171 cm3"
+check "the recovery file is gone once loaded" [ ! -e "$rec" ]
+keys c C-c
+check "^C ends the program" wait_file "$work/c.exit"
+check "^C: terminal modes restored" cmp -s "$work/c.before" "$work/c.after"
+
+# 8. ASCII: with --ascii, and by itself outside a UTF-8 locale.
+rm -f "$rec"
+start d 80x24 C.UTF-8 --ascii
+check "--ascii starts" wait_for d "built-in case"
+keys d 2
+check "--ascii: Figure 8 drawn" wait_for d "Fig 8"
+check "--ascii: nothing beyond 7 bits on the screen" sh -c \
+    "! tmux -L $sock -f /dev/null capture-pane -p -t d | LC_ALL=C grep -q '[^ -~]'"
+start e 80x24 C
+check "C locale starts" wait_for e "built-in case"
+keys e 3
+check "C locale: Figure 9 drawn" wait_for e "Fig 9"
+check "C locale: ASCII by itself" sh -c \
+    "! tmux -L $sock -f /dev/null capture-pane -p -t e | LC_ALL=C grep -q '[^ -~]'"
+keys e ?
+check "? shows the keys" wait_for e "mrlg-tui keys"
+keys e x q
+check "q after the help quits" wait_file "$work/e.exit"
+
+done_testing
