@@ -21,7 +21,8 @@ fi
 
 state="$work/state"
 # The pane's environment: nothing from the caller's but what is named here.
-penv="env -i PATH=/usr/bin:/bin HOME=$work XDG_STATE_HOME=$state TERM=screen TMPDIR=$work"
+pterm=screen
+penv="env -i PATH=/usr/bin:/bin HOME=$work XDG_STATE_HOME=$state TMPDIR=$work"
 
 # The program runs under a shell that notes the terminal's modes before and
 # after, and how it ended; the pane stays for capture after it exits.
@@ -45,7 +46,7 @@ start() {
 	cols=${size%x*} lines=${size#*x}
 	T start-server \; set -g remain-on-exit on \; set -g default-terminal screen \; \
 	    new-session -d -s "$name" -x "$cols" -y "$lines" \
-	    "$penv LANG=$lang sh $work/run.sh $work/$name $tui $*"
+	    "$penv TERM=$pterm LANG=$lang sh $work/run.sh $work/$name $tui $*"
 }
 
 screen() { T capture-pane -p -t "$1"; }
@@ -230,5 +231,30 @@ keys e ?
 check "? shows the keys" wait_for e "mrlg-tui keys"
 keys e x q
 check "q after the help quits" wait_file "$work/e.exit"
+
+# 9. e: the review PDF through mrlg-report, when it writes PDFs (-o).
+if "$report" --help 2>/dev/null | grep -q -- '--output'; then
+	cp "$template" "$work/gear.ini"
+	start f 80x24 C.UTF-8 "$work/gear.ini"
+	check "gear.ini loads" wait_for f "gear.ini"
+	keys f e
+	check "e exports the review" wait_for f "exported $work/gear.pdf" 60
+	check "the review is a PDF" sh -c "head -c 5 '$work/gear.pdf' | grep -q '%PDF-'"
+	keys f q
+else
+	ok "# SKIP this mrlg-report writes no PDF yet (no --output)"
+fi
+
+# 10. Monochrome: a terminal without colours (vt100) still shows the views.
+pterm=vt100
+start g 80x24 C
+pterm=screen
+check "vt100 (no colour): starts" wait_for g "built-in case"
+keys g 4
+check "vt100: Table 2 with its limits in words" wait_for g "Reynolds, Re +[0-9.]+ +ok <1000"
+keys g 2
+check "vt100: Figure 8 drawn" wait_for g "Fig 8"
+keys g q
+check "vt100: q quits" wait_file "$work/g.exit"
 
 done_testing
