@@ -17,3 +17,9 @@ EXTRA_DIST += man/mrlg-model.7.in
 CLEANFILES += man/mrlg-model.7
 man/mrlg-model.7: $(srcdir)/man/mrlg-model.7.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-model.7.in > $@-t && mv $@-t $@
+
+man_MANS += man/mrlg-tui.1
+EXTRA_DIST += man/mrlg-tui.1.in
+CLEANFILES += man/mrlg-tui.1
+man/mrlg-tui.1: $(srcdir)/man/mrlg-tui.1.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-tui.1.in > $@-t && mv $@-t $@

@@ -49,7 +49,7 @@ flow_impact(struct mrlg_impact_ws *ws, const struct mrlg_flow *f, const struct m
 /* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target. */
 static int
 flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
-    char **cause)
+    const struct mrlg_flow *reuse, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_gaptune_spec spec;
@@ -60,7 +60,9 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	mrlg_case_strut(c, &f->prelim_valve, &st);
 	mrlg_case_impact(c, MRLG_WORST, c->tau_y_max, &ip);
 	mrlg_case_gaptune_spec(c, &spec);
-	if (mrlg_gaptune_run(ws, &st, &ip, &spec, flow_progress_cb, p, &f->prelim, cause) != 0)
+	if (reuse != NULL && reuse->prelim.h > 0)
+		f->prelim = reuse->prelim;
+	else if (mrlg_gaptune_run(ws, &st, &ip, &spec, flow_progress_cb, p, &f->prelim, cause) != 0)
 		return -1;
 	f->prelim_valve.h = f->prelim.h;
 	if (flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max, &f->prelim_run,
@@ -72,18 +74,25 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	return 0;
 }
 
-/* Steps F-I: sweep, choose, tune the gap, repeat the worst case. */
+/* Steps F-I: sweep, choose, tune the gap, repeat the worst case.  No
+ * admissible design, or none that reaches the target, is recorded in sel_why. */
 static int
 flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_valve v;
+	char *why = NULL;
 
-	if (mrlg_sweep_run(&f->sweep, c, &f->mat, f->Q_max, cause) != 0 ||
-	    mrlg_sweep_select(&f->sweep, &f->sel_stages, &f->sel_wraps, cause) != 0 ||
-	    mrlg_sizing_tune_gap(c, f->sel_stages, f->sel_wraps, f->Q_max, f->dP_target,
-	    &f->sel_h, cause) != 0)
+	if (mrlg_sweep_run(&f->sweep, c, &f->mat, f->Q_max, cause) != 0)
 		return -1;
+	if (mrlg_sweep_select(&f->sweep, &f->sel_stages, &f->sel_wraps, &why) != 0 ||
+	    mrlg_sizing_tune_gap(c, f->sel_stages, f->sel_wraps, f->Q_max, f->dP_target,
+	    &f->sel_h, &why) != 0) {
+		snprintf(f->sel_why, sizeof f->sel_why, "%s", why ? why : "no design");
+		free(why);
+		return 0;
+	}
+	f->sel_ok = 1;
 	mrlg_design_eval(&f->selected, c, &f->mat, f->sel_stages, f->sel_wraps, f->sel_h,
 	    f->Q_max);
 	v = mrlg_geometry_valve(&f->selected.geo, c->mu);
@@ -126,14 +135,13 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	struct mrlg_valve v;
 	char *why = NULL;
 
-	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
 	v = mrlg_geometry_valve(&f->valve.geo, c->mu);
 	if (flow_impact(ws, f, &v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
 		return -1;
-	flow_progress(p, 0.65, 0.8);
+	flow_progress(p, 0.55, 0.75);
 	if (flow_soft(f, ws, &v, MRLG_SOFT, &f->soft, p, cause) != 0)
 		return -1;
-	flow_progress(p, 0.8, 0.95);
+	flow_progress(p, 0.75, 0.9);
 	if (flow_soft(f, ws, &v, MRLG_VSOFT, &f->vsoft, p, cause) != 0)
 		return -1;
 	/* Power lost: a strut that bottoms is a finding here, not a failure. */
@@ -186,15 +194,16 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 		return mrlg_error(cause, "out of memory");
 	step = "preliminary design (steps A-E)";
 	flow_progress(&p, 0.0, 0.5);
-	if (flow_preliminary(f, ws, &p, cause) != 0)
+	if (flow_preliminary(f, ws, &p, opts ? opts->reuse : NULL, cause) != 0)
+		goto done;
+	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
+	step = "the case's valve";
+	flow_progress(&p, 0.5, 0.55);
+	if (flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "optimal design (steps F-I)";
-	flow_progress(&p, 0.5, 0.6);
+	flow_progress(&p, 0.9, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
-		goto done;
-	step = "the case's valve";
-	flow_progress(&p, 0.6, 0.65);
-	if (flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	flow_progress(&p, 1.0, 1.0);
 	rc = 0;
@@ -268,15 +277,15 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 		{ "prelim.q_max", f->prelim.Q_max, "m3/s", "preliminary peak valve flow Q_max" },
 		{ "prelim.dp_at_q_max", f->prelim.dP_Qmax, "Pa", "preliminary valve drop at Q_max" },
 		{ "prelim.max_stroke", f->prelim.s_max, "m", "preliminary maximum stroke" },
-		{ "sizing.q_max", f->Q_max, "m3/s", "design flow Q_max" },
-		{ "sizing.dp_target", f->dP_target, "Pa", "design pressure drop at Q_max" },
+		{ "target.q_max", f->Q_max, "m3/s", "design flow Q_max of steps F-I" },
+		{ "target.dp_max", f->dP_target, "Pa", "design pressure drop at Q_max" },
 		{ "sizing.stages", s->geo.stages, "1", "chosen stage number" },
 		{ "sizing.wraps", s->geo.wraps, "1", "chosen wraps" },
 		{ "sizing.gap", s->geo.h, "m", "gap tuned to the target" },
 		{ "sizing.current", s->mag.current, "A", "current of the chosen design" },
 		{ "sizing.control_ratio", s->control_ratio, "1", "control ratio of the chosen design" },
 		{ "sizing.dp_max", s->dp_max, "Pa", "pressure drop of the chosen design at Q_max" },
-		{ "sizing.target_given", f->target_given, "1", "1: target from the case, 0: from the preliminary" },
+		{ "target.given", f->target_given, "1", "1: target from the case, 0: from the preliminary" },
 		{ "final.peak_force", f->final_run.Fs_max, "N", "final valve: worst-case peak strut force" },
 		{ "final.max_stroke", f->final_run.s_max, "m", "final valve: maximum stroke" },
 		{ "final.efficiency", f->final_run.eta, "1", "final valve: shock-strut efficiency" },
@@ -305,9 +314,16 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 		{ "failsafe.max_stroke", f->failsafe_run.s_max, "m", "fail-safe worst case: maximum stroke" },
 		{ "failsafe.bottoms", f->failsafe_bottoms, "1", "fail-safe worst case: 1 if the strut bottoms" },
 	};
-	size_t i, n = sizeof all / sizeof all[0];
+	size_t i, n = 0;
 
-	for (i = 0; i < n && i < max; i++)
-		out[i] = all[i];
+	for (i = 0; i < sizeof all / sizeof all[0]; i++) {
+		/* Without an admissible design there is no choice to report. */
+		if (!f->sel_ok && (strncmp(all[i].key, "sizing.", 7) == 0 ||
+		    strncmp(all[i].key, "final.", 6) == 0))
+			continue;
+		if (n < max)
+			out[n] = all[i];
+		n++;
+	}
 	return n;
 }

@@ -35,6 +35,9 @@ struct mrlg_flow_opts {
 	int series;			/* keep the time series of the figure runs */
 	mrlg_progress_fn progress;	/* may be NULL */
 	void *arg;
+	/* Take the preliminary gap (steps A-E) from this earlier flow instead of
+	 * tuning it again, as an interactive edit does; NULL tunes it. */
+	const struct mrlg_flow *reuse;
 };
 
 struct mrlg_flow {
@@ -47,8 +50,10 @@ struct mrlg_flow {
 	struct mrlg_impact_result prelim_run;
 	double Q_max, dP_target;	/* the (ΔPmax, Qmax) target of steps F-I */
 	int target_given;		/* 1: from the case, 0: from the preliminary */
-	/* steps F-I */
+	/* steps F-I; sel_ok = 0 when no design is admissible (see sel_why) */
 	struct mrlg_sweep sweep;	/* Figure 8 */
+	int sel_ok;
+	char sel_why[256];
 	int sel_stages, sel_wraps;	/* the admissible design of best control ratio */
 	double sel_h;			/* its gap tuned to the target */
 	struct mrlg_design selected;	/* evaluated at sel_h */
@@ -63,7 +68,9 @@ struct mrlg_flow {
 };
 
 /* Run the flow on case c (opts may be NULL: no series, no progress).  Returns
- * 0, or -1 with *cause.  Free with mrlg_flow_free (also after a failure). */
+ * 0, or -1 with *cause naming the step that failed; a sweep with no
+ * admissible design is a finding (sel_ok = 0), not a failure.  Free with
+ * mrlg_flow_free (also after a failure). */
 int mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
     const struct mrlg_flow_opts *opts, char **cause);
 

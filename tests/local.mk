@@ -47,3 +47,7 @@ tests_test_flow_SOURCES = tests/test-flow.c tests/check.h
 tests_test_flow_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-flow
 EXTRA_DIST += tests/i23.h
+
+# mrlg-tui driven in a private tmux server.
+TESTS += tests/test-tui.sh
+EXTRA_DIST += tests/test-tui.sh
