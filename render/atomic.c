@@ -1,0 +1,179 @@
+/* atomic.c - temporary file, then rename (or copy to a device) at commit. */
+#include <config.h>
+
+#include <errno.h>
+#include <fcntl.h>
+#include <libgen.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "atomic.h"
+#include "error.h"
+
+#define ATOMIC_MAX 64		/* temporary files open at once */
+
+/* The open temporary files, for atomic_abort_all_unsafe. */
+static char *volatile open_tmp[ATOMIC_MAX];
+
+static void
+track(char *tmp, int add)
+{
+	int i;
+
+	for (i = 0; i < ATOMIC_MAX; i++) {
+		if (add && open_tmp[i] == NULL) {
+			open_tmp[i] = tmp;
+			return;
+		}
+		if (!add && open_tmp[i] == tmp) {
+			open_tmp[i] = NULL;
+			return;
+		}
+	}
+}
+
+int
+atomic_begin(struct atomic_out *a, const char *path, char **cause)
+{
+	struct stat st;
+	char *copy = NULL, *copy2 = NULL;
+	const char *tmpdir;
+	mode_t mask;
+	int fd;
+
+	memset(a, 0, sizeof *a);
+	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+		return mrlg_error(cause, "%s: is a directory", path);
+	a->copy = stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+	if ((a->path = strdup(path)) == NULL || (copy = strdup(path)) == NULL ||
+	    (copy2 = strdup(path)) == NULL)
+		goto nomem;
+	if (a->copy) {
+		if ((tmpdir = getenv("TMPDIR")) == NULL || *tmpdir == '\0')
+			tmpdir = "/tmp";
+		if (asprintf(&a->tmp, "%s/mrlg-report.XXXXXX", tmpdir) < 0)
+			goto nomem;
+	} else {
+		if (asprintf(&a->tmp, "%s/.%s.XXXXXX", dirname(copy), basename(copy2)) < 0)
+			goto nomem;
+	}
+	free(copy);
+	free(copy2);
+	copy = copy2 = NULL;
+	if ((fd = mkstemp(a->tmp)) < 0) {
+		int e = errno;
+		char *slash = strrchr(a->tmp, '/');
+
+		*slash = '\0';
+		mrlg_error(cause, "%s: cannot create a file in %s: %s", path, a->tmp, strerror(e));
+		free(a->tmp);
+		free(a->path);
+		memset(a, 0, sizeof *a);
+		return -1;
+	}
+	/* The permissions a plain fopen would give. */
+	mask = umask(0);
+	umask(mask);
+	(void)fchmod(fd, 0666 & ~mask);
+	close(fd);
+	track(a->tmp, 1);
+	return 0;
+nomem:
+	free(copy);
+	free(copy2);
+	free(a->tmp);
+	free(a->path);
+	memset(a, 0, sizeof *a);
+	return mrlg_error(cause, "out of memory");
+}
+
+/* Copy the bytes of from into the existing non-regular file to. */
+static int
+copy_into(const char *from, const char *to, char **cause)
+{
+	char buf[65536];
+	ssize_t n, w, off;
+	int in, out, rc = 0;
+
+	if ((in = open(from, O_RDONLY)) < 0)
+		return mrlg_error(cause, "%s: %s", from, strerror(errno));
+	if ((out = open(to, O_WRONLY | O_APPEND)) < 0) {
+		rc = mrlg_error(cause, "%s: %s", to, strerror(errno));
+		close(in);
+		return rc;
+	}
+	while (rc == 0 && (n = read(in, buf, sizeof buf)) != 0) {
+		if (n < 0) {
+			if (errno == EINTR)
+				continue;
+			rc = mrlg_error(cause, "%s: %s", from, strerror(errno));
+			break;
+		}
+		for (off = 0; off < n; off += w) {
+			if ((w = write(out, buf + off, (size_t)(n - off))) < 0) {
+				if (errno == EINTR) {
+					w = 0;
+					continue;
+				}
+				rc = mrlg_error(cause, "%s: %s", to, strerror(errno));
+				break;
+			}
+		}
+	}
+	close(in);
+	if (close(out) != 0 && rc == 0)
+		rc = mrlg_error(cause, "%s: %s", to, strerror(errno));
+	return rc;
+}
+
+int
+atomic_commit(struct atomic_out *a, char **cause)
+{
+	int rc = 0, fd;
+
+	if (a->copy) {
+		rc = copy_into(a->tmp, a->path, cause);
+	} else {
+		/* The data reach the disk before the name does. */
+		if ((fd = open(a->tmp, O_RDONLY)) >= 0) {
+			if (fsync(fd) != 0 && errno != EINVAL)
+				rc = mrlg_error(cause, "%s: %s", a->path, strerror(errno));
+			close(fd);
+		}
+		if (rc == 0 && rename(a->tmp, a->path) != 0)
+			rc = mrlg_error(cause, "%s: cannot rename into place: %s", a->path,
+			    strerror(errno));
+	}
+	if (a->copy || rc != 0)
+		unlink(a->tmp);
+	track(a->tmp, 0);
+	free(a->tmp);
+	free(a->path);
+	memset(a, 0, sizeof *a);
+	return rc;
+}
+
+void
+atomic_abort(struct atomic_out *a)
+{
+	if (a->tmp != NULL) {
+		unlink(a->tmp);
+		track(a->tmp, 0);
+	}
+	free(a->tmp);
+	free(a->path);
+	memset(a, 0, sizeof *a);
+}
+
+void
+atomic_abort_all_unsafe(void)
+{
+	int i;
+
+	for (i = 0; i < ATOMIC_MAX; i++)
+		if (open_tmp[i] != NULL)
+			unlink(open_tmp[i]);
+}

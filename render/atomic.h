@@ -1,0 +1,35 @@
+/* atomic.h - output files that appear whole or not at all.
+ *
+ * An output is written to a temporary file and only put in place when it is
+ * complete.  For a new or regular target the temporary file lives beside it
+ * (".NAME.XXXXXX") and is renamed over it; for a target that exists but is not
+ * a regular file (/dev/stdout, /dev/full, a FIFO) it lives in $TMPDIR and its
+ * bytes are copied to the target at commit, so a device node is never
+ * replaced.  A failure or an interrupted run removes the temporary file and
+ * leaves the target as it was. */
+#ifndef MRLG_ATOMIC_H
+#define MRLG_ATOMIC_H
+
+struct atomic_out {
+	char *path;		/* the target */
+	char *tmp;		/* what the writer writes to */
+	int copy;		/* 1: copy tmp into path at commit (not a regular file) */
+};
+
+/* Create the temporary file for path.  The writer then writes to a->tmp by
+ * name (it may replace the file).  Returns 0, or -1 with *cause naming the
+ * directory and the reason. */
+int atomic_begin(struct atomic_out *a, const char *path, char **cause);
+
+/* Put a->tmp in place of a->path and free a.  Returns 0, or -1 with *cause;
+ * either way the temporary file is gone. */
+int atomic_commit(struct atomic_out *a, char **cause);
+
+/* Remove the temporary file and free a (a zeroed struct is fine). */
+void atomic_abort(struct atomic_out *a);
+
+/* Remove every temporary file still open; async-signal-safe, for a second
+ * interrupt that cannot wait for the normal clean-up. */
+void atomic_abort_all_unsafe(void);
+
+#endif

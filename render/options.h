@@ -1,0 +1,72 @@
+/* options.h - mrlg-report's command line: one table of options that the
+ * parser, --help and the checks of mrlg-report(1) all read. */
+#ifndef MRLG_OPTIONS_H
+#define MRLG_OPTIONS_H
+
+#include <stdio.h>
+
+#define OPT_LIST_MAX 64		/* most --set, --sweep, -o or cases in one call */
+
+/* The kinds of output file; a bit set of them for a directory. */
+enum out_kind {
+	OUT_PDF = 1 << 0,
+	OUT_PNG = 1 << 1,
+	OUT_XLSX = 1 << 2,
+	OUT_CSV = 1 << 3,
+};
+
+/* One figure of the review, as --figure names it. */
+enum figure_id {
+	FIG_ALL = 0,
+	FIG_7 = 7, FIG_8, FIG_9, FIG_10, FIG_11,
+	FIG_FAILSAFE = 12,
+};
+
+/* What a CSV output holds (--data). */
+enum csv_data {
+	CSV_ALL = 0,
+	CSV_SUMMARY, CSV_TABLE1, CSV_TABLE2, CSV_FIG8, CSV_METRICS, CSV_SERIES,
+};
+
+/* A parsed --sweep section.key=FROM:TO:STEP (texts as given, with units). */
+struct sweep_spec {
+	char key[64];
+	char from[64], to[64], step[64];
+};
+
+struct report_opts {
+	int summary;			/* --summary */
+	int table;			/* --table 1|2, 0 if not given */
+	int check;			/* --check */
+	int quiet;			/* --quiet */
+	int dpi;			/* --dpi, default 150 */
+	enum figure_id figure;		/* --figure */
+	enum csv_data data;		/* --data */
+	unsigned formats;		/* --format: enum out_kind bits, 0 if not given */
+	const char *sets[OPT_LIST_MAX];	/* --set section.key=value, in order */
+	int n_sets;
+	struct sweep_spec sweep;	/* --sweep */
+	int have_sweep;
+	const char *outputs[OPT_LIST_MAX];	/* -o */
+	int n_outputs;
+	const char *cases[OPT_LIST_MAX];	/* case files; none: the built-in case */
+	int n_cases;
+};
+
+/* Parse argv into o.  Returns 0; 1 when --help or --version was answered
+ * (exit 0); -1 after printing why the arguments are wrong (exit 1). */
+int options_parse(struct report_opts *o, int argc, char **argv);
+
+/* The usage text with every option of the table. */
+void options_usage(FILE *fp);
+
+/* The output kind of a file name's extension (".pdf" ...), or 0. */
+unsigned options_kind_of(const char *path);
+
+/* The extension of an output kind, without the dot. */
+const char *options_kind_ext(unsigned kind);
+
+/* The file-name part of a figure: "7" ... "11", "failsafe". */
+const char *options_figure_name(enum figure_id id);
+
+#endif
