@@ -1,8 +1,4 @@
 # render/local.mk - mrlg-report: the headless design review.
-bin_PROGRAMS += render/mrlg-report
-render_mrlg_report_SOURCES = render/mrlg-report.c render/text-out.c render/text-out.h
-render_mrlg_report_LDADD = $(MRLG_LIBS)
-
 
 # libmrlgplot: charts, tables and PDF/PNG pages on cairo + pangocairo; no physics.
 noinst_LIBRARIES += render/libmrlgplot.a
@@ -15,3 +11,22 @@ render_libmrlgplot_a_SOURCES = \
 # What a program drawing with libmrlgplot links, before $(MRLG_LIBS)
 # (which supplies mrlg_error).
 MRLG_PLOT_LIBS = render/libmrlgplot.a $(CAIRO_LIBS)
+
+# mrlg-report: the review program; its files each do one job (see each file's top).
+bin_PROGRAMS += render/mrlg-report
+render_mrlg_report_SOURCES = render/mrlg-report.c \
+	render/options.c render/options.h \
+	render/atomic.c render/atomic.h \
+	render/progress.c render/progress.h \
+	render/meta.c render/meta.h \
+	render/run.c render/run.h \
+	render/tables.c render/tables.h \
+	render/findings.c render/findings.h \
+	render/report-figures.c render/report-figures.h \
+	render/report-pdf.c render/report-pdf.h \
+	render/xlsx.c render/xlsx.h \
+	render/csv.c render/csv.h \
+	render/sweep.c render/sweep.h \
+	render/text-out.c render/text-out.h
+render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
+render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)

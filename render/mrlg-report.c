@@ -1,90 +1,62 @@
-/* mrlg-report - the headless design review: runs the design flow of one case
- * and prints or renders its results. */
+/* mrlg-report - the headless design review: runs the design flow of each
+ * case on the engine and prints it (--summary, --table) or renders it (-o):
+ * PDF review, PNG figures, XLSX workbook, CSV tables; --sweep runs a case at
+ * each point of a range.  Nothing here computes physics. */
 #include <config.h>
 
-#include <getopt.h>
+#include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
-#include "design.h"
+#include "atomic.h"
+#include "error.h"
+#include "csv.h"
+#include "findings.h"
+#include "options.h"
+#include "progress.h"
+#include "report-figures.h"
+#include "report-pdf.h"
+#include "run.h"
+#include "sweep.h"
 #include "text-out.h"
+#include "text.h"
+#include "xlsx.h"
 
-#define MAX_SETS 64
+enum { EXIT_INVALID = 1, EXIT_OUTPUT = 2, EXIT_CHECK = 3 };
 
-enum { EXIT_INVALID = 1, EXIT_OUTPUT = 2 };
-
-struct options {
-	int summary;
-	int table;
-	const char *sets[MAX_SETS];
-	int n_sets;
-	const char *case_path;
+/* One -o: a file of one kind, or a directory of several. */
+struct output {
+	const char *path;
+	int is_dir;
+	unsigned kinds;
 };
 
-static void
-usage(FILE *fp)
+/* The exit status of the whole call: errors before a failed check. */
+static int
+worse(int a, int b)
 {
-	fprintf(fp, "usage: mrlg-report [--summary | --table 1|2] [--set section.key=value]... [CASE]\n"
-	    "Runs the MR landing-gear design flow on CASE (default: the built-in I-23 case).\n"
-	    "See mrlg-report(1) and mrlg-case(5).\n");
+	if (a == EXIT_INVALID || b == EXIT_INVALID)
+		return EXIT_INVALID;
+	if (a == EXIT_OUTPUT || b == EXIT_OUTPUT)
+		return EXIT_OUTPUT;
+	return a ? a : b;
 }
 
-static int
-parse_options(int argc, char **argv, struct options *o)
-{
-	static const struct option longopts[] = {
-		{ "summary", no_argument, NULL, 's' },
-		{ "table", required_argument, NULL, 't' },
-		{ "set", required_argument, NULL, 'S' },
-		{ "help", no_argument, NULL, 'h' },
-		{ "version", no_argument, NULL, 'V' },
-		{ NULL, 0, NULL, 0 },
-	};
-	int ch;
+static int quiet;
 
-	memset(o, 0, sizeof *o);
-	while ((ch = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
-		switch (ch) {
-		case 's':
-			o->summary = 1;
-			break;
-		case 't':
-			if (strcmp(optarg, "1") != 0 && strcmp(optarg, "2") != 0) {
-				fprintf(stderr, "mrlg-report: --table: '%s' is not 1 or 2\n", optarg);
-				return -1;
-			}
-			o->table = atoi(optarg);
-			break;
-		case 'S':
-			if (o->n_sets == MAX_SETS) {
-				fprintf(stderr, "mrlg-report: more than %d --set options\n", MAX_SETS);
-				return -1;
-			}
-			o->sets[o->n_sets++] = optarg;
-			break;
-		case 'h':
-			usage(stdout);
-			exit(0);
-		case 'V':
-			printf("mrlg-report %s\n", PACKAGE_VERSION);
-			exit(0);
-		default:
-			usage(stderr);
-			return -1;
-		}
-	}
-	if (argc - optind > 1) {
-		fprintf(stderr, "mrlg-report: one case at a time, got %d\n", argc - optind);
-		return -1;
-	}
-	o->case_path = optind < argc ? argv[optind] : NULL;
-	return 0;
+static void
+complain(const char *cause)
+{
+	progress_clear();
+	fprintf(stderr, "mrlg-report: %s\n", cause ? cause : "failed");
 }
 
 /* Apply "section.key=value" overrides in order. */
 static int
-apply_sets(struct mrlg_case *c, const struct options *o, char **cause)
+apply_sets(struct mrlg_case *c, const struct report_opts *o, char **cause)
 {
 	char key[128];
 	const char *eq;
@@ -93,7 +65,8 @@ apply_sets(struct mrlg_case *c, const struct options *o, char **cause)
 	for (i = 0; i < o->n_sets; i++) {
 		eq = strchr(o->sets[i], '=');
 		if (eq == NULL || eq == o->sets[i] || (size_t)(eq - o->sets[i]) >= sizeof key) {
-			fprintf(stderr, "mrlg-report: --set %s: expected section.key=value\n", o->sets[i]);
+			if (asprintf(cause, "--set %s: expected section.key=value", o->sets[i]) < 0)
+				*cause = NULL;
 			return -1;
 		}
 		memcpy(key, o->sets[i], (size_t)(eq - o->sets[i]));
@@ -104,43 +77,397 @@ apply_sets(struct mrlg_case *c, const struct options *o, char **cause)
 	return 0;
 }
 
+/* Decide what each -o is, before any work: an unknown extension is an error. */
+static int
+plan_outputs(const struct report_opts *o, struct output *outs)
+{
+	struct stat st;
+	size_t len;
+	int i, n_cases = o->n_cases ? o->n_cases : 1;
+
+	for (i = 0; i < o->n_outputs; i++) {
+		outs[i].path = o->outputs[i];
+		len = strlen(o->outputs[i]);
+		outs[i].is_dir = o->outputs[i][len - 1] == '/' ||
+		    (stat(o->outputs[i], &st) == 0 && S_ISDIR(st.st_mode));
+		if (outs[i].is_dir) {
+			outs[i].kinds = o->formats ? o->formats : o->have_sweep ? OUT_CSV : OUT_PDF;
+		} else {
+			outs[i].kinds = options_kind_of(o->outputs[i]);
+			if (outs[i].kinds == 0 && o->formats && (o->formats & (o->formats - 1)) == 0)
+				outs[i].kinds = o->formats;
+			if (outs[i].kinds == 0) {
+				fprintf(stderr, "mrlg-report: -o %s: unknown extension: expected .pdf, "
+				    ".png, .xlsx, .csv or a directory DIR/ (or --format for a device)\n",
+				    o->outputs[i]);
+				return -1;
+			}
+			if (n_cases > 1 && !o->have_sweep) {
+				fprintf(stderr, "mrlg-report: -o %s: %d cases need a directory, "
+				    "-o DIR/\n", o->outputs[i], n_cases);
+				return -1;
+			}
+		}
+		if (o->have_sweep && (outs[i].kinds & (OUT_PDF | OUT_PNG))) {
+			fprintf(stderr, "mrlg-report: -o %s: a sweep writes a table: use .csv or "
+			    ".xlsx\n", o->outputs[i]);
+			return -1;
+		}
+		if (o->have_sweep && n_cases > 1 && !outs[i].is_dir) {
+			fprintf(stderr, "mrlg-report: -o %s: %d cases need a directory, -o DIR/\n",
+			    o->outputs[i], n_cases);
+			return -1;
+		}
+	}
+	return 0;
+}
+
+/* Write one file through a temporary: kind picks the writer. */
+struct job {
+	const struct report_opts *o;
+	const struct report_run *r;
+	const struct sweep_table *sweep;
+	unsigned kind;
+	enum figure_id figure;
+	enum csv_data data;
+};
+
+static int
+write_with_stdio(const char *tmp, const struct job *j, char **cause)
+{
+	FILE *fp = fopen(tmp, "w");
+	int rc;
+
+	if (fp == NULL)
+		return mrlg_error(cause, "%s: %s", tmp, strerror(errno));
+	rc = j->sweep ? csv_write_sweep(fp, j->sweep, cause) : csv_write(fp, j->r, j->data, cause);
+	if (fflush(fp) != 0 || ferror(fp)) {
+		if (rc == 0)
+			rc = mrlg_error(cause, "%s", strerror(errno));
+	}
+	if (fclose(fp) != 0 && rc == 0)
+		rc = mrlg_error(cause, "%s", strerror(errno));
+	return rc;
+}
+
+static int
+write_file(const char *path, const struct job *j)
+{
+	struct atomic_out a;
+	char *cause = NULL, *msg = NULL;
+	int rc;
+
+	if (progress_interrupted)
+		return EXIT_OUTPUT;
+	if (atomic_begin(&a, path, &cause) != 0) {
+		complain(cause);
+		free(cause);
+		return EXIT_OUTPUT;
+	}
+	progress_step(NULL, path, 0, 0);
+	switch (j->kind) {
+	case OUT_PDF:
+		rc = j->figure ? report_figure_write(a.tmp, OUT_PDF, j->r, j->figure, j->o->dpi,
+		    &cause) : report_pdf_write(a.tmp, j->r, &cause);
+		break;
+	case OUT_PNG:
+		rc = report_figure_write(a.tmp, OUT_PNG, j->r, j->figure, j->o->dpi, &cause);
+		break;
+	case OUT_XLSX:
+		rc = j->sweep ? xlsx_write_sweep(a.tmp, j->sweep, &cause) :
+		    xlsx_write_review(a.tmp, j->r, &cause);
+		break;
+	default:
+		rc = write_with_stdio(a.tmp, j, &cause);
+		break;
+	}
+	if (rc == 0 && progress_interrupted)
+		rc = mrlg_error(&cause, "interrupted");
+	if (rc == 0) {
+		rc = atomic_commit(&a, &cause);
+	} else {
+		atomic_abort(&a);
+	}
+	if (rc != 0) {
+		/* Writers name their temporary file; say what the user asked for. */
+		if (asprintf(&msg, "%s: %s", path, cause ? cause : "failed") < 0)
+			msg = NULL;
+		if (cause && strstr(cause, path) != NULL && strstr(cause, "/.") == NULL) {
+			complain(cause);
+		} else {
+			complain(msg ? msg : cause);
+		}
+		free(msg);
+		free(cause);
+		return EXIT_OUTPUT;
+	}
+	free(cause);
+	return 0;
+}
+
+/* "dir/" + stem + suffix + "." + ext, or the file name with "-suffix" before
+ * its extension. */
+static char *
+out_name(const struct output *out, const char *stem, const char *suffix, unsigned kind)
+{
+	const char *dot, *slash;
+	char *s = NULL;
+	size_t len = strlen(out->path);
+
+	if (out->is_dir) {
+		if (asprintf(&s, "%s%s%s%s%s.%s", out->path, out->path[len - 1] == '/' ? "" : "/",
+		    stem, suffix[0] ? "-" : "", suffix, options_kind_ext(kind)) < 0)
+			return NULL;
+		return s;
+	}
+	if (suffix[0] == '\0')
+		return strdup(out->path);
+	dot = strrchr(out->path, '.');
+	slash = strrchr(out->path, '/');
+	if (dot == NULL || (slash && dot < slash))
+		dot = out->path + len;
+	if (asprintf(&s, "%.*s-%s%s", (int)(dot - out->path), out->path, suffix, dot) < 0)
+		return NULL;
+	return s;
+}
+
+static int
+emit(const struct output *out, const char *stem, const char *suffix, struct job *j)
+{
+	char *path = out_name(out, stem, suffix, j->kind);
+	int rc;
+
+	if (path == NULL) {
+		complain("out of memory");
+		return EXIT_OUTPUT;
+	}
+	rc = write_file(path, j);
+	free(path);
+	return rc;
+}
+
+/* Every file that output out asks for, for run r. */
+static int
+write_review(const struct report_opts *o, const struct output *out, const struct report_run *r)
+{
+	const struct figure_def *defs;
+	enum csv_data tables[16];
+	struct job j = { .o = o, .r = r };
+	size_t n, i;
+	int status = 0;
+	unsigned kind;
+	char suffix[32];
+
+	for (kind = OUT_PDF; kind <= OUT_CSV; kind <<= 1) {
+		if (!(out->kinds & kind))
+			continue;
+		j.kind = kind;
+		j.figure = o->figure;
+		j.data = o->data;
+		if (kind == OUT_PNG && o->figure == FIG_ALL) {
+			defs = figures_table(&n);
+			for (i = 0; i < n; i++) {
+				j.figure = defs[i].id;
+				snprintf(suffix, sizeof suffix, "%s%s", out->is_dir ? "fig-" : "",
+				    options_figure_name(defs[i].id));
+				status = worse(status, emit(out, r->meta.stem, suffix, &j));
+			}
+		} else if (kind == OUT_CSV && o->data == CSV_ALL) {
+			n = csv_tables(r, tables, 16);
+			for (i = 0; i < n; i++) {
+				j.data = tables[i];
+				status = worse(status, emit(out, r->meta.stem, csv_data_name(tables[i]),
+				    &j));
+			}
+		} else {
+			if (out->is_dir && kind == OUT_PNG)
+				snprintf(suffix, sizeof suffix, "fig-%s", options_figure_name(o->figure));
+			else if (out->is_dir && kind == OUT_CSV)
+				snprintf(suffix, sizeof suffix, "%s", csv_data_name(o->data));
+			else if (out->is_dir && kind == OUT_PDF && o->figure)
+				snprintf(suffix, sizeof suffix, "fig-%s", options_figure_name(o->figure));
+			else
+				suffix[0] = '\0';
+			status = worse(status, emit(out, r->meta.stem, suffix, &j));
+		}
+	}
+	return status;
+}
+
+static int
+write_sweep(const struct report_opts *o, const struct output *out, const struct sweep_table *t,
+    const char *stem)
+{
+	struct job j = { .o = o, .sweep = t };
+	int status = 0;
+	unsigned kind;
+
+	for (kind = OUT_XLSX; kind <= OUT_CSV; kind <<= 1) {
+		if (!(out->kinds & kind))
+			continue;
+		j.kind = kind;
+		status = worse(status, emit(out, stem, out->is_dir ? "sweep" : "", &j));
+	}
+	return status;
+}
+
+/* A directory output that does not exist yet is made (one level). */
+static int
+make_dirs(const struct output *outs, int n)
+{
+	struct stat st;
+	int i;
+
+	for (i = 0; i < n; i++) {
+		if (!outs[i].is_dir || stat(outs[i].path, &st) == 0)
+			continue;
+		if (mkdir(outs[i].path, 0777) != 0) {
+			progress_clear();
+			fprintf(stderr, "mrlg-report: %s: cannot make the directory: %s\n",
+			    outs[i].path, strerror(errno));
+			return -1;
+		}
+	}
+	return 0;
+}
+
+/* The case named by path (NULL: built in), with the overrides applied. */
+static int
+load_case(struct mrlg_case *c, const char *path, const struct report_opts *o)
+{
+	char *cause = NULL;
+	int rc = path ? mrlg_case_read_file(c, path, &cause) : mrlg_case_builtin(c, &cause);
+
+	if (rc == 0)
+		rc = apply_sets(c, o, &cause);
+	if (rc != 0)
+		complain(cause);
+	free(cause);
+	return rc;
+}
+
+/* Text output of one case on stdout. */
+static int
+print_text(const struct report_opts *o, const struct report_run *r, int several)
+{
+	if (several)
+		printf("# %s\n", r->meta.file);
+	if (o->table == 1)
+		text_table1(stdout, &r->c);
+	else if (o->table == 2)
+		text_table2(stdout, &r->f);
+	else
+		text_summary(stdout, &r->f);
+	return 0;
+}
+
+static int
+one_case(const struct report_opts *o, const struct output *outs, int index, int count)
+{
+	struct mrlg_case *c;
+	struct report_run *r;
+	struct sweep_table t;
+	char *cause = NULL;
+	const char *path = o->n_cases ? o->cases[index] : NULL;
+	int status = 0, i;
+
+	c = malloc(sizeof *c);
+	r = malloc(sizeof *r);
+	if (c == NULL || r == NULL) {
+		free(c);
+		free(r);
+		complain("out of memory");
+		return EXIT_INVALID;
+	}
+	progress_case(index + 1, count, path ? path : "(built-in)");
+	if (load_case(c, path, o) != 0) {
+		status = EXIT_INVALID;
+		goto out;
+	}
+	if (o->table == 1) {
+		/* Table 1 needs the inputs only. */
+		if (count > 1)
+			printf("# %s\n", c->file);
+		text_table1(stdout, c);
+		goto out;
+	}
+	if (o->have_sweep) {
+		if (meta_fill(&r->meta, c, o->sets, o->n_sets, &cause) != 0 ||
+		    sweep_run(&t, c, &o->sweep, o->sets, o->n_sets, progress_step, NULL,
+		    &cause) != 0) {
+			complain(cause);
+			status = EXIT_INVALID;
+			goto out;
+		}
+		t.created = r->meta.created;
+		if (o->n_outputs == 0) {
+			csv_write_sweep(stdout, &t, NULL);
+		}
+		for (i = 0; i < o->n_outputs; i++)
+			status = worse(status, write_sweep(o, &outs[i], &t, r->meta.stem));
+		if (t.n_failed > 0 && !quiet) {
+			progress_clear();
+			fprintf(stderr, "mrlg-report: %s: %d of %zu sweep points failed (see the "
+			    "status column)\n", c->file, t.n_failed, t.npoints);
+		}
+		sweep_free(&t);
+		goto out;
+	}
+	if (run_case(r, c, o->sets, o->n_sets, progress_step, NULL, &cause) != 0) {
+		complain(cause);
+		run_free(r);
+		status = EXIT_INVALID;
+		goto out;
+	}
+	if (o->summary || o->table || o->n_outputs == 0)
+		print_text(o, r, count > 1);
+	for (i = 0; i < o->n_outputs; i++)
+		status = worse(status, write_review(o, &outs[i], r));
+	if (o->check && !findings_all_met(r)) {
+		if (!quiet) {
+			progress_clear();
+			fprintf(stderr, "mrlg-report: %s: a requirement is not met (see the "
+			    "findings)\n", r->meta.file);
+		}
+		status = worse(status, EXIT_CHECK);
+	}
+	run_free(r);
+out:
+	free(cause);
+	free(c);
+	free(r);
+	return status;
+}
+
 int
 main(int argc, char **argv)
 {
-	struct options o;
-	struct mrlg_case c;
-	struct mrlg_flow f;
-	char *cause = NULL;
-	int rc;
+	struct report_opts o;
+	struct output outs[OPT_LIST_MAX];
+	int rc, status = 0, i, count;
 
-	if (parse_options(argc, argv, &o) != 0)
+	rc = options_parse(&o, argc, argv);
+	if (rc != 0)
+		return rc > 0 ? 0 : EXIT_INVALID;
+	quiet = o.quiet;
+	if (plan_outputs(&o, outs) != 0)
 		return EXIT_INVALID;
-	rc = o.case_path ? mrlg_case_read_file(&c, o.case_path, &cause) :
-	    mrlg_case_builtin(&c, &cause);
-	if (rc != 0 || apply_sets(&c, &o, &cause) != 0) {
-		if (cause != NULL)
-			fprintf(stderr, "mrlg-report: %s\n", cause);
-		free(cause);
-		return EXIT_INVALID;
-	}
-	if (o.table == 1) {
-		text_table1(stdout, &c);
-		return fflush(stdout) == 0 ? 0 : EXIT_OUTPUT;
-	}
-	if (mrlg_flow_run(&f, &c, &cause) != 0) {
-		fprintf(stderr, "mrlg-report: %s\n", cause ? cause : "design flow failed");
-		free(cause);
-		mrlg_flow_free(&f);
-		return EXIT_INVALID;
-	}
-	if (o.table == 2)
-		text_table2(stdout, &f);
-	else
-		text_summary(stdout, &f);
-	mrlg_flow_free(&f);
-	if (fflush(stdout) != 0 || ferror(stdout)) {
-		perror("mrlg-report: standard output");
+	progress_init(o.quiet);
+	if (make_dirs(outs, o.n_outputs) != 0)
 		return EXIT_OUTPUT;
+	count = o.n_cases ? o.n_cases : 1;
+	for (i = 0; i < count && !progress_interrupted; i++)
+		status = worse(status, one_case(&o, outs, i, count));
+	progress_clear();
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		fprintf(stderr, "mrlg-report: standard output: %s\n", strerror(errno));
+		status = worse(status, EXIT_OUTPUT);
 	}
-	return 0;
+	text_cleanup();
+	if (progress_interrupted) {
+		fprintf(stderr, "mrlg-report: interrupted; no partial output left behind\n");
+		signal(progress_interrupted, SIG_DFL);
+		raise(progress_interrupted);
+	}
+	return status;
 }

@@ -87,7 +87,7 @@ table2_rows(const struct mrlg_flow *f, struct table2_row *rows)
 		r->is_int = t2[i].is_int;
 		r->status = LIMIT_NONE;
 		if (strcmp(r->key, "valve.Bs") == 0) {
-			snprintf(r->limit, sizeof r->limit, "< %.3g T", c->Bs_max);
+			snprintf(r->limit, sizeof r->limit, "&lt; %.3g T", c->Bs_max);
 			r->status = d->Bs_ok ? LIMIT_MET : LIMIT_NOT_MET;
 		} else if (strcmp(r->key, "valve.current") == 0) {
 			snprintf(r->limit, sizeof r->limit, "≤ %.3g A (short-time %.3g A)",
@@ -95,7 +95,7 @@ table2_rows(const struct mrlg_flow *f, struct table2_row *rows)
 			r->status = d->current == MRLG_CURRENT_RATED ? LIMIT_MET :
 			    d->current == MRLG_CURRENT_SHORT_TIME ? LIMIT_SHORT_TIME : LIMIT_NOT_MET;
 		} else if (strcmp(r->key, "valve.reynolds") == 0) {
-			snprintf(r->limit, sizeof r->limit, "< %.4g", c->Re_max);
+			snprintf(r->limit, sizeof r->limit, "&lt; %.4g", c->Re_max);
 			r->status = d->Re_ok ? LIMIT_MET : LIMIT_NOT_MET;
 		}
 	}
@@ -130,4 +130,69 @@ markup_plain(const char *in, char *out, size_t size)
 		}
 	}
 	out[o] = '\0';
+}
+
+void
+unit_markup(const char *unit, char *out, size_t size)
+{
+	size_t o = 0;
+	const char *p;
+
+	out[0] = '\0';
+	if (unit[0] == '\0' || strcmp(unit, "1") == 0) {
+		snprintf(out, size, "-");
+		return;
+	}
+	for (p = unit; *p != '\0' && o + 16 < size; p++) {
+		if (strncmp(p, "ohm", 3) == 0) {
+			o += (size_t)snprintf(out + o, size - o, "Ω");
+			p += 2;
+		} else if (*p >= '0' && *p <= '9' && p > unit &&
+		    ((p[-1] >= 'a' && p[-1] <= 'z') || (p[-1] >= 'A' && p[-1] <= 'Z'))) {
+			o += (size_t)snprintf(out + o, size - o, "<sup>%c</sup>", *p);
+		} else {
+			out[o++] = *p;
+			out[o] = '\0';
+		}
+	}
+}
+
+void
+table1_value(const struct mrlg_case *c, const struct mrlg_key *k, char *value, size_t vsize,
+    char *unit, size_t usize)
+{
+	char buf[512], *sp;
+
+	mrlg_case_format(c, k, buf, sizeof buf);
+	unit[0] = '\0';
+	if (k->kind == MRLG_KEY_REAL && (sp = strchr(buf, ' ')) != NULL) {
+		*sp = '\0';
+		snprintf(unit, usize, "%s", sp + 1);
+	} else if (k->kind == MRLG_KEY_LIST && k->shown[0] != '\0') {
+		/* "0.57 mm, 0.59 mm" -> "0.57, 0.59" and "mm" */
+		char *o = buf, *in = buf, *hit;
+		size_t ul = strlen(k->shown);
+
+		while ((hit = strstr(in, k->shown)) != NULL) {
+			size_t len = (size_t)(hit - in);
+
+			memmove(o, in, len);
+			o += len;
+			in = hit + ul;
+			if (o > buf && o[-1] == ' ')
+				o--;
+		}
+		memmove(o, in, strlen(in) + 1);
+		snprintf(unit, usize, "%s", k->shown);
+	}
+	snprintf(value, vsize, "%s", buf);
+}
+
+void
+table1_source(const struct mrlg_case *c, size_t i, char *buf, size_t size)
+{
+	if (c->line[i] > 0)
+		snprintf(buf, size, "line %d", c->line[i]);
+	else
+		snprintf(buf, size, "%s", c->line[i] < 0 ? "--set" : "default");
 }

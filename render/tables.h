@@ -43,4 +43,14 @@ const char *limit_word(enum limit_status s);
 
 /* Pango markup as plain text: tags dropped, &amp; &lt; &gt; decoded. */
 void markup_plain(const char *in, char *out, size_t size);
+/* A unit as Pango markup: "cm3" -> "cm<sup>3</sup>", "ohm" -> "Ω", "1" -> "-". */
+void unit_markup(const char *unit, char *out, size_t size);
+
+/* Table 1's value of key k in c split into a number (or text) and its unit. */
+void table1_value(const struct mrlg_case *c, const struct mrlg_key *k, char *value,
+    size_t vsize, char *unit, size_t usize);
+
+/* Where key i's value came from: "line 12", "default" or "--set". */
+void table1_source(const struct mrlg_case *c, size_t i, char *buf, size_t size);
+
 #endif

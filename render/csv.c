@@ -1,0 +1,202 @@
+/* csv.c - tables as comma-separated values. */
+#include <config.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "csv.h"
+#include "error.h"
+#include "tables.h"
+
+#define MAX_Q 256
+
+/* One field, quoted when it holds a comma, quote or line end. */
+static void
+field(FILE *fp, const char *s, int last)
+{
+	const char *p;
+
+	if (strpbrk(s, ",\"\n\r") == NULL) {
+		fputs(s, fp);
+	} else {
+		fputc('"', fp);
+		for (p = s; *p; p++) {
+			if (*p == '"')
+				fputc('"', fp);
+			fputc(*p, fp);
+		}
+		fputc('"', fp);
+	}
+	fputc(last ? '\n' : ',', fp);
+}
+
+/* A number at full precision; empty when not finite. */
+static void
+num(FILE *fp, double v, int last)
+{
+	if (isfinite(v))
+		fprintf(fp, "%.17g", v);
+	fputc(last ? '\n' : ',', fp);
+}
+
+static const char *
+si(const char *u)
+{
+	return strcmp(u, "1") == 0 ? "-" : u;
+}
+
+static void
+summary(FILE *fp, const struct report_run *r)
+{
+	struct mrlg_quantity q[MAX_Q];
+	size_t n = mrlg_flow_quantities(&r->f, q, MAX_Q), i;
+
+	fputs("key,quantity,value,unit\n", fp);
+	for (i = 0; i < n && i < MAX_Q; i++) {
+		field(fp, q[i].key, 0);
+		field(fp, q[i].label, 0);
+		num(fp, q[i].value, 0);
+		field(fp, si(q[i].unit), 1);
+	}
+}
+
+static void
+table1(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_key *keys;
+	char key[80], sym[64], value[512], unit[64], source[32];
+	size_t n, i;
+
+	keys = mrlg_case_keys(&n);
+	fputs("key,parameter,symbol,value,unit,SI unit,source\n", fp);
+	for (i = 0; i < n; i++) {
+		snprintf(key, sizeof key, "%s.%s", keys[i].section, keys[i].name);
+		markup_plain(keys[i].symbol, sym, sizeof sym);
+		table1_value(&r->c, &keys[i], value, sizeof value, unit, sizeof unit);
+		table1_source(&r->c, i, source, sizeof source);
+		field(fp, key, 0);
+		field(fp, keys[i].help, 0);
+		field(fp, sym, 0);
+		field(fp, value, 0);
+		field(fp, unit, 0);
+		field(fp, si(keys[i].unit), 0);
+		field(fp, source, 1);
+	}
+}
+
+static void
+table2(FILE *fp, const struct report_run *r)
+{
+	struct table2_row rows[TABLE2_MAX];
+	size_t n = table2_rows(&r->f, rows), i;
+	char label[160], sym[32], lim[96];
+
+	fputs("parameter,symbol,value,unit,limit,status,summary key\n", fp);
+	for (i = 0; i < n; i++) {
+		markup_plain(rows[i].label, label, sizeof label);
+		markup_plain(rows[i].symbol, sym, sizeof sym);
+		markup_plain(rows[i].limit, lim, sizeof lim);
+		field(fp, label, 0);
+		field(fp, sym, 0);
+		num(fp, rows[i].value, 0);
+		field(fp, rows[i].unit, 0);
+		field(fp, lim, 0);
+		field(fp, limit_word(rows[i].status), 0);
+		field(fp, rows[i].key, 1);
+	}
+}
+
+static void
+fig8(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_sweep *s = &r->f.sweep;
+	const struct mrlg_design *d;
+	size_t i;
+
+	fputs("gap (mm),stages,wraps,feasible,Bs (T),Bs ok,current (A),current rating,"
+	    "time constant (ms),Re (-),Re ok,dPmax (MPa),dP0 (MPa),control ratio (-),"
+	    "admissible,chosen\n", fp);
+	for (i = 0; i < s->n; i++) {
+		d = &s->rows[i];
+		fprintf(fp, "%.17g,%d,%d,%d,", d->geo.h * 1e3, d->geo.stages, d->geo.wraps,
+		    d->feasible);
+		if (d->feasible) {
+			num(fp, d->mag.Bs, 0);
+			fprintf(fp, "%d,", d->Bs_ok);
+			num(fp, d->mag.current, 0);
+			field(fp, d->current == MRLG_CURRENT_RATED ? "rated" :
+			    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time" : "over", 0);
+			num(fp, d->mag.tau * 1e3, 0);
+			num(fp, d->reynolds, 0);
+			fprintf(fp, "%d,", d->Re_ok);
+			num(fp, d->dp_max * 1e-6, 0);
+			num(fp, d->dp0 * 1e-6, 0);
+			num(fp, d->control_ratio, 0);
+		} else {
+			fputs(",,,,,,,,,,", fp);
+		}
+		fprintf(fp, "%d,%d\n", d->admissible, d->geo.stages == r->f.sel_stages &&
+		    d->geo.wraps == r->f.sel_wraps);
+	}
+}
+
+static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
+    const struct report_run *); } csv_table[] = {
+	{ CSV_SUMMARY, "summary", summary },
+	{ CSV_TABLE1, "table1", table1 },
+	{ CSV_TABLE2, "table2", table2 },
+	{ CSV_FIG8, "fig8", fig8 },
+};
+
+const char *
+csv_data_name(enum csv_data what)
+{
+	static const char *names[] = { "all", "summary", "table1", "table2", "fig8", "metrics",
+		"series" };
+
+	return (size_t)what < sizeof names / sizeof names[0] ? names[what] : "?";
+}
+
+size_t
+csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
+{
+	size_t i, n = 0;
+
+	(void)r;
+	for (i = 0; i < sizeof csv_table / sizeof csv_table[0] && n < max; i++)
+		out[n++] = csv_table[i].what;
+	return n;
+}
+
+int
+csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
+		if (csv_table[i].what == what) {
+			csv_table[i].write(fp, r);
+			return ferror(fp) ? mrlg_error(cause, "write error") : 0;
+		}
+	}
+	return mrlg_error(cause, "--data %s is not available yet", csv_data_name(what));
+}
+
+int
+csv_write_sweep(FILE *fp, const struct sweep_table *t, char **cause)
+{
+	size_t i, j;
+
+	fprintf(fp, "%s (%s)", t->key, si(t->key_unit));
+	for (j = 0; j < t->ncols; j++)
+		fprintf(fp, ",%s (%s)", t->col_key[j], si(t->col_unit[j]));
+	fputs(",status\n", fp);
+	for (i = 0; i < t->npoints; i++) {
+		num(fp, t->x[i], 0);
+		for (j = 0; j < t->ncols; j++)
+			num(fp, t->v[i * t->ncols + j], 0);
+		field(fp, t->status[i], 1);
+	}
+	return ferror(fp) ? mrlg_error(cause, "write error") : 0;
+}

@@ -1,0 +1,26 @@
+/* csv.h - the review's tables and a sweep as CSV (RFC 4180: comma, CRLF-free
+ * "\n" line ends, quotes where needed), one header row with units, numbers
+ * at full precision, for people who plot elsewhere. */
+#ifndef MRLG_CSV_H
+#define MRLG_CSV_H
+
+#include <stdio.h>
+
+#include "options.h"
+#include "run.h"
+#include "sweep.h"
+
+/* Write table `what` of r to fp.  Returns 0, or -1 with *cause if r has no
+ * such table yet or fp failed. */
+int csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause);
+
+/* Write sweep t to fp. */
+int csv_write_sweep(FILE *fp, const struct sweep_table *t, char **cause);
+
+/* The file-name part of a table: "summary", "table1", ... */
+const char *csv_data_name(enum csv_data what);
+
+/* The tables csv_write can write for r, CSV_SUMMARY first; returns the count. */
+size_t csv_tables(const struct report_run *r, enum csv_data *out, size_t max);
+
+#endif

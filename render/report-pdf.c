@@ -1,0 +1,276 @@
+/* report-pdf.c - the review's pages in the order a reviewer reads them:
+ * cover, Table 1, Table 2, the figures, the findings. */
+#include <config.h>
+
+#include <stdio.h>
+#include <string.h>
+
+#include <glib.h>
+
+#include "error.h"
+#include "findings.h"
+#include "page.h"
+#include "report-figures.h"
+#include "report-pdf.h"
+#include "tables.h"
+
+/* Markup-escaped copy of plain text (file names, case names). */
+static void
+escape(const char *in, char *out, size_t size)
+{
+	gchar *e = g_markup_escape_text(in, -1);
+
+	snprintf(out, size, "%s", e);
+	g_free(e);
+}
+
+static int
+cover(struct page_doc *d, const struct report_run *r, char **cause)
+{
+	const struct report_meta *m = &r->meta;
+	struct finding fs[FINDINGS_MAX];
+	struct page_table *t;
+	size_t n = findings_list(r, fs), i, bad = 0;
+	char name[2 * MRLG_TEXT_MAX], file[2 * MRLG_TEXT_MAX], sets[2048], verdict[256];
+	char title[3 * MRLG_TEXT_MAX];
+	int rc = -1;
+
+	for (i = 0; i < n; i++)
+		bad += !fs[i].met;
+	escape(m->name, name, sizeof name);
+	escape(m->file, file, sizeof file);
+	escape(m->overrides[0] ? m->overrides : "none", sets, sizeof sets);
+	if (bad == 0)
+		snprintf(verdict, sizeof verdict, "all %zu requirements met", n);
+	else
+		snprintf(verdict, sizeof verdict, "<b>%zu of %zu requirements NOT MET</b>", bad, n);
+	snprintf(title, sizeof title, "Design review: %s", name);
+	if (page_doc_heading(d, 1, "MR landing gear design review", cause) != 0 ||
+	    page_doc_heading(d, 2, name, cause) != 0)
+		return -1;
+	if ((t = page_table_new(2, cause)) == NULL)
+		return -1;
+	if (page_table_set_column(t, 0, "", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 1, "", TEXT_LEFT, cause) != 0 ||
+	    page_table_add(t, cause, "Case", name) != 0 ||
+	    page_table_add(t, cause, "Case file", file) != 0 ||
+	    page_table_add(t, cause, "Overrides (--set)", sets) != 0 ||
+	    page_table_add(t, cause, "Date", m->date) != 0 ||
+	    page_table_add(t, cause, "mrlg version", m->version) != 0 ||
+	    page_table_add(t, cause, "Input hash (SHA-256)", m->hash) != 0 ||
+	    page_table_add(t, cause, "Verdict", verdict) != 0)
+		goto out;
+	if (page_doc_table(d, t, cause) != 0)
+		goto out;
+	if (page_doc_paragraph(d, "This review runs the design method of Batterbee et al. "
+	    "(2007), <i>Magnetorheological landing gear: 1. A design methodology</i>, on the "
+	    "case above: Table 1 lists every input as used and where it came from; Table 2 "
+	    "gives the valve's geometry and indicators against their limits; the figures "
+	    "follow the paper's numbering; the last page states each requirement as met or "
+	    "not, with its numbers. The input hash covers the case as used and its material "
+	    "data files: two reviews with the same hash had the same inputs.", cause) != 0)
+		goto out;
+	rc = 0;
+out:
+	page_table_free(t);
+	return rc;
+}
+
+static int
+table1(struct page_doc *d, const struct report_run *r, char **cause)
+{
+	const struct mrlg_key *keys;
+	struct page_table *t;
+	char value[512], unit[64], umark[128], source[32], key[80], val[600];
+	size_t n, i;
+	int rc = -1;
+
+	keys = mrlg_case_keys(&n);
+	if ((t = page_table_new(6, cause)) == NULL)
+		return -1;
+	if (page_table_set_caption(t, "<b>Table 1:</b> Inputs as used — every key of the case, "
+	    "its value and where it came from (a line of the case file, the default of "
+	    "mrlg-case(5), or --set).", cause) != 0 ||
+	    page_table_set_column(t, 0, "Key", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 1, "Parameter", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 2, "Symbol", TEXT_CENTRE, cause) != 0 ||
+	    page_table_set_column(t, 3, "Value", TEXT_RIGHT, cause) != 0 ||
+	    page_table_set_column(t, 4, "Unit", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 5, "Source", TEXT_LEFT, cause) != 0)
+		goto out;
+	for (i = 0; i < n; i++) {
+		snprintf(key, sizeof key, "%s.%s", keys[i].section, keys[i].name);
+		table1_value(&r->c, &keys[i], value, sizeof value, unit, sizeof unit);
+		escape(value, val, sizeof val);
+		if (keys[i].kind == MRLG_KEY_TEXT)
+			umark[0] = '\0';
+		else
+			unit_markup(unit, umark, sizeof umark);
+		table1_source(&r->c, i, source, sizeof source);
+		if (page_table_add(t, cause, key, keys[i].help, keys[i].symbol, val, umark,
+		    source) != 0)
+			goto out;
+	}
+	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "Inputs", cause) != 0 ||
+	    page_doc_table(d, t, cause) != 0)
+		goto out;
+	rc = 0;
+out:
+	page_table_free(t);
+	return rc;
+}
+
+static int
+table2(struct page_doc *d, const struct report_run *r, char **cause)
+{
+	struct table2_row rows[TABLE2_MAX];
+	struct page_table *t;
+	size_t n = table2_rows(&r->f, rows), i;
+	char value[64], unit[64], status[64], para[512];
+	int rc = -1;
+
+	if ((t = page_table_new(6, cause)) == NULL)
+		return -1;
+	if (page_table_set_caption(t, "<b>Table 2:</b> Geometry and key performance indicators "
+	    "of the valve, each limit met or not.", cause) != 0 ||
+	    page_table_set_column(t, 0, "Parameter", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 1, "Symbol", TEXT_CENTRE, cause) != 0 ||
+	    page_table_set_column(t, 2, "Value", TEXT_RIGHT, cause) != 0 ||
+	    page_table_set_column(t, 3, "Unit", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 4, "Limit", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 5, "Status", TEXT_LEFT, cause) != 0)
+		goto out;
+	for (i = 0; i < n; i++) {
+		if (rows[i].is_int)
+			snprintf(value, sizeof value, "%.0f", rows[i].value);
+		else
+			snprintf(value, sizeof value, "%.4g", rows[i].value);
+		unit_markup(strcmp(rows[i].unit, "-") == 0 ? "" : rows[i].unit, unit, sizeof unit);
+		snprintf(status, sizeof status, rows[i].status == LIMIT_NOT_MET ? "<b>%s</b>" : "%s",
+		    limit_word(rows[i].status));
+		if (page_table_add(t, cause, rows[i].label, rows[i].symbol, value, unit,
+		    rows[i].limit, status) != 0)
+			goto out;
+	}
+	snprintf(para, sizeof para, "The indicators are taken at <i>Q</i><sub>max</sub> = "
+	    "%.4g m<sup>3</sup>/s and τ<sub>y,max</sub> = %.4g kPa; the target of steps F–I "
+	    "is Δ<i>P</i><sub>max</sub> = %.4g MPa.", r->f.Q_max, r->c.tau_y_max * 1e-3,
+	    r->f.dP_target * 1e-6);
+	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "The valve", cause) != 0 ||
+	    page_doc_table(d, t, cause) != 0 || page_doc_paragraph(d, para, cause) != 0)
+		goto out;
+	rc = 0;
+out:
+	page_table_free(t);
+	return rc;
+}
+
+static int
+findings(struct page_doc *d, const struct report_run *r, char **cause)
+{
+	struct finding fs[FINDINGS_MAX];
+	struct page_table *t;
+	size_t n = findings_list(r, fs), i;
+	int rc = -1;
+
+	if ((t = page_table_new(3, cause)) == NULL)
+		return -1;
+	if (page_table_set_column(t, 0, "Requirement", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 1, "Found", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 2, "Verdict", TEXT_LEFT, cause) != 0)
+		goto out;
+	for (i = 0; i < n; i++)
+		if (page_table_add(t, cause, fs[i].what, fs[i].numbers,
+		    fs[i].met ? "met" : "<b>NOT MET</b>") != 0)
+			goto out;
+	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "Findings", cause) != 0 ||
+	    page_doc_table(d, t, cause) != 0)
+		goto out;
+	rc = 0;
+out:
+	page_table_free(t);
+	return rc;
+}
+
+static int
+figure_page(struct page_doc *d, const struct report_run *r, const struct figure_def *def,
+    char **cause)
+{
+	struct plot_figure *fig = NULL;
+	int rc;
+
+	if (def->build(r, &fig, cause) != 0)
+		return -1;
+	rc = page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, def->heading, cause) != 0 ||
+	    page_doc_figure(d, fig, def->height, cause) != 0 ? -1 : 0;
+	plot_figure_free(fig);
+	return rc;
+}
+
+int
+report_pdf_write(const char *path, const struct report_run *r, char **cause)
+{
+	const struct figure_def *defs;
+	struct page_doc *d;
+	char title[2 * MRLG_TEXT_MAX], footer[3 * MRLG_TEXT_MAX], name[2 * MRLG_TEXT_MAX];
+	size_t n, i;
+
+	snprintf(title, sizeof title, "mrlg design review: %s", r->meta.name);
+	if ((d = page_doc_new_pdf(path, PAGE_A4_WIDTH, PAGE_A4_HEIGHT, title, cause)) == NULL)
+		return -1;
+	escape(r->meta.name, name, sizeof name);
+	snprintf(footer, sizeof footer, "mrlg %s — %s — inputs %.12s", r->meta.version, name,
+	    r->meta.hash);
+	if (page_doc_set_footer(d, footer, cause) != 0 || cover(d, r, cause) != 0 ||
+	    table1(d, r, cause) != 0 || table2(d, r, cause) != 0)
+		goto fail;
+	defs = figures_table(&n);
+	for (i = 0; i < n; i++)
+		if (figure_page(d, r, &defs[i], cause) != 0)
+			goto fail;
+	if (findings(d, r, cause) != 0)
+		goto fail;
+	return page_doc_close(d, cause);
+fail:
+	page_doc_free(d);
+	return -1;
+}
+
+void
+report_figure_size(enum figure_id id, double *w, double *h)
+{
+	const struct figure_def *def = figures_find(id);
+
+	*w = PAGE_A4_WIDTH - 2 * PAGE_MARGIN;
+	*h = def ? def->height : 400;
+}
+
+int
+report_figure_write(const char *path, unsigned kind, const struct report_run *r,
+    enum figure_id id, int dpi, char **cause)
+{
+	const struct figure_def *def = figures_find(id);
+	struct plot_figure *fig = NULL;
+	struct page_doc *d;
+	double w, h, x, y, cw, bottom;
+
+	if (def == NULL)
+		return mrlg_error(cause, "Figure %s is not available yet", options_figure_name(id));
+	report_figure_size(id, &w, &h);
+	if (def->build(r, &fig, cause) != 0)
+		return -1;
+	d = kind == OUT_PNG ? page_doc_new_png(path, w, h, dpi, cause) :
+	    page_doc_new_pdf(path, w, h, def->heading, cause);
+	if (d == NULL) {
+		plot_figure_free(fig);
+		return -1;
+	}
+	page_doc_column(d, &x, &y, &cw, &bottom);
+	if (page_doc_figure(d, fig, bottom - y, cause) != 0) {
+		plot_figure_free(fig);
+		page_doc_free(d);
+		return -1;
+	}
+	plot_figure_free(fig);
+	return page_doc_close(d, cause);
+}

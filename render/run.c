@@ -1,0 +1,39 @@
+/* run.c - a case through the engine, in the order of Figure 3. */
+#include <config.h>
+
+#include <string.h>
+
+#include "figures.h"
+#include "geometry.h"
+#include "run.h"
+
+int
+run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
+    int n_sets, run_progress_fn progress, void *arg, char **cause)
+{
+	memset(r, 0, sizeof *r);
+	r->c = *c;
+	if (meta_fill(&r->meta, c, sets, n_sets, cause) != 0)
+		return -1;
+	if (progress)
+		progress(arg, "design flow", 0, 2);
+	if (mrlg_flow_run(&r->f, c, cause) != 0)
+		return -1;
+	if (progress)
+		progress(arg, "preliminary valve", 1, 2);
+	if (mrlg_preliminary_gap(c, r->f.Q_max, r->f.dP_target, &r->h_pre, cause) != 0)
+		return -1;
+	r->pre = mrlg_preliminary_valve(c, r->h_pre);
+	/* The final valve is the case's own (Table 2), when it has a geometry. */
+	r->fin = mrlg_geometry_valve(r->f.valve.feasible ? &r->f.valve.geo :
+	    &r->f.selected.geo, c->mu);
+	if (progress)
+		progress(arg, "done", 2, 2);
+	return 0;
+}
+
+void
+run_free(struct report_run *r)
+{
+	mrlg_flow_free(&r->f);
+}

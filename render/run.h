@@ -1,0 +1,29 @@
+/* run.h - one case taken through the engine for the report: the case as
+ * used, the design flow and the data of the figures, plus the review's
+ * identity.  Everything the outputs show comes from here. */
+#ifndef MRLG_RUN_H
+#define MRLG_RUN_H
+
+#include "design.h"
+#include "meta.h"
+#include "valve.h"
+
+struct report_run {
+	struct mrlg_case c;		/* the case as used (after --set) */
+	struct mrlg_flow f;		/* Figure 3: valve, sweep, chosen design */
+	struct report_meta meta;
+	double h_pre;			/* gap of the preliminary valve, m */
+	struct mrlg_valve pre, fin;	/* the preliminary and the final valve (Figure 9) */
+};
+
+/* A progress callback: what is being done, step done of total. */
+typedef void (*run_progress_fn)(void *arg, const char *what, int done, int total);
+
+/* Run case c (already read and overridden) into r.  Returns 0, or -1 with
+ * *cause.  Free with run_free, also after a failure. */
+int run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
+    int n_sets, run_progress_fn progress, void *arg, char **cause);
+
+void run_free(struct report_run *r);
+
+#endif

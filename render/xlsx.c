@@ -1,0 +1,415 @@
+/* xlsx.c - the review and sweeps as Excel workbooks, via libxlsxwriter.
+ *
+ * Every sheet has one header row (frozen) whose cells give the quantity and
+ * its unit, "Bs (T)"; numbers are numbers with a format, never text.  Derived
+ * columns (the control ratio of the Figure 8 grid, the length of a stage) are
+ * formulas written with their cached value, so a reader that does not
+ * calculate still sees the number. */
+#include <config.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <xlsxwriter.h>
+
+#include "error.h"
+#include "findings.h"
+#include "tables.h"
+#include "xlsx.h"
+
+#define MAX_Q 256
+
+struct book {
+	lxw_workbook *wb;
+	lxw_format *head, *num, *num3, *num6, *integer, *wrap, *bad;
+};
+
+static int
+book_open(struct book *b, const char *path, const char *title, time_t created, char **cause)
+{
+	lxw_workbook_options opt = { .constant_memory = LXW_FALSE, .tmpdir = NULL };
+	lxw_doc_properties props = { 0 };
+
+	memset(b, 0, sizeof *b);
+	if ((b->wb = workbook_new_opt(path, &opt)) == NULL)
+		return mrlg_error(cause, "%s: cannot start the workbook", path);
+	props.title = (char *)title;
+	props.author = (char *)"mrlg-report " PACKAGE_VERSION;
+	props.comments = (char *)"Written by mrlg-report; see mrlg-report(1).";
+	props.created = created;
+	workbook_set_properties(b->wb, &props);
+	b->head = workbook_add_format(b->wb);
+	format_set_bold(b->head);
+	format_set_bottom(b->head, LXW_BORDER_THIN);
+	format_set_text_wrap(b->head);
+	format_set_align(b->head, LXW_ALIGN_VERTICAL_TOP);
+	b->num = workbook_add_format(b->wb);
+	format_set_num_format(b->num, "0.0000");
+	b->num3 = workbook_add_format(b->wb);
+	format_set_num_format(b->num3, "0.000");
+	b->num6 = workbook_add_format(b->wb);
+	format_set_num_format(b->num6, "0.00000E+00");
+	b->integer = workbook_add_format(b->wb);
+	format_set_num_format(b->integer, "0");
+	b->wrap = workbook_add_format(b->wb);
+	format_set_text_wrap(b->wrap);
+	b->bad = workbook_add_format(b->wb);
+	format_set_bold(b->bad);
+	format_set_font_color(b->bad, LXW_COLOR_RED);
+	return 0;
+}
+
+static int
+book_close(struct book *b, const char *path, char **cause)
+{
+	lxw_error e = workbook_close(b->wb);
+
+	b->wb = NULL;
+	if (e != LXW_NO_ERROR)
+		return mrlg_error(cause, "%s: %s", path, lxw_strerror(e));
+	return 0;
+}
+
+/* A header row: texts, frozen, with widths. */
+static void
+header(struct book *b, lxw_worksheet *ws, const char *const *cols, const double *widths,
+    int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++) {
+		worksheet_write_string(ws, 0, (lxw_col_t)i, cols[i], b->head);
+		worksheet_set_column(ws, (lxw_col_t)i, (lxw_col_t)i, widths[i], NULL);
+	}
+	worksheet_freeze_panes(ws, 1, 0);
+}
+
+/* A number, or an empty cell when it is not finite. */
+static void
+number(lxw_worksheet *ws, lxw_row_t row, lxw_col_t col, double v, lxw_format *fmt)
+{
+	if (isfinite(v))
+		worksheet_write_number(ws, row, col, v, fmt);
+}
+
+/* A format by the size of the value: SI values span many decades. */
+static lxw_format *
+si_format(struct book *b, double v)
+{
+	double a = fabs(v);
+
+	return a == 0 || (a >= 1e-2 && a < 1e5) ? b->num : b->num6;
+}
+
+static void
+unit_text(const char *si, char *out, size_t size)
+{
+	snprintf(out, size, "%s", strcmp(si, "1") == 0 ? "-" : si);
+}
+
+static void
+sheet_summary(struct book *b, const struct report_run *r)
+{
+	static const char *cols[] = { "key", "quantity", "value (SI)", "unit" };
+	static const double widths[] = { 24, 44, 16, 8 };
+	struct mrlg_quantity q[MAX_Q];
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Summary");
+	size_t n = mrlg_flow_quantities(&r->f, q, MAX_Q), i;
+	char unit[32];
+
+	header(b, ws, cols, widths, 4);
+	for (i = 0; i < n && i < MAX_Q; i++) {
+		unit_text(q[i].unit, unit, sizeof unit);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, q[i].key, NULL);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, q[i].label, NULL);
+		number(ws, (lxw_row_t)(i + 1), 2, q[i].value, si_format(b, q[i].value));
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 3, unit, NULL);
+	}
+}
+
+static void
+sheet_table1(struct book *b, const struct report_run *r)
+{
+	static const char *cols[] = { "key", "parameter", "symbol", "value (SI)", "SI unit",
+		"value as read", "unit as read", "source" };
+	static const double widths[] = { 22, 50, 10, 14, 9, 18, 10, 10 };
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Table 1");
+	const struct mrlg_key *keys, *k;
+	size_t n, i;
+	char key[80], sym[64], value[512], unit[64], source[32], si_unit[32];
+	const void *slot;
+	lxw_row_t row;
+
+	keys = mrlg_case_keys(&n);
+	header(b, ws, cols, widths, 8);
+	for (i = 0; i < n; i++) {
+		k = &keys[i];
+		row = (lxw_row_t)(i + 1);
+		slot = (const char *)&r->c + k->offset;
+		snprintf(key, sizeof key, "%s.%s", k->section, k->name);
+		markup_plain(k->symbol, sym, sizeof sym);
+		table1_value(&r->c, k, value, sizeof value, unit, sizeof unit);
+		table1_source(&r->c, i, source, sizeof source);
+		unit_text(k->unit, si_unit, sizeof si_unit);
+		worksheet_write_string(ws, row, 0, key, NULL);
+		worksheet_write_string(ws, row, 1, k->help, NULL);
+		worksheet_write_string(ws, row, 2, sym, NULL);
+		switch (k->kind) {
+		case MRLG_KEY_REAL:
+			number(ws, row, 3, *(const double *)slot, si_format(b, *(const double *)slot));
+			worksheet_write_string(ws, row, 4, si_unit, NULL);
+			break;
+		case MRLG_KEY_INT:
+			worksheet_write_number(ws, row, 3, *(const int *)slot, b->integer);
+			worksheet_write_string(ws, row, 4, si_unit, NULL);
+			break;
+		default:
+			if (k->kind == MRLG_KEY_LIST)
+				worksheet_write_string(ws, row, 4, si_unit, NULL);
+			break;
+		}
+		worksheet_write_string(ws, row, 5, value, NULL);
+		worksheet_write_string(ws, row, 6, unit, NULL);
+		worksheet_write_string(ws, row, 7, source, NULL);
+	}
+}
+
+static void
+sheet_table2(struct book *b, const struct report_run *r)
+{
+	static const char *cols[] = { "parameter", "symbol", "value", "unit", "limit", "status",
+		"summary key" };
+	static const double widths[] = { 40, 8, 12, 7, 30, 16, 22 };
+	struct table2_row rows[TABLE2_MAX];
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Table 2");
+	size_t n = table2_rows(&r->f, rows), i, i_n = 0, nkeys;
+	size_t row_l = (size_t)(mrlg_case_key_find("valve.l") - mrlg_case_keys(&nkeys));
+	char label[160], sym[32], unit[16], formula[64];
+	lxw_row_t row;
+
+	header(b, ws, cols, widths, 7);
+	for (i = 0; i < n; i++) {
+		if (strcmp(rows[i].key, "valve.stages") == 0)
+			i_n = i;
+	}
+	for (i = 0; i < n; i++) {
+		row = (lxw_row_t)(i + 1);
+		markup_plain(rows[i].label, label, sizeof label);
+		markup_plain(rows[i].symbol, sym, sizeof sym);
+		markup_plain(rows[i].unit, unit, sizeof unit);
+		worksheet_write_string(ws, row, 0, label, NULL);
+		worksheet_write_string(ws, row, 1, sym, NULL);
+		if (strcmp(rows[i].key, "valve.stage_length") == 0) {
+			/* l/n: the total length of Table 1 (m) over n, with its cached value. */
+			snprintf(formula, sizeof formula, "='Table 1'!D%zu*1000/C%zu",
+			    row_l + 2, i_n + 2);
+			worksheet_write_formula_num(ws, row, 2, formula, b->num, rows[i].value);
+		} else {
+			number(ws, row, 2, rows[i].value, rows[i].is_int ? b->integer : b->num);
+		}
+		worksheet_write_string(ws, row, 3, unit, NULL);
+		if (rows[i].limit[0]) {
+			char lim[96];
+
+			markup_plain(rows[i].limit, lim, sizeof lim);
+			worksheet_write_string(ws, row, 4, lim, NULL);
+			worksheet_write_string(ws, row, 5, limit_word(rows[i].status),
+			    rows[i].status == LIMIT_NOT_MET ? b->bad : NULL);
+		}
+		worksheet_write_string(ws, row, 6, rows[i].key, NULL);
+	}
+}
+
+/* The Figure 8 grid's columns. */
+enum { G_GAP, G_STAGES, G_WRAPS, G_FEASIBLE, G_BS, G_BS_OK, G_I, G_I_RATING, G_TAU, G_RE,
+	G_RE_OK, G_DP, G_DP0, G_LAMBDA, G_ADMISSIBLE, G_CHOSEN, G_WHY, G_NCOLS };
+
+static void
+sheet_fig8(struct book *b, const struct report_run *r)
+{
+	static const char *cols[G_NCOLS] = { "gap h (mm)", "stages n", "wraps", "feasible",
+		"Bs (T)", "Bs below limit", "current I (A)", "current rating", "time constant (ms)",
+		"Reynolds number Re", "Re below critical", "dPmax (MPa)", "dP0 (MPa)",
+		"control ratio lambda = dPmax/dP0", "admissible", "chosen", "why infeasible" };
+	static const double widths[G_NCOLS] = { 9, 8, 7, 8, 9, 9, 10, 13, 11, 11, 10, 10, 10,
+		14, 10, 8, 40 };
+	static const struct { int col; const char *title, *axis; } charts[] = {
+		{ G_BS, "(a) Magnetic flux density", "Bs (T)" },
+		{ G_LAMBDA, "(b) Control ratio", "lambda" },
+		{ G_I, "(c) Current", "I (A)" },
+		{ G_TAU, "(d) Time constant", "tau (ms)" },
+		{ G_RE, "(e) Reynolds number", "Re" },
+		{ G_DP, "(f) Maximum pressure drop", "dPmax (MPa)" },
+	};
+	const struct mrlg_sweep *s = &r->f.sweep;
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 8");
+	const struct mrlg_design *d;
+	const char *rating;
+	char formula[64], name[64];
+	lxw_chart *ch;
+	lxw_chart_series *se;
+	lxw_chart_options copt = { .x_scale = 1.0, .y_scale = 1.0 };
+	size_t i, k;
+	int gi, n, nw = s->wraps_max - s->wraps_min + 1;
+	lxw_row_t row, first;
+
+	header(b, ws, cols, widths, G_NCOLS);
+	for (i = 0; i < s->n; i++) {
+		d = &s->rows[i];
+		row = (lxw_row_t)(i + 1);
+		number(ws, row, G_GAP, d->geo.h * 1e3, b->num3);
+		worksheet_write_number(ws, row, G_STAGES, d->geo.stages, b->integer);
+		worksheet_write_number(ws, row, G_WRAPS, d->geo.wraps, b->integer);
+		worksheet_write_boolean(ws, row, G_FEASIBLE, d->feasible, NULL);
+		worksheet_write_boolean(ws, row, G_ADMISSIBLE, d->admissible, NULL);
+		worksheet_write_boolean(ws, row, G_CHOSEN, d->geo.stages == r->f.sel_stages &&
+		    d->geo.wraps == r->f.sel_wraps, NULL);
+		if (!d->feasible) {
+			worksheet_write_string(ws, row, G_WHY, d->why, NULL);
+			continue;
+		}
+		number(ws, row, G_BS, d->mag.Bs, b->num);
+		worksheet_write_boolean(ws, row, G_BS_OK, d->Bs_ok, NULL);
+		number(ws, row, G_I, d->mag.current, b->num);
+		rating = d->current == MRLG_CURRENT_RATED ? "rated" :
+		    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time" : "over";
+		worksheet_write_string(ws, row, G_I_RATING, rating, NULL);
+		number(ws, row, G_TAU, d->mag.tau * 1e3, b->num);
+		number(ws, row, G_RE, d->reynolds, b->num3);
+		worksheet_write_boolean(ws, row, G_RE_OK, d->Re_ok, NULL);
+		number(ws, row, G_DP, d->dp_max * 1e-6, b->num);
+		number(ws, row, G_DP0, d->dp0 * 1e-6, b->num);
+		/* λ = ΔPmax / ΔP0 (Eq. 7), as a formula over the two cells. */
+		snprintf(formula, sizeof formula, "=L%u/M%u", (unsigned)row + 1, (unsigned)row + 1);
+		worksheet_write_formula_num(ws, row, G_LAMBDA, formula, b->num, d->control_ratio);
+	}
+	worksheet_autofilter(ws, 0, 0, (lxw_row_t)s->n, G_NCOLS - 1);
+
+	/* Native scatter charts: one series per (gap, stages), wraps along x. */
+	for (k = 0; k < sizeof charts / sizeof charts[0]; k++) {
+		ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT_WITH_MARKERS);
+		for (gi = 0; gi < s->n_gaps; gi++) {
+			for (n = s->stages_min; n <= s->stages_max; n++) {
+				first = (lxw_row_t)(((size_t)gi * (size_t)(s->stages_max -
+				    s->stages_min + 1) + (size_t)(n - s->stages_min)) * (size_t)nw + 1);
+				se = chart_add_series(ch, NULL, NULL);
+				chart_series_set_categories(se, "Figure 8", first, G_WRAPS,
+				    first + (lxw_row_t)nw - 1, G_WRAPS);
+				chart_series_set_values(se, "Figure 8", first, (lxw_col_t)charts[k].col,
+				    first + (lxw_row_t)nw - 1, (lxw_col_t)charts[k].col);
+				snprintf(name, sizeof name, "n = %d, h = %.3g mm", n,
+				    r->c.gaps.v[gi] * 1e3);
+				chart_series_set_name(se, name);
+			}
+		}
+		chart_title_set_name(ch, charts[k].title);
+		chart_axis_set_name(ch->x_axis, "wrap number");
+		chart_axis_set_name(ch->y_axis, charts[k].axis);
+		chart_axis_set_min(ch->x_axis, s->wraps_min);
+		chart_axis_set_max(ch->x_axis, s->wraps_max);
+		chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
+		worksheet_insert_chart_opt(ws, (lxw_row_t)(1 + 20 * (k / 2)),
+		    (lxw_col_t)(G_NCOLS + 1 + 8 * (k % 2)), ch, &copt);
+	}
+}
+
+static void
+sheet_findings(struct book *b, const struct report_run *r)
+{
+	static const char *cols[] = { "requirement", "found", "verdict" };
+	static const double widths[] = { 60, 90, 10 };
+	struct finding fs[FINDINGS_MAX];
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Findings");
+	size_t n = findings_list(r, fs), i;
+	char what[200], num[400];
+
+	header(b, ws, cols, widths, 3);
+	for (i = 0; i < n; i++) {
+		markup_plain(fs[i].what, what, sizeof what);
+		markup_plain(fs[i].numbers, num, sizeof num);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, what, b->wrap);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, num, b->wrap);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 2, fs[i].met ? "met" : "NOT MET",
+		    fs[i].met ? NULL : b->bad);
+	}
+}
+
+static void
+sheet_about(struct book *b, const struct report_run *r)
+{
+	static const char *cols[] = { "item", "value" };
+	static const double widths[] = { 22, 80 };
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Review");
+	const struct report_meta *m = &r->meta;
+	const char *items[][2] = {
+		{ "case", m->name }, { "case file", m->file },
+		{ "overrides (--set)", m->overrides[0] ? m->overrides : "none" },
+		{ "date", m->date }, { "mrlg version", m->version },
+		{ "input hash (SHA-256)", m->hash },
+		{ "verdict", findings_all_met(r) ? "all requirements met" :
+		  "requirements NOT MET (see Findings)" },
+	};
+	size_t i;
+
+	header(b, ws, cols, widths, 2);
+	for (i = 0; i < sizeof items / sizeof items[0]; i++) {
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, items[i][0], NULL);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, items[i][1], NULL);
+	}
+}
+
+int
+xlsx_write_review(const char *path, const struct report_run *r, char **cause)
+{
+	struct book b;
+	char title[2 * MRLG_TEXT_MAX];
+
+	snprintf(title, sizeof title, "mrlg design review: %s", r->meta.name);
+	if (book_open(&b, path, title, r->meta.created, cause) != 0)
+		return -1;
+	sheet_about(&b, r);
+	sheet_summary(&b, r);
+	sheet_table1(&b, r);
+	sheet_table2(&b, r);
+	sheet_fig8(&b, r);
+	sheet_findings(&b, r);
+	return book_close(&b, path, cause);
+}
+
+int
+xlsx_write_sweep(const char *path, const struct sweep_table *t, char **cause)
+{
+	struct book b;
+	lxw_worksheet *ws;
+	char head[128], unit[32];
+	size_t i, j;
+	lxw_row_t row;
+
+	if (book_open(&b, path, "mrlg sweep", t->created, cause) != 0)
+		return -1;
+	ws = workbook_add_worksheet(b.wb, "Sweep");
+	unit_text(t->key_unit, unit, sizeof unit);
+	snprintf(head, sizeof head, "%s (%s)", t->key, unit);
+	worksheet_write_string(ws, 0, 0, head, b.head);
+	worksheet_set_column(ws, 0, 0, 18, NULL);
+	for (j = 0; j < t->ncols; j++) {
+		unit_text(t->col_unit[j], unit, sizeof unit);
+		snprintf(head, sizeof head, "%s (%s)", t->col_key[j], unit);
+		worksheet_write_string(ws, 0, (lxw_col_t)(j + 1), head, b.head);
+	}
+	worksheet_set_column(ws, 1, (lxw_col_t)t->ncols, 14, NULL);
+	worksheet_write_string(ws, 0, (lxw_col_t)(t->ncols + 1), "status", b.head);
+	worksheet_set_column(ws, (lxw_col_t)(t->ncols + 1), (lxw_col_t)(t->ncols + 1), 40, NULL);
+	worksheet_freeze_panes(ws, 1, 1);
+	for (i = 0; i < t->npoints; i++) {
+		row = (lxw_row_t)(i + 1);
+		number(ws, row, 0, t->x[i], si_format(&b, t->x[i]));
+		for (j = 0; j < t->ncols; j++)
+			number(ws, row, (lxw_col_t)(j + 1), t->v[i * t->ncols + j],
+			    si_format(&b, t->v[i * t->ncols + j]));
+		worksheet_write_string(ws, row, (lxw_col_t)(t->ncols + 1), t->status[i],
+		    strcmp(t->status[i], "ok") == 0 ? NULL : b.bad);
+	}
+	return book_close(&b, path, cause);
+}
