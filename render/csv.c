@@ -141,12 +141,72 @@ fig8(FILE *fp, const struct report_run *r)
 	}
 }
 
+static void
+metrics(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const struct mrlg_review_run *x;
+	size_t i;
+
+	fputs("case,ok,mp (kg),Vsink (m/s),L (N),tau_y (kPa),gap (mm),Fs max (kN),"
+	    "t at Fs max (s),Ft max (kN),stroke max (mm),decel max (g),Q max (m3/s),"
+	    "dP at Q max (MPa),breakout td (s),P2 min (MPa),efficiency (-),E impact (J),"
+	    "E absorbed (J),end (s),why\n", fp);
+	for (i = 0; i < rv->n; i++) {
+		x = &rv->runs[i];
+		field(fp, x->name, 0);
+		fprintf(fp, "%d,", x->ok);
+		num(fp, x->ip.mp, 0);
+		num(fp, x->ip.vsink, 0);
+		num(fp, x->ip.lift, 0);
+		num(fp, x->ip.tau_y * 1e-3, 0);
+		num(fp, x->valve.h * 1e3, 0);
+		num(fp, x->res.Fs_max * 1e-3, 0);
+		num(fp, x->res.t_Fs_max, 0);
+		num(fp, x->res.Ft_max * 1e-3, 0);
+		num(fp, x->res.s_max * 1e3, 0);
+		num(fp, x->res.decel_max, 0);
+		num(fp, x->res.Q_max, 0);
+		num(fp, x->res.dP_Qmax * 1e-6, 0);
+		num(fp, x->res.td, 0);
+		num(fp, x->res.P2_min * 1e-6, 0);
+		num(fp, x->res.eta, 0);
+		num(fp, x->res.E_impact, 0);
+		num(fp, x->res.E_absorbed, 0);
+		num(fp, x->res.t_end, 0);
+		field(fp, x->ok ? "" : x->why, 1);
+	}
+}
+
+/* Every run's time series, one block of rows per run. */
+static void
+series(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const struct mrlg_impact_sample *s;
+	size_t i, k;
+
+	fputs("case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),"
+	    "P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2)\n", fp);
+	for (i = 0; i < rv->n; i++) {
+		for (k = 0; k < rv->runs[i].res.n; k++) {
+			s = &rv->runs[i].res.series[k];
+			field(fp, rv->runs[i].name, 0);
+			fprintf(fp, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+			    s->t, s->zp, s->zw, s->s, s->sdot, s->Fs, s->Ft, s->P1, s->P2, s->dP,
+			    s->Q, s->acc);
+		}
+	}
+}
+
 static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
     const struct report_run *); } csv_table[] = {
 	{ CSV_SUMMARY, "summary", summary },
 	{ CSV_TABLE1, "table1", table1 },
 	{ CSV_TABLE2, "table2", table2 },
 	{ CSV_FIG8, "fig8", fig8 },
+	{ CSV_METRICS, "metrics", metrics },
+	{ CSV_SERIES, "series", series },
 };
 
 const char *
@@ -163,9 +223,10 @@ csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 {
 	size_t i, n = 0;
 
-	(void)r;
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0] && n < max; i++)
-		out[n++] = csv_table[i].what;
+		if (r->impacts || (csv_table[i].what != CSV_METRICS &&
+		    csv_table[i].what != CSV_SERIES))
+			out[n++] = csv_table[i].what;
 	return n;
 }
 
@@ -174,6 +235,8 @@ csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause
 {
 	size_t i;
 
+	if (!r->impacts && (what == CSV_METRICS || what == CSV_SERIES))
+		return mrlg_error(cause, "--data %s: no impacts were run", csv_data_name(what));
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
 		if (csv_table[i].what == what) {
 			csv_table[i].write(fp, r);

@@ -413,7 +413,7 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 		sweep_free(&t);
 		goto out;
 	}
-	if (run_case(r, c, o->sets, o->n_sets, progress_step, NULL, &cause) != 0) {
+	if (run_case(r, c, o->sets, o->n_sets, o->n_outputs > 0, progress_step, NULL, &cause) != 0) {
 		complain(cause);
 		run_free(r);
 		status = EXIT_INVALID;

@@ -228,10 +228,274 @@ fail:
 	return -1;
 }
 
+/* ---- the impact figures: strut force against time and against stroke ---- */
+
+enum impact_x { X_TIME, X_STROKE };
+
+/* One run's Fs (kN) against time (s) or stroke (mm). */
+static int
+add_run(struct plot_panel *p, const struct mrlg_review_run *run, enum impact_x xk,
+    const struct plot_style *st, const char *label, char **cause)
+{
+	const struct mrlg_impact_result *res = &run->res;
+	double *x, *y;
+	size_t i;
+	int rc;
+
+	if (res->n == 0)
+		return 0;
+	x = malloc(res->n * sizeof *x);
+	y = malloc(res->n * sizeof *y);
+	if (x == NULL || y == NULL) {
+		free(x);
+		free(y);
+		return mrlg_error(cause, "out of memory");
+	}
+	for (i = 0; i < res->n; i++) {
+		x[i] = xk == X_TIME ? res->series[i].t : res->series[i].s * 1e3;
+		y[i] = res->series[i].Fs * 1e-3;
+	}
+	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
+	free(x);
+	free(y);
+	return rc;
+}
+
+static int
+impact_axes(struct plot_panel *p, enum impact_x xk, const char *title, char **cause)
+{
+	if (plot_panel_set_title(p, title, cause) != 0 ||
+	    plot_panel_set_xlabel(p, xk == X_TIME ? "<i>t</i> / s" : "Stroke <i>s</i> / mm",
+	    cause) != 0 ||
+	    plot_panel_set_ylabel(p, "Strut force <i>F</i><sub>s</sub> / kN", cause) != 0 ||
+	    plot_panel_set_xrange(p, 0, NAN, cause) != 0 ||
+	    plot_panel_set_yrange(p, 0, NAN, cause) != 0)
+		return -1;
+	return 0;
+}
+
+/* A label for run with its peak force, and "failed" if it did not finish. */
+static void
+run_label(char *buf, size_t size, const char *what, const struct mrlg_review_run *run)
+{
+	if (run->ok)
+		snprintf(buf, size, "%s (peak %.3g kN)", what, run->res.Fs_max * 1e-3);
+	else
+		snprintf(buf, size, "%s (failed)", what);
+}
+
+/* A figure of one row per impact group: force/time left, force/stroke right.
+ * Group g has runs first[g] .. first[g] + count[g], best[g] highlighted. */
+static int
+impact_figure(const struct report_run *r, int rows, const size_t *first, const size_t *count,
+    const size_t *best, const char *const *row_title, const char *const *labels,
+    struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	struct plot_figure *fig;
+	struct plot_panel *p;
+	struct plot_style st;
+	char label[160], title[160];
+	size_t i;
+	int g, xk;
+
+	if ((fig = plot_figure_new(rows, 2, cause)) == NULL)
+		return -1;
+	for (g = 0; g < rows; g++) {
+		for (xk = X_TIME; xk <= X_STROKE; xk++) {
+			p = plot_figure_panel(fig, g, xk);
+			snprintf(title, sizeof title, "(%c) %s", 'a' + 2 * g + xk, row_title[g]);
+			if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
+				goto fail;
+			plot_panel_set_legend(p, xk == X_TIME ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
+			for (i = first[g]; i < first[g] + count[g]; i++) {
+				st = plot_style_auto(i - first[g]);
+				st.highlight = i == best[g] && count[g] > 1;
+				run_label(label, sizeof label, labels[i], &rv->runs[i]);
+				if (add_run(p, &rv->runs[i], (enum impact_x)xk, &st, label,
+				    cause) != 0)
+					goto fail;
+			}
+		}
+	}
+	*out = fig;
+	return 0;
+fail:
+	plot_figure_free(fig);
+	return -1;
+}
+
+static int
+need_impacts(const struct report_run *r, char **cause)
+{
+	if (!r->impacts)
+		return mrlg_error(cause, "the landing impacts were not run");
+	return 0;
+}
+
+static int
+build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const char *labels[64] = { 0 };
+	char names[MRLG_REVIEW_N_GAPS][64], caption[512];
+	const char *rt[1] = { "Worst-case impact, preliminary valve" };
+	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	for (i = 0; i < count && i < MRLG_REVIEW_N_GAPS; i++) {
+		snprintf(names[i], sizeof names[i], "<i>h</i> = %.3g mm",
+		    rv->runs[first + i].valve.h * 1e3);
+		labels[first + i] = names[i];
+	}
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+		return -1;
+	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the preliminary "
+	    "valve for the worst-case landing impact (<i>m</i><sub>p</sub> = %.4g kg, "
+	    "<i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick line: the "
+	    "lowest peak force, <i>h</i> = %.3g mm (%.3g kN).", r->c.mp, r->c.Vsink,
+	    r->c.tau_y_max * 1e-3, rv->runs[best].valve.h * 1e3,
+	    rv->runs[best].res.Fs_max * 1e-3);
+	return plot_figure_set_caption(*out, caption, cause);
+}
+
+static int
+build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const char *labels[64] = { 0 };
+	const char *rt[1] = { "Worst-case impact" };
+	char pre[96], fin[96], caption[512];
+	size_t first = rv->worst_pre, count = 2, best = rv->worst_final;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	snprintf(pre, sizeof pre, "preliminary, <i>h</i> = %.3g mm", rv->runs[rv->worst_pre].valve.h * 1e3);
+	snprintf(fin, sizeof fin, "final, <i>h</i> = %.3g mm", rv->runs[rv->worst_final].valve.h * 1e3);
+	labels[rv->worst_pre] = pre;
+	labels[rv->worst_final] = fin;
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+		return -1;
+	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
+	    "final valve (thick) and the preliminary valve, τ<sub>y</sub> = %.3g kPa: peak strut "
+	    "force %.3g kN against %.3g kN.", r->c.tau_y_max * 1e-3,
+	    rv->runs[rv->worst_final].res.Fs_max * 1e-3, rv->runs[rv->worst_pre].res.Fs_max * 1e-3);
+	return plot_figure_set_caption(*out, caption, cause);
+}
+
+static int
+build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const char *labels[64] = { 0 };
+	char names[2 * MRLG_LIST_MAX][64], rt0[128], rt1[128], caption[768];
+	const char *rt[2] = { rt0, rt1 };
+	size_t first[2] = { rv->soft0, rv->vsoft0 }, count[2] = { rv->n_tau, rv->n_tau };
+	size_t best[2] = { rv->soft_best, rv->vsoft_best }, i;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	if (rv->n_tau == 0)
+		return mrlg_error(cause, "control.tau_levels is empty");
+	for (i = 0; i < 2 * rv->n_tau && i < 2 * MRLG_LIST_MAX; i++) {
+		snprintf(names[i], sizeof names[i], "τ<sub>y</sub> = %.3g kPa",
+		    rv->runs[rv->soft0 + i].ip.tau_y * 1e-3);
+		labels[rv->soft0 + i] = names[i];
+	}
+	snprintf(rt0, sizeof rt0, "Soft impact");
+	snprintf(rt1, sizeof rt1, "Very soft impact");
+	if (impact_figure(r, 2, first, count, best, rt, labels, out, cause) != 0)
+		return -1;
+	snprintf(caption, sizeof caption, "<b>Figure 11:</b> Landing impacts with less severe "
+	    "inputs and constant yield stress (open loop), final valve. Soft: <i>m</i><sub>p</sub> "
+	    "= %.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s; very soft: <i>m</i><sub>p</sub> = "
+	    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s. Thick line: the τ<sub>y</sub> of lowest "
+	    "peak force — %.3g kPa (soft, %.3g kN) and %.3g kPa (very soft, %.3g kN).",
+	    r->c.soft.mp, r->c.soft.Vsink, r->c.vsoft.mp, r->c.vsoft.Vsink,
+	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res.Fs_max * 1e-3,
+	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res.Fs_max * 1e-3);
+	return plot_figure_set_caption(*out, caption, cause);
+}
+
+static int
+build_failsafe(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const struct mrlg_review_run *fs = &rv->runs[rv->failsafe], *fin = &rv->runs[rv->worst_final];
+	const char *labels[64] = { 0 };
+	const char *rt[1] = { "Worst-case impact, power lost" };
+	char a[96], b[96], caption[768], lim[96];
+	size_t first = rv->worst_final, count = 1, best = rv->failsafe;
+	struct mrlg_strut st;
+	struct plot_panel *p;
+	struct plot_style sty;
+	double smax;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	/* The fail-safe run is last; draw it and the powered final valve. */
+	if ((*out = plot_figure_new(1, 2, cause)) == NULL)
+		return -1;
+	(void)first; (void)count; (void)best; (void)labels;
+	snprintf(a, sizeof a, "τ<sub>y</sub> = 0 (no power)");
+	snprintf(b, sizeof b, "τ<sub>y</sub> = %.3g kPa (powered)", fin->ip.tau_y * 1e-3);
+	mrlg_review_strut(&st, &r->c, &fin->valve);
+	smax = mrlg_strut_stroke_limit(&st);
+	for (int xk = X_TIME; xk <= X_STROKE; xk++) {
+		char label[160], title[96];
+
+		p = plot_figure_panel(*out, 0, xk);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + xk, rt[0]);
+		if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
+			goto fail;
+		plot_panel_set_legend(p, xk == X_TIME ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
+		sty = plot_style_auto(0);
+		sty.highlight = 1;
+		run_label(label, sizeof label, a, fs);
+		if (add_run(p, fs, (enum impact_x)xk, &sty, label, cause) != 0)
+			goto fail;
+		sty = plot_style_auto(1);
+		run_label(label, sizeof label, b, fin);
+		if (add_run(p, fin, (enum impact_x)xk, &sty, label, cause) != 0)
+			goto fail;
+		if (xk == X_STROKE) {
+			snprintf(lim, sizeof lim, "stroke limit %.4g mm", smax * 1e3);
+			if (plot_panel_add_vline(p, smax * 1e3, NULL, lim, cause) != 0)
+				goto fail;
+		}
+	}
+	if (fs->ok)
+		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
+		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0): peak "
+		    "strut force %.3g kN (%.3g kN powered), stroke %.4g mm of %.4g mm, peak "
+		    "deceleration %.3g <i>g</i>.", fs->res.Fs_max * 1e-3, fin->res.Fs_max * 1e-3,
+		    fs->res.s_max * 1e3, smax * 1e3, fs->res.decel_max);
+	else
+		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
+		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0) "
+		    "fails: %s.", fs->why);
+	if (plot_figure_set_caption(*out, caption, cause) != 0)
+		goto fail;
+	return 0;
+fail:
+	plot_figure_free(*out);
+	*out = NULL;
+	return -1;
+}
+
 static const struct figure_def figure_table[] = {
+	{ .id = FIG_7, .heading = "Figure 7: preliminary gap tuning", .height = 330,
+	  .build = build_fig7 },
 	{ .id = FIG_8, .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
 	{ .id = FIG_9, .heading = "Figure 9: pressure/flow characteristics", .height = 420,
 	  .build = build_fig9 },
+	{ .id = FIG_10, .heading = "Figure 10: worst-case impact, final valve", .height = 330,
+	  .build = build_fig10 },
+	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 600,
+	  .build = build_fig11 },
+	{ .id = FIG_FAILSAFE, .heading = "Fail-safe: worst case without power", .height = 330,
+	  .build = build_failsafe },
 };
 
 const struct figure_def *

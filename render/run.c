@@ -9,7 +9,7 @@
 
 int
 run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
-    int n_sets, run_progress_fn progress, void *arg, char **cause)
+    int n_sets, int impacts, run_progress_fn progress, void *arg, char **cause)
 {
 	memset(r, 0, sizeof *r);
 	r->c = *c;
@@ -27,8 +27,11 @@ run_case(struct report_run *r, const struct mrlg_case *c, const char *const *set
 	/* The final valve is the case's own (Table 2), when it has a geometry. */
 	r->fin = mrlg_geometry_valve(r->f.valve.feasible ? &r->f.valve.geo :
 	    &r->f.selected.geo, c->mu);
-	if (progress)
-		progress(arg, "done", 2, 2);
+	if (impacts) {
+		if (mrlg_review_run(&r->rv, c, &r->pre, &r->fin, progress, arg, cause) != 0)
+			return -1;
+		r->impacts = 1;
+	}
 	return 0;
 }
 
@@ -36,4 +39,5 @@ void
 run_free(struct report_run *r)
 {
 	mrlg_flow_free(&r->f);
+	mrlg_review_free(&r->rv);
 }

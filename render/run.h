@@ -6,6 +6,7 @@
 
 #include "design.h"
 #include "meta.h"
+#include "review.h"
 #include "valve.h"
 
 struct report_run {
@@ -14,15 +15,18 @@ struct report_run {
 	struct report_meta meta;
 	double h_pre;			/* gap of the preliminary valve, m */
 	struct mrlg_valve pre, fin;	/* the preliminary and the final valve (Figure 9) */
+	int impacts;			/* 1: rv holds the impacts */
+	struct mrlg_review rv;		/* Figures 7, 10, 11 and the fail-safe case */
 };
 
 /* A progress callback: what is being done, step done of total. */
 typedef void (*run_progress_fn)(void *arg, const char *what, int done, int total);
 
-/* Run case c (already read and overridden) into r.  Returns 0, or -1 with
+/* Run case c (already read and overridden) into r; with impacts, also the
+ * landing impacts of the review (the sweep leaves them out).  Returns 0, or -1 with
  * *cause.  Free with run_free, also after a failure. */
 int run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
-    int n_sets, run_progress_fn progress, void *arg, char **cause);
+    int n_sets, int impacts, run_progress_fn progress, void *arg, char **cause);
 
 void run_free(struct report_run *r);
 

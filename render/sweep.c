@@ -103,7 +103,7 @@ sweep_run(struct sweep_table *t, const struct mrlg_case *c, const struct sweep_s
 		}
 		*pc = *c;
 		if (mrlg_case_set(pc, t->key, text, &why) != 0 ||
-		    run_case(r, pc, sets, n_sets, NULL, NULL, &why) != 0) {
+		    run_case(r, pc, sets, n_sets, 0, NULL, NULL, &why) != 0) {
 			if (asprintf(&t->status[i], "failed: %s", why ? why : "invalid") < 0)
 				t->status[i] = NULL;
 			t->n_failed++;

@@ -13,11 +13,12 @@ src_libmrlg_a_SOURCES = \
 	src/design.c src/design.h \
 	src/figures.c src/figures.h \
 	src/strut.c src/strut.h \
-	src/impact.c src/impact.h
+	src/impact.c src/impact.h \
+	src/review.c src/review.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/valve.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/sizing.h src/design.h src/figures.h \
-	src/strut.h src/impact.h
+	src/strut.h src/impact.h src/review.h
 
 # The default case and its data, built into the library.
 MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht
