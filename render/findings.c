@@ -20,6 +20,79 @@ add(struct finding *out, size_t *n, int met)
 	return f;
 }
 
+/* The landing impacts of §4.2 and §4.4 and the fail-safe case. */
+static size_t
+impact_findings(const struct report_run *r, struct finding *out, size_t n)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const struct mrlg_review_run *pre = &rv->runs[rv->worst_pre];
+	const struct mrlg_review_run *fin = &rv->runs[rv->worst_final];
+	const struct mrlg_review_run *fs = &rv->runs[rv->failsafe];
+	const struct mrlg_review_run *best = &rv->runs[rv->gap_best];
+	struct mrlg_strut st;
+	struct finding *x;
+	double smax, ratio;
+	size_t i, used;
+	int all;
+
+	mrlg_review_strut(&st, &r->c, &fin->valve);
+	smax = mrlg_strut_stroke_limit(&st);
+
+	x = add(out, &n, fabs(best->valve.h - pre->valve.h) <= 1e-9 * pre->valve.h);
+	snprintf(x->what, sizeof x->what, "The preliminary gap gives the lowest peak force of "
+	    "the gaps tried (§4.2, Figure 7)");
+	snprintf(x->numbers, sizeof x->numbers, "lowest peak %.3g kN at <i>h</i> = %.3g mm; the "
+	    "preliminary gap %.3g mm gives %.3g kN", best->res.Fs_max * 1e-3,
+	    best->valve.h * 1e3, pre->valve.h * 1e3, pre->res.Fs_max * 1e-3);
+
+	x = add(out, &n, fin->ok && fin->res.s_max < smax);
+	snprintf(x->what, sizeof x->what, "The worst-case landing stays within the stroke");
+	if (fin->ok)
+		snprintf(x->numbers, sizeof x->numbers, "stroke %.4g mm of %.4g mm, peak "
+		    "deceleration %.3g <i>g</i>", fin->res.s_max * 1e3, smax * 1e3,
+		    fin->res.decel_max);
+	else
+		snprintf(x->numbers, sizeof x->numbers, "the impact fails: %s", fin->why);
+
+	ratio = fin->res.Fs_max / pre->res.Fs_max;
+	x = add(out, &n, fin->ok && pre->ok && ratio <= 1 + DP_TOLERANCE);
+	snprintf(x->what, sizeof x->what, "The final valve keeps the preliminary design's "
+	    "worst-case peak force (within %g %%, Figure 10)", DP_TOLERANCE * 100);
+	snprintf(x->numbers, sizeof x->numbers, "peak strut force %.4g kN against %.4g kN "
+	    "(%+.1f %%)", fin->res.Fs_max * 1e-3, pre->res.Fs_max * 1e-3, (ratio - 1) * 100);
+
+	x = add(out, &n, fin->ok && fin->res.P2_min > 0);
+	snprintf(x->what, sizeof x->what, "Chamber 2 does not cavitate in the worst case");
+	snprintf(x->numbers, sizeof x->numbers, "lowest chamber-2 pressure %.3g MPa",
+	    fin->res.P2_min * 1e-6);
+
+	x = add(out, &n, fs->ok && fs->res.s_max < smax);
+	snprintf(x->what, sizeof x->what, "Fail-safe: the worst-case landing without power "
+	    "(τ<sub>y</sub> = 0) stays within the stroke");
+	if (fs->ok)
+		snprintf(x->numbers, sizeof x->numbers, "stroke %.4g mm of %.4g mm, peak strut "
+		    "force %.3g kN (powered %.3g kN), peak deceleration %.3g <i>g</i>",
+		    fs->res.s_max * 1e3, smax * 1e3, fs->res.Fs_max * 1e-3,
+		    fin->res.Fs_max * 1e-3, fs->res.decel_max);
+	else
+		snprintf(x->numbers, sizeof x->numbers, "the impact fails: %s", fs->why);
+
+	for (all = 1, i = 0; i < rv->n_tau; i++)
+		all &= rv->runs[rv->soft0 + i].ok && rv->runs[rv->vsoft0 + i].ok;
+	x = add(out, &n, all && rv->n_tau > 0);
+	snprintf(x->what, sizeof x->what, "The less severe impacts complete at every "
+	    "τ<sub>y</sub> level (Figure 11)");
+	used = (size_t)snprintf(x->numbers, sizeof x->numbers, "best τ<sub>y</sub>: %.3g kPa "
+	    "for the soft impact (%.3g kN), %.3g kPa for the very soft (%.3g kN)",
+	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res.Fs_max * 1e-3,
+	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res.Fs_max * 1e-3);
+	for (i = 0; i < 2 * rv->n_tau && used < sizeof x->numbers; i++)
+		if (!rv->runs[rv->soft0 + i].ok)
+			used += (size_t)snprintf(x->numbers + used, sizeof x->numbers - used,
+			    "; %s fails", rv->runs[rv->soft0 + i].name);
+	return n;
+}
+
 size_t
 findings_list(const struct report_run *r, struct finding *out)
 {
@@ -77,6 +150,8 @@ findings_list(const struct report_run *r, struct finding *out)
 	    "stages, %d wraps, <i>h</i> = %.4g mm (λ = %.3g)", s->geo.stages, s->geo.wraps,
 	    s->control_ratio, s->mag.current, s->geo.h * 1e3, v->geo.stages, v->geo.wraps,
 	    v->geo.h * 1e3, v->control_ratio);
+	if (r->impacts)
+		n = impact_findings(r, out, n);
 	return n;
 }
 

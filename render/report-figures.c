@@ -93,7 +93,8 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
 			goto fail;
 		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
-		plot_panel_set_legend(p, k == P_LAMBDA ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
+		/* One legend, where the flux densities leave room. */
+		plot_panel_set_legend(p, k == P_BS ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
 		for (n = s->stages_min; n <= s->stages_max; n++) {
 			for (gi = 0; gi < s->n_gaps; gi++) {
 				for (w = 0; w < nw; w++) {
@@ -116,7 +117,10 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 			break;
 		case P_CURRENT:
 			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
-			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0)
+			/* Currents far beyond the allowance (many stages, few wraps)
+			 * leave the frame, as in the seed's Figure 8(c). */
+			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0 ||
+			    plot_panel_set_yrange(p, 0, 3 * c->I_short, cause) != 0)
 				goto fail;
 			break;
 		case P_RE:
@@ -136,7 +140,7 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		/* The chosen design, at its tuned gap. */
 		if (f->selected.feasible &&
 		    plot_panel_add_point(p, f->sel_wraps, indicator(&f->selected,
-		    (enum fig8_panel)k), NULL, k == P_DP ? "chosen" : NULL, cause) != 0)
+		    (enum fig8_panel)k), NULL, NULL, cause) != 0)
 			goto fail;
 	}
 	snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results against "
@@ -152,7 +156,8 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "%.3g mm (solid, filled) and %.3g mm (dashed, open). <i>Q</i> = %.3g × "
 		    "10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = %.3g kPa. Ring: the chosen "
 		    "design, %d stages and %d wraps with <i>h</i> tuned to %.4g mm. Missing "
-		    "points: no geometry (Eq. 6).", s->stages_min, s->stages_max,
+		    "points: no geometry (Eq. 6); (c) is cut at three times the short-time current.",
+		    s->stages_min, s->stages_max,
 		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
 		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
 	}
@@ -304,7 +309,9 @@ impact_figure(const struct report_run *r, int rows, const size_t *first, const s
 	for (g = 0; g < rows; g++) {
 		for (xk = X_TIME; xk <= X_STROKE; xk++) {
 			p = plot_figure_panel(fig, g, xk);
-			snprintf(title, sizeof title, "(%c) %s", 'a' + 2 * g + xk, row_title[g]);
+			snprintf(title, sizeof title, "(%c) %s%s%s", 'a' + 2 * g + xk, row_title[g],
+			    row_title[g][0] ? ": " : "", xk == X_TIME ? "force/time" :
+			    "force/stroke");
 			if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
 				goto fail;
 			plot_panel_set_legend(p, xk == X_TIME ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
@@ -339,7 +346,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
 	char names[MRLG_REVIEW_N_GAPS][64], caption[512];
-	const char *rt[1] = { "Worst-case impact, preliminary valve" };
+	const char *rt[1] = { "" };
 	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
 
 	if (need_impacts(r, cause) != 0)
@@ -365,7 +372,7 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
-	const char *rt[1] = { "Worst-case impact" };
+	const char *rt[1] = { "" };
 	char pre[96], fin[96], caption[512];
 	size_t first = rv->worst_pre, count = 2, best = rv->worst_final;
 
@@ -423,30 +430,28 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 {
 	const struct mrlg_review *rv = &r->rv;
 	const struct mrlg_review_run *fs = &rv->runs[rv->failsafe], *fin = &rv->runs[rv->worst_final];
-	const char *labels[64] = { 0 };
-	const char *rt[1] = { "Worst-case impact, power lost" };
 	char a[96], b[96], caption[768], lim[96];
-	size_t first = rv->worst_final, count = 1, best = rv->failsafe;
 	struct mrlg_strut st;
 	struct plot_panel *p;
 	struct plot_style sty;
+	char label[160], title[96];
 	double smax;
+	int xk;
 
 	if (need_impacts(r, cause) != 0)
 		return -1;
 	/* The fail-safe run is last; draw it and the powered final valve. */
 	if ((*out = plot_figure_new(1, 2, cause)) == NULL)
 		return -1;
-	(void)first; (void)count; (void)best; (void)labels;
-	snprintf(a, sizeof a, "τ<sub>y</sub> = 0 (no power)");
-	snprintf(b, sizeof b, "τ<sub>y</sub> = %.3g kPa (powered)", fin->ip.tau_y * 1e-3);
+	snprintf(a, sizeof a, "no power, τ<sub>y</sub> = 0");
+	snprintf(b, sizeof b, "powered, τ<sub>y</sub> = %.3g kPa", fin->ip.tau_y * 1e-3);
 	mrlg_review_strut(&st, &r->c, &fin->valve);
 	smax = mrlg_strut_stroke_limit(&st);
-	for (int xk = X_TIME; xk <= X_STROKE; xk++) {
-		char label[160], title[96];
+	for (xk = X_TIME; xk <= X_STROKE; xk++) {
 
 		p = plot_figure_panel(*out, 0, xk);
-		snprintf(title, sizeof title, "(%c) %s", 'a' + xk, rt[0]);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + xk, xk == X_TIME ? "force/time" :
+		    "force/stroke");
 		if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
 			goto fail;
 		plot_panel_set_legend(p, xk == X_TIME ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);

@@ -50,7 +50,7 @@ cover(struct page_doc *d, const struct report_run *r, char **cause)
 		return -1;
 	if ((t = page_table_new(2, cause)) == NULL)
 		return -1;
-	if (page_table_set_column(t, 0, "", TEXT_LEFT, cause) != 0 ||
+	if (page_table_set_column(t, 0, "Review of", TEXT_LEFT, cause) != 0 ||
 	    page_table_set_column(t, 1, "", TEXT_LEFT, cause) != 0 ||
 	    page_table_add(t, cause, "Case", name) != 0 ||
 	    page_table_add(t, cause, "Case file", file) != 0 ||
@@ -81,25 +81,26 @@ table1(struct page_doc *d, const struct report_run *r, char **cause)
 {
 	const struct mrlg_key *keys;
 	struct page_table *t;
-	char value[512], unit[64], umark[128], source[32], key[80], val[600];
+	char value[512], unit[64], umark[128], source[32], param[512], val[600], help[400];
 	size_t n, i;
 	int rc = -1;
 
 	keys = mrlg_case_keys(&n);
-	if ((t = page_table_new(6, cause)) == NULL)
+	if ((t = page_table_new(5, cause)) == NULL)
 		return -1;
 	if (page_table_set_caption(t, "<b>Table 1:</b> Inputs as used — every key of the case, "
 	    "its value and where it came from (a line of the case file, the default of "
 	    "mrlg-case(5), or --set).", cause) != 0 ||
-	    page_table_set_column(t, 0, "Key", TEXT_LEFT, cause) != 0 ||
-	    page_table_set_column(t, 1, "Parameter", TEXT_LEFT, cause) != 0 ||
-	    page_table_set_column(t, 2, "Symbol", TEXT_CENTRE, cause) != 0 ||
-	    page_table_set_column(t, 3, "Value", TEXT_RIGHT, cause) != 0 ||
-	    page_table_set_column(t, 4, "Unit", TEXT_LEFT, cause) != 0 ||
-	    page_table_set_column(t, 5, "Source", TEXT_LEFT, cause) != 0)
+	    page_table_set_column(t, 0, "Parameter (case-file key)", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 1, "Symbol", TEXT_CENTRE, cause) != 0 ||
+	    page_table_set_column(t, 2, "Value", TEXT_RIGHT, cause) != 0 ||
+	    page_table_set_column(t, 3, "Unit", TEXT_LEFT, cause) != 0 ||
+	    page_table_set_column(t, 4, "Source", TEXT_LEFT, cause) != 0)
 		goto out;
 	for (i = 0; i < n; i++) {
-		snprintf(key, sizeof key, "%s.%s", keys[i].section, keys[i].name);
+		escape(keys[i].help, help, sizeof help);
+		snprintf(param, sizeof param, "%s\n<span size=\"small\" foreground=\"#555555\">"
+		    "<tt>%s.%s</tt></span>", help, keys[i].section, keys[i].name);
 		table1_value(&r->c, &keys[i], value, sizeof value, unit, sizeof unit);
 		escape(value, val, sizeof val);
 		if (keys[i].kind == MRLG_KEY_TEXT)
@@ -107,8 +108,7 @@ table1(struct page_doc *d, const struct report_run *r, char **cause)
 		else
 			unit_markup(unit, umark, sizeof umark);
 		table1_source(&r->c, i, source, sizeof source);
-		if (page_table_add(t, cause, key, keys[i].help, keys[i].symbol, val, umark,
-		    source) != 0)
+		if (page_table_add(t, cause, param, keys[i].symbol, val, umark, source) != 0)
 			goto out;
 	}
 	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "Inputs", cause) != 0 ||
