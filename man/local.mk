@@ -1,1 +1,8 @@
 # man/local.mk - manual pages, version and date filled in at build time.
+man_MANS += man/mrlg-report.1
+EXTRA_DIST += man/mrlg-report.1.in
+CLEANFILES += man/mrlg-report.1
+man/mrlg-report.1: $(srcdir)/man/mrlg-report.1.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && sed -e 's|@PACKAGE_VERSION@|$(PACKAGE_VERSION)|g' \
+	    -e 's|@MRLG_DATE@|$(MRLG_DATE)|g' -e 's|@PKGDATADIR@|$(pkgdatadir)|g' \
+	    $(srcdir)/man/mrlg-report.1.in > $@-t && mv $@-t $@

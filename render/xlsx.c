@@ -28,7 +28,7 @@ struct book {
 static int
 book_open(struct book *b, const char *path, const char *title, time_t created, char **cause)
 {
-	lxw_workbook_options opt = { .constant_memory = LXW_FALSE, .tmpdir = NULL };
+	lxw_workbook_options opt = { .constant_memory = LXW_TRUE, .tmpdir = NULL };
 	lxw_doc_properties props = { 0 };
 
 	memset(b, 0, sizeof *b);
@@ -359,6 +359,142 @@ sheet_about(struct book *b, const struct report_run *r)
 	}
 }
 
+/* A sheet name for run i: at most 31 characters, none of []:*?/\\. */
+static void
+run_sheet_name(const struct mrlg_review_run *x, size_t i, char *out, size_t size)
+{
+	static const char *kinds[] = { "Fig7", "Worst prelim", "Worst final", "Soft", "Vsoft",
+		"Failsafe" };
+
+	if (x->kind == MRLG_REVIEW_GAP)
+		snprintf(out, size, "TS %zu %s h=%.3gmm", i + 1, kinds[x->kind], x->valve.h * 1e3);
+	else if (x->kind == MRLG_REVIEW_SOFT || x->kind == MRLG_REVIEW_VSOFT)
+		snprintf(out, size, "TS %zu %s %.3gkPa", i + 1, kinds[x->kind], x->ip.tau_y * 1e-3);
+	else
+		snprintf(out, size, "TS %zu %s", i + 1, kinds[x->kind]);
+}
+
+/* The impact metrics: one row per run, with a link to its time series. */
+static void
+sheet_metrics(struct book *b, const struct report_run *r)
+{
+	static const char *cols[] = { "case", "completed", "mp (kg)", "Vsink (m/s)", "L (N)",
+		"tau_y (kPa)", "gap h (mm)", "Fs max (kN)", "t at Fs max (s)", "Ft max (kN)",
+		"stroke max (mm)", "decel max (g)", "Q max (m3/s)", "dP at Q max (MPa)",
+		"breakout td (s)", "P2 min (MPa)", "efficiency (-)", "E impact (J)",
+		"E absorbed (J)", "end (s)", "time series sheet", "why it failed" };
+	static const double widths[] = { 30, 10, 8, 9, 8, 9, 9, 10, 10, 10, 10, 10, 12, 11, 10,
+		10, 10, 10, 10, 8, 26, 40 };
+	const struct mrlg_review *rv = &r->rv;
+	const struct mrlg_review_run *x;
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Impact metrics");
+	char sheet[64];
+	size_t i;
+	lxw_row_t row;
+
+	header(b, ws, cols, widths, (int)(sizeof cols / sizeof cols[0]));
+	for (i = 0; i < rv->n; i++) {
+		x = &rv->runs[i];
+		row = (lxw_row_t)(i + 1);
+		worksheet_write_string(ws, row, 0, x->name, NULL);
+		worksheet_write_boolean(ws, row, 1, x->ok, NULL);
+		number(ws, row, 2, x->ip.mp, b->num3);
+		number(ws, row, 3, x->ip.vsink, b->num3);
+		number(ws, row, 4, x->ip.lift, b->num3);
+		number(ws, row, 5, x->ip.tau_y * 1e-3, b->num3);
+		number(ws, row, 6, x->valve.h * 1e3, b->num);
+		number(ws, row, 7, x->res.Fs_max * 1e-3, b->num);
+		number(ws, row, 8, x->res.t_Fs_max, b->num);
+		number(ws, row, 9, x->res.Ft_max * 1e-3, b->num);
+		number(ws, row, 10, x->res.s_max * 1e3, b->num3);
+		number(ws, row, 11, x->res.decel_max, b->num);
+		number(ws, row, 12, x->res.Q_max, b->num6);
+		number(ws, row, 13, x->res.dP_Qmax * 1e-6, b->num);
+		number(ws, row, 14, x->res.td, b->num);
+		number(ws, row, 15, x->res.P2_min * 1e-6, b->num);
+		number(ws, row, 16, x->res.eta, b->num);
+		number(ws, row, 17, x->res.E_impact, b->num3);
+		number(ws, row, 18, x->res.E_absorbed, b->num3);
+		number(ws, row, 19, x->res.t_end, b->num);
+		run_sheet_name(x, i, sheet, sizeof sheet);
+		worksheet_write_string(ws, row, 20, sheet, NULL);
+		if (!x->ok)
+			worksheet_write_string(ws, row, 21, x->why, b->bad);
+	}
+}
+
+/* Run i's time series on a sheet of its own. */
+static void
+sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
+{
+	static const char *cols[] = { "t (s)", "zp (mm)", "zw (mm)", "stroke (mm)",
+		"stroke rate (m/s)", "Fs (kN)", "Ft (kN)", "P1 (MPa)", "P2 (MPa)", "dP (MPa)",
+		"Q (m3/s)", "acceleration (m/s2)" };
+	static const double widths[] = { 10, 9, 9, 10, 10, 9, 9, 9, 9, 9, 12, 12 };
+	const struct mrlg_impact_sample *s;
+	lxw_worksheet *ws;
+	char name[64];
+	size_t k;
+	lxw_row_t row;
+
+	run_sheet_name(x, i, name, sizeof name);
+	ws = workbook_add_worksheet(b->wb, name);
+	header(b, ws, cols, widths, 12);
+	for (k = 0; k < x->res.n; k++) {
+		s = &x->res.series[k];
+		row = (lxw_row_t)(k + 1);
+		worksheet_write_number(ws, row, 0, s->t, b->num6);
+		worksheet_write_number(ws, row, 1, s->zp * 1e3, b->num);
+		worksheet_write_number(ws, row, 2, s->zw * 1e3, b->num);
+		worksheet_write_number(ws, row, 3, s->s * 1e3, b->num);
+		worksheet_write_number(ws, row, 4, s->sdot, b->num);
+		worksheet_write_number(ws, row, 5, s->Fs * 1e-3, b->num);
+		worksheet_write_number(ws, row, 6, s->Ft * 1e-3, b->num);
+		worksheet_write_number(ws, row, 7, s->P1 * 1e-6, b->num);
+		worksheet_write_number(ws, row, 8, s->P2 * 1e-6, b->num);
+		worksheet_write_number(ws, row, 9, s->dP * 1e-6, b->num);
+		worksheet_write_number(ws, row, 10, s->Q, b->num6);
+		worksheet_write_number(ws, row, 11, s->acc, b->num);
+	}
+}
+
+/* Figure 7 as native scatter charts: Fs against t and against stroke per gap. */
+static void
+sheet_fig7(struct book *b, const struct report_run *r)
+{
+	const struct mrlg_review *rv = &r->rv;
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 7");
+	lxw_chart_options copt = { .x_scale = 1.6, .y_scale = 1.6 };
+	lxw_chart_series *se;
+	lxw_chart *ch;
+	char sheet[64], name[64];
+	size_t i;
+	int xk;
+
+	worksheet_write_string(ws, 0, 0, "Figure 7: preliminary gap tuning, worst-case impact "
+	    "at tau_y,max; data on the TS sheets", b->head);
+	for (xk = 0; xk < 2; xk++) {
+		ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT);
+		for (i = rv->gap0; i < rv->gap0 + rv->n_gaps; i++) {
+			if (rv->runs[i].res.n == 0)
+				continue;
+			run_sheet_name(&rv->runs[i], i, sheet, sizeof sheet);
+			se = chart_add_series(ch, NULL, NULL);
+			chart_series_set_categories(se, sheet, 1, xk ? 3 : 0,
+			    (lxw_row_t)rv->runs[i].res.n, xk ? 3 : 0);
+			chart_series_set_values(se, sheet, 1, 5, (lxw_row_t)rv->runs[i].res.n, 5);
+			snprintf(name, sizeof name, "h = %.3g mm%s", rv->runs[i].valve.h * 1e3,
+			    i == rv->gap_best ? " (lowest peak)" : "");
+			chart_series_set_name(se, name);
+		}
+		chart_title_set_name(ch, xk ? "(b) Force/stroke" : "(a) Force/time");
+		chart_axis_set_name(ch->x_axis, xk ? "stroke (mm)" : "t (s)");
+		chart_axis_set_name(ch->y_axis, "Fs (kN)");
+		chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
+		worksheet_insert_chart_opt(ws, 2, (lxw_col_t)(xk * 10), ch, &copt);
+	}
+}
+
 int
 xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 {
@@ -373,6 +509,14 @@ xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 	sheet_table1(&b, r);
 	sheet_table2(&b, r);
 	sheet_fig8(&b, r);
+	if (r->impacts) {
+		size_t i;
+
+		sheet_fig7(&b, r);
+		sheet_metrics(&b, r);
+		for (i = 0; i < r->rv.n; i++)
+			sheet_series(&b, &r->rv.runs[i], i);
+	}
 	sheet_findings(&b, r);
 	return book_close(&b, path, cause);
 }
