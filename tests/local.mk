@@ -25,3 +25,7 @@ tests_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
+
+# mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).
+TESTS += tests/test-report.sh
+EXTRA_DIST += tests/test-report.sh tests/report-read.py

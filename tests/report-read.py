@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""report-read.py - read back what mrlg-report wrote, for test-report.sh.
+
+  report-read.py png-info FILE        "WIDTH HEIGHT INK": pixels that are not white
+  report-read.py xlsx-sheets FILE     the sheet names, one a line
+  report-read.py xlsx-header FILE SHEET   the header row, one cell a line
+  report-read.py xlsx-summary FILE    "key<TAB>value<TAB>unit" of the Summary sheet, %.6g
+  report-read.py xlsx-table2 FILE     "summary key<TAB>value" of the Table 2 sheet, %.4g
+  report-read.py xlsx-rows FILE SHEET the number of rows below the header
+  report-read.py xlsx-findings FILE   the verdicts of the Findings sheet, one a line
+
+Only the standard library for PNG (zlib); openpyxl (Debian python3-openpyxl)
+for XLSX, as a spreadsheet user would read it."""
+import struct
+import sys
+import zlib
+
+
+def png_info(path):
+    with open(path, 'rb') as f:
+        data = f.read()
+    assert data[:8] == b'\x89PNG\r\n\x1a\n', 'not a PNG'
+    pos, idat, bpp = 8, b'', 4
+    w = h = 0
+    while pos < len(data):
+        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b'IHDR':
+            w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
+            bpp = {2: 3, 6: 4, 0: 1, 4: 2}[ctype] * depth // 8
+        elif kind == b'IDAT':
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    prev = bytearray(stride)
+    ink = 0
+    for y in range(h):
+        ft = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if ft == 1:
+                line[i] = (line[i] + a) & 255
+            elif ft == 2:
+                line[i] = (line[i] + b) & 255
+            elif ft == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif ft == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                pr = a if pa <= pb and pa <= pc else b if pb <= pc else c
+                line[i] = (line[i] + pr) & 255
+        for x in range(0, stride, bpp):
+            if any(v < 250 for v in line[x:x + min(bpp, 3)]):
+                ink += 1
+        prev = line
+    print(w, h, ink)
+
+
+def book(path):
+    import openpyxl
+    return openpyxl.load_workbook(path)
+
+
+def main():
+    cmd, path = sys.argv[1], sys.argv[2]
+    if cmd == 'png-info':
+        png_info(path)
+        return
+    wb = book(path)
+    if cmd == 'xlsx-sheets':
+        print('\n'.join(wb.sheetnames))
+    elif cmd == 'xlsx-header':
+        for c in wb[sys.argv[3]][1]:
+            print(c.value)
+    elif cmd == 'xlsx-rows':
+        print(wb[sys.argv[3]].max_row - 1)
+    elif cmd == 'xlsx-summary':
+        for row in wb['Summary'].iter_rows(min_row=2, values_only=True):
+            print('%s\t%.6g\t%s' % (row[0], row[2], row[3] if row[3] != '-' else '1'))
+    elif cmd == 'xlsx-table2':
+        ws = wb['Table 2']
+        for row in ws.iter_rows(min_row=2, values_only=True):
+            v = row[2]
+            if isinstance(v, str):      # a formula: openpyxl gives its text
+                continue
+            print('%s\t%.4g' % (row[6], v))
+    elif cmd == 'xlsx-findings':
+        for row in wb['Findings'].iter_rows(min_row=2, values_only=True):
+            print(row[2])
+
+
+main()

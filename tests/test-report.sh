@@ -1,0 +1,213 @@
+#!/bin/sh
+# test-report.sh - mrlg-report's outputs read back: the PDF with poppler
+# (page count, Tables 1 and 2 against --summary and --table 1, no blank page),
+# the XLSX with openpyxl (sheets, header units, values against --summary), PNG
+# sizes against --dpi, CSV headers and row counts, a sweep against single
+# runs, batch runs, reproducible XLSX, exit codes, and the failures that must
+# leave no file behind.
+. "${top_srcdir:-$(dirname "$0")/..}/tests/tap.sh"
+
+py=/usr/bin/python3
+read_back="$py $top_srcdir/tests/report-read.py"
+W=$work
+for tool in pdfinfo pdftotext pdftoppm; do
+	command -v "$tool" >/dev/null 2>&1 || { echo "1..0 # SKIP $tool not installed (poppler-utils)"; exit 0; }
+done
+"$py" -c 'import openpyxl' 2>/dev/null || { echo "1..0 # SKIP $py has no openpyxl (python3-openpyxl)"; exit 0; }
+
+# no_leftovers DIR: no temporary file of ours is left in DIR.
+no_leftovers() { ! ls -a "$1" | grep -q '^\..*\.[A-Za-z0-9]\{6\}$'; }
+
+# expect RC 'MESSAGE PART' ARGS...: mrlg-report exits RC and says MESSAGE PART.
+expect() {
+	local want_rc=$1 want=$2 got rc; shift 2
+	got=$("$report" "$@" 2>&1 >/dev/null); rc=$?
+	case $got in
+	*"$want"*) [ "$rc" = "$want_rc" ] && { ok "exit $rc, '$want': $*"; return; } ;;
+	esac
+	not_ok "want exit $want_rc and '$want', got exit $rc and '$got': $*"
+}
+
+"$report" --summary > "$W/summary.txt"
+"$report" --table 1 > "$W/table1.txt"
+
+# ---- the PDF ----
+check "the review PDF is written" "$report" -q -o "$W/r.pdf"
+pages=$(pdfinfo "$W/r.pdf" | awk '/^Pages:/ { print $2 }')
+# cover, Table 1 (3 pages), Table 2, Figures 7-11, fail-safe, findings
+check "the PDF has 12 pages (got $pages)" [ "$pages" = 12 ]
+check "the PDF is A4" sh -c "pdfinfo '$W/r.pdf' | grep -q 'Page size: *595.* x 842'"
+pdftotext -layout "$W/r.pdf" "$W/r.txt"
+for want in "Table 1:" "Table 2:" "Figure 7:" "Figure 8:" "Figure 9:" "Figure 10:" \
+    "Figure 11:" "Fail-safe case:" "Findings" "Input hash (SHA-256)"; do
+	check "the PDF shows '$want'" grep -q "$want" "$W/r.txt"
+done
+
+# Table 2: the value on each row is --summary's, converted and to 4 digits.
+t2() { # t2 'LABEL' KEY SCALE
+	local label=$1 key=$2 scale=$3 want line
+	want=$(awk -F'\t' -v k="$key" -v s="$scale" '$1 == k { printf "%.4g", $2 * s }' "$W/summary.txt")
+	line=$(grep -m1 "^ *$label " "$W/r.txt")
+	case " $line " in
+	*" $want "*) ok "Table 2 '$label' shows $want ($key)" ;;
+	*) not_ok "Table 2 '$label': want $want ($key), line is '$line'" ;;
+	esac
+}
+t2 "Length of 1 valve (stage)" valve.stage_length 1000
+t2 "Stage number" valve.stages 1
+t2 "Wrap number" valve.wraps 1
+t2 "Valve gap height" valve.gap 1000
+t2 "Bobbin core radius" valve.ta 1000
+t2 "Flange height" valve.tb 1000
+t2 "Mean valve diameter" valve.d 1000
+t2 "Number of turns per stage" valve.turns 1
+t2 "Dimensionless valve length" valve.alpha 1
+t2 "Flux density in the steel" valve.Bs 1
+t2 "Current to achieve" valve.current 1
+t2 "Power to achieve" valve.power 1
+t2 "Control ratio" valve.control_ratio 1
+t2 "Reynolds number" valve.reynolds 1
+t2 "Time constant" valve.time_constant 1000
+check "Table 2 says whether Bs meets its limit" sh -c "grep 'Flux density in the steel' '$W/r.txt' | grep -q ' met'"
+
+# Table 1: each numeric input of --table 1 on its own line of the PDF, beside its help text.
+t1() { # t1 KEY 'HELP START'
+	local key=$1 help=$2 want line
+	want=$(awk -v k="$key" '$1 == k { print $3 }' "$W/table1.txt")
+	line=$(grep -m1 "$help" "$W/r.txt")
+	case " $line " in
+	*" $want "*) ok "Table 1 $key shows $want" ;;
+	*) not_ok "Table 1 $key: want $want, line is '$line'" ;;
+	esac
+}
+t1 strut.Pa0 "initial gas pressure"
+t1 strut.va0 "initial gas volume"
+t1 strut.a2i "inner area of the inner"
+t1 impact.mp "drop mass (Table 1)"
+t1 impact.Vsink "sink velocity (Table 1)"
+t1 fluid.tau_y_max "maximum yield stress"
+t1 valve.l "constrained total valve length"
+t1 valve.D "constrained valve diameter"
+
+# Every page renders to an image with ink on it.
+pdftoppm -r 30 -png "$W/r.pdf" "$W/page"
+blank=0
+for p in "$W"/page-*.png; do
+	set -- $($read_back png-info "$p")
+	[ "${3:-0}" -gt 500 ] || { blank=$((blank + 1)); echo "# blank: $p ($*)"; }
+done
+check "all $pages pages render and none is blank" [ "$blank" = 0 -a "$(ls "$W"/page-*.png | wc -l)" = "$pages" ]
+
+# ---- the XLSX ----
+check "the workbook is written" "$report" -q -o "$W/r.xlsx"
+sheets=$($read_back xlsx-sheets "$W/r.xlsx" | tr '\n' '|')
+for s in Review Summary "Table 1" "Table 2" "Figure 7" "Figure 8" "Impact metrics" Findings \
+    "TS 7 Worst final" "TS 14 Failsafe"; do
+	case "|$sheets" in *"|$s|"*) ok "sheet '$s'" ;; *) not_ok "no sheet '$s' in $sheets" ;; esac
+done
+hdr=$($read_back xlsx-header "$W/r.xlsx" "Figure 8" | tr '\n' '|')
+for h in "gap h (mm)" "Bs (T)" "current I (A)" "time constant (ms)" "dPmax (MPa)"; do
+	case "|$hdr" in *"|$h|"*) ok "Figure 8 header '$h'" ;; *) not_ok "Figure 8 header '$h' not in $hdr" ;; esac
+done
+hdr=$($read_back xlsx-header "$W/r.xlsx" "Impact metrics" | tr '\n' '|')
+case "$hdr" in *"Fs max (kN)"*"stroke max (mm)"*) ok "impact metrics headers carry units" ;; *) not_ok "impact metric headers: $hdr" ;; esac
+hdr=$($read_back xlsx-header "$W/r.xlsx" "TS 7 Worst final" | tr '\n' '|')
+case "$hdr" in "t (s)|"*"Fs (kN)"*) ok "time-series headers carry units" ;; *) not_ok "time-series headers: $hdr" ;; esac
+$read_back xlsx-summary "$W/r.xlsx" > "$W/xsummary.txt"
+check "the Summary sheet equals --summary to its printed precision" cmp -s "$W/summary.txt" "$W/xsummary.txt" \
+	|| diff "$W/summary.txt" "$W/xsummary.txt" | sed 's/^/# /' | head -5
+$read_back xlsx-table2 "$W/r.xlsx" > "$W/xt2.txt"
+bad=$(awk -F'\t' 'NR == FNR { s[$1] = $2; next }
+	{ k = $1; sc = 1; if ($1 ~ /gap|\.ta|\.tb|\.wc|\.d$|\.D$|stage_length/) sc = 1000;
+	  if ($1 ~ /dp/) sc = 1e-6; if ($1 ~ /time_constant/) sc = 1000;
+	  if (sprintf("%.4g", s[k] * sc) != $2) print k }' "$W/summary.txt" "$W/xt2.txt")
+check "Table 2 sheet values equal --summary ($(wc -l < "$W/xt2.txt") rows${bad:+; differ: $bad})" [ -z "$bad" ]
+fig8_rows=$($read_back xlsx-rows "$W/r.xlsx" "Figure 8")
+check "the Figure 8 sheet has gaps x stages x wraps = 2 x 4 x 13 rows (got $fig8_rows)" [ "$fig8_rows" = 104 ]
+SOURCE_DATE_EPOCH= "$report" -q -o "$W/again.xlsx"
+check "the same case gives the same XLSX, byte for byte" cmp -s "$W/r.xlsx" "$W/again.xlsx"
+
+# ---- PNG ----
+"$report" -q -o "$W/f72.png" --figure 8 --dpi 72
+"$report" -q -o "$W/f144.png" --figure 8 --dpi 144
+set -- $($read_back png-info "$W/f72.png"); w72=$1 h72=$2
+set -- $($read_back png-info "$W/f144.png"); w144=$1 h144=$2
+check "PNG at 72 dpi is the figure's size in points (${w72}x$h72)" [ "$w72" = 483 -a "$h72" = 640 ]
+check "PNG at 144 dpi is twice as large (${w144}x$h144)" [ "$w144" = 966 -a "$h144" = 1280 ]
+"$report" -q -o "$W/all.png"
+check "without --figure, one PNG per figure" sh -c "ls '$W'/all-7.png '$W'/all-8.png '$W'/all-9.png '$W'/all-10.png '$W'/all-11.png '$W'/all-failsafe.png >/dev/null"
+
+# ---- CSV ----
+"$report" -q -o "$W/t.csv"
+check "CSV summary: header and one row per result" \
+	[ "$(head -n1 "$W/t-summary.csv")" = "key,quantity,value,unit" -a "$(($(wc -l < "$W/t-summary.csv") - 1))" = "$(wc -l < "$W/summary.txt")" ]
+nkeys=$(($(wc -l < "$W/table1.txt") - 3))
+check "CSV Table 1: one row per case key ($nkeys)" [ "$(($(wc -l < "$W/t-table1.csv") - 1))" = "$nkeys" ]
+check "CSV Figure 8: header with units and 104 rows" \
+	sh -c "head -n1 '$W/t-fig8.csv' | grep -q '^gap (mm),stages,wraps,feasible,Bs (T),' && [ \$((\$(wc -l < '$W/t-fig8.csv') - 1)) = 104 ]"
+check "CSV metrics: one row per impact (14)" [ "$(($(wc -l < "$W/t-metrics.csv") - 1))" = 14 ]
+check "CSV series: header with units" sh -c "head -n1 '$W/t-series.csv' | grep -q '^case,t (s),zp (m),'"
+
+# ---- sweeps ----
+"$report" -q --sweep valve.h=0.58mm:0.6mm:0.01mm -o "$W/sweep.csv"
+check "a 3-point sweep has a header and 3 rows" [ "$(wc -l < "$W/sweep.csv")" = 4 ]
+col=$(head -n1 "$W/sweep.csv" | tr ',' '\n' | grep -n '^valve.dp_max (Pa)$' | cut -d: -f1)
+for i in 0 1 2; do
+	h=$(awk -v i=$i 'BEGIN { printf "%.2f", 0.58 + 0.01 * i }')
+	want=$("$report" --summary --set valve.h=${h}mm | awk -F'\t' '$1 == "valve.dp_max" { print $2 }')
+	got=$(awk -F, -v r=$((i + 2)) -v c="$col" 'NR == r { printf "%.6g", $c }' "$W/sweep.csv")
+	check "sweep row h = $h mm: valve.dp_max $got equals the single run's $want" [ "$got" = "$want" ]
+done
+"$report" -q --sweep valve.stages=1:4:1 -o "$W/stages.xlsx"
+check "an integer sweep to XLSX has 4 rows" [ "$($read_back xlsx-rows "$W/stages.xlsx" Sweep)" = 4 ]
+
+# ---- batch runs ----
+cp "$template" "$W/a.ini"; cp "$template" "$W/b.ini"
+check "two cases into a directory" "$report" -q --format pdf,xlsx -o "$W/out/" "$W/a.ini" "$W/b.ini"
+check "one PDF and one workbook per case" sh -c "ls '$W/out/a.pdf' '$W/out/a.xlsx' '$W/out/b.pdf' '$W/out/b.xlsx' >/dev/null"
+check "no temporary files left in the directory" no_leftovers "$W/out"
+
+# ---- exit codes and failures ----
+set -- $($read_back xlsx-findings "$W/r.xlsx" | sort -u | tr '\n' ' ')
+"$report" -q --check -o "$W/c.pdf"; rc=$?
+case " $* " in
+*" NOT MET "*) check "--check exits 3 when a finding is not met" [ "$rc" = 3 ] ;;
+*) check "--check exits 0 when every finding is met" [ "$rc" = 0 ] ;;
+esac
+expect 1 "unknown extension" -o "$W/r.doc"
+expect 1 "valve.hh: unknown key" -o "$W/x.pdf" --set valve.hh=1mm
+expect 1 "unit 'kg' cannot be converted to m" -o "$W/x.pdf" --set valve.h=5kg
+expect 1 "--sweep valve.h: STEP: unit 'kg'" --sweep valve.h=0.5mm:0.6mm:1kg
+expect 1 "need a directory" -o "$W/x.pdf" "$W/a.ini" "$W/b.ini"
+expect 1 "--dpi 5" -o "$W/x.png" --dpi 5
+check "nothing written for invalid arguments" [ ! -e "$W/x.pdf" -a ! -e "$W/r.doc" ]
+: > "$W/plain"
+expect 2 "cannot create a file in $W/plain" -o "$W/plain/r.pdf"
+expect 2 "cannot create a file in $W/nodir" -o "$W/nodir/r.pdf"
+expect 2 "No space left on device" --format pdf -o /dev/full
+expect 2 "No space left on device" --format csv --data summary -o /dev/full
+check "/dev/full is still a character device" [ -c /dev/full ]
+echo old > "$W/keep.pdf"
+expect 1 "valve.h: unit" -o "$W/keep.pdf" --set valve.h=5kg
+check "a failed run leaves the old file as it was" [ "$(cat "$W/keep.pdf")" = old ]
+check "no temporary files left after the failures" no_leftovers "$W"
+check "--format csv to /dev/stdout writes to the pipe" \
+	sh -c "'$report' -q --format csv --data table2 -o /dev/stdout | head -n1 | grep -q '^parameter,symbol,value,unit,limit,status'"
+
+# An interrupted batch: the reviews written are whole, the rest not begun,
+# and no temporary file is left.
+mkdir "$W/many"
+for i in $(seq 1 40); do cp "$template" "$W/many/c$i.ini"; done
+"$report" -q --format pdf,xlsx -o "$W/done/" "$W"/many/c*.ini &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid; rc=$?
+check "an interrupted run dies of SIGINT (status $rc)" [ "$rc" = 130 ]
+n=$(ls "$W/done" | grep -c '\.pdf$')
+check "an interrupted run stops early ($n of 40 reviews)" [ "$n" -lt 40 ]
+whole=1
+for f in "$W"/done/*.pdf; do [ -e "$f" ] || continue; pdfinfo "$f" >/dev/null 2>&1 || whole=0; done
+check "every PDF an interrupted run left is whole" [ "$whole" = 1 ]
+check "an interrupted run leaves no temporary file" no_leftovers "$W/done"
+done_testing
