@@ -30,3 +30,10 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/text-out.c render/text-out.h
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
+
+# make bench: the full review of the I-23 case, PDF + XLSX, against 1 s.
+EXTRA_DIST += render/bench-report.sh
+bench-report: render/mrlg-report
+	$(SHELL) $(srcdir)/render/bench-report.sh render/mrlg-report
+bench: bench-report
+.PHONY: bench bench-report
