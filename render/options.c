@@ -64,15 +64,14 @@ options_usage(FILE *fp)
 	    "Runs the MR landing-gear design flow on each CASE (default: the built-in I-23\n"
 	    "case) and writes its design review; without -o, prints the summary.\n\n");
 	for (i = 0; i < N_OPTS; i++) {
-		snprintf(left, sizeof left, "%s--%s%s%s", opt_table[i].id < 256 ? "-" : "",
-		    opt_table[i].name, opt_table[i].arg ? " " : "",
-		    opt_table[i].arg ? opt_table[i].arg : "");
-		if (opt_table[i].id < 256) {
-			/* "-o, --output PATH" */
+		/* "-o, --output PATH" or "    --set KEY=VALUE" */
+		if (opt_table[i].id < 256)
 			snprintf(left, sizeof left, "-%c, --%s%s%s", opt_table[i].id,
 			    opt_table[i].name, opt_table[i].arg ? " " : "",
 			    opt_table[i].arg ? opt_table[i].arg : "");
-		}
+		else
+			snprintf(left, sizeof left, "    --%s%s%s", opt_table[i].name,
+			    opt_table[i].arg ? " " : "", opt_table[i].arg ? opt_table[i].arg : "");
 		fprintf(fp, "  %-26s %s\n", left, opt_table[i].help);
 	}
 	fprintf(fp, "\nExit status: 0 ok, 1 invalid case or arguments, 2 output failure,\n"

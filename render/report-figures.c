@@ -93,8 +93,8 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
 			goto fail;
 		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
-		/* One legend, where the flux densities leave room. */
-		plot_panel_set_legend(p, k == P_BS ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		/* One legend, above the Reynolds numbers (whose axis goes to twice the critical value). */
+		plot_panel_set_legend(p, k == P_RE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
 		for (n = s->stages_min; n <= s->stages_max; n++) {
 			for (gi = 0; gi < s->n_gaps; gi++) {
 				for (w = 0; w < nw; w++) {
@@ -102,10 +102,10 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 					y[w] = indicator(d, (enum fig8_panel)k);
 				}
 				st = stage_style(n, gi);
-				snprintf(label, sizeof label, "<i>n</i> = %d, <i>h</i> = %.3g mm",
-				    n, c->gaps.v[gi] * 1e3);
-				if (plot_panel_add_series(p, x, y, (size_t)nw, &st, label,
-				    cause) != 0)
+				/* The legend names the stage counts; the caption the gaps. */
+				snprintf(label, sizeof label, "<i>n</i> = %d", n);
+				if (plot_panel_add_series(p, x, y, (size_t)nw, &st,
+				    gi == 0 ? label : NULL, cause) != 0)
 					goto fail;
 			}
 		}
@@ -126,7 +126,7 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		case P_RE:
 			snprintf(label, sizeof label, "critical <i>Re</i> %.4g", c->Re_max);
 			if (plot_panel_add_hline(p, c->Re_max, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, NAN, cause) != 0)
+			    plot_panel_set_yrange(p, 0, 2 * c->Re_max, cause) != 0)
 				goto fail;
 			break;
 		case P_DP:
@@ -284,7 +284,7 @@ static void
 run_label(char *buf, size_t size, const char *what, const struct mrlg_review_run *run)
 {
 	if (run->ok)
-		snprintf(buf, size, "%s (peak %.3g kN)", what, run->res.Fs_max * 1e-3);
+		snprintf(buf, size, "%s: peak %.3g kN", what, run->res.Fs_max * 1e-3);
 	else
 		snprintf(buf, size, "%s (failed)", what);
 }
@@ -378,16 +378,20 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 
 	if (need_impacts(r, cause) != 0)
 		return -1;
-	snprintf(pre, sizeof pre, "preliminary, <i>h</i> = %.3g mm", rv->runs[rv->worst_pre].valve.h * 1e3);
-	snprintf(fin, sizeof fin, "final, <i>h</i> = %.3g mm", rv->runs[rv->worst_final].valve.h * 1e3);
+	snprintf(pre, sizeof pre, "preliminary");
+	snprintf(fin, sizeof fin, "final");
 	labels[rv->worst_pre] = pre;
 	labels[rv->worst_final] = fin;
 	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
-	    "final valve (thick) and the preliminary valve, τ<sub>y</sub> = %.3g kPa: peak strut "
-	    "force %.3g kN against %.3g kN.", r->c.tau_y_max * 1e-3,
-	    rv->runs[rv->worst_final].res.Fs_max * 1e-3, rv->runs[rv->worst_pre].res.Fs_max * 1e-3);
+	    "final valve (thick; %d stages, %d wraps, <i>h</i> = %.3g mm) and the preliminary "
+	    "valve (<i>h</i> = %.3g mm), τ<sub>y</sub> = %.3g kPa: peak strut force %.4g kN "
+	    "against %.4g kN.", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
+	    r->f.valve.feasible ? r->f.valve.geo.wraps : r->f.selected.geo.wraps,
+	    rv->runs[rv->worst_final].valve.h * 1e3, rv->runs[rv->worst_pre].valve.h * 1e3,
+	    r->c.tau_y_max * 1e-3, rv->runs[rv->worst_final].res.Fs_max * 1e-3,
+	    rv->runs[rv->worst_pre].res.Fs_max * 1e-3);
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -443,8 +447,8 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 	/* The fail-safe run is last; draw it and the powered final valve. */
 	if ((*out = plot_figure_new(1, 2, cause)) == NULL)
 		return -1;
-	snprintf(a, sizeof a, "no power, τ<sub>y</sub> = 0");
-	snprintf(b, sizeof b, "powered, τ<sub>y</sub> = %.3g kPa", fin->ip.tau_y * 1e-3);
+	snprintf(a, sizeof a, "no power");
+	snprintf(b, sizeof b, "powered");
 	mrlg_review_strut(&st, &r->c, &fin->valve);
 	smax = mrlg_strut_stroke_limit(&st);
 	for (xk = X_TIME; xk <= X_STROKE; xk++) {
@@ -454,7 +458,7 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 		    "force/stroke");
 		if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
 			goto fail;
-		plot_panel_set_legend(p, xk == X_TIME ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
+		plot_panel_set_legend(p, xk == X_STROKE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
 		sty = plot_style_auto(0);
 		sty.highlight = 1;
 		run_label(label, sizeof label, a, fs);

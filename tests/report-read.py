@@ -8,6 +8,7 @@
   report-read.py xlsx-table2 FILE     "summary key<TAB>value" of the Table 2 sheet, %.4g
   report-read.py xlsx-rows FILE SHEET the number of rows below the header
   report-read.py xlsx-findings FILE   the verdicts of the Findings sheet, one a line
+  report-read.py xlsx-cell FILE SHEET CELL   "formula<TAB>cached value" of a cell
 
 Only the standard library for PNG (zlib); openpyxl (Debian python3-openpyxl)
 for XLSX, as a spreadsheet user would read it."""
@@ -88,6 +89,11 @@ def main():
             if isinstance(v, str):      # a formula: openpyxl gives its text
                 continue
             print('%s\t%.4g' % (row[6], v))
+    elif cmd == 'xlsx-cell':
+        import openpyxl
+        cached = openpyxl.load_workbook(path, data_only=True)
+        print('%s\t%s' % (wb[sys.argv[3]][sys.argv[4]].value,
+                           cached[sys.argv[3]][sys.argv[4]].value))
     elif cmd == 'xlsx-findings':
         for row in wb['Findings'].iter_rows(min_row=2, values_only=True):
             print(row[2])

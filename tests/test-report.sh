@@ -124,6 +124,17 @@ bad=$(awk -F'\t' 'NR == FNR { s[$1] = $2; next }
 check "Table 2 sheet values equal --summary ($(wc -l < "$W/xt2.txt") rows${bad:+; differ: $bad})" [ -z "$bad" ]
 fig8_rows=$($read_back xlsx-rows "$W/r.xlsx" "Figure 8")
 check "the Figure 8 sheet has gaps x stages x wraps = 2 x 4 x 13 rows (got $fig8_rows)" [ "$fig8_rows" = 104 ]
+charts=$(unzip -l "$W/r.xlsx" | grep -c 'xl/charts/chart[0-9]*\.xml')
+check "native charts: 6 for Figure 8, 2 for Figure 7 (got $charts)" [ "$charts" = 8 ]
+set -- $($read_back xlsx-cell "$W/r.xlsx" "Figure 8" N2)
+check "Figure 8 control ratio is a formula ($1) with its cached value ($2)" \
+	sh -c "[ '$1' = '=L2/M2' ] && awk 'BEGIN { exit !($2 > 1) }'"
+cell=$($read_back xlsx-cell "$W/r.xlsx" "Table 2" C2)
+tab=$(printf '\t'); f=${cell%%"$tab"*}; v=${cell#*"$tab"}
+case "$f|$v" in
+"='Table 1'!D"*"|15"|"='Table 1'!D"*"|15.0") ok "Table 2 stage length is a formula over Table 1 ($f) cached as $v mm" ;;
+*) not_ok "Table 2 stage length: formula '$f', cached '$v'" ;;
+esac
 SOURCE_DATE_EPOCH= "$report" -q -o "$W/again.xlsx"
 check "the same case gives the same XLSX, byte for byte" cmp -s "$W/r.xlsx" "$W/again.xlsx"
 
