@@ -9,6 +9,7 @@ AM_LDFLAGS = $(MRLG_SAN)
 bin_PROGRAMS =
 lib_LIBRARIES =
 noinst_LIBRARIES =
+noinst_PROGRAMS =
 pkginclude_HEADERS =
 check_PROGRAMS =
 check_SCRIPTS =
