@@ -6,9 +6,8 @@
 #include <string.h>
 
 #include "findings.h"
+#include "tables.h"
 
-/* How close the valve's ΔPmax must come to the target of steps F-I. */
-#define DP_TOLERANCE 0.05
 
 static struct finding *
 add(struct finding *out, size_t *n, int met)
@@ -55,9 +54,9 @@ impact_findings(const struct report_run *r, struct finding *out, size_t n)
 		snprintf(x->numbers, sizeof x->numbers, "the impact fails: %s", fin->why);
 
 	ratio = fin->res.Fs_max / pre->res.Fs_max;
-	x = add(out, &n, fin->ok && pre->ok && ratio <= 1 + DP_TOLERANCE);
+	x = add(out, &n, fin->ok && pre->ok && ratio <= 1 + REVIEW_TOLERANCE);
 	snprintf(x->what, sizeof x->what, "The final valve keeps the preliminary design's "
-	    "worst-case peak force (within %g %%, Figure 10)", DP_TOLERANCE * 100);
+	    "worst-case peak force (within %g %%, Figure 10)", REVIEW_TOLERANCE * 100);
 	snprintf(x->numbers, sizeof x->numbers, "peak strut force %.4g kN against %.4g kN "
 	    "(%+.1f %%)", fin->res.Fs_max * 1e-3, pre->res.Fs_max * 1e-3, (ratio - 1) * 100);
 
@@ -136,9 +135,9 @@ findings_list(const struct report_run *r, struct finding *out)
 	    "against the critical %.4g", v->reynolds, c->Re_max);
 
 	err = (v->dp_max - f->dP_target) / f->dP_target;
-	x = add(out, &n, fabs(err) <= DP_TOLERANCE);
+	x = add(out, &n, fabs(err) <= REVIEW_TOLERANCE);
 	snprintf(x->what, sizeof x->what, "The valve delivers the desired Δ<i>P</i><sub>max</sub> "
-	    "at <i>Q</i><sub>max</sub> (within %g %%)", DP_TOLERANCE * 100);
+	    "at <i>Q</i><sub>max</sub> (within %g %%)", REVIEW_TOLERANCE * 100);
 	snprintf(x->numbers, sizeof x->numbers, "Δ<i>P</i><sub>max</sub> = %.3g MPa against "
 	    "%.3g MPa at %.3g m<sup>3</sup>/s (%+.1f %%)", v->dp_max * 1e-6,
 	    f->dP_target * 1e-6, f->Q_max, err * 100);

@@ -439,6 +439,33 @@ out:
 	return status;
 }
 
+/* Two cases whose files have the same name would write the same files of a
+ * directory output. */
+static int
+same_stems(const struct report_opts *o, const struct output *outs)
+{
+	const char *a, *b, *sa, *sb;
+	size_t la, lb;
+	int i, j, dirs = 0;
+
+	for (i = 0; i < o->n_outputs; i++)
+		dirs |= outs[i].is_dir;
+	for (i = 0; dirs && i < o->n_cases; i++) {
+		for (j = 0; j < i; j++) {
+			a = (sa = strrchr(o->cases[i], '/')) ? sa + 1 : o->cases[i];
+			b = (sb = strrchr(o->cases[j], '/')) ? sb + 1 : o->cases[j];
+			la = strrchr(a, '.') && strrchr(a, '.') != a ? (size_t)(strrchr(a, '.') - a) : strlen(a);
+			lb = strrchr(b, '.') && strrchr(b, '.') != b ? (size_t)(strrchr(b, '.') - b) : strlen(b);
+			if (la == lb && strncmp(a, b, la) == 0) {
+				fprintf(stderr, "mrlg-report: %s and %s would write the same files; "
+				    "give the cases different names\n", o->cases[j], o->cases[i]);
+				return -1;
+			}
+		}
+	}
+	return 0;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -456,6 +483,8 @@ main(int argc, char **argv)
 	if (make_dirs(outs, o.n_outputs) != 0)
 		return EXIT_OUTPUT;
 	count = o.n_cases ? o.n_cases : 1;
+	if (same_stems(&o, outs) != 0)
+		return EXIT_INVALID;
 	for (i = 0; i < count && !progress_interrupted; i++)
 		status = worse(status, one_case(&o, outs, i, count));
 	progress_clear();

@@ -245,6 +245,15 @@ report_figure_size(enum figure_id id, double *w, double *h)
 	*h = def ? def->height : 400;
 }
 
+/* A figure's PDF page: the figure and the document's margins round it. */
+static void
+figure_pdf_size(enum figure_id id, double *w, double *h)
+{
+	report_figure_size(id, w, h);
+	*w += 2 * PAGE_MARGIN;
+	*h += 2 * PAGE_MARGIN;
+}
+
 int
 report_figure_write(const char *path, unsigned kind, const struct report_run *r,
     enum figure_id id, int dpi, char **cause)
@@ -256,7 +265,10 @@ report_figure_write(const char *path, unsigned kind, const struct report_run *r,
 
 	if (def == NULL)
 		return mrlg_error(cause, "Figure %s is not available yet", options_figure_name(id));
-	report_figure_size(id, &w, &h);
+	if (kind == OUT_PNG)
+		report_figure_size(id, &w, &h);
+	else
+		figure_pdf_size(id, &w, &h);
 	if (def->build(r, &fig, cause) != 0)
 		return -1;
 	d = kind == OUT_PNG ? page_doc_new_png(path, w, h, dpi, cause) :

@@ -94,6 +94,11 @@ table2_rows(const struct mrlg_flow *f, struct table2_row *rows)
 			    c->I_rating, c->I_short);
 			r->status = d->current == MRLG_CURRENT_RATED ? LIMIT_MET :
 			    d->current == MRLG_CURRENT_SHORT_TIME ? LIMIT_SHORT_TIME : LIMIT_NOT_MET;
+		} else if (strcmp(r->key, "valve.dp_max") == 0) {
+			snprintf(r->limit, sizeof r->limit, "%.3g MPa ± %g %%", f->dP_target * 1e-6,
+			    REVIEW_TOLERANCE * 100);
+			r->status = fabs(d->dp_max - f->dP_target) <= REVIEW_TOLERANCE * f->dP_target ?
+			    LIMIT_MET : LIMIT_NOT_MET;
 		} else if (strcmp(r->key, "valve.reynolds") == 0) {
 			snprintf(r->limit, sizeof r->limit, "&lt; %.4g", c->Re_max);
 			r->status = d->Re_ok ? LIMIT_MET : LIMIT_NOT_MET;

@@ -30,6 +30,10 @@ struct table2_row {
 
 #define TABLE2_MAX 32
 
+/* How close the valve's ΔPmax at Qmax must come to the target of steps F-I,
+ * and the final valve's worst-case peak force to the preliminary one's. */
+#define REVIEW_TOLERANCE 0.05
+
 /* Fill rows (at least TABLE2_MAX) with Table 2 of f's valve; returns the count. */
 size_t table2_rows(const struct mrlg_flow *f, struct table2_row *rows);
 

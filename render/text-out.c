@@ -3,6 +3,7 @@
 
 #include <string.h>
 
+#include "tables.h"
 #include "text-out.h"
 
 #define MAX_QUANTITIES 256
@@ -57,45 +58,45 @@ text_table1(FILE *fp, const struct mrlg_case *c)
 	}
 }
 
-static const char *
-met(int ok)
+/* s left-aligned in width columns, counting UTF-8 characters, not bytes. */
+static void
+pad(FILE *fp, const char *s, int width)
 {
-	return ok ? "met" : "NOT MET";
+	int n = 0;
+	const char *p;
+
+	for (p = s; *p; p++)
+		n += ((unsigned char)*p & 0xc0) != 0x80;
+	fputs(s, fp);
+	for (; n < width; n++)
+		fputc(' ', fp);
 }
 
 void
 text_table2(FILE *fp, const struct mrlg_flow *f)
 {
-	const struct mrlg_design *d = &f->valve;
-	const struct mrlg_case *c = &f->c;
-	const char *rating = d->current == MRLG_CURRENT_RATED ? "met" :
-	    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time only" : "NOT MET";
-	char limit[64];
+	struct table2_row rows[TABLE2_MAX];
+	size_t n = table2_rows(f, rows), i;
+	char label[160], sym[32], lim[96], unit[16], param[200];
 
 	fprintf(fp, "Table 2: geometry and key performance indicators of the valve\n\n");
-	fprintf(fp, "%-44s %-10s %10s  %s\n", "parameter", "unit", "value", "limit");
-	fprintf(fp, "%-44s %-10s %10.4g\n", "Length of 1 valve (stage), l/n", "mm", d->geo.stage_l * 1e3);
-	fprintf(fp, "%-44s %-10s %10d\n", "Stage number, n", "-", d->geo.stages);
-	fprintf(fp, "%-44s %-10s %10d\n", "Wrap number", "-", d->geo.wraps);
-	fprintf(fp, "%-44s %-10s %10.4g\n", "Valve gap height, h", "mm", d->geo.h * 1e3);
-	fprintf(fp, "%-44s %-10s %10.4g\n", "Bobbin core radius, ta", "mm", d->geo.ta * 1e3);
-	fprintf(fp, "%-44s %-10s %10.4g\n", "Flange height, tb", "mm", d->geo.tb * 1e3);
-	fprintf(fp, "%-44s %-10s %10.4g\n", "Mean valve diameter, d", "mm", d->geo.d * 1e3);
-	fprintf(fp, "%-44s %-10s %10.4g\n", "Valve diameter, D", "mm", d->geo.D * 1e3);
-	fprintf(fp, "%-44s %-10s %10d\n", "Number of turns per stage, N", "-", d->geo.turns);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Dimensionless valve length, alpha", "-", d->geo.alpha);
-	snprintf(limit, sizeof limit, "< %.3g T: %s", c->Bs_max, met(d->Bs_ok));
-	fprintf(fp, "%-44s %-10s %10.3g  %s\n", "Flux density in the steel, Bs", "T", d->mag.Bs, limit);
-	snprintf(limit, sizeof limit, "<= %.3g A (short-time %.3g A): %s", c->I_rating, c->I_short, rating);
-	fprintf(fp, "%-44s %-10s %10.3g  %s\n", "Current to achieve tau_y,max, I", "A", d->mag.current, limit);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Power to achieve tau_y,max, P", "W", d->mag.power);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Supply voltage, stages in series", "V", d->mag.v_series);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Supply voltage, stages in parallel", "V", d->mag.v_parallel);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Maximum pressure drop at tau_y,max, dPmax", "MPa", d->dp_max * 1e-6);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Control ratio, lambda", "-", d->control_ratio);
-	snprintf(limit, sizeof limit, "< %.4g: %s", c->Re_max, met(d->Re_ok));
-	fprintf(fp, "%-44s %-10s %10.3g  %s\n", "Reynolds number, Re", "-", d->reynolds, limit);
-	fprintf(fp, "%-44s %-10s %10.3g\n", "Time constant, tau", "ms", d->mag.tau * 1e3);
-	fprintf(fp, "\nIndicators at Q_max = %.4g m3/s and tau_y,max = %.4g kPa.\n", d->Q,
-	    c->tau_y_max * 1e-3);
+	fprintf(fp, "%-46s %-6s %10s  %-28s %s\n", "parameter", "unit", "value", "limit", "status");
+	for (i = 0; i < n; i++) {
+		markup_plain(rows[i].label, label, sizeof label);
+		markup_plain(rows[i].plain, sym, sizeof sym);
+		markup_plain(rows[i].limit, lim, sizeof lim);
+		markup_plain(rows[i].unit, unit, sizeof unit);
+		snprintf(param, sizeof param, "%s%s%s", label, sym[0] ? ", " : "", sym);
+		pad(fp, param, 47);
+		pad(fp, unit, 7);
+		fprintf(fp, rows[i].is_int ? "%10.0f" : "%10.4g", rows[i].value);
+		if (lim[0]) {
+			fputs("  ", fp);
+			pad(fp, lim, 29);
+			fputs(limit_word(rows[i].status), fp);
+		}
+		fputc('\n', fp);
+	}
+	fprintf(fp, "\nIndicators at Q_max = %.4g m3/s and tau_y,max = %.4g kPa.\n", f->Q_max,
+	    f->c.tau_y_max * 1e-3);
 }

@@ -191,6 +191,10 @@ expect 1 "unit 'kg' cannot be converted to m" -o "$W/x.pdf" --set valve.h=5kg
 expect 1 "--sweep valve.h: STEP: unit 'kg'" --sweep valve.h=0.5mm:0.6mm:1kg
 expect 1 "need a directory" -o "$W/x.pdf" "$W/a.ini" "$W/b.ini"
 expect 1 "--dpi 5" -o "$W/x.png" --dpi 5
+mkdir -p "$W/other"; cp "$template" "$W/other/a.ini"
+expect 1 "would write the same files" -o "$W/same/" "$W/a.ini" "$W/other/a.ini"
+check "--table 2 and the PDF's Table 2 agree on the current" \
+	sh -c "'$report' --table 2 | grep -q '^Current to achieve.* $(awk -F'\t' '$1 == "valve.current" { printf "%.4g", $2 }' "$W/summary.txt") '"
 check "nothing written for invalid arguments" [ ! -e "$W/x.pdf" -a ! -e "$W/r.doc" ]
 : > "$W/plain"
 expect 2 "cannot create a file in $W/plain" -o "$W/plain/r.pdf"
