@@ -16,3 +16,10 @@ CLEANFILES += man/mrlg-case.5
 man/mrlg-case.5: man/case-man$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) man && man/case-man$(EXEEXT) '$(PACKAGE_VERSION)' '$(MRLG_DATE)' > $@-t \
 	    && mv $@-t $@
+
+man_MANS += man/mrlg-model.7
+EXTRA_DIST += man/mrlg-model.7.in
+CLEANFILES += man/mrlg-model.7
+man/mrlg-model.7: man/mrlg-model.7.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && sed -e 's|@VERSION[@]|$(VERSION)|g' \
+	    -e 's|@MRLG_DATE[@]|$(MRLG_DATE)|g' $(srcdir)/man/mrlg-model.7.in > $@

@@ -8,7 +8,7 @@
 
 #include "options.h"
 #include "run.h"
-#include "sweep.h"
+#include "param-sweep.h"
 
 /* Write table `what` of r to fp.  Returns 0, or -1 with *cause if r has no
  * such table yet or fp failed. */

@@ -20,7 +20,7 @@
 #include "report-figures.h"
 #include "report-pdf.h"
 #include "run.h"
-#include "sweep.h"
+#include "param-sweep.h"
 #include "text-out.h"
 #include "text.h"
 #include "xlsx.h"

@@ -7,7 +7,7 @@
 #define MRLG_XLSX_H
 
 #include "run.h"
-#include "sweep.h"
+#include "param-sweep.h"
 
 /* Write r's workbook to path.  Returns 0, or -1 with *cause. */
 int xlsx_write_review(const char *path, const struct report_run *r, char **cause);

@@ -29,3 +29,13 @@ EXTRA_DIST += tests/test-plot-output.sh
 # mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).
 TESTS += tests/test-report.sh
 EXTRA_DIST += tests/test-report.sh tests/report-read.py
+
+check_PROGRAMS += tests/test-impact
+tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
+tests_test_impact_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact
+
+check_PROGRAMS += tests/test-sweep
+tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
+tests_test_sweep_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-sweep

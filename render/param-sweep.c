@@ -1,4 +1,4 @@
-/* sweep.c - one run of the design flow per point of --sweep. */
+/* param-sweep.c - one run of the design flow per point of --sweep. */
 #include <config.h>
 
 #include <math.h>
@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "error.h"
-#include "sweep.h"
+#include "param-sweep.h"
 #include "units.h"
 
 #define MAX_Q 256

@@ -1,7 +1,7 @@
-/* sweep.h - --sweep section.key=FROM:TO:STEP: the case run at each point,
+/* param-sweep.h - --sweep section.key=FROM:TO:STEP: the case run at each point,
  * one table row per point with the swept value and every --summary result. */
-#ifndef MRLG_SWEEP_H
-#define MRLG_SWEEP_H
+#ifndef MRLG_PARAM_SWEEP_H
+#define MRLG_PARAM_SWEEP_H
 
 #include <stddef.h>
 #include <time.h>
