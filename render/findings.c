@@ -37,12 +37,30 @@ impact_findings(const struct report_run *r, struct finding *out, size_t n)
 	mrlg_review_strut(&st, &r->c, &fin->valve);
 	smax = mrlg_strut_stroke_limit(&st);
 
-	x = add(out, &n, fabs(best->valve.h - pre->valve.h) <= 1e-9 * pre->valve.h);
-	snprintf(x->what, sizeof x->what, "The preliminary gap gives the lowest peak force of "
-	    "the gaps tried (§4.2, Figure 7)");
-	snprintf(x->numbers, sizeof x->numbers, "lowest peak %.3g kN at <i>h</i> = %.3g mm; the "
-	    "preliminary gap %.3g mm gives %.3g kN", best->res.Fs_max * 1e-3,
-	    best->valve.h * 1e3, pre->valve.h * 1e3, pre->res.Fs_max * 1e-3);
+	x = add(out, &n, rv->tuned);
+	snprintf(x->what, sizeof x->what, "Steps A–E: the preliminary gap is tuned by impact "
+	    "(§4.2, Figure 7)");
+	if (rv->tuned)
+		snprintf(x->numbers, sizeof x->numbers, "lowest worst-case peak %.4g kN at "
+		    "<i>h</i> = %.4g mm (%u impacts); of the five gaps drawn, %.3g mm gives the "
+		    "lowest, %.4g kN", rv->tune.Fs_max * 1e-3, rv->tune.h * 1e3, rv->tune.evals,
+		    best->valve.h * 1e3, best->res.Fs_max * 1e-3);
+	else
+		snprintf(x->numbers, sizeof x->numbers, "the search failed (%s); the quasi-steady "
+		    "gap %.4g mm is used", rv->tune_why, pre->valve.h * 1e3);
+
+	if (rv->tuned) {
+		double eq = rv->tune.Q_max / r->f.Q_max - 1, ep = rv->tune.dP_Qmax / r->f.dP_target - 1;
+
+		x = add(out, &n, fabs(eq) <= REVIEW_TOLERANCE && fabs(ep) <= REVIEW_TOLERANCE);
+		snprintf(x->what, sizeof x->what, "The sizing target (Δ<i>P</i><sub>max</sub>, "
+		    "<i>Q</i><sub>max</sub>) is the preliminary impact's (within %g %%)",
+		    REVIEW_TOLERANCE * 100);
+		snprintf(x->numbers, sizeof x->numbers, "the tuned impact asks for %.4g MPa at "
+		    "%.4g m<sup>3</sup>/s; the sizing used %.4g MPa (%+.1f %%) at %.4g "
+		    "m<sup>3</sup>/s (%+.1f %%)", rv->tune.dP_Qmax * 1e-6, rv->tune.Q_max,
+		    r->f.dP_target * 1e-6, -ep * 100 / (1 + ep), r->f.Q_max, -eq * 100 / (1 + eq));
+	}
 
 	x = add(out, &n, fin->ok && fin->res.s_max < smax);
 	snprintf(x->what, sizeof x->what, "The worst-case landing stays within the stroke");
@@ -81,10 +99,15 @@ impact_findings(const struct report_run *r, struct finding *out, size_t n)
 	x = add(out, &n, all && rv->n_tau > 0);
 	snprintf(x->what, sizeof x->what, "The less severe impacts complete at every "
 	    "τ<sub>y</sub> level (Figure 11)");
-	used = (size_t)snprintf(x->numbers, sizeof x->numbers, "best τ<sub>y</sub>: %.3g kPa "
-	    "for the soft impact (%.3g kN), %.3g kPa for the very soft (%.3g kN)",
+	used = (size_t)snprintf(x->numbers, sizeof x->numbers, "of the levels, %.3g kPa is best "
+	    "for the soft impact (%.3g kN) and %.3g kPa for the very soft (%.3g kN)",
 	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res.Fs_max * 1e-3,
 	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res.Fs_max * 1e-3);
+	if (rv->soft_searched && rv->vsoft_searched && used < sizeof x->numbers)
+		used += (size_t)snprintf(x->numbers + used, sizeof x->numbers - used, "; searched "
+		    "over 0–%.3g kPa: %.3g kPa (%.3g kN) and %.3g kPa (%.3g kN)",
+		    r->c.tau_y_max * 1e-3, rv->soft_tau.tau_y * 1e-3, rv->soft_tau.Fs_max * 1e-3,
+		    rv->vsoft_tau.tau_y * 1e-3, rv->vsoft_tau.Fs_max * 1e-3);
 	for (i = 0; i < 2 * rv->n_tau && used < sizeof x->numbers; i++)
 		if (!rv->runs[rv->soft0 + i].ok)
 			used += (size_t)snprintf(x->numbers + used, sizeof x->numbers - used,

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "error.h"
 #include "figures.h"
@@ -358,12 +359,20 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 	}
 	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
 		return -1;
-	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the preliminary "
-	    "valve for the worst-case landing impact (<i>m</i><sub>p</sub> = %.4g kg, "
-	    "<i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick line: the "
-	    "lowest peak force, <i>h</i> = %.3g mm (%.3g kN).", r->c.mp, r->c.Vsink,
-	    r->c.tau_y_max * 1e-3, rv->runs[best].valve.h * 1e3,
-	    rv->runs[best].res.Fs_max * 1e-3);
+	if (rv->tuned)
+		snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the "
+		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
+		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
+		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
+		    "<i>h</i> = %.4g mm (%.4g kN); the others are ±6 and ±13 %% of it.", r->c.mp,
+		    r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
+		    rv->tune.h * 1e3, rv->tune.Fs_max * 1e-3);
+	else
+		snprintf(caption, sizeof caption, "<b>Figure 7:</b> The preliminary valve in the "
+		    "worst-case landing impact at gaps around the quasi-steady gap %.4g mm (the "
+		    "search by impact failed: %s). Thick line: the lowest peak force, <i>h</i> = "
+		    "%.3g mm (%.3g kN).", r->h_pre * 1e3, rv->tune_why,
+		    rv->runs[best].valve.h * 1e3, rv->runs[best].res.Fs_max * 1e-3);
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -426,6 +435,13 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	    r->c.soft.mp, r->c.soft.Vsink, r->c.vsoft.mp, r->c.vsoft.Vsink,
 	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res.Fs_max * 1e-3,
 	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res.Fs_max * 1e-3);
+	if (rv->soft_searched && rv->vsoft_searched) {
+		size_t used = strlen(caption);
+
+		snprintf(caption + used, sizeof caption - used, " Searched over 0–%.3g kPa, the "
+		    "best constant τ<sub>y</sub> is %.3g kPa (soft) and %.3g kPa (very soft).",
+		    r->c.tau_y_max * 1e-3, rv->soft_tau.tau_y * 1e-3, rv->vsoft_tau.tau_y * 1e-3);
+	}
 	return plot_figure_set_caption(*out, caption, cause);
 }
 

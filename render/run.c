@@ -7,6 +7,16 @@
 #include "geometry.h"
 #include "run.h"
 
+/* The engine's fraction done, as a progress line. */
+static void
+impact_progress(void *arg, double fraction)
+{
+	struct report_run *r = arg;
+
+	if (r->progress)
+		r->progress(r->progress_arg, "impacts", (int)(fraction * 100), 100);
+}
+
 int
 run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
     int n_sets, int impacts, run_progress_fn progress, void *arg, char **cause)
@@ -28,9 +38,16 @@ run_case(struct report_run *r, const struct mrlg_case *c, const char *const *set
 	r->fin = mrlg_geometry_valve(r->f.valve.feasible ? &r->f.valve.geo :
 	    &r->f.selected.geo, c->mu);
 	if (impacts) {
-		if (mrlg_review_run(&r->rv, c, &r->pre, &r->fin, progress, arg, cause) != 0)
+		r->progress = progress;
+		r->progress_arg = arg;
+		if (mrlg_review_run(&r->rv, c, &r->pre, &r->fin, impact_progress, r, cause) != 0)
 			return -1;
 		r->impacts = 1;
+		/* From here on the preliminary valve is the one tuned by impact. */
+		if (r->rv.tuned) {
+			r->h_pre = r->rv.tune.h;
+			r->pre.h = r->h_pre;
+		}
 	}
 	return 0;
 }

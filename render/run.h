@@ -13,10 +13,14 @@ struct report_run {
 	struct mrlg_case c;		/* the case as used (after --set) */
 	struct mrlg_flow f;		/* Figure 3: valve, sweep, chosen design */
 	struct report_meta meta;
-	double h_pre;			/* gap of the preliminary valve, m */
+	double h_pre;			/* gap of the preliminary valve, m: tuned by
+					   impact when the impacts were run, else
+					   quasi-steady to the (ΔPmax, Qmax) target */
 	struct mrlg_valve pre, fin;	/* the preliminary and the final valve (Figure 9) */
 	int impacts;			/* 1: rv holds the impacts */
 	struct mrlg_review rv;		/* Figures 7, 10, 11 and the fail-safe case */
+	void (*progress)(void *, const char *, int, int);	/* for the engine's callback */
+	void *progress_arg;
 };
 
 /* A progress callback: what is being done, step done of total. */

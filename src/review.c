@@ -83,12 +83,33 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_case *c,
 	size_t i, total;
 	int k;
 
+	struct mrlg_gaptune_spec spec = {
+		.l = c->l, .d = c->d_pre, .alpha = c->alpha_pre, .h_lo = c->h_min, .h_hi = c->h_max,
+		.h_tol = 1e-7,
+	};
+	struct mrlg_valve tuned = *pre;
+
 	memset(rv, 0, sizeof *rv);
 	total = MRLG_REVIEW_N_GAPS + 3 + 2 * (size_t)c->tau_levels.n;
 	if ((rv->runs = calloc(total, sizeof *rv->runs)) == NULL)
 		return mrlg_error(cause, "out of memory");
 	if (mrlg_impact_params_check(&worst, cause) != 0)
 		return -1;
+	if ((ws = mrlg_impact_ws_new()) == NULL)
+		return mrlg_error(cause, "out of memory");
+
+	/* Steps A-E: the preliminary gap of lowest worst-case peak force. */
+	if (progress)
+		progress(arg, 0.0);
+	mrlg_review_strut(&st, c, pre);
+	rv->tuned = mrlg_gaptune_run(ws, &st, &worst, &spec, NULL, NULL, &rv->tune, &why) == 0;
+	if (rv->tuned)
+		tuned.h = rv->tune.h;
+	else
+		snprintf(rv->tune_why, sizeof rv->tune_why, "%s", why ? why : "failed");
+	free(why);
+	why = NULL;
+	pre = &tuned;
 
 	rv->gap0 = rv->n;
 	rv->n_gaps = MRLG_REVIEW_N_GAPS;
@@ -117,8 +138,6 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_case *c,
 	ip.tau_y = 0;
 	rv->failsafe = add(rv, MRLG_REVIEW_FAILSAFE, &ip, fin, "fail-safe, tau_y = 0");
 
-	if ((ws = mrlg_impact_ws_new()) == NULL)
-		return mrlg_error(cause, "out of memory");
 	mrlg_impact_opts_default(&opts);
 	opts.rtol = c->rtol;
 	opts.t_max = c->t_end;
@@ -126,7 +145,7 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_case *c,
 	for (i = 0; i < rv->n; i++) {
 		r = &rv->runs[i];
 		if (progress)
-			progress(arg, "impacts", (int)i, (int)rv->n);
+			progress(arg, 0.3 + 0.5 * (double)i / (double)rv->n);
 		mrlg_review_strut(&st, c, &r->valve);
 		r->ok = mrlg_impact_run(ws, &st, &r->ip, &opts, &r->res, &why) == 0;
 		if (!r->ok)
@@ -134,6 +153,18 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_case *c,
 		free(why);
 		why = NULL;
 	}
+	/* §4.4: the best constant τy of each less severe impact. */
+	if (progress)
+		progress(arg, 0.8);
+	mrlg_review_strut(&st, c, fin);
+	ip = params(c, c->soft.mp, c->soft.Vsink, c->soft.L, 0);
+	rv->soft_searched = mrlg_gaptune_best_tau(ws, &st, &ip, c->tau_y_max, 100, NULL, NULL,
+	    &rv->soft_tau, NULL) == 0;
+	ip = params(c, c->vsoft.mp, c->vsoft.Vsink, c->vsoft.L, 0);
+	rv->vsoft_searched = mrlg_gaptune_best_tau(ws, &st, &ip, c->tau_y_max, 100, NULL, NULL,
+	    &rv->vsoft_tau, NULL) == 0;
+	if (progress)
+		progress(arg, 1.0);
 	mrlg_impact_ws_free(ws);
 	rv->gap_best = lowest_peak(rv, rv->gap0, rv->n_gaps);
 	rv->soft_best = lowest_peak(rv, rv->soft0, rv->n_tau);

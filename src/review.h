@@ -14,6 +14,7 @@
 #include <stddef.h>
 
 #include "case.h"
+#include "gaptune.h"
 #include "impact.h"
 #include "valve.h"
 
@@ -41,6 +42,15 @@ struct mrlg_review_run {
 #define MRLG_REVIEW_N_GAPS 5
 
 struct mrlg_review {
+	/* Steps A-E by impact (gaptune.h): the preliminary valve's gap of lowest
+	 * worst-case peak force, and the (ΔPmax, Qmax) that impact asks for. */
+	int tuned;			/* 0: the search failed (tune_why); the gap given is used */
+	char tune_why[256];
+	struct mrlg_gaptune_result tune;
+	/* §4.4: the constant τy of lowest peak force of each less severe impact,
+	 * searched over [0, τy,max] (the levels of Figure 11 are the case's). */
+	int soft_searched, vsoft_searched;
+	struct mrlg_tau_result soft_tau, vsoft_tau;
 	size_t n;
 	struct mrlg_review_run *runs;	/* Figure 7, 10, 11 and the fail-safe, in that order */
 	size_t gap0, n_gaps;		/* the Figure 7 runs */
@@ -50,17 +60,16 @@ struct mrlg_review {
 	size_t soft_best, vsoft_best;	/* lowest peak strut force of each */
 };
 
-/* A progress callback: what is running, done of total. */
-typedef void (*mrlg_progress_fn)(void *arg, const char *what, int done, int total);
-
 /* The strut of case c with valve v. */
 void mrlg_review_strut(struct mrlg_strut *st, const struct mrlg_case *c,
     const struct mrlg_valve *v);
 
 /* Run every impact of the review of case c with the preliminary valve pre
- * (at gap pre->h) and the final valve fin.  Returns 0, or -1 with *cause when
+ * and the final valve fin: first tune pre's gap by impact over the case's
+ * [h_min, h_max] (pre->h, the quasi-steady gap, is kept if that fails), then
+ * the runs above with the tuned preliminary valve.  Returns 0, or -1 with *cause when
  * out of memory or the case's impact parameters are invalid (a failed impact
- * is not an error).  progress (may be NULL) is told before each impact.
+ * is not an error).  progress (may be NULL) is told the fraction done.
  * Free with mrlg_review_free, also after a failure. */
 int mrlg_review_run(struct mrlg_review *rv, const struct mrlg_case *c,
     const struct mrlg_valve *pre, const struct mrlg_valve *fin, mrlg_progress_fn progress,
