@@ -364,7 +364,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
 		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
 		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
-		    "<i>h</i> = %.4g mm (%.4g kN); the others are ±6 and ±13 %% of it.", r->c.mp,
+		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.", r->c.mp,
 		    r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
 		    rv->tune.h * 1e3, rv->tune.Fs_max * 1e-3);
 	else
