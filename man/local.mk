@@ -12,6 +12,12 @@ man/mrlg-case.5: $(srcdir)/man/mrlg-case.5.in $(srcdir)/man/keys.awk render/mrlg
 	$(MAN_SUBST) $(srcdir)/man/mrlg-case.5.in | sed -e '/@KEYS@/{r $@-keys' -e 'd;}' > $@-t && \
 	rm -f $@-keys && mv $@-t $@
 
+man_MANS += man/mrlg-report.1
+EXTRA_DIST += man/mrlg-report.1.in
+CLEANFILES += man/mrlg-report.1
+man/mrlg-report.1: $(srcdir)/man/mrlg-report.1.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-report.1.in > $@-t && mv $@-t $@
+
 man_MANS += man/mrlg-model.7
 EXTRA_DIST += man/mrlg-model.7.in
 CLEANFILES += man/mrlg-model.7

@@ -32,6 +32,10 @@ tests_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
 
+# mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).
+TESTS += tests/test-report.sh
+EXTRA_DIST += tests/test-report.sh tests/report-read.py
+
 check_PROGRAMS += tests/test-impact
 tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
 tests_test_impact_LDADD = $(MRLG_LIBS)

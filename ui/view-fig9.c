@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "figures.h"
 #include "geometry.h"
 #include "textplot.h"
 #include "valve.h"
@@ -14,14 +15,16 @@
 
 #define NPTS 48
 
+/* Valve v's characteristic in the plot's units, L/s and MPa. */
 static void
 curve(const struct mrlg_valve *v, double tau, double qmax, double *x, double *y)
 {
 	int i;
 
+	mrlg_pq_curve(v, tau, qmax, NPTS, x, y);
 	for (i = 0; i < NPTS; i++) {
-		x[i] = qmax * i / (NPTS - 1) * 1e3;
-		y[i] = mrlg_valve_dp(v, qmax * i / (NPTS - 1), tau) * 1e-6;
+		x[i] *= 1e3;
+		y[i] *= 1e-6;
 	}
 }
 

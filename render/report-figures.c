@@ -1,0 +1,536 @@
+/* report-figures.c - Figures 8 and 9 of the seed from the engine's results: the
+ * sizing sweep against wrap number and the valves' P-Q characteristics. */
+#include <config.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "figures.h"
+#include "case-model.h"
+#include "report-figures.h"
+
+#define PQ_POINTS 101
+
+/* One colour per stage count; the gap is told by the dash. */
+static struct plot_style
+stage_style(int stages, int gap_index)
+{
+	struct plot_style s = plot_style_auto((size_t)(stages - 1));
+	static const enum plot_marker marks[] = {
+		PLOT_MARK_CIRCLE, PLOT_MARK_SQUARE, PLOT_MARK_TRIANGLE, PLOT_MARK_DIAMOND,
+		PLOT_MARK_CROSS, PLOT_MARK_PLUS, PLOT_MARK_STAR,
+	};
+
+	s.dash = gap_index == 0 ? PLOT_SOLID : gap_index == 1 ? PLOT_DASHED : PLOT_DOTTED;
+	s.marker = marks[(stages - 1) % 7];
+	s.marker_size = 4;
+	s.marker_filled = gap_index == 0;
+	return s;
+}
+
+/* The six indicators of Figure 8, from one design. */
+enum fig8_panel { P_BS, P_LAMBDA, P_CURRENT, P_TAU, P_RE, P_DP, N_PANELS };
+
+static double
+indicator(const struct mrlg_design *d, enum fig8_panel p)
+{
+	if (!d->feasible)
+		return NAN;
+	switch (p) {
+	case P_BS:
+		return d->mag.Bs;
+	case P_LAMBDA:
+		return d->control_ratio;
+	case P_CURRENT:
+		return d->mag.current;
+	case P_TAU:
+		return d->mag.tau * 1e3;
+	case P_RE:
+		return d->reynolds;
+	case P_DP:
+		return d->dp_max * 1e-6;
+	default:
+		return NAN;
+	}
+}
+
+static int
+build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	static const char *titles[N_PANELS] = {
+		"(a) Magnetic flux density in the steel", "(b) Control ratio", "(c) Current",
+		"(d) Time constant", "(e) Reynolds number", "(f) Maximum pressure drop",
+	};
+	static const char *ylabels[N_PANELS] = {
+		"<i>B</i><sub>s</sub> / T", "λ", "<i>I</i> / A", "τ / ms", "<i>Re</i>",
+		"Δ<i>P</i><sub>max</sub> / MPa",
+	};
+	const struct mrlg_flow *f = &r->f;
+	const struct mrlg_sweep *s = &f->sweep;
+	const struct mrlg_case *c = &r->c;
+	const struct mrlg_design *d;
+	struct plot_figure *fig;
+	struct plot_panel *p;
+	struct plot_style st;
+	char label[128], caption[768];
+	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w, k;
+	double *x = NULL, *y = NULL;
+
+	if ((fig = plot_figure_new(3, 2, cause)) == NULL)
+		return -1;
+	if ((x = calloc((size_t)nw, sizeof *x)) == NULL ||
+	    (y = calloc((size_t)nw, sizeof *y)) == NULL) {
+		mrlg_error(cause, "out of memory");
+		goto fail;
+	}
+	for (w = 0; w < nw; w++)
+		x[w] = s->wraps_min + w;
+	for (k = 0; k < N_PANELS; k++) {
+		p = plot_figure_panel(fig, k / 2, k % 2);
+		if (plot_panel_set_title(p, titles[k], cause) != 0 ||
+		    plot_panel_set_xlabel(p, "Wrap number", cause) != 0 ||
+		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
+			goto fail;
+		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
+		/* One legend, above the Reynolds numbers (whose axis goes to twice the critical value). */
+		plot_panel_set_legend(p, k == P_RE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		for (n = s->stages_min; n <= s->stages_max; n++) {
+			for (gi = 0; gi < s->n_gaps; gi++) {
+				for (w = 0; w < nw; w++) {
+					d = mrlg_sweep_at(s, gi, n, s->wraps_min + w);
+					y[w] = indicator(d, (enum fig8_panel)k);
+				}
+				st = stage_style(n, gi);
+				/* The legend names the stage counts; the caption the gaps. */
+				snprintf(label, sizeof label, "<i>n</i> = %d", n);
+				if (plot_panel_add_series(p, x, y, (size_t)nw, &st,
+				    gi == 0 ? label : NULL, cause) != 0)
+					goto fail;
+			}
+		}
+		switch (k) {
+		case P_BS:
+			snprintf(label, sizeof label, "saturation limit %.3g T", c->Bs_max);
+			if (plot_panel_add_hline(p, c->Bs_max, NULL, label, cause) != 0)
+				goto fail;
+			break;
+		case P_CURRENT:
+			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
+			/* Currents far beyond the allowance (many stages, few wraps)
+			 * leave the frame, as in the seed's Figure 8(c). */
+			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0 ||
+			    plot_panel_set_yrange(p, 0, 3 * c->I_short, cause) != 0)
+				goto fail;
+			break;
+		case P_RE:
+			snprintf(label, sizeof label, "critical <i>Re</i> %.4g", c->Re_max);
+			if (plot_panel_add_hline(p, c->Re_max, NULL, label, cause) != 0 ||
+			    plot_panel_set_yrange(p, 0, 2 * c->Re_max, cause) != 0)
+				goto fail;
+			break;
+		case P_DP:
+			snprintf(label, sizeof label, "desired %.3g MPa", f->dP_target * 1e-6);
+			if (plot_panel_add_hline(p, f->dP_target * 1e-6, NULL, label, cause) != 0)
+				goto fail;
+			break;
+		default:
+			break;
+		}
+		/* The chosen design, at its tuned gap. */
+		if (f->selected.feasible &&
+		    plot_panel_add_point(p, f->sel_wraps, indicator(&f->selected,
+		    (enum fig8_panel)k), NULL, NULL, cause) != 0)
+			goto fail;
+	}
+	snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results against "
+	    "wrap number for %d to %d stages (colour, marker) and each swept gap (solid: "
+	    "%.3g mm%s). <i>Q</i> = %.3g × 10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = "
+	    "%.3g kPa. Ring: the chosen design, %d stages and %d wraps with <i>h</i> tuned to "
+	    "%.4g mm. Missing points: no geometry (Eq. 6).", s->stages_min, s->stages_max,
+	    c->gaps.v[0] * 1e3, s->n_gaps > 1 ? ", dashed: the second gap" : "",
+	    f->Q_max * 1e3, c->tau_y_max * 1e-3, f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
+	if (s->n_gaps == 2) {
+		snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results "
+		    "against wrap number for %d to %d stages (colour, marker) at <i>h</i> = "
+		    "%.3g mm (solid, filled) and %.3g mm (dashed, open). <i>Q</i> = %.3g × "
+		    "10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = %.3g kPa. Ring: the chosen "
+		    "design, %d stages and %d wraps with <i>h</i> tuned to %.4g mm. Missing "
+		    "points: no geometry (Eq. 6); (c) is cut at three times the short-time current.",
+		    s->stages_min, s->stages_max,
+		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
+		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
+	}
+	if (plot_figure_set_caption(fig, caption, cause) != 0)
+		goto fail;
+	free(x);
+	free(y);
+	*out = fig;
+	return 0;
+fail:
+	free(x);
+	free(y);
+	plot_figure_free(fig);
+	return -1;
+}
+
+static int
+build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_flow *f = &r->f;
+	const struct mrlg_case *c = &r->c;
+	const struct mrlg_valve *valves[2] = { &r->pre, &r->fin };
+	const double taus[2] = { 0, c->tau_y_max };
+	double q[PQ_POINTS], dp[PQ_POINTS];
+	struct plot_figure *fig;
+	struct plot_panel *p;
+	struct plot_style st;
+	char label[160], caption[768];
+	int vi, ti, i;
+
+	if ((fig = plot_figure_new(1, 1, cause)) == NULL)
+		return -1;
+	p = plot_figure_panel(fig, 0, 0);
+	if (plot_panel_set_xlabel(p, "<i>Q</i> / (10<sup>−3</sup> m<sup>3</sup>/s)", cause) != 0 ||
+	    plot_panel_set_ylabel(p, "Δ<i>P</i> / MPa", cause) != 0 ||
+	    plot_panel_set_xrange(p, 0, NAN, cause) != 0 ||
+	    plot_panel_set_yrange(p, 0, NAN, cause) != 0)
+		goto fail;
+	plot_panel_set_legend(p, PLOT_LEGEND_TOP_LEFT);
+	for (vi = 0; vi < 2; vi++) {
+		for (ti = 1; ti >= 0; ti--) {
+			mrlg_pq_curve(valves[vi], taus[ti], 1.25 * f->Q_max, PQ_POINTS, q, dp);
+			for (i = 0; i < PQ_POINTS; i++) {
+				q[i] *= 1e3;
+				dp[i] *= 1e-6;
+			}
+			st = plot_style_auto((size_t)vi);
+			st.dash = ti ? PLOT_SOLID : PLOT_DASHED;
+			snprintf(label, sizeof label, "%s, τ<sub>y</sub> = %.3g kPa",
+			    vi ? "final" : "preliminary", taus[ti] * 1e-3);
+			if (plot_panel_add_series(p, q, dp, PQ_POINTS, &st, label, cause) != 0)
+				goto fail;
+		}
+	}
+	if (plot_panel_add_point(p, f->Q_max * 1e3, f->dP_target * 1e-6, NULL,
+	    "desired (Δ<i>P</i><sub>max</sub>, <i>Q</i><sub>max</sub>)", cause) != 0)
+		goto fail;
+	snprintf(caption, sizeof caption, "<b>Figure 9:</b> Pressure/flow-rate characteristics "
+	    "of the preliminary valve (1 stage, <i>d</i> = %.3g mm, α = %.3g, <i>h</i> = %.3g mm) "
+	    "and the final valve (%d stages, %d wraps, <i>h</i> = %.3g mm, α = %.3g) at "
+	    "τ<sub>y</sub> = 0 (dashed) and τ<sub>y,max</sub> = %.3g kPa (solid).",
+	    c->d_pre * 1e3, c->alpha_pre, r->pre.h * 1e3,
+	    f->valve.feasible ? f->valve.geo.stages : f->selected.geo.stages,
+	    f->valve.feasible ? f->valve.geo.wraps : f->selected.geo.wraps,
+	    r->fin.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
+	    c->tau_y_max * 1e-3);
+	if (plot_figure_set_caption(fig, caption, cause) != 0)
+		goto fail;
+	*out = fig;
+	return 0;
+fail:
+	plot_figure_free(fig);
+	return -1;
+}
+
+/* ---- the impact figures: strut force against time and against stroke ---- */
+
+enum impact_x { X_TIME, X_STROKE };
+
+/* One run's Fs (kN) against time (s) or stroke (mm). */
+static int
+add_run(struct plot_panel *p, const struct mrlg_review_run *run, enum impact_x xk,
+    const struct plot_style *st, const char *label, char **cause)
+{
+	const struct mrlg_impact_result *res = run->res;
+	double *x, *y;
+	size_t i;
+	int rc;
+
+	if (res->n == 0)
+		return 0;
+	x = malloc(res->n * sizeof *x);
+	y = malloc(res->n * sizeof *y);
+	if (x == NULL || y == NULL) {
+		free(x);
+		free(y);
+		return mrlg_error(cause, "out of memory");
+	}
+	for (i = 0; i < res->n; i++) {
+		x[i] = xk == X_TIME ? res->series[i].t : res->series[i].s * 1e3;
+		y[i] = res->series[i].Fs * 1e-3;
+	}
+	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
+	free(x);
+	free(y);
+	return rc;
+}
+
+static int
+impact_axes(struct plot_panel *p, enum impact_x xk, const char *title, char **cause)
+{
+	if (plot_panel_set_title(p, title, cause) != 0 ||
+	    plot_panel_set_xlabel(p, xk == X_TIME ? "<i>t</i> / s" : "Stroke <i>s</i> / mm",
+	    cause) != 0 ||
+	    plot_panel_set_ylabel(p, "Strut force <i>F</i><sub>s</sub> / kN", cause) != 0 ||
+	    plot_panel_set_xrange(p, 0, NAN, cause) != 0 ||
+	    plot_panel_set_yrange(p, 0, NAN, cause) != 0)
+		return -1;
+	return 0;
+}
+
+/* A label for run with its peak force, and "failed" if it did not finish. */
+static void
+run_label(char *buf, size_t size, const char *what, const struct mrlg_review_run *run)
+{
+	if (run->ok)
+		snprintf(buf, size, "%s: peak %.3g kN", what, run->res->Fs_max * 1e-3);
+	else
+		snprintf(buf, size, "%s (failed)", what);
+}
+
+/* A figure of one row per impact group: force/time left, force/stroke right.
+ * Group g has runs first[g] .. first[g] + count[g], best[g] highlighted. */
+static int
+impact_figure(const struct report_run *r, int rows, const size_t *first, const size_t *count,
+    const size_t *best, const char *const *row_title, const char *const *labels,
+    struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	struct plot_figure *fig;
+	struct plot_panel *p;
+	struct plot_style st;
+	char label[160], title[160];
+	size_t i;
+	int g, xk;
+
+	if ((fig = plot_figure_new(rows, 2, cause)) == NULL)
+		return -1;
+	for (g = 0; g < rows; g++) {
+		for (xk = X_TIME; xk <= X_STROKE; xk++) {
+			p = plot_figure_panel(fig, g, xk);
+			snprintf(title, sizeof title, "(%c) %s%s%s", 'a' + 2 * g + xk, row_title[g],
+			    row_title[g][0] ? ": " : "", xk == X_TIME ? "force/time" :
+			    "force/stroke");
+			if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
+				goto fail;
+			plot_panel_set_legend(p, xk == X_TIME ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
+			for (i = first[g]; i < first[g] + count[g]; i++) {
+				st = plot_style_auto(i - first[g]);
+				st.highlight = i == best[g] && count[g] > 1;
+				run_label(label, sizeof label, labels[i], &rv->runs[i]);
+				if (add_run(p, &rv->runs[i], (enum impact_x)xk, &st, label,
+				    cause) != 0)
+					goto fail;
+			}
+		}
+	}
+	*out = fig;
+	return 0;
+fail:
+	plot_figure_free(fig);
+	return -1;
+}
+
+static int
+need_impacts(const struct report_run *r, char **cause)
+{
+	if (!r->impacts)
+		return mrlg_error(cause, "the landing impacts were not run");
+	return 0;
+}
+
+static int
+build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const char *labels[64] = { 0 };
+	char names[MRLG_REVIEW_N_GAPS][64], caption[512];
+	const char *rt[1] = { "" };
+	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	for (i = 0; i < count && i < MRLG_REVIEW_N_GAPS; i++) {
+		snprintf(names[i], sizeof names[i], "<i>h</i> = %.3g mm",
+		    rv->runs[first + i].valve.h * 1e3);
+		labels[first + i] = names[i];
+	}
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+		return -1;
+	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the "
+		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
+		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
+		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
+		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.", r->c.mp,
+		    r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
+		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3);
+	return plot_figure_set_caption(*out, caption, cause);
+}
+
+static int
+build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const char *labels[64] = { 0 };
+	const char *rt[1] = { "" };
+	char pre[96], fin[96], caption[512];
+	size_t first = rv->worst_pre, count = 2, best = rv->worst_final;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	snprintf(pre, sizeof pre, "preliminary");
+	snprintf(fin, sizeof fin, "final");
+	labels[rv->worst_pre] = pre;
+	labels[rv->worst_final] = fin;
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+		return -1;
+	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
+	    "final valve (thick; %d stages, %d wraps, <i>h</i> = %.3g mm) and the preliminary "
+	    "valve (<i>h</i> = %.3g mm), τ<sub>y</sub> = %.3g kPa: peak strut force %.4g kN "
+	    "against %.4g kN.", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
+	    r->f.valve.feasible ? r->f.valve.geo.wraps : r->f.selected.geo.wraps,
+	    rv->runs[rv->worst_final].valve.h * 1e3, rv->runs[rv->worst_pre].valve.h * 1e3,
+	    r->c.tau_y_max * 1e-3, rv->runs[rv->worst_final].res->Fs_max * 1e-3,
+	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3);
+	return plot_figure_set_caption(*out, caption, cause);
+}
+
+static int
+build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const char *labels[64] = { 0 };
+	char names[2 * MRLG_LIST_MAX][64], rt0[128], rt1[128], caption[768];
+	const char *rt[2] = { rt0, rt1 };
+	size_t first[2] = { rv->soft0, rv->vsoft0 }, count[2] = { rv->n_tau, rv->n_tau };
+	size_t best[2] = { rv->soft_best, rv->vsoft_best }, i;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	if (rv->n_tau == 0)
+		return mrlg_error(cause, "control.tau_levels is empty");
+	for (i = 0; i < 2 * rv->n_tau && i < 2 * MRLG_LIST_MAX; i++) {
+		snprintf(names[i], sizeof names[i], "τ<sub>y</sub> = %.3g kPa",
+		    rv->runs[rv->soft0 + i].ip.tau_y * 1e-3);
+		labels[rv->soft0 + i] = names[i];
+	}
+	snprintf(rt0, sizeof rt0, "Soft impact");
+	snprintf(rt1, sizeof rt1, "Very soft impact");
+	if (impact_figure(r, 2, first, count, best, rt, labels, out, cause) != 0)
+		return -1;
+	snprintf(caption, sizeof caption, "<b>Figure 11:</b> Landing impacts with less severe "
+	    "inputs and constant yield stress (open loop), final valve. Soft: <i>m</i><sub>p</sub> "
+	    "= %.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s; very soft: <i>m</i><sub>p</sub> = "
+	    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s. Thick line: the τ<sub>y</sub> of lowest "
+	    "peak force — %.3g kPa (soft, %.3g kN) and %.3g kPa (very soft, %.3g kN).",
+	    r->c.soft.mp, r->c.soft.Vsink, r->c.vsoft.mp, r->c.vsoft.Vsink,
+	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res->Fs_max * 1e-3,
+	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res->Fs_max * 1e-3);
+	{
+		size_t used = strlen(caption);
+
+		snprintf(caption + used, sizeof caption - used, " Searched over 0–%.3g kPa, the "
+		    "best constant τ<sub>y</sub> is %.3g kPa (soft) and %.3g kPa (very soft).",
+		    r->c.tau_y_max * 1e-3, r->f.soft.best.tau_y * 1e-3, r->f.vsoft.best.tau_y * 1e-3);
+	}
+	return plot_figure_set_caption(*out, caption, cause);
+}
+
+static int
+build_failsafe(const struct report_run *r, struct plot_figure **out, char **cause)
+{
+	const struct mrlg_review *rv = &r->rv;
+	const struct mrlg_review_run *fs = &rv->runs[rv->failsafe], *fin = &rv->runs[rv->worst_final];
+	char a[96], b[96], caption[768], lim[96];
+	struct mrlg_strut st;
+	struct plot_panel *p;
+	struct plot_style sty;
+	char label[160], title[96];
+	double smax;
+	int xk;
+
+	if (need_impacts(r, cause) != 0)
+		return -1;
+	/* The fail-safe run is last; draw it and the powered final valve. */
+	if ((*out = plot_figure_new(1, 2, cause)) == NULL)
+		return -1;
+	snprintf(a, sizeof a, "no power");
+	snprintf(b, sizeof b, "powered");
+	mrlg_case_strut(&r->c, &fin->valve, &st);
+	smax = mrlg_strut_stroke_limit(&st);
+	for (xk = X_TIME; xk <= X_STROKE; xk++) {
+
+		p = plot_figure_panel(*out, 0, xk);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + xk, xk == X_TIME ? "force/time" :
+		    "force/stroke");
+		if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
+			goto fail;
+		plot_panel_set_legend(p, xk == X_STROKE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		sty = plot_style_auto(0);
+		sty.highlight = 1;
+		run_label(label, sizeof label, a, fs);
+		if (add_run(p, fs, (enum impact_x)xk, &sty, label, cause) != 0)
+			goto fail;
+		sty = plot_style_auto(1);
+		run_label(label, sizeof label, b, fin);
+		if (add_run(p, fin, (enum impact_x)xk, &sty, label, cause) != 0)
+			goto fail;
+		if (xk == X_STROKE) {
+			snprintf(lim, sizeof lim, "stroke limit %.4g mm", smax * 1e3);
+			if (plot_panel_add_vline(p, smax * 1e3, NULL, lim, cause) != 0)
+				goto fail;
+		}
+	}
+	if (fs->ok)
+		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
+		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0): peak "
+		    "strut force %.3g kN (%.3g kN powered), stroke %.4g mm of %.4g mm, peak "
+		    "deceleration %.3g <i>g</i>.", fs->res->Fs_max * 1e-3, fin->res->Fs_max * 1e-3,
+		    fs->res->s_max * 1e3, smax * 1e3, fs->res->decel_max);
+	else
+		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
+		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0) "
+		    "fails: %s.", fs->why);
+	if (plot_figure_set_caption(*out, caption, cause) != 0)
+		goto fail;
+	return 0;
+fail:
+	plot_figure_free(*out);
+	*out = NULL;
+	return -1;
+}
+
+static const struct figure_def figure_table[] = {
+	{ .id = FIG_7, .heading = "Figure 7: preliminary gap tuning", .height = 330,
+	  .build = build_fig7 },
+	{ .id = FIG_8, .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
+	{ .id = FIG_9, .heading = "Figure 9: pressure/flow characteristics", .height = 420,
+	  .build = build_fig9 },
+	{ .id = FIG_10, .heading = "Figure 10: worst-case impact, final valve", .height = 330,
+	  .build = build_fig10 },
+	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 600,
+	  .build = build_fig11 },
+	{ .id = FIG_FAILSAFE, .heading = "Fail-safe: worst case without power", .height = 330,
+	  .build = build_failsafe },
+};
+
+const struct figure_def *
+figures_table(size_t *n)
+{
+	*n = sizeof figure_table / sizeof figure_table[0];
+	return figure_table;
+}
+
+const struct figure_def *
+figures_find(enum figure_id id)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof figure_table / sizeof figure_table[0]; i++)
+		if (figure_table[i].id == id)
+			return &figure_table[i];
+	return NULL;
+}

@@ -1,0 +1,15 @@
+/* figures.h - the data behind the report's figures that the design flow does
+ * not keep: the pressure/flow characteristics of Figure 9. */
+#ifndef MRLG_FIGURES_H
+#define MRLG_FIGURES_H
+
+#include <stddef.h>
+
+#include "valve.h"
+
+/* n >= 2 points of valve v's characteristic at yield stress tau_y: q[i]
+ * from 0 to q_max evenly, dp[i] = ΔP(q[i]) (Pa; Figure 9). */
+void mrlg_pq_curve(const struct mrlg_valve *v, double tau_y, double q_max, size_t n,
+    double *q, double *dp);
+
+#endif
