@@ -47,3 +47,8 @@ tests_test_flow_SOURCES = tests/test-flow.c tests/check.h
 tests_test_flow_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-flow
 EXTRA_DIST += tests/i23.h
+
+check_PROGRAMS += tests/test-property
+tests_test_property_SOURCES = tests/test-property.c tests/check.h
+tests_test_property_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-property
