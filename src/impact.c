@@ -3,10 +3,13 @@
  * strut (Eqs. 1-3), integrated with GSL odeiv2; events are located on the
  * accepted steps, metrics gathered as the run goes.
  *
- * The state is y = (zp, dzp/dt, zw, dzw/dt, w, X, D, Ef): the two masses,
- * the drop across the valve's active length (standing for P2), the volume
- * passed by the valve, and two running integrals for the energy balance, the valve dissipation D = ∫ Q dP dt and
- * the fluid compression work Ef = ∫ P2 v2 dP2/β dt.  While the gear is locked
+ * The state is y = (zp, dzp/dt, zw, dzw/dt, w, X, D, Ef, Vc): the two
+ * masses, the drop across the valve's active length (standing for P2), the
+ * volume passed by the valve, two running integrals for the energy balance,
+ * the valve dissipation D = ∫ Q dP dt and the fluid work
+ * Ef = ∫ P2 (a2i ds/dt - Q) dt (= ∫ P2 v2 dP2/β dt by continuity; while
+ * chamber 2 cavitates, P2 times the cavity's shrinkage), and the volume Vc
+ * of the cavity in chamber 2 (0 unless it cavitates, see strut.h).  While the gear is locked
  * (before break-out and after a top-out) zp = zw and both masses get the
  * same acceleration, so the two stay bit-for-bit equal and s is exactly 0;
  * the strut's inner state keeps evolving (it relaxes through the valve).
@@ -51,7 +54,7 @@
 #include "error.h"
 #include "impact.h"
 
-enum { Y_ZP, Y_VP, Y_ZW, Y_VW, Y_W, Y_X, Y_D, Y_EF, NY };
+enum { Y_ZP, Y_VP, Y_ZW, Y_VW, Y_W, Y_X, Y_D, Y_EF, Y_VC, NY };
 
 enum mode { LOCKED, FREE };
 
@@ -63,21 +66,30 @@ enum event {
 	EV_GROUND,	/* tyre deflection through 0: lift-off or touch-down */
 	EV_APEX,	/* drop-mass velocity rises through 0: top of the rebound */
 	EV_BOTTOM,	/* stroke reaches the usable stroke */
+	EV_CAV,		/* P2 falls to the vapour pressure: chamber 2 cavitates */
+	EV_FILL,	/* the cavity closes: chamber 2 is full again */
 	NEV
 };
 
 /* Absolute scales for the error control, per component: a tolerance
- * rtol allows an error rtol (|y| + scale) in each. */
+ * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
+ * the scale V of the landing and the energies on 10 J V², with V the sink
+ * velocity held to [V_MIN, 1] m/s (control_new): with a fixed 1 m/s, a
+ * 0.1 m/s landing was integrated ten times more loosely than rtol says,
+ * and its energy books drifted by 1.4e-4 of its impact energy in 1 s. */
 static const double abs_scale[NY] = {
 	1e-2,	/* zp, m */
-	1.0,	/* dzp/dt, m/s */
+	1.0,	/* dzp/dt, m/s (times V) */
 	1e-2,	/* zw, m */
-	1.0,	/* dzw/dt, m/s */
+	1.0,	/* dzw/dt, m/s (times V) */
 	1e6,	/* w, Pa */
 	1e-5,	/* X, m³ */
-	10.0,	/* D, J */
-	10.0,	/* Ef, J */
+	10.0,	/* D, J (times V²) */
+	10.0,	/* Ef, J (times V²) */
+	1e-5,	/* Vc, m³ */
 };
+
+#define V_MIN		0.1	/* lowest velocity scale of the error control, m/s */
 
 #define MAX_EVENTS	1000	/* a run with more is chattering */
 #define H_FIRST		1e-4	/* first trial step, s */
@@ -102,9 +114,11 @@ struct mrlg_impact_ws {
 	const struct mrlg_impact_params *ip;
 	struct mrlg_strut_prep prep;	/* st at ip->tau_y */
 	int mode;
+	int cav;		/* non-zero while chamber 2 cavitates */
 	double M;		/* mp + mw, kg */
 	double imp, imw, iM;	/* 1/mp, 1/mw, 1/M, 1/kg */
 	double s_lim;		/* usable stroke, m */
+	double vscale;		/* velocity scale V the control was made for, m/s */
 	unsigned long nrhs;
 
 	double yerr[NY];
@@ -133,8 +147,8 @@ strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *s
 {
 	if (ws->mode == FREE)
 		return mrlg_strut_rates(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
-		    y[Y_W], y[Y_X], sr);
-	return mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], sr);
+		    y[Y_W], y[Y_X], ws->cav, sr);
+	return mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], ws->cav, sr);
 }
 
 static int
@@ -162,8 +176,9 @@ rhs(double t, const double y[], double f[], void *arg)
 	f[Y_W] = sr.wdot;
 	f[Y_X] = sr.Q;
 	f[Y_D] = sr.Q * sr.dP;
-	/* P2 v2 dP2/dt / β, with continuity. */
-	f[Y_EF] = sr.P2 * (sr.v2 * sr.P2dot / ws->prep.beta);
+	/* P2 v2 dP2/dt / β by continuity; -P2 dVc/dt while cavitating. */
+	f[Y_EF] = sr.P2 * (ws->cav ? -sr.Vcdot : sr.v2 * sr.P2dot / ws->prep.beta);
+	f[Y_VC] = sr.Vcdot;
 	return GSL_SUCCESS;
 }
 
@@ -223,7 +238,7 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 		/* Locked, the stop holds the masses together with a reaction
 		 * N = mp a - (mp g - L - Fs), a from Eq. 4; with the strut at
 		 * rest N = 0 is Eq. 5. */
-		if (mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], &sr) != 0)
+		if (mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], ws->cav, &sr) != 0)
 			return 0.0;
 		Ft = tyre_force(ip, y[Y_ZW]);
 		return sr.Fs + (ip->mw * ip->lift - ip->mp * Ft) / ws->M;
@@ -237,6 +252,12 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 		return y[Y_VP];
 	case EV_BOTTOM:
 		return ws->s_lim - (y[Y_ZP] - y[Y_ZW]);
+	case EV_CAV:
+		if (strut_at(ws, y, &sr) != 0)
+			return 0.0;
+		return sr.P2 - MRLG_STRUT_PV;
+	case EV_FILL:
+		return y[Y_VC];
 	}
 	return 0.0;
 }
@@ -245,6 +266,7 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 static const int event_dir[NEV] = {
 	[EV_BREAK] = -1, [EV_TOP] = -1, [EV_SMAX] = -1,
 	[EV_GROUND] = 0, [EV_APEX] = +1, [EV_BOTTOM] = -1,
+	[EV_CAV] = -1, [EV_FILL] = -1,
 };
 
 /* Cubic Hermite interpolation of the step a-b at time t. */
@@ -311,8 +333,11 @@ step_to(struct mrlg_impact_ws *ws, const struct point *a, double t, struct point
 }
 
 /* Locate the crossing of event k inside the step a-b (its value at a and b
- * have opposite signs) and leave the state there in *ev. */
-static void
+ * have opposite signs) and leave the state there in *ev.  Returns 0, or 1
+ * (with *ev = *b) when the event starts the step on its boundary and the
+ * interpolant shows no excursion to bracket: the step is too long to see
+ * the event leave and come back, and should be shortened. */
+static int
 locate(struct mrlg_impact_ws *ws, int k, const struct point *a, const struct point *b,
     struct point *ev)
 {
@@ -322,10 +347,36 @@ locate(struct mrlg_impact_ws *ws, int k, const struct point *a, const struct poi
 	struct point p, q;
 	int i, j, status, have;
 
+	/* An event that starts the step exactly on its boundary (the stroke
+	 * of a strut let go at top-out is 0) and ends across it has gone out
+	 * and come back inside the step: bracket the return from the interior
+	 * point farthest out.  Without this the event was put at the end of
+	 * the step, where the stroke had gone negative, and locking there
+	 * moved the masses (0.2 J off the energy books). */
+	g = step_event_fn(lo, &sf);
+	dg = step_event_fn(hi, &sf);
+	if (g == 0.0 && dg != 0.0) {
+		double best = 0.0, tb = lo, x, gx;
+
+		for (i = 1; i < 16; i++) {
+			x = a->t + i / 16.0 * (b->t - a->t);
+			gx = step_event_fn(x, &sf);
+			if (gx * dg < best) {
+				best = gx * dg;
+				tb = x;
+			}
+		}
+		if (best == 0.0) {
+			*ev = *b;
+			return 1;
+		}
+		lo = tb;
+		g = step_event_fn(lo, &sf);
+	}
 	/* Brent on the Hermite interpolant, to well below 1e-9 s. */
-	if (!(step_event_fn(lo, &sf) * step_event_fn(hi, &sf) < 0.0)) {
+	if (!(g * dg < 0.0)) {
 		*ev = *b;
-		return;
+		return 0;
 	}
 	gsl_root_fsolver_set(ws->root, &F, lo, hi);
 	t = 0.5 * (lo + hi);
@@ -365,11 +416,12 @@ locate(struct mrlg_impact_ws *ws, int k, const struct point *a, const struct poi
 		have = 1;
 	if (have) {
 		*ev = p;
-		return;
+		return 0;
 	}
 	ev->t = t;
 	hermite(a, b, t, ev->y);
 	rhs(t, ev->y, ev->f, ws);
+	return 0;
 }
 
 /* Refine the maximum of Fs (what = -1) or Q (what = -2) inside the step a-b
@@ -413,6 +465,22 @@ refine_peak(struct mrlg_impact_ws *ws, int what, const struct point *a,
 	}
 }
 
+/* The error control for velocity scale V (see abs_scale), or NULL. */
+static gsl_odeiv2_control *
+control_new(double V)
+{
+	double sc[NY];
+	int i;
+
+	for (i = 0; i < NY; i++)
+		sc[i] = abs_scale[i];
+	sc[Y_VP] *= V;
+	sc[Y_VW] *= V;
+	sc[Y_D] *= V * V;
+	sc[Y_EF] *= V * V;
+	return gsl_odeiv2_control_scaled_new(1e-6, 1e-6, 1.0, 0.0, sc, NY);
+}
+
 static const gsl_odeiv2_step_type *
 method_type(const char *name)
 {
@@ -438,7 +506,8 @@ mrlg_impact_ws_new(void)
 		return NULL;
 	ws->type = method_type(NULL);
 	ws->step = gsl_odeiv2_step_alloc(ws->type, NY);
-	ws->ctl = gsl_odeiv2_control_scaled_new(1e-6, 1e-6, 1.0, 0.0, abs_scale, NY);
+	ws->vscale = 1.0;
+	ws->ctl = control_new(ws->vscale);
 	ws->root = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
 	ws->min = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
 	if (ws->step == NULL || ws->ctl == NULL || ws->root == NULL || ws->min == NULL) {
@@ -567,6 +636,10 @@ event_active(const struct run *r, int k)
 		return 1;
 	case EV_APEX:
 		return r->smax_found && r->opts->end == MRLG_IMPACT_END_REBOUND;
+	case EV_CAV:
+		return !r->ws->cav;
+	case EV_FILL:
+		return r->ws->cav;
 	}
 	return 0;
 }
@@ -651,6 +724,29 @@ account_step(struct run *r, const struct point *a, const struct point *b,
 	return 0;
 }
 
+/* The run cannot go on from point p: every trial step leaves the strut
+ * without gas or fluid (novolume), or the error control needs steps below
+ * hmin.  With the gas or chamber 2 nearly used up that is the strut
+ * bottoming; otherwise the integration has failed.  Returns -1 with *cause. */
+static int
+stalled(struct mrlg_impact_ws *ws, const struct point *p, int novolume, double hmin,
+    struct mrlg_impact_result *res, char **cause)
+{
+	const struct mrlg_strut *st = ws->st;
+	double s = ws->mode == FREE ? p->y[Y_ZP] - p->y[Y_ZW] : 0.0;
+	double va = (st->va0 - (st->a2o - st->a2i) * s - p->y[Y_X]) / st->va0;
+	double v2 = (st->v20 - st->a2i * s) / st->v20;
+
+	if (novolume || fmin(va, v2) < 2.0 * MRLG_STRUT_CLEARANCE) {
+		res->bottomed = 1;
+		return mrlg_error(cause, "impact: the strut bottoms at t = %.6f s "
+		    "(stroke %.2f mm): the %s is used up", p->t, 1e3 * s,
+		    va < v2 ? "gas volume" : "chamber-2 fluid");
+	}
+	return mrlg_error(cause, "impact: integration failed at t = %.6f s (stroke %.2f mm): "
+	    "the error control needs steps below %.1e s", p->t, 1e3 * s, hmin);
+}
+
 int
 mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, const struct mrlg_impact_opts *opts,
@@ -662,7 +758,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	struct point pa, pb, pe, *cur = &pa, *nxt = &pb;
 	struct run r;
 	double t_max, h, hnew, t_ev, hmin, Fs_rate, dP_rate;
-	int k, k_ev, status, hadj, done = 0, rc = 0;
+	int k, k_ev, status, hadj, retry, side[NEV], done = 0, rc = 0;
 	unsigned long nev = 0;
 
 	if (opts == NULL) {
@@ -686,6 +782,19 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		ws->step = s;
 		ws->type = type;
 	}
+	{
+		double V = fmin(1.0, fmax(ip->vsink, V_MIN));
+
+		if (V != ws->vscale) {
+			gsl_odeiv2_control *c = control_new(V);
+
+			if (c == NULL)
+				return mrlg_error(cause, "impact: out of memory");
+			gsl_odeiv2_control_free(ws->ctl);
+			ws->ctl = c;
+			ws->vscale = V;
+		}
+	}
 	gsl_odeiv2_control_init(ws->ctl, opts->rtol, opts->rtol, 1.0, 0.0);
 	gsl_odeiv2_step_reset(ws->step);
 
@@ -698,6 +807,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	ws->iM = 1.0 / ws->M;
 	ws->s_lim = mrlg_strut_stroke_limit(st);
 	ws->mode = LOCKED;
+	ws->cav = 0;
 	ws->nrhs = 0;
 
 	/* Keep the result's series buffer, zero the rest. */
@@ -713,6 +823,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	res->t_s_max = -1.0;
 	res->t_topout = -1.0;
 	res->t_liftoff = -1.0;
+	res->t_cav = -1.0;
 	res->P2_min = st->Pa0;
 	res->E_impact = 0.5 * ws->M * ip->vsink * ip->vsink;
 
@@ -755,21 +866,22 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			gsl_odeiv2_step_reset(ws->step);
 			h *= 0.5;
 			if (h < hmin) {
-				double s = cur->y[Y_ZP] - cur->y[Y_ZW];
-
-				res->bottomed = 1;
-				rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s "
-				    "(stroke %.2f mm): the %s is used up", cur->t, 1e3 * s,
-				    st->va0 - (st->a2o - st->a2i) * s - cur->y[Y_X] <
-				    st->v20 - st->a2i * s ? "gas volume" : "chamber-2 fluid");
+				rc = stalled(ws, cur, 1, hmin, res, cause);
 				break;
 			}
 			continue;
 		}
 		hnew = h;
 		hadj = gsl_odeiv2_control_hadjust(ws->ctl, ws->step, nxt->y, ws->yerr, nxt->f, &hnew);
-		if (hadj == GSL_ODEIV_HADJ_DEC && hnew < h && h > hmin) {
+		if (hadj == GSL_ODEIV_HADJ_DEC && hnew < h) {
+			/* A step at the floor that still misses the tolerance is
+			 * not taken: accepting it once let the state run away
+			 * (P2 of 1e13 Pa, 1e15 J dissipated) as chamber 2 emptied. */
 			res->nrejected++;
+			if (h <= hmin) {
+				rc = stalled(ws, cur, 0, hmin, res, cause);
+				break;
+			}
 			h = fmax(hnew, hmin);
 			continue;
 		}
@@ -787,6 +899,8 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		/* The earliest event that fires inside this step. */
 		k_ev = -1;
 		t_ev = nxt->t;
+		retry = 0;
+		memcpy(side, r.side, sizeof side);
 		for (k = 0; k < NEV; k++) {
 			int sd;
 
@@ -799,13 +913,26 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 				r.side[k] = sd;	/* a crossing the other way */
 				continue;
 			}
-			locate(ws, k, cur, nxt, &pe);
+			if (locate(ws, k, cur, nxt, &pe) != 0 &&
+			    nxt->t - cur->t > 64.0 * hmin) {
+				retry = 1;
+				break;
+			}
 			if (k_ev < 0 || pe.t < t_ev) {
 				k_ev = k;
 				t_ev = pe.t;
 				*nxt = pe;
 				/* Later events are looked at again from here. */
 			}
+		}
+		if (retry) {
+			/* A strut let go at top-out that locks again within
+			 * the step: take the step again, shorter. */
+			memcpy(r.side, side, sizeof side);
+			res->nsteps--;
+			res->nrejected++;
+			h = 0.125 * (nxt->t - cur->t);
+			continue;
 		}
 		if (k_ev >= 0) {
 			res->nevents++;
@@ -870,12 +997,23 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 				res->stop = MRLG_IMPACT_STOP_REBOUND;
 				done = 1;
 				break;
+			case EV_CAV:
+				if (res->t_cav < 0.0)
+					res->t_cav = nxt->t;
+				ws->cav = 1;
+				nxt->y[Y_VC] = 0.0;
+				break;
+			case EV_FILL:
+				ws->cav = 0;
+				nxt->y[Y_VC] = 0.0;
+				break;
 			case EV_BOTTOM:
 				res->bottomed = 1;
 				rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s "
-				    "(stroke %.2f mm reaches the usable %.2f mm)", nxt->t,
-				    1e3 * (nxt->y[Y_ZP] - nxt->y[Y_ZW]),
-				    1e3 * mrlg_strut_stroke_limit(st));
+				    "(stroke %.2f mm reaches the usable %.2f mm%s)", nxt->t,
+				    1e3 * (nxt->y[Y_ZP] - nxt->y[Y_ZW]), 1e3 * ws->s_lim,
+				    ws->s_lim == mrlg_strut_chamber2_limit(st) ?
+				    ": chamber 2 is emptied" : "");
 				done = 1;
 				break;
 			}
@@ -895,6 +1033,10 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 				r.side[EV_GROUND] = nxt->y[Y_VW] < 0.0 ? -1 : 1;
 			if (k_ev == EV_SMAX)
 				r.side[EV_APEX] = sign_of(nxt->y[Y_VP], 1);
+			if (k_ev == EV_CAV || k_ev == EV_FILL) {
+				r.side[EV_CAV] = 1;
+				r.side[EV_FILL] = 1;
+			}
 		} else if (hadj == GSL_ODEIV_HADJ_INC) {
 			h = hnew;
 		}

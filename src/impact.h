@@ -91,14 +91,15 @@ struct mrlg_impact_result {
 	double t_topout;	/* first return to full extension, s (-1: none) */
 	double t_liftoff;	/* first time the tyre leaves the ground, s (-1: none) */
 	double t_end;		/* end of the run, s */
-	double P2_min;		/* lowest chamber-2 pressure (below 0: would cavitate), Pa */
+	double P2_min;		/* lowest chamber-2 pressure (MRLG_STRUT_PV when it cavitates), Pa */
+	double t_cav;		/* first time chamber 2 cavitates, s (-1: never) */
 	double eta;		/* strut efficiency ∫Fs ds / (Fs,max s_max), compression stroke */
 	double E_impact;	/* kinetic energy at first contact ½ (mp + mw) Vsink², J */
 	double E_absorbed;	/* ∫Fs ds over the compression stroke, J */
 	double E_dissipated;	/* valve dissipation ∫ Q dP dt over the run, J */
 	double E_strut;		/* work of Fs on the strut over the run, J */
 	double E_gas;		/* work stored in the gas at the end, J */
-	double E_fluid;		/* fluid compression work ∫ P2 v2 dP2/β over the run, J */
+	double E_fluid;		/* fluid work ∫ P2 (a2i ds/dt - Q) dt over the run, J (compression) */
 	double E_topout;	/* kinetic energy lost in top-out locks, J */
 	double E_residual;	/* E_strut - E_dissipated - E_gas - E_fluid, J */
 	enum mrlg_impact_stop stop;	/* why the run stopped */

@@ -78,11 +78,19 @@ mrlg_strut_preload(const struct mrlg_strut *st)
 }
 
 double
+mrlg_strut_chamber2_limit(const struct mrlg_strut *st)
+{
+	return (1.0 - MRLG_STRUT_CLEARANCE) * st->v20 / st->a2i;
+}
+
+double
 mrlg_strut_stroke_limit(const struct mrlg_strut *st)
 {
+	double s2 = mrlg_strut_chamber2_limit(st);
+
 	if (st->stroke > 0.0)
-		return st->stroke;
-	return fmin(st->va0 / st->a2o, st->v20 / st->a2i);
+		return fmin(st->stroke, s2);
+	return fmin(st->va0 / st->a2o, s2);
 }
 
 void
@@ -108,7 +116,7 @@ mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_
  * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³. */
 int
 mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
-    double X, struct mrlg_strut_rates *r)
+    double X, int cav, struct mrlg_strut_rates *r)
 {
 	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
 	double y = p->y, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, inv, iva;
@@ -129,7 +137,13 @@ mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double 
 	r->P2 = r->P1 + r->dP;
 	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
 	r->P1dot = p->m * r->P1 * (p->aann * sdot + Q) * iva;
-	r->P2dot = p->beta / v2 * (p->a2i * sdot - Q);			/* continuity */
+	if (cav) {
+		r->P2dot = 0.0;						/* at the vapour pressure */
+		r->Vcdot = Q - p->a2i * sdot;
+	} else {
+		r->P2dot = p->beta / v2 * (p->a2i * sdot - Q);		/* continuity */
+		r->Vcdot = 0.0;
+	}
 	r->wdot = (r->P2dot - r->P1dot) / (1.0 + p->ki * dQdw);
 	return 0;
 }

@@ -11,11 +11,23 @@
  *	Fs = P2 a2i + P1 (a2o - a2i)		(pressure/area balance, no friction)
  *
  * Chamber 1's own compressibility is negligible against the gas, so v10 is
- * carried for the case file but does not enter the dynamics.  SI units. */
+ * carried for the case file but does not enter the dynamics.  SI units.
+ *
+ * Cavitation.  A liquid holds no tension: in a fast rebound the continuity
+ * equation alone drives P2 far below zero absolute (-1.5 MPa in the I-23
+ * worst case, -7 MPa in harder ones).  When P2 falls to the vapour pressure
+ * MRLG_STRUT_PV, chamber 2 cavitates: P2 stays there, the valve passes
+ * Q(P2 - P1) and the cavity takes up what the flow does not fill,
+ *	dVc/dt = Q - a2i ds/dt,
+ * until it closes again (Vc back to 0) and continuity takes over. */
 #ifndef MRLG_STRUT_H
 #define MRLG_STRUT_H
 
 #include "valve.h"
+
+/* The vapour pressure of the MR fluid, the floor of P2, Pa: the carrier
+ * oils' is below 1 kPa, nothing against the strut's MPa, so 0 absolute. */
+#define MRLG_STRUT_PV	0.0
 
 struct mrlg_strut {
 	double Pa0;	/* initial gas pressure, Pa */
@@ -67,8 +79,9 @@ struct mrlg_strut_rates {
 	double Q;	/* valve flow, m³/s */
 	double Fs;	/* strut force, N */
 	double P1dot;	/* dP1/dt, Pa/s */
-	double P2dot;	/* dP2/dt (continuity), Pa/s */
+	double P2dot;	/* dP2/dt (continuity; 0 while cavitating), Pa/s */
 	double wdot;	/* dw/dt, Pa/s */
+	double Vcdot;	/* growth of the cavity dVc/dt (0 unless cavitating), m³/s */
 };
 
 /* Work out p from st at yield stress tau_y (Pa). */
@@ -78,9 +91,11 @@ void mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_s
  * across the active length alone (|w| <= y in the plug, Q = 0).  Then Q and
  * the whole drop dP = w + ki Q follow from w in closed form, with no
  * equation to solve; dw/dt = d(dP)/dt / (1 + ki dQ/dw).  Same model, other
- * coordinates.  Returns 0, or -1 if the gas or chamber 2 is used up. */
+ * coordinates.  cav non-zero: chamber 2 cavitates, P2 is held (dP2/dt = 0)
+ * and the cavity grows at Vcdot.  Returns 0, or -1 if the gas or chamber 2
+ * is used up. */
 int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
-    double X, struct mrlg_strut_rates *r);
+    double X, int cav, struct mrlg_strut_rates *r);
 
 /* The active-length drop w that goes with a whole valve drop dp, Pa. */
 double mrlg_strut_w_of_dp(const struct mrlg_strut *st, double tau_y, double dp);
@@ -103,8 +118,18 @@ double mrlg_strut_gas_work(const struct mrlg_strut *st, double va);
 /* Extension force at rest Pa0 a2o, N: what must be overcome to deflect the strut. */
 double mrlg_strut_preload(const struct mrlg_strut *st);
 
+/* The fraction of v20 left in chamber 2 when the piston is taken to have
+ * bottomed.  The continuity equation stiffens as β / v2 when chamber 2
+ * empties, so the very end of its stroke cannot be integrated; 0.1 % of
+ * the chamber (0.13 mm of the I-23's 130 mm) is the clearance. */
+#define MRLG_STRUT_CLEARANCE	1e-3
+
+/* The stroke at which chamber 2 is down to its clearance, m. */
+double mrlg_strut_chamber2_limit(const struct mrlg_strut *st);
+
 /* The usable stroke: st->stroke if set, otherwise the stroke at which the
- * incompressible strut would use up the gas (va0 / a2o) or chamber 2 (v20 / a2i). */
+ * incompressible strut would use up the gas (va0 / a2o); in either case no
+ * more than mrlg_strut_chamber2_limit. */
 double mrlg_strut_stroke_limit(const struct mrlg_strut *st);
 
 /* Fill v with a single-stage valve of total length l, mean diameter d and

@@ -52,3 +52,8 @@ check_PROGRAMS += tests/test-property
 tests_test_property_SOURCES = tests/test-property.c tests/check.h
 tests_test_property_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-property
+
+check_PROGRAMS += tests/test-energy
+tests_test_energy_SOURCES = tests/test-energy.c tests/check.h
+tests_test_energy_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-energy

@@ -419,12 +419,15 @@ test_events(void)
 	check_true(o != NULL && fabs(o->sdot) < 1e-8, "end of stroke located: |ds/dt| below 1e-8 m/s");
 
 	opts.series = 0;
-	opts.rtol = 1e-9;
-	check_true(run(&st, &ip, &opts, &a) == 0, "run at 1e-9");
+	/* The rebound cavitates and tops out before lift-off: 0.12 s of large
+	 * steps, after which rtol 1e-9 puts lift-off 1.1e-9 s off; 1e-10 is
+	 * within 5e-11 s. */
+	opts.rtol = 1e-10;
+	check_true(run(&st, &ip, &opts, &a) == 0, "run at 1e-10");
 	opts.rtol = 1e-12;
 	opts.max_steps = 1000000;
 	check_true(run(&st, &ip, &opts, &b) == 0, "run at 1e-12");
-	printf("# at 1e-9 vs 1e-12: break-out %.13f / %.13f, end of stroke %.13f / %.13f, "
+	printf("# at 1e-10 vs 1e-12: break-out %.13f / %.13f, end of stroke %.13f / %.13f, "
 	    "lift-off %.13f / %.13f s\n", a.td, b.td, a.t_s_max, b.t_s_max, a.t_liftoff, b.t_liftoff);
 	check_abs(b.td, td, 1e-12, "break-out at 1e-12 against the exact solution, to 1e-12 s");
 	check_abs(a.t_s_max, b.t_s_max, 1e-9, "end of compression stroke to 1e-9 s");
