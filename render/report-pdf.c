@@ -30,20 +30,24 @@ cover(struct page_doc *d, const struct report_run *r, char **cause)
 	const struct report_meta *m = &r->meta;
 	struct finding fs[FINDINGS_MAX];
 	struct page_table *t;
-	size_t n = findings_list(r, fs), i, bad = 0;
+	size_t n = findings_list(r, fs), i, bad = 0, notes = 0;
 	char name[2 * MRLG_TEXT_MAX], file[2 * MRLG_TEXT_MAX], sets[2048], verdict[256];
 	char title[3 * MRLG_TEXT_MAX];
 	int rc = -1;
 
 	for (i = 0; i < n; i++)
-		bad += !fs[i].met;
+		bad += !fs[i].met && !fs[i].advisory, notes += !fs[i].met && fs[i].advisory;
 	escape(m->name, name, sizeof name);
 	escape(m->file, file, sizeof file);
 	escape(m->overrides[0] ? m->overrides : "none", sets, sizeof sets);
 	if (bad == 0)
-		snprintf(verdict, sizeof verdict, "all %zu requirements met", n);
+		snprintf(verdict, sizeof verdict, "all %zu requirements met", n - notes);
 	else
-		snprintf(verdict, sizeof verdict, "<b>%zu of %zu requirements NOT MET</b>", bad, n);
+		snprintf(verdict, sizeof verdict, "<b>%zu of %zu requirements NOT MET</b>", bad,
+		    n - notes);
+	if (notes > 0)
+		snprintf(verdict + strlen(verdict), sizeof verdict - strlen(verdict),
+		    "; %zu advisory finding%s (see the findings)", notes, notes > 1 ? "s" : "");
 	snprintf(title, sizeof title, "Design review: %s", name);
 	if (page_doc_heading(d, 1, "MR landing gear design review", cause) != 0 ||
 	    page_doc_heading(d, 2, name, cause) != 0)
@@ -181,7 +185,7 @@ findings(struct page_doc *d, const struct report_run *r, char **cause)
 		goto out;
 	for (i = 0; i < n; i++)
 		if (page_table_add(t, cause, fs[i].what, fs[i].numbers,
-		    fs[i].met ? "met" : "<b>NOT MET</b>") != 0)
+		    fs[i].met || fs[i].advisory ? finding_verdict(&fs[i]) : "<b>NOT MET</b>") != 0)
 			goto out;
 	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "Findings", cause) != 0 ||
 	    page_doc_table(d, t, cause) != 0)

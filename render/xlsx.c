@@ -330,8 +330,8 @@ sheet_findings(struct book *b, const struct report_run *r)
 		markup_plain(fs[i].numbers, num, sizeof num);
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, what, b->wrap);
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, num, b->wrap);
-		worksheet_write_string(ws, (lxw_row_t)(i + 1), 2, fs[i].met ? "met" : "NOT MET",
-		    fs[i].met ? NULL : b->bad);
+		worksheet_write_string(ws, (lxw_row_t)(i + 1), 2, finding_verdict(&fs[i]),
+		    fs[i].met || fs[i].advisory ? NULL : b->bad);
 	}
 }
 
