@@ -180,11 +180,11 @@ check "no temporary files left in the directory" no_leftovers "$W/out"
 
 # ---- exit codes and failures ----
 set -- $($read_back xlsx-findings "$W/r.xlsx" | sort -u | tr '\n' ' ')
+check "the built-in case's findings hold no NOT MET" sh -c "case ' $* ' in *' NOT MET '*) exit 1;; esac"
 "$report" -q --check -o "$W/c.pdf"; rc=$?
-case " $* " in
-*" NOT MET "*) check "--check exits 3 when a finding is not met" [ "$rc" = 3 ] ;;
-*) check "--check exits 0 when every finding is met" [ "$rc" = 0 ] ;;
-esac
+check "--check exits 0 when every requirement is met (advisories aside)" [ "$rc" = 0 ]
+"$report" -q --check --set limits.Bs_max=1.1T -o "$W/c.pdf"; rc=$?
+check "--check exits 3 when a requirement is not met (Bs over a 1.1 T limit)" [ "$rc" = 3 ]
 expect 1 "unknown extension" -o "$W/r.doc"
 expect 1 "valve.hh: unknown key" -o "$W/x.pdf" --set valve.hh=1mm
 expect 1 "unit 'kg' cannot be converted to m" -o "$W/x.pdf" --set valve.h=5kg
