@@ -16,7 +16,6 @@ MRLG_PLOT_LIBS = render/libmrlgplot.a $(CAIRO_LIBS)
 bin_PROGRAMS += render/mrlg-report
 render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/options.c render/options.h \
-	render/atomic.c render/atomic.h \
 	render/progress.c render/progress.h \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \

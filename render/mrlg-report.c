@@ -130,13 +130,13 @@ write_with_stdio(const char *tmp, const struct job *j, char **cause)
 static int
 write_file(const char *path, const struct job *j)
 {
-	struct atomic_out a;
+	struct mrlg_atomic_out a;
 	char *cause = NULL, *msg = NULL;
 	int rc;
 
 	if (progress_interrupted)
 		return EXIT_OUTPUT;
-	if (atomic_begin(&a, path, &cause) != 0) {
+	if (mrlg_atomic_begin(&a, path, &cause) != 0) {
 		complain(cause);
 		free(cause);
 		return EXIT_OUTPUT;
@@ -161,9 +161,9 @@ write_file(const char *path, const struct job *j)
 	if (rc == 0 && progress_interrupted)
 		rc = mrlg_error(&cause, "interrupted");
 	if (rc == 0) {
-		rc = atomic_commit(&a, &cause);
+		rc = mrlg_atomic_commit(&a, &cause);
 	} else {
-		atomic_abort(&a);
+		mrlg_atomic_abort(&a);
 	}
 	if (rc != 0) {
 		/* Writers name their temporary file; say what the user asked for. */

@@ -1,8 +1,8 @@
 /* page.c - PDF and PNG documents with flowed text, tables and figures, for
  * the report's cover, tables, findings and figure pages.
  *
- * Output goes to a temporary file beside the target (mkstemp), renamed into
- * place by page_doc_close only when cairo and stdio both succeeded. */
+ * Output goes through the engine's atomic output (atomic.h): put in place
+ * by page_doc_close only when cairo and stdio both succeeded. */
 #include <config.h>
 
 #include <errno.h>
@@ -18,6 +18,7 @@
 #include <cairo-pdf.h>
 
 #include "error.h"
+#include "atomic.h"
 #include "page.h"
 
 #define TABLE_PADX	6.0	/* cell padding left and right, pt */
@@ -41,7 +42,7 @@ enum page_kind {
 struct page_doc {
 	enum page_kind	  kind;
 	char		 *path;
-	char		 *tmp;		/* what we write; renamed to path */
+	struct mrlg_atomic_out out;	/* what we write, put in place at close */
 	FILE		 *fp;
 	int		  write_errno;	/* first failed write, 0 if none */
 	cairo_surface_t	 *surface;
@@ -423,43 +424,28 @@ page_doc_write(void *closure, const unsigned char *data, unsigned int length)
 	return CAIRO_STATUS_SUCCESS;
 }
 
-/* The temporary file beside path, with the permissions a plain fopen
- * would give. */
+/* A document writing to the temporary file of path. */
 static struct page_doc *
 page_doc_open(const char *path, enum page_kind kind, double w, double h,
     char **cause)
 {
 	struct page_doc *d;
-	mode_t mask;
-	int fd;
 
 	if (!(w >= 36 && h >= 36 && w <= 14400 && h <= 14400)) {
 		mrlg_error(cause, "%s: page size %g × %g pt", path, w, h);
 		return NULL;
 	}
-	if ((d = calloc(1, sizeof *d)) == NULL ||
-	    (d->path = strdup(path)) == NULL ||
-	    asprintf(&d->tmp, "%s.XXXXXX", path) < 0) {
-		if (d != NULL) {
-			free(d->path);
-			free(d);
-		}
+	if ((d = calloc(1, sizeof *d)) == NULL || (d->path = strdup(path)) == NULL) {
+		free(d);
 		mrlg_error(cause, "%s: out of memory", path);
 		return NULL;
 	}
-	if ((fd = mkstemp(d->tmp)) < 0) {
-		mrlg_error(cause, "cannot create %s: %s", path, strerror(errno));
-		free(d->tmp);
-		d->tmp = NULL;
+	if (mrlg_atomic_begin(&d->out, path, cause) != 0) {
 		page_doc_free(d);
 		return NULL;
 	}
-	mask = umask(0);
-	umask(mask);
-	(void)fchmod(fd, 0666 & ~mask);
-	if ((d->fp = fdopen(fd, "wb")) == NULL) {
+	if ((d->fp = fopen(d->out.tmp, "wb")) == NULL) {
 		mrlg_error(cause, "cannot write %s: %s", path, strerror(errno));
-		close(fd);
 		page_doc_free(d);
 		return NULL;
 	}
@@ -792,13 +778,8 @@ page_doc_close(struct page_doc *d, char **cause)
 		status = mrlg_error(cause, "cannot write %s: %s", d->path,
 		    strerror(errno));
 	d->fp = NULL;
-	if (status == 0 && rename(d->tmp, d->path) != 0)
-		status = mrlg_error(cause, "cannot rename to %s: %s", d->path,
-		    strerror(errno));
-	if (status == 0) {
-		free(d->tmp);
-		d->tmp = NULL;
-	}
+	if (status == 0)
+		status = mrlg_atomic_commit(&d->out, cause);
 	page_doc_free(d);
 	return status;
 }
@@ -816,10 +797,7 @@ page_doc_free(struct page_doc *d)
 	}
 	if (d->fp != NULL)
 		fclose(d->fp);
-	if (d->tmp != NULL) {
-		unlink(d->tmp);
-		free(d->tmp);
-	}
+	mrlg_atomic_abort(&d->out);
 	free(d->path);
 	free(d->footer);
 	free(d);

@@ -33,7 +33,7 @@ on_signal(int sig)
 {
 	if (progress_interrupted) {
 		/* A second signal: do not wait for the clean-up. */
-		atomic_abort_all_unsafe();
+		mrlg_atomic_abort_all_unsafe();
 		signal(sig, SIG_DFL);
 		raise(sig);
 		return;

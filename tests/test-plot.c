@@ -319,14 +319,18 @@ test_errors(void)
 	cause = NULL;
 	check_true(!exists("no-such-dir.mrlg"), "... and nothing was created");
 
-	/* The target is a directory: everything works until the rename. */
+	/* The target is a directory: refused before anything is drawn, or at
+	 * the latest when it is put in place. */
 	sub = strdup(path_in_dir("sub"));
 	mkdir(sub, 0700);
 	d = page_doc_new_pdf(sub, PAGE_A4_WIDTH, PAGE_A4_HEIGHT, NULL, &cause);
-	check_true(d != NULL, "PDF whose target is a directory opens (temporary file)");
-	page_doc_paragraph(d, "text", NULL);
-	status = page_doc_close(d, &cause);
-	check_true(status == -1 && cause != NULL, "... but closing it fails with a message");
+	if (d != NULL) {
+		page_doc_paragraph(d, "text", NULL);
+		status = page_doc_close(d, &cause);
+	} else {
+		status = -1;
+	}
+	check_true(status == -1 && cause != NULL, "a PDF whose target is a directory fails with a message");
 	printf("# %s\n", cause != NULL ? cause : "(no message)");
 	free(cause);
 	cause = NULL;

@@ -33,8 +33,9 @@ trap '' INT	# ^C is for mrlg-tui; this shell goes on to note how it ended
 stty -g > "$out.before"
 echo $$ > "$out.shpid"
 "$@"
-echo "EXIT $?" > "$out.exit"
-stty -g > "$out.after"
+rc=$?
+stty -g > "$out.after"	# before .exit, which the test waits for
+echo "EXIT $rc" > "$out.exit"
 echo "SHELL-AGAIN"
 sleep 60
 EOF

@@ -15,7 +15,7 @@
 
 #define ATOMIC_MAX 64		/* temporary files open at once */
 
-/* The open temporary files, for atomic_abort_all_unsafe. */
+/* The open temporary files, for mrlg_atomic_abort_all_unsafe. */
 static char *volatile open_tmp[ATOMIC_MAX];
 
 static void
@@ -36,7 +36,7 @@ track(char *tmp, int add)
 }
 
 int
-atomic_begin(struct atomic_out *a, const char *path, char **cause)
+mrlg_atomic_begin(struct mrlg_atomic_out *a, const char *path, char **cause)
 {
 	struct stat st;
 	char *copy = NULL, *copy2 = NULL;
@@ -130,7 +130,7 @@ copy_into(const char *from, const char *to, char **cause)
 }
 
 int
-atomic_commit(struct atomic_out *a, char **cause)
+mrlg_atomic_commit(struct mrlg_atomic_out *a, char **cause)
 {
 	int rc = 0, fd;
 
@@ -157,7 +157,7 @@ atomic_commit(struct atomic_out *a, char **cause)
 }
 
 void
-atomic_abort(struct atomic_out *a)
+mrlg_atomic_abort(struct mrlg_atomic_out *a)
 {
 	if (a->tmp != NULL) {
 		unlink(a->tmp);
@@ -169,7 +169,7 @@ atomic_abort(struct atomic_out *a)
 }
 
 void
-atomic_abort_all_unsafe(void)
+mrlg_atomic_abort_all_unsafe(void)
 {
 	int i;
 

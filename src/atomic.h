@@ -10,7 +10,7 @@
 #ifndef MRLG_ATOMIC_H
 #define MRLG_ATOMIC_H
 
-struct atomic_out {
+struct mrlg_atomic_out {
 	char *path;		/* the target */
 	char *tmp;		/* what the writer writes to */
 	int copy;		/* 1: copy tmp into path at commit (not a regular file) */
@@ -19,17 +19,17 @@ struct atomic_out {
 /* Create the temporary file for path.  The writer then writes to a->tmp by
  * name (it may replace the file).  Returns 0, or -1 with *cause naming the
  * directory and the reason. */
-int atomic_begin(struct atomic_out *a, const char *path, char **cause);
+int mrlg_atomic_begin(struct mrlg_atomic_out *a, const char *path, char **cause);
 
 /* Put a->tmp in place of a->path and free a.  Returns 0, or -1 with *cause;
  * either way the temporary file is gone. */
-int atomic_commit(struct atomic_out *a, char **cause);
+int mrlg_atomic_commit(struct mrlg_atomic_out *a, char **cause);
 
 /* Remove the temporary file and free a (a zeroed struct is fine). */
-void atomic_abort(struct atomic_out *a);
+void mrlg_atomic_abort(struct mrlg_atomic_out *a);
 
 /* Remove every temporary file still open; async-signal-safe, for a second
  * interrupt that cannot wait for the normal clean-up. */
-void atomic_abort_all_unsafe(void);
+void mrlg_atomic_abort_all_unsafe(void);
 
 #endif
