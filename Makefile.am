@@ -25,4 +25,5 @@ include src/local.mk
 include render/local.mk
 include ui/local.mk
 include tests/local.mk
+include tests/fuzz/local.mk
 include man/local.mk

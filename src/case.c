@@ -119,11 +119,81 @@ parse_list(const struct mrlg_key *k, const char *text, struct mrlg_list *out, ch
 	}
 }
 
+/* A value must fit the line "name = value" that mrlg_case_write gives it. */
+static int
+check_room(const struct mrlg_key *k, size_t len, char **cause)
+{
+	size_t room = CASE_LINE_MAX - strlen(k->name) - 3;
+
+	if (len <= room)
+		return 0;
+	return mrlg_error(cause, "%zu characters long, more than the %zu a case-file line "
+	    "holds for it", len, room);
+}
+
+/* Whether text is well-formed UTF-8 (no overlong forms, surrogates or
+ * code points beyond U+10FFFF): names and paths reach Pango and terminals. */
+static int
+utf8_valid(const unsigned char *s)
+{
+	unsigned int cp;
+	int n, i;
+
+	while (*s != '\0') {
+		if (*s < 0x80) {
+			s++;
+			continue;
+		}
+		if (*s >= 0xc2 && *s <= 0xdf)
+			n = 1, cp = *s & 0x1f;
+		else if (*s >= 0xe0 && *s <= 0xef)
+			n = 2, cp = *s & 0x0f;
+		else if (*s >= 0xf0 && *s <= 0xf4)
+			n = 3, cp = *s & 0x07;
+		else
+			return 0;
+		for (i = 1; i <= n; i++) {
+			if ((s[i] & 0xc0) != 0x80)
+				return 0;
+			cp = cp << 6 | (s[i] & 0x3f);
+		}
+		if ((n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) || cp > 0x10ffff ||
+		    (cp >= 0xd800 && cp <= 0xdfff))
+			return 0;
+		s += n + 1;
+	}
+	return 1;
+}
+
+/* What in text a case file could not carry back, or NULL: a line end, blanks
+ * at either end (the reader strips them) or a '#' or ';' at the start or
+ * after a blank (the reader takes it for a comment); or bytes that are not
+ * UTF-8. */
+static const char *
+text_unwritable(const char *text)
+{
+	const char *p;
+
+	if (!utf8_valid((const unsigned char *)text))
+		return "bytes that are not UTF-8";
+	if (isspace((unsigned char)text[0]) || isspace((unsigned char)text[strlen(text) - 1]))
+		return "blanks at the start or end";
+	for (p = text; *p != '\0'; p++) {
+		if (*p == '\n')
+			return "a line end";
+		if ((*p == '#' || *p == ';') && (p == text || isspace((unsigned char)p[-1])))
+			return "a '#' or ';' that would start a comment";
+	}
+	return NULL;
+}
+
 /* Convert text for key k and store it in c. */
 static int
 store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, char **cause)
 {
-	struct mrlg_list list;
+	struct mrlg_list list, old;
+	const char *why;
+	char buf[512];
 	double v;
 	char *end;
 	long n;
@@ -134,6 +204,10 @@ store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, cha
 			return mrlg_error(cause, "longer than %d bytes", MRLG_TEXT_MAX - 1);
 		if (*text == '\0')
 			return mrlg_error(cause, "missing value");
+		if (check_room(k, strlen(text), cause) != 0)
+			return -1;
+		if ((why = text_unwritable(text)) != NULL)
+			return mrlg_error(cause, "holds %s, which a case file cannot carry", why);
 		strcpy(key_slot(c, k), text);
 		return 0;
 	case MRLG_KEY_INT:
@@ -150,7 +224,14 @@ store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, cha
 	case MRLG_KEY_LIST:
 		if (parse_list(k, text, &list, cause) != 0)
 			return -1;
+		old = *(struct mrlg_list *)key_slot(c, k);
 		*(struct mrlg_list *)key_slot(c, k) = list;
+		/* Written back, the list must still fit a line. */
+		mrlg_case_format(c, k, buf, sizeof buf);
+		if (check_room(k, strlen(buf), cause) != 0) {
+			*(struct mrlg_list *)key_slot(c, k) = old;
+			return -1;
+		}
 		return 0;
 	case MRLG_KEY_REAL:
 		if (mrlg_units_to_si(text, k->unit, &v, cause) != 0 || check_range(k, v, cause) != 0)
@@ -237,7 +318,7 @@ case_read_line(char *buf, int size, void *arg)
 		reader_fail(r, "", "", strdup("contains a NUL byte"));
 		return NULL;
 	}
-	if (len > CASE_LINE_MAX || len + 2 > (size_t)size) {
+	if (len > CASE_LINE_MAX || len + 1 > (size_t)size) {
 		char *why = NULL;
 
 		mrlg_error(&why, "line is %zu characters long, more than %d", len, CASE_LINE_MAX);
@@ -250,13 +331,12 @@ case_read_line(char *buf, int size, void *arg)
 	}
 	memcpy(buf, p, len);
 	buf[len] = '\0';
-	for (q = buf + 1; *q != '\0'; q++) {
-		if (*q == '#' && isspace((unsigned char)q[-1])) {
+	for (q = buf; *q != '\0'; q++) {
+		if (q > buf && *q == '#' && isspace((unsigned char)q[-1])) {
 			*q = '\0';
 			break;
 		}
 	}
-	strcat(buf, "\n");
 	return buf;
 }
 

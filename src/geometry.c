@@ -1,6 +1,7 @@
 /* geometry.c - Rosenfeld-Wereley optimal valve geometry, stacked in stages. */
 #include <config.h>
 
+#include <limits.h>
 #include <math.h>
 
 #include "error.h"
@@ -9,13 +10,16 @@
 int
 mrlg_geometry_solve(struct mrlg_geometry *g, char **cause)
 {
-	double k, disc;
+	double k, disc, layers;
 
 	if (!(g->D > 0 && g->l > 0 && g->h > 0 && g->wire_d > 0 && g->stages >= 1 && g->wraps >= 1))
 		return mrlg_error(cause, "geometry needs positive D, l, h, wire, stages and wraps");
 	g->wc = g->wraps * g->wire_d;
 	k = g->wc + g->h;
 	disc = 0.5 * g->D * g->D - k * k;
+	if (!isfinite(disc))
+		return mrlg_error(cause, "geometry out of range: D = %g m, coil width %g m",
+		    g->D, g->wc);
 	/* Eq. 6a has a positive root only while wc + h < D / 2. */
 	if (disc <= k * k)
 		return mrlg_error(cause, "Eq. 6a has no positive root: coil width %.3g mm plus gap "
@@ -33,10 +37,15 @@ mrlg_geometry_solve(struct mrlg_geometry *g, char **cause)
 		return mrlg_error(cause, "no room for a coil: stage length %.3g mm is less than "
 		    "the two flanges, 2 tb = %.3g mm", g->stage_l * 1e3, 2e3 * g->tb);
 	/* A small tolerance keeps an exact fit (hc = k wire_d) from losing a layer. */
-	g->layers = (int)floor(g->hc / g->wire_d * (1.0 + 1e-12));
-	if (g->layers < 1)
+	layers = floor(g->hc / g->wire_d * (1.0 + 1e-12));
+	if (layers < 1)
 		return mrlg_error(cause, "no room for a coil: coil height %.3g mm is less than "
 		    "one wire diameter", g->hc * 1e3);
+	/* The turns are counted in an int. */
+	if (!(layers <= INT_MAX / g->wraps))
+		return mrlg_error(cause, "%.3g layers of %.3g mm wire in a %.3g mm coil are too "
+		    "many turns to count", layers, g->wire_d * 1e3, g->hc * 1e3);
+	g->layers = (int)layers;
 	g->turns = g->wraps * g->layers;
 	return 0;
 }

@@ -228,7 +228,13 @@ fluid_agrees(const struct mrlg_materials *m, const struct mrlg_case *c, const ch
 {
 	double B = mrlg_curve_eval(m->fluid_B_of_H, c->Hf, NULL);
 	double tau = mrlg_curve_eval(m->fluid_tau_of_H, c->Hf, NULL);
+	double H_top = mrlg_curve_x_max(m->fluid_B_of_H);
 
+	/* Beyond its data the curve is only extrapolated: no evidence for the
+	 * fluid's point. */
+	if (c->Hf > H_top)
+		return mrlg_error(cause, "%s: ends at H = %.4g kA/m, below fluid.Hf = %.4g kA/m: "
+		    "the fluid's point lies beyond its data", shown, H_top * 1e-3, c->Hf * 1e-3);
 	if (fabs(B - c->Bf) > 0.02 * c->Bf)
 		return mrlg_error(cause, "%s: gives B = %.4g T at Hf = %.4g kA/m, but fluid.Bf is "
 		    "%.4g T", shown, B, c->Hf * 1e-3, c->Bf);

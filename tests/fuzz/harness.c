@@ -1,0 +1,332 @@
+/* harness.c - one fuzz input through the case reader, --set and the design
+ * flow (see harness.h for the input format).
+ *
+ * The promises checked: a refused case, a refused --set and a failed design
+ * flow always come with a message; a refused --set leaves the case as it
+ * was; an accepted case writes out as a case file that reads back to the same
+ * values; and the design flow of an accepted case gives finite results only.
+ * Crashes, hangs, leaks and undefined behaviour are the sanitizers' part. */
+#include <config.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "case.h"
+#include "design.h"
+#include "harness.h"
+
+#define FUZZ_SET_KEY_MAX 128	/* mrlg-report's own limit on a --set key */
+#define FUZZ_QUANTITIES 128
+
+int fuzz_abort_on_fault;
+
+/* udunits2 2.2.28 leaks the identifier of some malformed units ("3 0m"
+ * followed by any other parse): its lexer's strdup, in utlex.  That is not
+ * ours to fix, so LeakSanitizer is told to pass over it, and only it. */
+const char *__lsan_default_suppressions(void);
+
+const char *
+__lsan_default_suppressions(void)
+{
+	return "leak:utlex\n";
+}
+
+static char fuzz_dir[MRLG_TEXT_MAX - 16];
+static char fuzz_bh[MRLG_TEXT_MAX], fuzz_bht[MRLG_TEXT_MAX];
+
+enum { SEG_CASE, SEG_SET, SEG_BH, SEG_BHT, SEG_N };
+static const char *const seg_marker[SEG_N] = { NULL, "%%set", "%%bh", "%%bht" };
+
+struct segment {
+	const uint8_t *p;
+	size_t len;
+	int present;
+};
+
+static void __attribute__((format(printf, 2, 3)))
+fault(struct fuzz_result *res, const char *fmt, ...)
+{
+	char msg[sizeof res->what - 8];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	if (res->faults++ == 0)
+		snprintf(res->what, sizeof res->what, "FAULT: %s", msg);
+	if (fuzz_abort_on_fault) {
+		fprintf(stderr, "fuzz: FAULT: %s\n", msg);
+		abort();
+	}
+}
+
+static void
+note(struct fuzz_result *res, const char *msg)
+{
+	if (res->faults == 0 && res->what[0] == '\0')
+		snprintf(res->what, sizeof res->what, "%s", msg);
+}
+
+int
+fuzz_init(void)
+{
+	const char *tmp = getenv("TMPDIR");
+
+	snprintf(fuzz_dir, sizeof fuzz_dir, "%s/mrlg-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+	if (mkdtemp(fuzz_dir) == NULL) {
+		fprintf(stderr, "fuzz: %s: %s\n", fuzz_dir, strerror(errno));
+		return -1;
+	}
+	snprintf(fuzz_bh, sizeof fuzz_bh, "%s/fuzz.bh", fuzz_dir);
+	snprintf(fuzz_bht, sizeof fuzz_bht, "%s/fuzz.bht", fuzz_dir);
+	return 0;
+}
+
+void
+fuzz_cleanup(void)
+{
+	if (fuzz_dir[0] == '\0')
+		return;
+	unlink(fuzz_bh);
+	unlink(fuzz_bht);
+	rmdir(fuzz_dir);
+	fuzz_dir[0] = '\0';
+}
+
+/* Split the input at lines that are exactly a marker. */
+static void
+split(const uint8_t *data, size_t size, struct segment seg[SEG_N])
+{
+	size_t i = 0, start = 0, eol, len;
+	int cur = SEG_CASE, s;
+
+	memset(seg, 0, SEG_N * sizeof *seg);
+	seg[SEG_CASE].p = data;
+	seg[SEG_CASE].present = 1;
+	while (i <= size) {
+		const uint8_t *nl = i < size ? memchr(data + i, '\n', size - i) : NULL;
+
+		eol = nl ? (size_t)(nl - data) : size;
+		len = eol - i;
+		for (s = SEG_SET; s < SEG_N; s++) {
+			if (len == strlen(seg_marker[s]) && memcmp(data + i, seg_marker[s], len) == 0)
+				break;
+		}
+		if (s < SEG_N) {
+			seg[cur].len = i - start;
+			cur = s;
+			start = eol + (nl != NULL);
+			seg[cur].p = data + start;
+			seg[cur].present = 1;
+		}
+		if (nl == NULL)
+			break;
+		i = eol + 1;
+	}
+	seg[cur].len = size - start;
+}
+
+/* Write a curve segment to its file, or remove the file if there is none. */
+static void
+put_file(const char *path, const struct segment *seg)
+{
+	FILE *fp;
+
+	unlink(path);
+	if (!seg->present || (fp = fopen(path, "w")) == NULL)
+		return;
+	if (seg->len > 0)
+		fwrite(seg->p, 1, seg->len, fp);
+	fclose(fp);
+}
+
+static int
+same_real(double a, double b)
+{
+	return a == b || fabs(a - b) <= 1e-12 * fmax(fabs(a), fabs(b));
+}
+
+/* The case must write out and read back to the same values. */
+static void
+round_trip(const struct mrlg_case *c, struct fuzz_result *res)
+{
+	const struct mrlg_key *keys, *k;
+	struct mrlg_case *back;
+	const void *a, *b;
+	char *text = NULL, *cause = NULL;
+	size_t len = 0, n, i;
+	FILE *fp;
+	int j, same;
+
+	if ((fp = open_memstream(&text, &len)) == NULL)
+		return;
+	if (mrlg_case_write(c, fp, &cause) != 0)
+		fault(res, "mrlg_case_write failed: %s", cause ? cause : "(no message)");
+	fclose(fp);
+	free(cause);
+	cause = NULL;
+	if ((back = malloc(sizeof *back)) == NULL) {
+		free(text);
+		return;
+	}
+	if (mrlg_case_read_text(back, text, len, "(written)", c->dir, &cause) != 0) {
+		fault(res, "a written case does not read back: %s", cause ? cause : "(no message)");
+		goto out;
+	}
+	keys = mrlg_case_keys(&n);
+	for (i = 0; i < n; i++) {
+		k = &keys[i];
+		a = (const char *)c + k->offset;
+		b = (const char *)back + k->offset;
+		switch (k->kind) {
+		case MRLG_KEY_REAL:
+			same = same_real(*(const double *)a, *(const double *)b);
+			break;
+		case MRLG_KEY_INT:
+			same = *(const int *)a == *(const int *)b;
+			break;
+		case MRLG_KEY_TEXT:
+			same = strcmp(a, b) == 0;
+			break;
+		case MRLG_KEY_LIST:
+			same = ((const struct mrlg_list *)a)->n == ((const struct mrlg_list *)b)->n;
+			for (j = 0; same && j < ((const struct mrlg_list *)a)->n; j++)
+				same = same_real(((const struct mrlg_list *)a)->v[j],
+				    ((const struct mrlg_list *)b)->v[j]);
+			break;
+		default:
+			same = 0;
+		}
+		if (!same) {
+			fault(res, "%s.%s changes when the case is written and read back",
+			    k->section, k->name);
+			break;
+		}
+	}
+out:
+	free(cause);
+	free(back);
+	free(text);
+}
+
+/* Apply the "key=value" lines of the %%set segment. */
+static void
+apply_sets(struct mrlg_case *c, const struct segment *seg, struct fuzz_result *res)
+{
+	const char *p = (const char *)seg->p, *end = p + seg->len, *nl, *eq;
+	struct mrlg_case *before;
+	char *line, *cause;
+	size_t len;
+
+	if ((before = malloc(sizeof *before)) == NULL)
+		return;
+	while (p < end) {
+		nl = memchr(p, '\n', (size_t)(end - p));
+		len = nl ? (size_t)(nl - p) : (size_t)(end - p);
+		/* An argument cannot hold a NUL: the line ends at the first one. */
+		if ((line = strndup(p, len)) == NULL)
+			break;
+		p += len + (nl != NULL);
+		eq = strchr(line, '=');
+		if (eq == NULL || eq == line || (size_t)(eq - line) >= FUZZ_SET_KEY_MAX) {
+			free(line);
+			continue;	/* mrlg-report refuses these itself */
+		}
+		line[eq - line] = '\0';
+		*before = *c;
+		cause = NULL;
+		if (mrlg_case_set(c, line, eq + 1, &cause) != 0) {
+			if (cause == NULL)
+				fault(res, "--set %s refused without a message", line);
+			else
+				note(res, cause);
+			if (memcmp(before, c, sizeof *c) != 0)
+				fault(res, "a refused --set %s changed the case", line);
+		}
+		free(cause);
+		free(line);
+	}
+	free(before);
+}
+
+static void
+run_flow(const struct mrlg_case *c, struct fuzz_result *res)
+{
+	struct mrlg_quantity q[FUZZ_QUANTITIES];
+	struct mrlg_flow *f;
+	char *cause = NULL;
+	size_t n, i;
+
+	if ((f = malloc(sizeof *f)) == NULL)
+		return;
+	if (mrlg_flow_run(f, c, &cause) != 0) {
+		if (cause == NULL)
+			fault(res, "the design flow failed without a message");
+		else
+			note(res, cause);
+	} else {
+		res->ran = 1;
+		n = mrlg_flow_quantities(f, q, FUZZ_QUANTITIES);
+		if (n > FUZZ_QUANTITIES)
+			n = FUZZ_QUANTITIES;
+		for (i = 0; i < n; i++)
+			if (!isfinite(q[i].value))
+				fault(res, "an accepted case gives %s = %g", q[i].key, q[i].value);
+	}
+	mrlg_flow_free(f);
+	free(cause);
+	free(f);
+}
+
+void
+fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
+{
+	struct segment seg[SEG_N];
+	struct mrlg_case *c;
+	char *text, *cause = NULL;
+	int rc;
+
+	memset(res, 0, sizeof *res);
+	split(data, size, seg);
+	put_file(fuzz_bh, &seg[SEG_BH]);
+	put_file(fuzz_bht, &seg[SEG_BHT]);
+	/* A copy of exactly the case's length, so that reading past it is caught. */
+	if ((text = malloc(seg[SEG_CASE].len)) == NULL && seg[SEG_CASE].len > 0)
+		return;
+	if (seg[SEG_CASE].len > 0)
+		memcpy(text, seg[SEG_CASE].p, seg[SEG_CASE].len);
+	if ((c = malloc(sizeof *c)) == NULL) {
+		free(text);
+		return;
+	}
+	rc = mrlg_case_read_text(c, text, seg[SEG_CASE].len, "fuzz.ini", fuzz_dir, &cause);
+	free(text);
+	if (rc != 0) {
+		if (cause == NULL)
+			fault(res, "a case was refused without a message");
+		else
+			note(res, cause);
+		free(cause);
+		cause = NULL;
+		/* --set lines are still tried, on the built-in case. */
+		if (!seg[SEG_SET].present || mrlg_case_builtin(c, &cause) != 0) {
+			if (seg[SEG_SET].present)
+				fault(res, "the built-in case is refused: %s", cause ? cause : "");
+			free(cause);
+			free(c);
+			return;
+		}
+		snprintf(c->dir, sizeof c->dir, "%s", fuzz_dir);
+	}
+	res->accepted = rc == 0;
+	if (seg[SEG_SET].present)
+		apply_sets(c, &seg[SEG_SET], res);
+	round_trip(c, res);
+	run_flow(c, res);
+	free(c);
+}

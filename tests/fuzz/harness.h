@@ -1,0 +1,38 @@
+/* harness.h - one fuzz input through the case reader, --set and the design
+ * flow, checking the promises the engine makes about each.
+ *
+ * An input is a case file, optionally followed by sections that each start
+ * with a line of their own:
+ *	%%set	lines "section.key=value", applied with mrlg_case_set as
+ *		mrlg-report --set would (to the built-in case if the file is
+ *		refused)
+ *	%%bh	the text of fuzz.bh, a steel curve the case may name
+ *	%%bht	the text of fuzz.bht, a fluid curve the case may name
+ * The libFuzzer target and the replay test of make check share this code. */
+#ifndef MRLG_FUZZ_HARNESS_H
+#define MRLG_FUZZ_HARNESS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* What happened to one input. */
+struct fuzz_result {
+	int accepted;		/* the case (with its --set lines) was accepted */
+	int ran;		/* the design flow ran to the end */
+	int faults;		/* broken promises: NaN, no message, changed case... */
+	char what[256];		/* the first message, or the first fault */
+};
+
+/* 1: abort() on the first fault, so that libFuzzer keeps the input. */
+extern int fuzz_abort_on_fault;
+
+/* Set up the private directory the curve files are written to; 0 or -1. */
+int fuzz_init(void);
+
+/* Remove that directory. */
+void fuzz_cleanup(void);
+
+/* Run one input. */
+void fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res);
+
+#endif
