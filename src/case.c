@@ -270,6 +270,15 @@ section_known(const char *section)
 }
 
 static int
+ascii_only(const char *s)
+{
+	for (; *s != '\0'; s++)
+		if ((unsigned char)*s >= 0x80)
+			return 0;
+	return 1;
+}
+
+static int
 case_handler(void *arg, const char *section, const char *name, const char *value)
 {
 	struct case_reader *r = arg;
@@ -280,9 +289,13 @@ case_handler(void *arg, const char *section, const char *name, const char *value
 	snprintf(dotted, sizeof dotted, "%s.%s", section, name);
 	if (*section == '\0')
 		return reader_fail(r, "", name, strdup("key before any [section]"));
-	if ((k = mrlg_case_key_find(dotted)) == NULL)
-		return reader_fail(r, section, name,
-		    strdup(section_known(section) ? "unknown key" : "unknown section"));
+	if ((k = mrlg_case_key_find(dotted)) == NULL) {
+		/* A stray byte-order mark or a look-alike letter is invisible. */
+		mrlg_error(&why, "unknown %s%s", section_known(section) ? "key" : "section",
+		    ascii_only(dotted) ? "" : " (it holds bytes that are not ASCII, such as a "
+		    "byte-order mark)");
+		return reader_fail(r, section, name, why);
+	}
 	idx = key_index(k);
 	if (r->c->line[idx] > 0) {
 		mrlg_error(&why, "given twice (first on line %d)", r->c->line[idx]);

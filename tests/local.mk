@@ -11,3 +11,6 @@ tests_test_case_SOURCES = tests/test-case.c tests/check.h
 tests_test_case_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-sizing tests/test-case tests/test-case-errors.sh
 EXTRA_DIST += tests/tap.sh tests/test-case-errors.sh
+
+TESTS += tests/test-adversarial.sh
+EXTRA_DIST += tests/test-adversarial.sh
