@@ -2,10 +2,26 @@
  * design and its gap tuned to the (ΔPmax, Qmax) target. */
 #include <config.h>
 
+#include <math.h>
 #include <string.h>
 
 #include "design.h"
 #include "error.h"
+
+/* Every result must be a finite number: values the schema allows can still
+ * overflow together (a resistivity of 1e300 ohm m gives an infinite power). */
+static int
+flow_finite(const struct mrlg_flow *f, char **cause)
+{
+	struct mrlg_quantity q[64];
+	size_t n = mrlg_flow_quantities(f, q, sizeof q / sizeof q[0]), i;
+
+	for (i = 0; i < n && i < sizeof q / sizeof q[0]; i++)
+		if (!isfinite(q[i].value))
+			return mrlg_error(cause, "%s: %s (%s) is out of range: the case's values "
+			    "are too extreme for it", f->c.file, q[i].key, q[i].label);
+	return 0;
+}
 
 int
 mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c, char **cause)
@@ -29,7 +45,7 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c, char **cause)
 		return -1;
 	mrlg_design_eval(&f->selected, c, &f->mat, f->sel_stages, f->sel_wraps, f->sel_h,
 	    f->Q_max);
-	return 0;
+	return flow_finite(f, cause);
 }
 
 void

@@ -97,7 +97,9 @@ mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **ca
 	v = strtod(p, &num_end);
 	if (num_end == p || (p[0] != '\0' && (p[1] == 'x' || p[1] == 'X')))
 		return mrlg_error(cause, "'%s' is not a number", text);
-	if (errno == ERANGE || !isfinite(v))
+	/* Overflow is an error; underflow (a subnormal or 0, which the key's
+	 * range then judges) is not: the writer can give "1e-309 GPa". */
+	if ((errno == ERANGE && fabs(v) > 1.0) || !isfinite(v))
 		return mrlg_error(cause, "'%s' is out of range", text);
 	unit = num_end;
 	while (isspace((unsigned char)*unit))

@@ -88,6 +88,10 @@ summary tau-curve-end "$W/tau-curve-end.ini"
 check "tau-curve-end: the case's valve needs more current than the 2.65 A allowance" awk -v i="$(value "$W/tau-curve-end" valve.current)" 'BEGIN { exit !(i > 2.65) }'
 refuse tau-level "(built-in i23-nose.ini):$(grep -n '^tau_levels =' "$template" | cut -d: -f1): control.tau_levels: 80 kPa exceeds fluid.tau_y_max = 55 kPa" --set 'control.tau_levels=0, 80 kPa'
 
+# Values the schema allows one by one that overflow together.
+refuse resistivity-1e300 "(built-in i23-nose.ini): valve.power (power to achieve tau_y_max) is out of range: the case's values are too extreme for it" --set valve.resistivity=1e300
+refuse underflow "valve.h: must be greater than 0 m" --set valve.h=1e-999mm
+
 # B-H curves that are not monotone.
 sed -e 's/^795.775		0.925/795.775		0.2/' "$top_srcdir/templates/1018-steel.bh" > "$W/b-falls.bh"
 sed -e 's/^1591.55	/700	/' "$top_srcdir/templates/1018-steel.bh" > "$W/h-falls.bh"

@@ -8,12 +8,14 @@
  * Crashes, hangs, leaks and undefined behaviour are the sanitizers' part. */
 #include <config.h>
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "case.h"
@@ -65,9 +67,45 @@ fault(struct fuzz_result *res, const char *fmt, ...)
 	}
 }
 
+/* Whether a message prints a NaN or an infinity of its own: a word "nan" or
+ * "inf" outside the quoted input it echoes.  Messages that echo unquoted
+ * section and key names from the input are not judged. */
+static int
+prints_nonfinite(const char *msg)
+{
+	const char *p = msg, *w;
+	int quoted = 0;
+	size_t len;
+
+	if (strstr(msg, "unknown key") || strstr(msg, "unknown section") ||
+	    strstr(msg, "before any [section]"))
+		return 0;
+	while (*p != '\0') {
+		if (*p == '\'') {
+			quoted = !quoted;
+			p++;
+			continue;
+		}
+		if (!isalnum((unsigned char)*p)) {
+			p++;
+			continue;
+		}
+		for (w = p; isalnum((unsigned char)*p); p++)
+			;
+		len = (size_t)(p - w);
+		if (!quoted && len == 3 && (strncasecmp(w, "nan", 3) == 0 ||
+		    strncasecmp(w, "inf", 3) == 0))
+			return 1;
+	}
+	return 0;
+}
+
+/* Keep the first message; it must not print NaN or inf. */
 static void
 note(struct fuzz_result *res, const char *msg)
 {
+	if (prints_nonfinite(msg))
+		fault(res, "a message prints a non-finite number: %s", msg);
 	if (res->faults == 0 && res->what[0] == '\0')
 		snprintf(res->what, sizeof res->what, "%s", msg);
 }
