@@ -376,6 +376,10 @@ mrlg_case_read_text(struct mrlg_case *out, const char *text, size_t len, const c
 	size_t n, i;
 	int rc;
 
+	/* A truncated directory would send data files to the built-in copies. */
+	if (strlen(dir) >= sizeof c->dir)
+		return mrlg_error(cause, "%s: the directory name is longer than %zu bytes", file,
+		    sizeof c->dir - 1);
 	if ((c = malloc(sizeof *c)) == NULL)
 		return mrlg_error(cause, "%s: out of memory", file);
 	set_defaults(c);
@@ -531,6 +535,9 @@ mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 	FILE *fp;
 	int rc;
 
+	/* Opening a FIFO would wait for a writer: look before opening. */
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
+		return mrlg_error(cause, "%s: not a regular file", path);
 	if ((fp = fopen(path, "r")) == NULL)
 		return mrlg_error(cause, "%s: %s", path, strerror(errno));
 	if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {

@@ -113,6 +113,8 @@ table_parse(struct table *t, const char *text, size_t len, size_t ncol, const ch
 			eol = end;
 		if ((size_t)(eol - p) >= sizeof row)
 			return mrlg_error(cause, "%s:%d: line too long", file, lineno);
+		if (memchr(p, '\0', (size_t)(eol - p)) != NULL)
+			return mrlg_error(cause, "%s:%d: contains a NUL byte", file, lineno);
 		memcpy(row, p, (size_t)(eol - p));
 		row[eol - p] = '\0';
 		p = eol + 1;
@@ -228,13 +230,14 @@ fluid_agrees(const struct mrlg_materials *m, const struct mrlg_case *c, const ch
 {
 	double B = mrlg_curve_eval(m->fluid_B_of_H, c->Hf, NULL);
 	double tau = mrlg_curve_eval(m->fluid_tau_of_H, c->Hf, NULL);
-	double H_top = mrlg_curve_x_max(m->fluid_B_of_H);
+	const struct mrlg_curve *curve = m->fluid_B_of_H;
 
-	/* Beyond its data the curve is only extrapolated: no evidence for the
+	/* Outside its data the curve is only extrapolated: no evidence for the
 	 * fluid's point. */
-	if (c->Hf > H_top)
-		return mrlg_error(cause, "%s: ends at H = %.4g kA/m, below fluid.Hf = %.4g kA/m: "
-		    "the fluid's point lies beyond its data", shown, H_top * 1e-3, c->Hf * 1e-3);
+	if (c->Hf < curve->x[0] || c->Hf > curve->x[curve->n - 1])
+		return mrlg_error(cause, "%s: its data span H = %.4g-%.4g kA/m, fluid.Hf = %.4g "
+		    "kA/m lies outside", shown, curve->x[0] * 1e-3, curve->x[curve->n - 1] * 1e-3,
+		    c->Hf * 1e-3);
 	if (fabs(B - c->Bf) > 0.02 * c->Bf)
 		return mrlg_error(cause, "%s: gives B = %.4g T at Hf = %.4g kA/m, but fluid.Bf is "
 		    "%.4g T", shown, B, c->Hf * 1e-3, c->Bf);

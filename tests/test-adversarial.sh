@@ -80,7 +80,7 @@ refuse chamber-emptied "$W/chamber-emptied.ini:$(($(grep -n '^m = 1.1' "$templat
 # A yield stress far beyond what the fluid curve (and so the coil) can make.
 refuse tau-10MPa "mr-fluid.bht (built-in): gives tau_y = 55 kPa at Hf = 236 kA/m, but fluid.tau_y_max is 1e+04 kPa" --set fluid.tau_y_max=10MPa
 edit tau-beyond-data 's/^tau_y_max = .*/tau_y_max = 95 kPa/; s/^Bf = .*/Bf = 1.275 T/; s/^Hf = .*/Hf = 1000 kA\/m/'
-refuse tau-beyond-data "$W/mr-fluid.bht: ends at H = 500 kA/m, below fluid.Hf = 1000 kA/m: the fluid's point lies beyond its data" "$W/tau-beyond-data.ini"
+refuse tau-beyond-data "$W/mr-fluid.bht: its data span H = 0-500 kA/m, fluid.Hf = 1000 kA/m lies outside" "$W/tau-beyond-data.ini"
 # At the curve's last point the case's own valve needs 6.2 A, beyond the
 # 2.65 A allowance: the summary says so, and the sweep still finds a design.
 edit tau-curve-end 's/^tau_y_max = .*/tau_y_max = 75 kPa/; s/^Bf = .*/Bf = 0.925 T/; s/^Hf = .*/Hf = 500 kA\/m/'
@@ -118,6 +118,18 @@ refuse 1mb-line "$W/1mb-line.ini:$(($(wc -l < "$template") + 1)): line is 100000
 mkdir "$W/dir.ini"
 refuse directory "$W/dir.ini: not a regular file" "$W/dir.ini"
 refuse dev-null "/dev/null: not a regular file" /dev/null
+# A FIFO must not wait for a writer.
+if mkfifo "$W/fifo.ini" 2>/dev/null; then
+	refuse fifo "$W/fifo.ini: not a regular file" "$W/fifo.ini"
+fi
+# A directory name too long to keep is refused, not cut short (that would
+# read the built-in curves instead of the ones beside the case).
+long_dir=$W/$(printf '%0120d' 0)/$(printf '%0120d' 1)
+mkdir -p "$long_dir" && cp "$template" "$long_dir/case.ini"
+refuse long-dir "$long_dir/case.ini: the directory name is longer than 255 bytes" "$long_dir/case.ini"
+printf '0 0\n1 1\000junk\n2 2\n' > "$W/nul.bh"
+edit steel-nul "s/^steel = .*/steel = nul.bh/"
+refuse nul-curve "$W/nul.bh:2: contains a NUL byte" "$W/steel-nul.ini"
 if [ "$(id -u)" != 0 ]; then
 	cp "$template" "$W/unreadable.ini"; chmod 000 "$W/unreadable.ini"
 	refuse unreadable "$W/unreadable.ini: Permission denied" "$W/unreadable.ini"
