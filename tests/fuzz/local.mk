@@ -6,15 +6,18 @@ tests_fuzz_replay_SOURCES = tests/fuzz/replay.c tests/fuzz/harness.c tests/fuzz/
 tests_fuzz_replay_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 tests_fuzz_replay_LDADD = $(MRLG_LIBS)
 TESTS += tests/fuzz/replay
-EXTRA_DIST += tests/fuzz/fuzz-case.c tests/fuzz/case.dict tests/fuzz/corpus tests/fuzz/crashes
+EXTRA_DIST += tests/fuzz/fuzz-case.c tests/fuzz/case.dict tests/fuzz/README.md \
+	tests/fuzz/corpus tests/fuzz/crashes
 
-# make fuzz [FUZZ_SECONDS=n] [FUZZ_CC=clang-14]: build the libFuzzer target
-# with the engine compiled in (with ASan and UBSan; inih is linked as it is)
-# and run it on a copy of the corpus.  New crashing inputs land in
-# tests/fuzz/artifacts/; copy each to tests/fuzz/crashes/ once it is fixed.
+# make fuzz [FUZZ_SECONDS=n] [FUZZ_CC=clang-14] [FUZZ_EXTRA=flags]: build
+# the libFuzzer target with the engine compiled in (with ASan and UBSan;
+# inih and udunits2 are linked as they are) and run it on a copy of the
+# corpus.  New findings land in tests/fuzz/artifacts/; copy each to
+# tests/fuzz/crashes/ once it is fixed.  See tests/fuzz/README.md.
 FUZZ_CC = clang
 FUZZ_SECONDS = 60
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=16384
+FUZZ_EXTRA =
 FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
 	-fno-omit-frame-pointer
 FUZZ_SOURCES = $(filter %.c,$(src_libmrlg_a_SOURCES)) tests/fuzz/harness.c \
@@ -32,7 +35,7 @@ fuzz: tests/fuzz/fuzz-case
 	$(MKDIR_P) $(FUZZ_CORPUS) tests/fuzz/artifacts
 	cp $(srcdir)/tests/fuzz/corpus/* $(FUZZ_CORPUS)/
 	-cp $(srcdir)/tests/fuzz/crashes/* $(FUZZ_CORPUS)/ 2>/dev/null
-	tests/fuzz/fuzz-case $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
+	tests/fuzz/fuzz-case $(FUZZ_FLAGS) $(FUZZ_EXTRA) -max_total_time=$(FUZZ_SECONDS) \
 	    -dict=$(srcdir)/tests/fuzz/case.dict -artifact_prefix=tests/fuzz/artifacts/ \
 	    $(FUZZ_CORPUS)
 .PHONY: fuzz
