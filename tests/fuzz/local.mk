@@ -20,15 +20,15 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=16384
 FUZZ_EXTRA =
 FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
 	-fno-omit-frame-pointer
-FUZZ_SOURCES = $(filter %.c,$(src_libmrlg_a_SOURCES)) tests/fuzz/harness.c \
+FUZZ_SRCS = $(filter %.c,$(src_libmrlg_a_SOURCES)) tests/fuzz/harness.c \
 	tests/fuzz/fuzz-case.c
 FUZZ_CORPUS = tests/fuzz/run-corpus
 
-tests/fuzz/fuzz-case: $(FUZZ_SOURCES:%=$(srcdir)/%) $(srcdir)/tests/fuzz/harness.h \
+tests/fuzz/fuzz-case: $(FUZZ_SRCS:%=$(srcdir)/%) $(srcdir)/tests/fuzz/harness.h \
     src/builtin-data.c config.h
 	$(AM_V_CCLD)$(MKDIR_P) tests/fuzz && $(FUZZ_CC) $(FUZZ_CFLAGS) $(DEFS) \
 	    -I$(top_builddir) $(AM_CPPFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) \
-	    -o $@ $(FUZZ_SOURCES:%=$(srcdir)/%) src/builtin-data.c \
+	    -o $@ $(FUZZ_SRCS:%=$(srcdir)/%) src/builtin-data.c \
 	    $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS)
 
 fuzz: tests/fuzz/fuzz-case
