@@ -67,34 +67,41 @@ fault(struct fuzz_result *res, const char *fmt, ...)
 	}
 }
 
+/* The input of the run, for prints_nonfinite. */
+static const uint8_t *fuzz_data;
+static size_t fuzz_size;
+
+/* Whether the input holds word (three letters, any case) anywhere. */
+static int
+input_holds(const char *word)
+{
+	size_t i;
+
+	for (i = 0; i + 3 <= fuzz_size; i++)
+		if (strncasecmp((const char *)fuzz_data + i, word, 3) == 0)
+			return 1;
+	return 0;
+}
+
 /* Whether a message prints a NaN or an infinity of its own: a word "nan" or
- * "inf" outside the quoted input it echoes.  Messages that echo unquoted
- * section and key names from the input are not judged. */
+ * "inf" that the input does not hold (messages echo names, paths and values
+ * from the input, quoted or not). */
 static int
 prints_nonfinite(const char *msg)
 {
 	const char *p = msg, *w;
-	int quoted = 0;
-	size_t len;
 
-	if (strstr(msg, "unknown key") || strstr(msg, "unknown section") ||
-	    strstr(msg, "before any [section]"))
-		return 0;
 	while (*p != '\0') {
-		if (*p == '\'') {
-			quoted = !quoted;
-			p++;
-			continue;
-		}
 		if (!isalnum((unsigned char)*p)) {
 			p++;
 			continue;
 		}
 		for (w = p; isalnum((unsigned char)*p); p++)
 			;
-		len = (size_t)(p - w);
-		if (!quoted && len == 3 && (strncasecmp(w, "nan", 3) == 0 ||
-		    strncasecmp(w, "inf", 3) == 0))
+		if (p - w != 3)
+			continue;
+		if ((strncasecmp(w, "nan", 3) == 0 && !input_holds("nan")) ||
+		    (strncasecmp(w, "inf", 3) == 0 && !input_holds("inf")))
 			return 1;
 	}
 	return 0;
@@ -330,6 +337,8 @@ fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
 	int rc;
 
 	memset(res, 0, sizeof *res);
+	fuzz_data = data;
+	fuzz_size = size;
 	split(data, size, seg);
 	put_file(fuzz_bh, &seg[SEG_BH]);
 	put_file(fuzz_bht, &seg[SEG_BHT]);
