@@ -26,5 +26,6 @@ include src/local.mk
 include render/local.mk
 include ui/local.mk
 include tests/local.mk
+include tests/fuzz/local.mk
 include man/local.mk
 include bench/local.mk

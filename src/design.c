@@ -2,6 +2,7 @@
  * design and its gap tuned to the (ΔPmax, Qmax) target. */
 #include <config.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,6 +10,23 @@
 #include "case-model.h"
 #include "design.h"
 #include "error.h"
+
+#define FLOW_MAX_QUANTITIES 256
+
+/* Every result must be a finite number: values the schema allows can still
+ * overflow together (a resistivity of 1e300 ohm m gives an infinite power). */
+static int
+flow_finite(const struct mrlg_flow *f, char **cause)
+{
+	struct mrlg_quantity q[FLOW_MAX_QUANTITIES];
+	size_t n = mrlg_flow_quantities(f, q, FLOW_MAX_QUANTITIES), i;
+
+	for (i = 0; i < n && i < FLOW_MAX_QUANTITIES; i++)
+		if (!isfinite(q[i].value))
+			return mrlg_error(cause, "%s (%s) is out of range: the case's values "
+			    "are too extreme for it", q[i].key, q[i].label);
+	return 0;
+}
 
 /* Progress of one step of the flow, mapped into [lo, hi] of the whole. */
 struct flow_progress {
@@ -204,6 +222,9 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.9, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
+		goto done;
+	step = "results";
+	if (flow_finite(f, cause) != 0)
 		goto done;
 	flow_progress(&p, 1.0, 1.0);
 	rc = 0;

@@ -127,6 +127,10 @@ minimise(struct search *sr, double lo, double hi, double tol, double *xbest,
 		fb = f[best + 1];
 		m = x[best];
 		fm = f[best];
+		/* A flat objective (a locked strut feels no yield stress) has no
+		 * bracket: the scan's best is then as good as any. */
+		if (!(fm < fa && fm < fb))
+			goto out;
 	}
 	mn = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
 	if (mn == NULL)

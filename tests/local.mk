@@ -65,3 +65,5 @@ check_PROGRAMS += tests/test-energy
 tests_test_energy_SOURCES = tests/test-energy.c tests/check.h
 tests_test_energy_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-energy
+TESTS += tests/test-adversarial.sh
+EXTRA_DIST += tests/test-adversarial.sh
