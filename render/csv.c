@@ -178,17 +178,16 @@ metrics(FILE *fp, const struct report_run *r)
 	}
 }
 
-/* Every run's time series, one block of rows per run. */
+/* The time series of runs [first, first + n), one block of rows per run. */
 static void
-series(FILE *fp, const struct report_run *r)
+series_rows(FILE *fp, const struct mrlg_review *rv, size_t first, size_t n)
 {
-	const struct mrlg_review *rv = &r->rv;
 	const struct mrlg_impact_sample *s;
 	size_t i, k;
 
 	fputs("case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),"
 	    "P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2)\n", fp);
-	for (i = 0; i < rv->n; i++) {
+	for (i = first; i < first + n; i++) {
 		for (k = 0; k < rv->runs[i].res->n; k++) {
 			s = &rv->runs[i].res->series[k];
 			field(fp, rv->runs[i].name, 0);
@@ -199,6 +198,20 @@ series(FILE *fp, const struct report_run *r)
 	}
 }
 
+/* Every run's time series. */
+static void
+series(FILE *fp, const struct report_run *r)
+{
+	series_rows(fp, &r->rv, 0, r->rv.n);
+}
+
+/* The worst case with the case's valve: the landing the design is judged on. */
+static void
+worst(FILE *fp, const struct report_run *r)
+{
+	series_rows(fp, &r->rv, r->rv.worst_final, 1);
+}
+
 static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
     const struct report_run *); } csv_table[] = {
 	{ CSV_SUMMARY, "summary", summary },
@@ -207,13 +220,14 @@ static const struct { enum csv_data what; const char *name; void (*write)(FILE *
 	{ CSV_FIG8, "fig8", fig8 },
 	{ CSV_METRICS, "metrics", metrics },
 	{ CSV_SERIES, "series", series },
+	{ CSV_WORST, "worst", worst },
 };
 
 const char *
 csv_data_name(enum csv_data what)
 {
 	static const char *names[] = { "all", "summary", "table1", "table2", "fig8", "metrics",
-		"series" };
+		"series", "worst" };
 
 	return (size_t)what < sizeof names / sizeof names[0] ? names[what] : "?";
 }
@@ -224,8 +238,9 @@ csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 	size_t i, n = 0;
 
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0] && n < max; i++)
-		if (r->impacts || (csv_table[i].what != CSV_METRICS &&
-		    csv_table[i].what != CSV_SERIES))
+		/* The worst case is in the series already. */
+		if (csv_table[i].what != CSV_WORST && (r->impacts ||
+		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)))
 			out[n++] = csv_table[i].what;
 	return n;
 }
@@ -235,7 +250,7 @@ csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause
 {
 	size_t i;
 
-	if (!r->impacts && (what == CSV_METRICS || what == CSV_SERIES))
+	if (!r->impacts && (what == CSV_METRICS || what == CSV_SERIES || what == CSV_WORST))
 		return mrlg_error(cause, "--data %s: no impacts were run", csv_data_name(what));
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
 		if (csv_table[i].what == what) {

@@ -11,7 +11,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_SUMMARY = 256, O_TABLE, O_SET, O_SWEEP, O_FORMAT, O_FIGURE, O_DPI, O_DATA,
-	O_CHECK, O_KEYS,
+	O_CHECK, O_KEYS, O_SERIES,
 };
 
 /* One option: getopt's view of it and what --help says. */
@@ -28,7 +28,8 @@ static const struct opt_def opt_table[] = {
 	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device: pdf,png,xlsx,csv (default pdf)" },
 	{ "figure", required_argument, O_FIGURE, "N", "one figure only: 7, 8, 9, 10, 11 or failsafe" },
 	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output, 36-1200 (default 150)" },
-	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series" },
+	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)" },
+	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst" },
 	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)" },
 	{ "sweep", required_argument, O_SWEEP, "KEY=FROM:TO:STEP", "run the case at each point; one table row per point" },
 	{ "summary", no_argument, O_SUMMARY, NULL, "print every result as key, value, SI unit" },
@@ -53,6 +54,7 @@ static const struct { const char *name; enum figure_id id; } figures[] = {
 static const struct { const char *name; enum csv_data data; } datas[] = {
 	{ "summary", CSV_SUMMARY }, { "table1", CSV_TABLE1 }, { "table2", CSV_TABLE2 },
 	{ "fig8", CSV_FIG8 }, { "metrics", CSV_METRICS }, { "series", CSV_SERIES },
+	{ "worst", CSV_WORST },
 };
 
 void
@@ -233,7 +235,14 @@ options_parse(struct report_opts *o, int argc, char **argv)
 				}
 			if (!found)
 				return bad("data", optarg,
-				    "expected summary, table1, table2, fig8, metrics or series");
+				    "expected summary, table1, table2, fig8, metrics, series or worst");
+			break;
+		case O_SERIES:
+			if (*optarg == '\0')
+				return bad("series", "''", "empty path");
+			if (push(o->outputs, &o->n_outputs, optarg, "outputs") != 0)
+				return -1;
+			o->data = CSV_WORST;
 			break;
 		case O_SET:
 			if (push(o->sets, &o->n_sets, optarg, "--set options") != 0)

@@ -26,6 +26,7 @@ enum figure_id {
 enum csv_data {
 	CSV_ALL = 0,
 	CSV_SUMMARY, CSV_TABLE1, CSV_TABLE2, CSV_FIG8, CSV_METRICS, CSV_SERIES,
+	CSV_WORST,	/* the worst case's time series alone (--series) */
 };
 
 /* A parsed --sweep section.key=FROM:TO:STEP (texts as given, with units). */

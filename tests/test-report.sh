@@ -185,6 +185,13 @@ check "the built-in case's findings hold no NOT MET" sh -c "case ' $* ' in *' NO
 check "--check exits 0 when every requirement is met (advisories aside)" [ "$rc" = 0 ]
 "$report" -q --check --set limits.Bs_max=1.1T -o "$W/c.pdf"; rc=$?
 check "--check exits 3 when a requirement is not met (Bs over a 1.1 T limit)" [ "$rc" = 3 ]
+# --series: the worst case's time series alone, with units in the header.
+"$report" -q --series "$W/worst.csv"
+check "--series: header with units" sh -c "head -1 '$W/worst.csv' | grep -q '^case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2)\$'"
+check "--series: one run only, the worst case" sh -c "[ \$(tail -n +2 '$W/worst.csv' | cut -d, -f1 | sort -u | wc -l) = 1 ] && [ \$(wc -l < '$W/worst.csv') -gt 100 ]"
+peak=$("$report" --summary | awk -F'\t' '$1 == "worst.peak_force" { print $2 }')
+check "--series: its largest Fs is the summary's worst.peak_force ($peak N) to 0.5 %" awk -F, -v p="$peak" \
+    'NR > 2 { f = $(NF - 6); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000001 && m > 0.995 * p) }' "$W/worst.csv"
 expect 1 "unknown extension" -o "$W/r.doc"
 expect 1 "valve.hh: unknown key" -o "$W/x.pdf" --set valve.hh=1mm
 expect 1 "unit 'kg' cannot be converted to m" -o "$W/x.pdf" --set valve.h=5kg
