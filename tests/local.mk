@@ -67,3 +67,7 @@ tests_test_energy_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-energy
 TESTS += tests/test-adversarial.sh
 EXTRA_DIST += tests/test-adversarial.sh
+
+# The README's worked example stays true.
+TESTS += tests/test-readme.sh
+EXTRA_DIST += tests/test-readme.sh

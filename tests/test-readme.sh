@@ -1,0 +1,21 @@
+#!/bin/sh
+# test-readme.sh - the README's worked example shows what the program prints.
+. "${top_srcdir:-$(dirname "$0")/..}/tests/tap.sh"
+
+readme="$top_srcdir/README.md"
+# The indented lines of the README from the one matching $1 to the one matching $2.
+shown() { sed -n "/^    $1/,/$2/p" "$readme" | sed -e 's/^    //' -e 's/^ *$//'; }
+
+"$report" --table 2 "$template" > "$work/t2"
+shown 'Table 2: geometry' 'Indicators at' > "$work/t2.readme"
+check "README: Table 2 as mrlg-report --table 2 prints it" cmp -s "$work/t2" "$work/t2.readme"
+
+"$report" --summary | grep -E '^(prelim|target|sizing|final|soft|vsoft|failsafe)\.' |
+    grep -vE 'current|given|zero|max_field' > "$work/flow"
+shown 'prelim.gap' 'failsafe.bottoms' > "$work/flow.readme"
+check "README: the design flow's summary lines" cmp -s "$work/flow" "$work/flow.readme"
+
+"$report" --set valve.h=0.55mm --summary | grep -E '^valve.(dp_max|current)' > "$work/set"
+shown 'valve.current' 'valve.dp_max' > "$work/set.readme"
+check "README: the --set example" cmp -s "$work/set" "$work/set.readme"
+done_testing
