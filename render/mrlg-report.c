@@ -60,6 +60,7 @@ plan_outputs(const struct report_opts *o, struct output *outs)
 {
 	struct stat st;
 	size_t len;
+	unsigned all = 0;
 	int i, n_cases = o->n_cases ? o->n_cases : 1;
 
 	for (i = 0; i < o->n_outputs; i++) {
@@ -95,6 +96,16 @@ plan_outputs(const struct report_opts *o, struct output *outs)
 			    o->outputs[i], n_cases);
 			return -1;
 		}
+		all |= outs[i].kinds;
+	}
+	/* An option for outputs that are not written is a mistake, not a no-op. */
+	if (o->figure != FIG_ALL && !(all & (OUT_PNG | OUT_PDF))) {
+		fprintf(stderr, "mrlg-report: --figure needs a .png or .pdf output (-o)\n");
+		return -1;
+	}
+	if (o->data != CSV_ALL && !(all & OUT_CSV)) {
+		fprintf(stderr, "mrlg-report: --data needs a .csv output (-o)\n");
+		return -1;
 	}
 	return 0;
 }

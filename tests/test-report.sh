@@ -193,6 +193,8 @@ peak=$("$report" --summary | awk -F'\t' '$1 == "worst.peak_force" { print $2 }')
 check "--series: its largest Fs is the summary's worst.peak_force ($peak N) to 0.5 %" awk -F, -v p="$peak" \
     'NR > 2 { f = $(NF - 6); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000001 && m > 0.995 * p) }' "$W/worst.csv"
 expect 1 "unknown extension" -o "$W/r.doc"
+expect 1 "--figure needs a .png or .pdf output" --figure 8 -o "$W/r.xlsx"
+expect 1 "--data needs a .csv output" --data fig8 -o "$W/r.xlsx"
 expect 1 "valve.hh: unknown key" -o "$W/x.pdf" --set valve.hh=1mm
 expect 1 "unit 'kg' cannot be converted to m" -o "$W/x.pdf" --set valve.h=5kg
 expect 1 "--sweep valve.h: STEP: unit 'kg'" --sweep valve.h=0.5mm:0.6mm:1kg
