@@ -20,15 +20,15 @@ TESTS += tests/test-canvas
 
 # The plotting library: unit tests in C, and a sample program whose PDF and
 # PNG output a script reads back with poppler-utils.
-check_PROGRAMS += tests/test-plot tests/plot-sample
+check_PROGRAMS += tests/test-plot tests/test-plot-sample
 tests_test_plot_SOURCES = tests/test-plot.c tests/check.h
 tests_test_plot_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_test_plot_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_test_plot_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
-tests_plot_sample_SOURCES = tests/plot-sample.c
-tests_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
-tests_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
-tests_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
+tests_test_plot_sample_SOURCES = tests/plot-sample.c
+tests_test_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
+tests_test_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
 

@@ -7,7 +7,7 @@
 set -u
 
 builddir=${top_builddir:-.}
-sample=$builddir/tests/plot-sample
+sample=$builddir/tests/test-plot-sample
 
 for tool in pdfinfo pdftotext pdftoppm; do
 	if ! command -v "$tool" >/dev/null 2>&1; then

@@ -1,11 +1,11 @@
 # tests/fuzz/local.mk - the fuzz harness of the case reader, --set and the
 # design flow: a replay of its corpus that make check runs, and `make fuzz`.
-check_PROGRAMS += tests/fuzz/replay
-tests_fuzz_replay_SOURCES = tests/fuzz/replay.c tests/fuzz/harness.c tests/fuzz/harness.h \
+check_PROGRAMS += tests/fuzz/fuzz-replay
+tests_fuzz_fuzz_replay_SOURCES = tests/fuzz/replay.c tests/fuzz/harness.c tests/fuzz/harness.h \
 	tests/check.h
-tests_fuzz_replay_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
-tests_fuzz_replay_LDADD = $(MRLG_LIBS)
-TESTS += tests/fuzz/replay
+tests_fuzz_fuzz_replay_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
+tests_fuzz_fuzz_replay_LDADD = $(MRLG_LIBS)
+TESTS += tests/fuzz/fuzz-replay
 EXTRA_DIST += tests/fuzz/fuzz-case.c tests/fuzz/case.dict tests/fuzz/README.md \
 	tests/fuzz/corpus tests/fuzz/crashes
 
