@@ -176,20 +176,21 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	return 0;
 }
 
+/* Apply fn to every impact result the flow holds. */
 static void
-flow_results_init(struct mrlg_flow *f)
+flow_each_result(struct mrlg_flow *f, void (*fn)(struct mrlg_impact_result *))
 {
-	int i;
+	struct mrlg_impact_result *one[] = {
+		&f->prelim_run, &f->final_run, &f->worst_run, &f->failsafe_run,
+		&f->soft.best_run, &f->vsoft.best_run,
+	};
+	size_t i;
 
-	mrlg_impact_result_init(&f->prelim_run);
-	mrlg_impact_result_init(&f->final_run);
-	mrlg_impact_result_init(&f->worst_run);
-	mrlg_impact_result_init(&f->failsafe_run);
-	mrlg_impact_result_init(&f->soft.best_run);
-	mrlg_impact_result_init(&f->vsoft.best_run);
+	for (i = 0; i < sizeof one / sizeof one[0]; i++)
+		fn(one[i]);
 	for (i = 0; i < MRLG_LIST_MAX; i++) {
-		mrlg_impact_result_init(&f->soft.level[i]);
-		mrlg_impact_result_init(&f->vsoft.level[i]);
+		fn(&f->soft.level[i]);
+		fn(&f->vsoft.level[i]);
 	}
 }
 
@@ -204,7 +205,7 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 
 	memset(f, 0, sizeof *f);
 	f->c = *c;
-	flow_results_init(f);
+	flow_each_result(f, mrlg_impact_result_init);
 	mrlg_case_impact_opts(c, opts != NULL && opts->series, &f->opts);
 	if (mrlg_materials_load(&f->mat, c, cause) != 0)
 		return -1;
@@ -244,20 +245,9 @@ done:
 void
 mrlg_flow_free(struct mrlg_flow *f)
 {
-	int i;
-
 	mrlg_materials_free(&f->mat);
 	mrlg_sweep_free(&f->sweep);
-	mrlg_impact_result_free(&f->prelim_run);
-	mrlg_impact_result_free(&f->final_run);
-	mrlg_impact_result_free(&f->worst_run);
-	mrlg_impact_result_free(&f->failsafe_run);
-	mrlg_impact_result_free(&f->soft.best_run);
-	mrlg_impact_result_free(&f->vsoft.best_run);
-	for (i = 0; i < MRLG_LIST_MAX; i++) {
-		mrlg_impact_result_free(&f->soft.level[i]);
-		mrlg_impact_result_free(&f->vsoft.level[i]);
-	}
+	flow_each_result(f, mrlg_impact_result_free);
 }
 
 size_t
