@@ -3,32 +3,45 @@
  * strut (Eqs. 1-3), integrated with GSL odeiv2; events are located on the
  * accepted steps, metrics gathered as the run goes.
  *
- * The state is y = (zp, dzp/dt, zw, dzw/dt, w, X, D, Ef, Vc): the two
+ * The state is y = (zp, dzp/dt, zw, dzw/dt, w, X, D, Ef, Vc, P1): the two
  * masses, the drop across the valve's active length (standing for P2), the
  * volume passed by the valve, two running integrals for the energy balance,
  * the valve dissipation D = ∫ Q dP dt and the fluid work
  * Ef = ∫ P2 (a2i ds/dt - Q) dt (= ∫ P2 v2 dP2/β dt by continuity; while
- * chamber 2 cavitates, P2 times the cavity's shrinkage), and the volume Vc
- * of the cavity in chamber 2 (0 unless it cavitates, see strut.h).  While the gear is locked
+ * chamber 2 cavitates, P2 times the cavity's shrinkage), the volume Vc of
+ * the cavity in chamber 2 (0 unless it cavitates, see strut.h), and the gas
+ * pressure P1, carried with the polytropic law differentiated,
+ * dP1/dt = m P1 (aann ds/dt + Q) / va, rather than evaluated as
+ * Pa0 (va0 / va)^m: that saves an exp and a log per RHS, and the energy
+ * balance (gas work from the closed form) checks that P1 stays on the
+ * polytropic.  While the gear is locked
  * (before break-out and after a top-out) zp = zw and both masses get the
  * same acceleration, so the two stay bit-for-bit equal and s is exactly 0;
  * the strut's inner state keeps evolving (it relaxes through the valve).
  *
  * The integrator.  The RHS is cheap (no equation to solve: the valve state is
- * w, see strut.h; two exp/log pairs) and the problem is mildly stiff: the
- * chamber-2 pressure relaxes through the valve with time constant
+ * w, see strut.h; one exp/log pair, the tyre's) and the problem is mildly
+ * stiff: the chamber-2 pressure relaxes through the valve with time constant
  * v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs near full stroke, beside the
  * wheel ringing on the fluid spring at 270-560 Hz, in an impact of ~0.2 s.
- * Explicit steps are limited by stability more than accuracy, so the stepper
- * with the most stability per stage wins.  Measured (make bench, worst case,
- * rtol 1e-6, to the end of the compression stroke): rkck 300 steps, 2085 RHS,
- * 0.14 ms; rkf45 2283 RHS, 0.15 ms; rk8pd 202 steps but 3092 RHS, 0.19 ms;
+ * Explicit steps are limited by stability more than accuracy (the error
+ * that rejects a step is w's), so the stepper with the most stability per
+ * stage wins.  Measured (make bench, worst case, rtol 1e-6, to the end of
+ * the compression stroke): rkck 323 steps, 2025 RHS,
+ * 0.11 ms; rkf45 2349 RHS, 0.13 ms; rk8pd 225 steps but 3342 RHS, 0.17 ms;
  * all within 1e-6 of the peak force at rtol 1e-12.  An implicit BDF needs a
  * Jacobian and was ~10x slower on a similar problem.  Hence rkck at 1e-6:
  * below 1e-5 the step count hardly depends on the tolerance, so the accuracy
  * is nearly free (halving it moves the peak force by ~1e-7).  The tolerance
  * is scaled per component (abs_scale) so 1e-6 means the same for metres,
- * pascals and cubic metres.
+ * pascals and cubic metres.  The step control is the engine's own, a
+ * proportional-integral one (see PI_SAFETY), which cut the rejected steps
+ * of the worst case from 95 to 38 and its RHS from 4032 to 3894 against
+ * GSL's standard control (P1 already a state).
+ *
+ * The last RHS of a step is at its end, where the events and the sample row
+ * look at the strut again; its strut and tyre are kept (strut_at) rather
+ * than worked out a second and third time.
  *
  * Events.  After each accepted step the event functions are evaluated at its
  * end; a sign change (in the event's direction) is bracketed by the step, the
@@ -54,7 +67,7 @@
 #include "error.h"
 #include "impact.h"
 
-enum { Y_ZP, Y_VP, Y_ZW, Y_VW, Y_W, Y_X, Y_D, Y_EF, Y_VC, NY };
+enum { Y_ZP, Y_VP, Y_ZW, Y_VW, Y_W, Y_X, Y_D, Y_EF, Y_VC, Y_P1, NY };
 
 enum mode { LOCKED, FREE };
 
@@ -74,7 +87,7 @@ enum event {
 /* Absolute scales for the error control, per component: a tolerance
  * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
  * the scale V of the landing and the energies on 10 J V², with V the sink
- * velocity held to [V_MIN, 1] m/s (control_new): with a fixed 1 m/s, a
+ * velocity held to [V_MIN, 1] m/s (control_set): with a fixed 1 m/s, a
  * 0.1 m/s landing was integrated ten times more loosely than rtol says,
  * and its energy books drifted by 1.4e-4 of its impact energy in 1 s. */
 static const double abs_scale[NY] = {
@@ -87,6 +100,7 @@ static const double abs_scale[NY] = {
 	10.0,	/* D, J (times V²) */
 	10.0,	/* Ef, J (times V²) */
 	1e-5,	/* Vc, m³ */
+	1e6,	/* P1, Pa */
 };
 
 #define V_MIN		0.1	/* lowest velocity scale of the error control, m/s */
@@ -104,7 +118,6 @@ struct point {
 struct mrlg_impact_ws {
 	const gsl_odeiv2_step_type *type;
 	gsl_odeiv2_step *step;
-	gsl_odeiv2_control *ctl;
 	gsl_root_fsolver *root;
 	gsl_min_fminimizer *min;
 	gsl_odeiv2_system sys;
@@ -118,8 +131,17 @@ struct mrlg_impact_ws {
 	double M;		/* mp + mw, kg */
 	double imp, imw, iM;	/* 1/mp, 1/mw, 1/M, 1/kg */
 	double s_lim;		/* usable stroke, m */
-	double vscale;		/* velocity scale V the control was made for, m/s */
+	double rtol;		/* relative tolerance */
+	double tol[NY];		/* absolute tolerances, per component */
 	unsigned long nrhs;
+
+	/* The strut and tyre at the state the RHS last saw, in mode cmode,
+	 * cavitating or not as ccav: the stepper's last evaluation is at the
+	 * end of its step, where the events and the sample row look again. */
+	int cvalid, cmode, ccav;
+	double cy[NY];
+	struct mrlg_strut_rates csr;
+	double cFt;
 
 	double yerr[NY];
 	double ytmp[NY];
@@ -141,14 +163,34 @@ tyre_force(const struct mrlg_impact_params *ip, double zw)
 	return zw > 0.0 ? ip->c * exp(ip->r * log(zw)) : 0.0;	/* Eq. 3 */
 }
 
-/* The strut at state y in the current mode. */
+/* The strut and the tyre force at state y in the current mode. */
 static int
-strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr)
+strut_eval(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
+    double *Ft)
 {
+	int rc;
+
 	if (ws->mode == FREE)
-		return mrlg_strut_rates(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
-		    y[Y_W], y[Y_X], ws->cav, sr);
-	return mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], ws->cav, sr);
+		rc = mrlg_strut_rates(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
+		    y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
+	else
+		rc = mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
+	*Ft = tyre_force(ws->ip, y[Y_ZW]);
+	return rc;
+}
+
+/* The same, from the cache when the RHS was last called at y. */
+static int
+strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
+    double *Ft)
+{
+	if (ws->cvalid && ws->cmode == ws->mode && ws->ccav == ws->cav &&
+	    memcmp(y, ws->cy, sizeof ws->cy) == 0) {
+		*sr = ws->csr;
+		*Ft = ws->cFt;
+		return 0;
+	}
+	return strut_eval(ws, y, sr, Ft);
 }
 
 static int
@@ -157,12 +199,20 @@ rhs(double t, const double y[], double f[], void *arg)
 	struct mrlg_impact_ws *ws = arg;
 	const struct mrlg_impact_params *ip = ws->ip;
 	struct mrlg_strut_rates sr;
-	double Ft = tyre_force(ip, y[Y_ZW]), a;
+	double Ft, a;
 
 	(void)t;
 	ws->nrhs++;
-	if (strut_at(ws, y, &sr) != 0)
+	if (strut_eval(ws, y, &sr, &Ft) != 0) {
+		ws->cvalid = 0;
 		return GSL_EDOM;
+	}
+	ws->cvalid = 1;
+	ws->cmode = ws->mode;
+	ws->ccav = ws->cav;
+	memcpy(ws->cy, y, sizeof ws->cy);
+	ws->csr = sr;
+	ws->cFt = Ft;
 	f[Y_ZP] = y[Y_VP];
 	f[Y_ZW] = y[Y_VW];
 	if (ws->mode == FREE) {
@@ -179,6 +229,7 @@ rhs(double t, const double y[], double f[], void *arg)
 	/* P2 v2 dP2/dt / β by continuity; -P2 dVc/dt while cavitating. */
 	f[Y_EF] = sr.P2 * (ws->cav ? -sr.Vcdot : sr.v2 * sr.P2dot / ws->prep.beta);
 	f[Y_VC] = sr.Vcdot;
+	f[Y_P1] = sr.P1dot;
 	return GSL_SUCCESS;
 }
 
@@ -197,10 +248,9 @@ sample(struct mrlg_impact_ws *ws, int mode, double t, const double y[],
 	o->zw = y[Y_ZW];
 	o->s = mode == FREE ? y[Y_ZP] - y[Y_ZW] : 0.0;
 	o->sdot = mode == FREE ? y[Y_VP] - y[Y_VW] : 0.0;
-	if (strut_at(ws, y, &sr) != 0)
+	if (strut_at(ws, y, &sr, &o->Ft) != 0)
 		return -1;
 	o->Fs = sr.Fs;
-	o->Ft = tyre_force(ws->ip, y[Y_ZW]);
 	o->P1 = sr.P1;
 	o->P2 = sr.P2;
 	o->dP = sr.dP;
@@ -238,9 +288,15 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 		/* Locked, the stop holds the masses together with a reaction
 		 * N = mp a - (mp g - L - Fs), a from Eq. 4; with the strut at
 		 * rest N = 0 is Eq. 5. */
-		if (mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], ws->cav, &sr) != 0)
-			return 0.0;
-		Ft = tyre_force(ip, y[Y_ZW]);
+		if (ws->mode == LOCKED) {
+			if (strut_at(ws, y, &sr, &Ft) != 0)
+				return 0.0;
+		} else {
+			if (mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1],
+			    ws->cav, &sr) != 0)
+				return 0.0;
+			Ft = tyre_force(ip, y[Y_ZW]);
+		}
 		return sr.Fs + (ip->mw * ip->lift - ip->mp * Ft) / ws->M;
 	case EV_TOP:
 		return y[Y_ZP] - y[Y_ZW];
@@ -253,7 +309,7 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 	case EV_BOTTOM:
 		return ws->s_lim - (y[Y_ZP] - y[Y_ZW]);
 	case EV_CAV:
-		if (strut_at(ws, y, &sr) != 0)
+		if (strut_at(ws, y, &sr, &Ft) != 0)
 			return 0.0;
 		return sr.P2 - MRLG_STRUT_PV;
 	case EV_FILL:
@@ -287,8 +343,9 @@ static double
 strut_quantity(struct mrlg_impact_ws *ws, int what, const double y[])
 {
 	struct mrlg_strut_rates sr;
+	double Ft;
 
-	if (strut_at(ws, y, &sr) != 0)
+	if (strut_at(ws, y, &sr, &Ft) != 0)
 		return 0.0;
 	return what == -1 ? sr.Fs : sr.Q;
 }
@@ -465,20 +522,51 @@ refine_peak(struct mrlg_impact_ws *ws, int what, const struct point *a,
 	}
 }
 
-/* The error control for velocity scale V (see abs_scale), or NULL. */
-static gsl_odeiv2_control *
-control_new(double V)
+/* The step control: proportional-integral (Gustafsson; Hairer & Wanner,
+ * Solving ODEs II, IV.2) on the error of rkck's embedded 4th-order
+ * estimate (error ~ h^5).  The error of the last step enters with exponent
+ * PI_BETA and damps the oscillation of the step about the stability limit
+ * that the standard control (which sees only the current error) goes
+ * through: in the rebound of the worst case, one step in three was
+ * rejected there. */
+#define PI_SAFETY	0.9	/* safety factor on the new step */
+#define PI_ALPHA	0.17	/* exponent of the current error, 1/5 - 0.75 PI_BETA */
+#define PI_BETA		0.04	/* exponent of the last accepted step's error */
+#define PI_SHRINK	0.2	/* smallest factor on a rejected step */
+#define PI_GROW		5.0	/* largest factor on an accepted step */
+#define PI_ERR_MIN	1e-4	/* floor of the error remembered */
+#define PI_SHRINK_ERR	3125.0	/* error above which PI_SHRINK applies, (0.9 / 0.2)^5 */
+
+/* The error of the step just taken against the tolerance: the largest
+ * over the components of |error| / (rtol |y| + tol), tol the absolute
+ * part (abs_scale).  Above 1 the step is rejected. */
+static double
+step_error(const struct mrlg_impact_ws *ws, const double y[])
 {
-	double sc[NY];
+	double e = 0.0, q;
+	int i;
+
+	for (i = 0; i < NY; i++) {
+		q = fabs(ws->yerr[i]) / (ws->rtol * fabs(y[i]) + ws->tol[i]);
+		if (!(q <= e))
+			e = q;	/* and NaN stays */
+	}
+	return e;
+}
+
+/* Set the absolute tolerances for rtol and velocity scale V (see abs_scale). */
+static void
+control_set(struct mrlg_impact_ws *ws, double rtol, double V)
+{
 	int i;
 
 	for (i = 0; i < NY; i++)
-		sc[i] = abs_scale[i];
-	sc[Y_VP] *= V;
-	sc[Y_VW] *= V;
-	sc[Y_D] *= V * V;
-	sc[Y_EF] *= V * V;
-	return gsl_odeiv2_control_scaled_new(1e-6, 1e-6, 1.0, 0.0, sc, NY);
+		ws->tol[i] = rtol * abs_scale[i];
+	ws->tol[Y_VP] *= V;
+	ws->tol[Y_VW] *= V;
+	ws->tol[Y_D] *= V * V;
+	ws->tol[Y_EF] *= V * V;
+	ws->rtol = rtol;
 }
 
 static const gsl_odeiv2_step_type *
@@ -506,11 +594,9 @@ mrlg_impact_ws_new(void)
 		return NULL;
 	ws->type = method_type(NULL);
 	ws->step = gsl_odeiv2_step_alloc(ws->type, NY);
-	ws->vscale = 1.0;
-	ws->ctl = control_new(ws->vscale);
 	ws->root = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
 	ws->min = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-	if (ws->step == NULL || ws->ctl == NULL || ws->root == NULL || ws->min == NULL) {
+	if (ws->step == NULL || ws->root == NULL || ws->min == NULL) {
 		mrlg_impact_ws_free(ws);
 		return NULL;
 	}
@@ -528,8 +614,6 @@ mrlg_impact_ws_free(struct mrlg_impact_ws *ws)
 		return;
 	if (ws->step != NULL)
 		gsl_odeiv2_step_free(ws->step);
-	if (ws->ctl != NULL)
-		gsl_odeiv2_control_free(ws->ctl);
 	if (ws->root != NULL)
 		gsl_root_fsolver_free(ws->root);
 	if (ws->min != NULL)
@@ -670,7 +754,7 @@ account_step(struct run *r, const struct point *a, const struct point *b,
 {
 	struct mrlg_impact_ws *ws = r->ws;
 	struct mrlg_impact_result *res = r->res;
-	double decel = -sb->acc / ws->ip->g, q, tq, y[NY];
+	double decel = -sb->acc / ws->ip->g, q, tq, Ft, y[NY];
 	struct mrlg_strut_rates sr;
 
 	if (sb->Fs > res->Fs_max) {
@@ -703,7 +787,7 @@ account_step(struct run *r, const struct point *a, const struct point *b,
 			res->dP_Qmax = sb->dP;
 		} else {
 			hermite(a, b, tq, y);
-			if (strut_at(ws, y, &sr) == 0)
+			if (strut_at(ws, y, &sr, &Ft) == 0)
 				res->dP_Qmax = sr.dP;
 		}
 	}
@@ -757,8 +841,9 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	struct mrlg_impact_sample so;
 	struct point pa, pb, pe, *cur = &pa, *nxt = &pb;
 	struct run r;
-	double t_max, h, hnew, t_ev, hmin, Fs_rate, dP_rate;
-	int k, k_ev, status, hadj, retry, side[NEV], done = 0, rc = 0;
+	double t_max, h, hnew, t_ev, hmin, Fs_rate, dP_rate, err, lerr;
+	double lerr_prev = log(PI_ERR_MIN);
+	int k, k_ev, status, rejected = 0, retry, side[NEV], done = 0, rc = 0;
 	unsigned long nev = 0;
 
 	if (opts == NULL) {
@@ -782,20 +867,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		ws->step = s;
 		ws->type = type;
 	}
-	{
-		double V = fmin(1.0, fmax(ip->vsink, V_MIN));
-
-		if (V != ws->vscale) {
-			gsl_odeiv2_control *c = control_new(V);
-
-			if (c == NULL)
-				return mrlg_error(cause, "impact: out of memory");
-			gsl_odeiv2_control_free(ws->ctl);
-			ws->ctl = c;
-			ws->vscale = V;
-		}
-	}
-	gsl_odeiv2_control_init(ws->ctl, opts->rtol, opts->rtol, 1.0, 0.0);
+	control_set(ws, opts->rtol, fmin(1.0, fmax(ip->vsink, V_MIN)));
 	gsl_odeiv2_step_reset(ws->step);
 
 	ws->st = st;
@@ -809,6 +881,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	ws->mode = LOCKED;
 	ws->cav = 0;
 	ws->nrhs = 0;
+	ws->cvalid = 0;
 
 	/* Keep the result's series buffer, zero the rest. */
 	{
@@ -837,6 +910,7 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	cur->y[Y_VP] = ip->vsink;
 	cur->y[Y_VW] = ip->vsink;
 	cur->y[Y_W] = 0.0;	/* P2 = P1 = Pa0 */
+	cur->y[Y_P1] = st->Pa0;
 	rhs(0.0, cur->y, cur->f, ws);
 	r.E0 = mech_energy(ip, cur->y);
 	events_reset(&r, cur->y);
@@ -871,9 +945,12 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			}
 			continue;
 		}
-		hnew = h;
-		hadj = gsl_odeiv2_control_hadjust(ws->ctl, ws->step, nxt->y, ws->yerr, nxt->f, &hnew);
-		if (hadj == GSL_ODEIV_HADJ_DEC && hnew < h) {
+		err = step_error(ws, nxt->y);
+		if (!(err <= 1.0)) {
+			hnew = h * PI_SHRINK;
+			if (err < PI_SHRINK_ERR)
+				hnew = h * PI_SAFETY * exp(-0.2 * log(err));
+			rejected = 1;
 			/* A step at the floor that still misses the tolerance is
 			 * not taken: accepting it once let the state run away
 			 * (P2 of 1e13 Pa, 1e15 J dissipated) as chamber 2 emptied. */
@@ -1037,8 +1114,21 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 				r.side[EV_CAV] = 1;
 				r.side[EV_FILL] = 1;
 			}
-		} else if (hadj == GSL_ODEIV_HADJ_INC) {
+		} else {
+			/* Proportional-integral step control (Gustafsson; Hairer &
+			 * Wanner IV.2): the err_prev term damps the oscillation
+			 * of the step about the stability limit. */
+			if (err < PI_ERR_MIN)
+				err = PI_ERR_MIN;
+			lerr = log(err);
+			hnew = h * PI_SAFETY * exp(PI_BETA * lerr_prev - PI_ALPHA * lerr);
+			if (hnew > PI_GROW * h)
+				hnew = PI_GROW * h;
+			if (rejected && hnew > h)
+				hnew = h;
 			h = hnew;
+			lerr_prev = lerr;
+			rejected = 0;
 		}
 		{
 			struct point *tmp = cur;

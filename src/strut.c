@@ -116,7 +116,7 @@ mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_
  * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³. */
 int
 mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
-    double X, int cav, struct mrlg_strut_rates *r)
+    double X, double P1, int cav, struct mrlg_strut_rates *r)
 {
 	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
 	double y = p->y, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, inv, iva;
@@ -131,12 +131,12 @@ mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double 
 	iva = 1.0 / va;
 	r->va = va;
 	r->v2 = v2;
-	r->P1 = p->Pa0 * exp(p->m * log(p->va0 * iva));			/* polytropic */
+	r->P1 = P1;
 	r->Q = Q;
 	r->dP = w + p->ki * Q;
 	r->P2 = r->P1 + r->dP;
 	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
-	r->P1dot = p->m * r->P1 * (p->aann * sdot + Q) * iva;
+	r->P1dot = p->m * P1 * (p->aann * sdot + Q) * iva;		/* polytropic */
 	if (cav) {
 		r->P2dot = 0.0;						/* at the vapour pressure */
 		r->Vcdot = Q - p->a2i * sdot;

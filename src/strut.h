@@ -91,11 +91,14 @@ void mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_s
  * across the active length alone (|w| <= y in the plug, Q = 0).  Then Q and
  * the whole drop dP = w + ki Q follow from w in closed form, with no
  * equation to solve; dw/dt = d(dP)/dt / (1 + ki dQ/dw).  Same model, other
- * coordinates.  cav non-zero: chamber 2 cavitates, P2 is held (dP2/dt = 0)
+ * coordinates.  The gas pressure P1 (Pa) is given too, not worked out from
+ * va: the caller carries it as a state with dP1/dt = r->P1dot, the
+ * polytropic law differentiated (mrlg_strut_gas_pressure is the law
+ * itself).  cav non-zero: chamber 2 cavitates, P2 is held (dP2/dt = 0)
  * and the cavity grows at Vcdot.  Returns 0, or -1 if the gas or chamber 2
  * is used up. */
 int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
-    double X, int cav, struct mrlg_strut_rates *r);
+    double X, double P1, int cav, struct mrlg_strut_rates *r);
 
 /* The active-length drop w that goes with a whole valve drop dp, Pa. */
 double mrlg_strut_w_of_dp(const struct mrlg_strut *st, double tau_y, double dp);

@@ -61,7 +61,7 @@ refuse gap-zero "$W/gap-zero.ini:$(grep -n '^h =' "$template" | cut -d: -f1): va
     "$(edit gap-zero 's/^h = .*/h = 0 um/'; echo "$W/gap-zero.ini")"
 
 # A sink velocity of 10 m/s bottoms the strut in the first impact of the flow.
-refuse vsink-10 "(built-in i23-nose.ini): preliminary design (steps A-E): impact: the strut bottoms at t = 0.033410 s (stroke 122.74 mm reaches the usable 122.74 mm)" --set impact.Vsink=10m/s
+refuse vsink-10 "(built-in i23-nose.ini): preliminary design (steps A-E): impact: the strut bottoms at t = 0.033411 s (stroke 122.74 mm reaches the usable 122.74 mm)" --set impact.Vsink=10m/s
 summary template
 grep '^valve\.' "$W/template" > "$W/template.valve"
 refuse vsink-zero "impact.Vsink: must be greater than 0 m/s" --set impact.Vsink=0

@@ -189,9 +189,11 @@ check "--check exits 3 when a requirement is not met (Bs over a 1.1 T limit)" [ 
 "$report" -q --series "$W/worst.csv"
 check "--series: header with units" sh -c "head -1 '$W/worst.csv' | grep -q '^case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2)\$'"
 check "--series: one run only, the worst case" sh -c "[ \$(tail -n +2 '$W/worst.csv' | cut -d, -f1 | sort -u | wc -l) = 1 ] && [ \$(wc -l < '$W/worst.csv') -gt 100 ]"
+# The summary prints 6 significant digits: no row may pass the peak by more
+# than half a unit of the last (5e-6 of it).
 peak=$("$report" --summary | awk -F'\t' '$1 == "worst.peak_force" { print $2 }')
 check "--series: its largest Fs is the summary's worst.peak_force ($peak N) to 0.5 %" awk -F, -v p="$peak" \
-    'NR > 2 { f = $(NF - 6); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000001 && m > 0.995 * p) }' "$W/worst.csv"
+    'NR > 2 { f = $(NF - 6); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000005 && m > 0.995 * p) }' "$W/worst.csv"
 expect 1 "unknown extension" -o "$W/r.doc"
 expect 1 "--figure needs a .png or .pdf output" --figure 8 -o "$W/r.xlsx"
 expect 1 "--data needs a .csv output" --data fig8 -o "$W/r.xlsx"
