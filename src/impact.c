@@ -199,7 +199,7 @@ rhs(double t, const double y[], double f[], void *arg)
 	struct mrlg_impact_ws *ws = arg;
 	const struct mrlg_impact_params *ip = ws->ip;
 	struct mrlg_strut_rates sr;
-	double Ft, a;
+	double Ft, a, sdot;
 
 	(void)t;
 	ws->nrhs++;
@@ -226,8 +226,10 @@ rhs(double t, const double y[], double f[], void *arg)
 	f[Y_W] = sr.wdot;
 	f[Y_X] = sr.Q;
 	f[Y_D] = sr.Q * sr.dP;
-	/* P2 v2 dP2/dt / β by continuity; -P2 dVc/dt while cavitating. */
-	f[Y_EF] = sr.P2 * (ws->cav ? -sr.Vcdot : sr.v2 * sr.P2dot / ws->prep.beta);
+	/* P2 (a2i ds/dt - Q): P2 v2 dP2/dt / β by continuity, -P2 dVc/dt
+	 * while cavitating. */
+	sdot = ws->mode == FREE ? y[Y_VP] - y[Y_VW] : 0.0;
+	f[Y_EF] = sr.P2 * (ws->prep.a2i * sdot - sr.Q);
 	f[Y_VC] = sr.Vcdot;
 	f[Y_P1] = sr.P1dot;
 	return GSL_SUCCESS;
