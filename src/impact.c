@@ -20,7 +20,7 @@
  * the strut's inner state keeps evolving (it relaxes through the valve).
  *
  * The integrator.  The RHS is cheap (no equation to solve: the valve state is
- * w, see strut.h; one exp/log pair, the tyre's) and the problem is mildly
+ * w, see strut.h; one exp2/log2 pair, the tyre's) and the problem is mildly
  * stiff: the chamber-2 pressure relaxes through the valve with time constant
  * v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs near full stroke, beside the
  * wheel ringing on the fluid spring at 270-560 Hz, in an impact of ~0.2 s.
