@@ -80,6 +80,20 @@ out:
 	return rc;
 }
 
+/* A page of its own for table t under heading, with an optional paragraph
+ * after it; frees t either way. */
+static int
+table_page(struct page_doc *d, const char *heading, struct page_table *t, const char *para,
+    char **cause)
+{
+	int rc = page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, heading, cause) != 0 ||
+	    page_doc_table(d, t, cause) != 0 ||
+	    (para != NULL && page_doc_paragraph(d, para, cause) != 0) ? -1 : 0;
+
+	page_table_free(t);
+	return rc;
+}
+
 static int
 table1(struct page_doc *d, const struct report_run *r, char **cause)
 {
@@ -115,10 +129,7 @@ table1(struct page_doc *d, const struct report_run *r, char **cause)
 		if (page_table_add(t, cause, param, keys[i].symbol, val, umark, source) != 0)
 			goto out;
 	}
-	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "Inputs", cause) != 0 ||
-	    page_doc_table(d, t, cause) != 0)
-		goto out;
-	rc = 0;
+	return table_page(d, "Inputs", t, NULL, cause);
 out:
 	page_table_free(t);
 	return rc;
@@ -160,10 +171,7 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	    "%.4g m<sup>3</sup>/s and τ<sub>y,max</sub> = %.4g kPa; the target of steps F–I "
 	    "is Δ<i>P</i><sub>max</sub> = %.4g MPa.", r->f.Q_max, r->c.tau_y_max * 1e-3,
 	    r->f.dP_target * 1e-6);
-	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "The valve", cause) != 0 ||
-	    page_doc_table(d, t, cause) != 0 || page_doc_paragraph(d, para, cause) != 0)
-		goto out;
-	rc = 0;
+	return table_page(d, "The valve", t, para, cause);
 out:
 	page_table_free(t);
 	return rc;
@@ -187,10 +195,7 @@ findings(struct page_doc *d, const struct report_run *r, char **cause)
 		if (page_table_add(t, cause, fs[i].what, fs[i].numbers,
 		    fs[i].met || fs[i].advisory ? finding_verdict(&fs[i]) : "<b>NOT MET</b>") != 0)
 			goto out;
-	if (page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, "Findings", cause) != 0 ||
-	    page_doc_table(d, t, cause) != 0)
-		goto out;
-	rc = 0;
+	return table_page(d, "Findings", t, NULL, cause);
 out:
 	page_table_free(t);
 	return rc;
