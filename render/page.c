@@ -109,6 +109,19 @@ page_copy_markup(const char *markup, const char *what, char **out, char **cause)
 	return 0;
 }
 
+/* Replace *slot with a checked copy of markup (NULL clears it). */
+static int
+page_replace_markup(char **slot, const char *markup, const char *what, char **cause)
+{
+	char *copy = NULL;
+
+	if (markup != NULL && page_copy_markup(markup, what, &copy, cause) != 0)
+		return -1;
+	free(*slot);
+	*slot = copy;
+	return 0;
+}
+
 int
 page_table_set_column(struct page_table *t, size_t col, const char *header,
     enum text_align align, char **cause)
@@ -128,14 +141,7 @@ page_table_set_column(struct page_table *t, size_t col, const char *header,
 int
 page_table_set_caption(struct page_table *t, const char *markup, char **cause)
 {
-	char *copy = NULL;
-
-	if (markup != NULL &&
-	    page_copy_markup(markup, "table caption", &copy, cause) != 0)
-		return -1;
-	free(t->caption);
-	t->caption = copy;
-	return 0;
+	return page_replace_markup(&t->caption, markup, "table caption", cause);
 }
 
 int
@@ -567,14 +573,7 @@ page_doc_advance(struct page_doc *d, double dy)
 int
 page_doc_set_footer(struct page_doc *d, const char *markup, char **cause)
 {
-	char *copy = NULL;
-
-	if (markup != NULL &&
-	    page_copy_markup(markup, "footer", &copy, cause) != 0)
-		return -1;
-	free(d->footer);
-	d->footer = copy;
-	return 0;
+	return page_replace_markup(&d->footer, markup, "footer", cause);
 }
 
 /* The footer and page number in the bottom margin. */
