@@ -5,7 +5,8 @@ noinst_LIBRARIES += render/libmrlgplot.a
 render_libmrlgplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
-	render/plot.c render/plot.h \
+	render/plot.c render/plot.h render/plot-int.h \
+	render/plot-ticks.c render/plot-draw.c render/plot-place.c \
 	render/page.c render/page.h
 
 # What a program drawing with libmrlgplot links, before $(MRLG_LIBS)

@@ -36,8 +36,10 @@ enum plot_marker {
 	PLOT_MARK_STAR
 };
 
-/* Where a panel puts its legend.  PLOT_LEGEND_BEST picks the inside corner
- * that covers the least data; PLOT_LEGEND_BELOW puts it under the x axis. */
+/* Where a panel puts its legend.  PLOT_LEGEND_BEST picks a place inside the
+ * frame that covers no data and no annotation, or, when there is none, puts
+ * it under the x axis as PLOT_LEGEND_BELOW does.  A corner covers the least
+ * data it can there. */
 enum plot_legend {
 	PLOT_LEGEND_BEST,
 	PLOT_LEGEND_TOP_RIGHT,
@@ -66,33 +68,6 @@ struct plot_style {
  * colour-blind readers, each with its own dash pattern so the series can be
  * told apart in black-and-white print too.  Cycles after 8.  No markers. */
 struct plot_style plot_style_auto(size_t i);
-
-/* Tick values for one axis: count ticks first, first + step, ... */
-struct plot_ticks {
-	double lo, hi;		/* the axis range */
-	double first, step;
-	int count;
-	int exponent;		/* labels show value / 10^exponent; 0 = plain */
-	int decimals;		/* digits after the decimal point in labels */
-};
-
-/* Flags for plot_ticks_compute. */
-#define PLOT_TICKS_FIX_LO 0x1	/* keep lo as the axis start */
-#define PLOT_TICKS_FIX_HI 0x2	/* keep hi as the axis end */
-
-/* About target ticks at a 1, 2 or 5 × 10^k spacing over [lo, hi] (either
- * order).  Ends not fixed are rounded out to a tick.  step > 0 forces the
- * spacing.  A zero-width range is widened around its value.  -1 with *cause
- * if lo or hi is not finite. */
-int plot_ticks_compute(double lo, double hi, int target, int flags,
-    double step, struct plot_ticks *t, char **cause);
-
-/* Value of tick i (rounded so 0.1 × 3 prints as 0.3 and 0 is never -0). */
-double plot_ticks_value(const struct plot_ticks *t, int i);
-
-/* Label of tick i into buf (size len): fixed decimals, "." as the point
- * whatever the locale, U+2212 for minus. */
-void plot_ticks_label(const struct plot_ticks *t, int i, char *buf, size_t len);
 
 /* One chart: axes, series, reference lines and points, legend. */
 struct plot_panel;
@@ -171,5 +146,43 @@ int plot_figure_set_caption(struct plot_figure *f, const char *markup, char **ca
  * left untouched (no series, marks, title or labels) stays blank. */
 int plot_figure_draw(const struct plot_figure *f, cairo_t *cr, double x,
     double y, double w, double h, char **cause);
+
+/* What panels drew, for tests that check a figure by its geometry: the
+ * page boxes of legends, annotations and markers, and every line segment
+ * of the series as drawn (cut to the plot area), in points.  Zero it before
+ * use; plot_trace_clear frees what it holds. */
+enum plot_trace_kind {
+	PLOT_TRACE_LEGEND,
+	PLOT_TRACE_ANNOTATION,
+	PLOT_TRACE_MARKER	/* a series' or a marked point's marker */
+};
+
+struct plot_trace_box {
+	enum plot_trace_kind	kind;
+	int			panel;	/* panels drawn before this one */
+	double			x, y, w, h;
+};
+
+struct plot_trace_segment {
+	int	panel;
+	double	x0, y0, x1, y1;
+};
+
+struct plot_trace {
+	struct plot_trace_box		*box;
+	size_t				 nbox;
+	struct plot_trace_segment	*seg;
+	size_t				 nseg;
+	int				 panels;	/* panels drawn */
+	int				 nomem;		/* something was not recorded */
+};
+
+/* Free what t holds and zero it. */
+void plot_trace_clear(struct plot_trace *t);
+
+/* Record what p (or every panel of f) draws into t from now on; NULL stops.
+ * t is not owned and must outlive the drawing. */
+void plot_panel_set_trace(struct plot_panel *p, struct plot_trace *t);
+void plot_figure_set_trace(struct plot_figure *f, struct plot_trace *t);
 
 #endif

@@ -468,7 +468,7 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 		    "force/stroke");
 		if (impact_axes(p, (enum impact_x)xk, title, cause) != 0)
 			goto fail;
-		plot_panel_set_legend(p, xk == X_STROKE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		plot_panel_set_legend(p, xk == X_STROKE ? PLOT_LEGEND_BEST : PLOT_LEGEND_NONE);
 		sty = plot_style_auto(0);
 		sty.highlight = 1;
 		run_label(label, sizeof label, a, fs);

@@ -3,6 +3,7 @@ lib_LIBRARIES += src/libmrlg.a
 src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) -pthread
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
+	src/axis.c src/axis.h \
 	src/atomic.c src/atomic.h \
 	src/valve.c src/valve.h \
 	src/units.c src/units.h \
@@ -20,7 +21,7 @@ src_libmrlg_a_SOURCES = \
 	src/gaptune.c src/gaptune.h \
 	src/impact-sweep.c src/impact-sweep.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
-pkginclude_HEADERS += src/error.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
+pkginclude_HEADERS += src/error.h src/axis.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
 	src/figures.h src/review.h

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "axis.h"
 #include "canvas.h"
 #include "check.h"
 #include "textplot.h"
@@ -214,6 +215,30 @@ test_diagonal(void)
 	canvas_free(c);
 }
 
+/* The step a text plot asks for: at most maxn ticks over [lo, hi]; 0 for
+ * an empty or non-finite range. */
+static double
+nice_step(double lo, double hi, int maxn)
+{
+	return hi > lo ? mrlg_axis_nice((hi - lo) / (maxn - 1), 1) : 0;
+}
+
+/* The ticks of step over [lo, hi] as the axis module counts them, the
+ * first cap of them into t. */
+static int
+ticks(double lo, double hi, double step, double *t, int cap)
+{
+	struct mrlg_axis a;
+	int i;
+
+	if (mrlg_axis_fit(lo, hi, 2, MRLG_AXIS_FIX_LO | MRLG_AXIS_FIX_HI, step,
+	    &a, NULL) != 0)
+		return 0;
+	for (i = 0; i < a.count && i < cap; i++)
+		t[i] = mrlg_axis_value(&a, i);
+	return a.count;
+}
+
 static void
 test_ticks(void)
 {
@@ -221,34 +246,34 @@ test_ticks(void)
 	char buf[32];
 	int n;
 
-	check_abs(textplot_nice_step(0, 10, 6), 2, 1e-12, "step for 0..10, 6 ticks");
-	check_abs(textplot_nice_step(0, 1, 5), 0.5, 1e-12, "step for 0..1, 5 ticks");
-	check_abs(textplot_nice_step(0, 100, 11), 10, 1e-12, "step for 0..100, 11 ticks");
-	check_abs(textplot_nice_step(-3.7, 12.2, 5), 5, 1e-12, "step for -3.7..12.2, 5 ticks");
-	check_abs(textplot_nice_step(0, 0.003, 4), 0.001, 1e-15, "step for 0..0.003, 4 ticks");
-	check_abs(textplot_nice_step(0, 2500, 3), 2000, 1e-9, "step for 0..2500, 3 ticks");
-	check_abs(textplot_nice_step(1, 1, 5), 0, 0, "no step for an empty range");
-	check_abs(textplot_nice_step(0, NAN, 5), 0, 0, "no step for a NaN range");
+	check_abs(nice_step(0, 10, 6), 2, 1e-12, "step for 0..10, 6 ticks");
+	check_abs(nice_step(0, 1, 5), 0.5, 1e-12, "step for 0..1, 5 ticks");
+	check_abs(nice_step(0, 100, 11), 10, 1e-12, "step for 0..100, 11 ticks");
+	check_abs(nice_step(-3.7, 12.2, 5), 5, 1e-12, "step for -3.7..12.2, 5 ticks");
+	check_abs(nice_step(0, 0.003, 4), 0.001, 1e-15, "step for 0..0.003, 4 ticks");
+	check_abs(nice_step(0, 2500, 3), 2000, 1e-9, "step for 0..2500, 3 ticks");
+	check_abs(nice_step(1, 1, 5), 0, 0, "no step for an empty range");
+	check_abs(nice_step(0, NAN, 5), 0, 0, "no step for a NaN range");
 
-	n = textplot_ticks(-3.7, 12.2, 5, t, 16);
+	n = ticks(-3.7, 12.2, 5, t, 16);
 	check_true(n == 3 && t[0] == 0 && t[1] == 5 && t[2] == 10,
 	    "ticks of 5 in -3.7..12.2 are 0 5 10");
-	n = textplot_ticks(0, 1, 0.1, t, 16);
+	n = ticks(0, 1, 0.1, t, 16);
 	check_true(n == 11, "0..1 in steps of 0.1 has 11 ticks, both ends included");
-	n = textplot_ticks(0, 1, 0.1, t, 4);
+	n = ticks(0, 1, 0.1, t, 4);
 	check_true(n == 11, "the count is returned even when cap is smaller");
 
-	textplot_tick_label(0.30000000000000004, 0.1, buf, sizeof buf);
+	mrlg_axis_format(0.30000000000000004, 0.1, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "0.3") == 0, "label 0.3 at step 0.1");
-	textplot_tick_label(-0.0, 1, buf, sizeof buf);
+	mrlg_axis_format(-0.0, 1, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "0") == 0, "label -0 reads 0");
-	textplot_tick_label(-1e-17, 0.2, buf, sizeof buf);
+	mrlg_axis_format(-1e-17, 0.2, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "0.0") == 0, "label of a rounding error near 0 reads 0.0");
-	textplot_tick_label(200, 50, buf, sizeof buf);
+	mrlg_axis_format(200, 50, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "200") == 0, "label 200 at step 50");
-	textplot_tick_label(1.5, 0.5, buf, sizeof buf);
+	mrlg_axis_format(1.5, 0.5, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "1.5") == 0, "label 1.5 at step 0.5");
-	textplot_tick_label(0.0025, 0.0005, buf, sizeof buf);
+	mrlg_axis_format(0.0025, 0.0005, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "0.0025") == 0, "label 0.0025 at step 0.0005");
 }
 

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "axis.h"
 #include "check.h"
 #include "page.h"
 #include "plot.h"
@@ -57,12 +58,12 @@ dir_entries(void)
 static void
 test_ticks(void)
 {
-	struct plot_ticks t;
+	struct mrlg_axis t;
 	char label[64], want[64];
 	int i, ok, status;
 	char *cause = NULL;
 
-	status = plot_ticks_compute(0, 13.7, 6, 0, 0, &t, NULL);
+	status = mrlg_axis_fit(0, 13.7, 6, 0, 0, &t, NULL);
 	check_true(status == 0, "ticks 0..13.7: computed");
 	check_abs(t.lo, 0, 0, "ticks 0..13.7: axis starts at 0");
 	check_abs(t.hi, 14, 1e-12, "ticks 0..13.7: axis rounded out to 14");
@@ -70,69 +71,69 @@ test_ticks(void)
 	check_abs(t.count, 8, 0, "ticks 0..13.7: 8 ticks");
 	ok = 1;
 	for (i = 0; i < t.count; i++) {
-		plot_ticks_label(&t, i, label, sizeof label);
+		mrlg_axis_label(&t, i, 0, label, sizeof label);
 		snprintf(want, sizeof want, "%d", 2 * i);
 		ok &= strcmp(label, want) == 0;
 	}
 	check_true(ok, "ticks 0..13.7: labels 0, 2, ..., 14");
 
-	plot_ticks_compute(0, 13.7, 6, PLOT_TICKS_FIX_LO | PLOT_TICKS_FIX_HI, 0, &t, NULL);
+	mrlg_axis_fit(0, 13.7, 6, MRLG_AXIS_FIX_LO | MRLG_AXIS_FIX_HI, 0, &t, NULL);
 	check_abs(t.hi, 13.7, 0, "fixed range 0..13.7 keeps its end");
-	check_abs(plot_ticks_value(&t, t.count - 1), 12, 1e-12,
+	check_abs(mrlg_axis_value(&t, t.count - 1), 12, 1e-12,
 	    "fixed range 0..13.7: last tick 12, inside");
 
-	plot_ticks_compute(-3.2, -0.4, 6, 0, 0, &t, NULL);
+	mrlg_axis_fit(-3.2, -0.4, 6, 0, 0, &t, NULL);
 	check_abs(t.step, 0.5, 1e-12, "ticks -3.2..-0.4: step 0.5");
 	check_abs(t.lo, -3.5, 1e-12, "ticks -3.2..-0.4: from -3.5");
 	check_abs(t.hi, 0, 1e-12, "ticks -3.2..-0.4: to 0");
-	plot_ticks_label(&t, 0, label, sizeof label);
+	mrlg_axis_label(&t, 0, 0, label, sizeof label);
 	check_true(strcmp(label, "\xe2\x88\x92" "3.5") == 0,
 	    "negative tick label uses U+2212: \"−3.5\"");
-	plot_ticks_label(&t, t.count - 1, label, sizeof label);
+	mrlg_axis_label(&t, t.count - 1, 0, label, sizeof label);
 	check_true(strcmp(label, "0.0") == 0, "zero tick is \"0.0\", never \"−0.0\"");
 
-	plot_ticks_compute(0, 0.3, 3, 0, 0.1, &t, NULL);
-	plot_ticks_label(&t, 3, label, sizeof label);
+	mrlg_axis_fit(0, 0.3, 3, 0, 0.1, &t, NULL);
+	mrlg_axis_label(&t, 3, 0, label, sizeof label);
 	check_true(strcmp(label, "0.3") == 0, "0.1 × 3 prints as 0.3");
 
-	plot_ticks_compute(1.0, 1.00004, 6, 0, 0, &t, NULL);
+	mrlg_axis_fit(1.0, 1.00004, 6, 0, 0, &t, NULL);
 	ok = t.count >= 3 && t.count <= 12 && t.lo <= 1.0 && t.hi >= 1.00004;
 	for (i = 1; i < t.count; i++) {
 		char prev[64];
 
-		plot_ticks_label(&t, i - 1, prev, sizeof prev);
-		plot_ticks_label(&t, i, label, sizeof label);
+		mrlg_axis_label(&t, i - 1, 0, prev, sizeof prev);
+		mrlg_axis_label(&t, i, 0, label, sizeof label);
 		ok &= strcmp(prev, label) != 0;
 	}
 	check_true(ok, "tiny range 1..1.00004: 3 to 12 ticks, all labels distinct");
-	plot_ticks_label(&t, 0, label, sizeof label);
+	mrlg_axis_label(&t, 0, 0, label, sizeof label);
 	check_true(strcmp(label, "1.000000") == 0,
 	    "tiny range: step 5e-6, first label \"1.000000\"");
 
-	plot_ticks_compute(5, 5, 6, 0, 0, &t, NULL);
+	mrlg_axis_fit(5, 5, 6, 0, 0, &t, NULL);
 	check_true(t.lo < 5 && t.hi > 5 && t.count >= 2,
 	    "constant 5..5 widened around 5 with at least 2 ticks");
-	plot_ticks_compute(0, 0, 6, 0, 0, &t, NULL);
+	mrlg_axis_fit(0, 0, 6, 0, 0, &t, NULL);
 	check_true(t.lo < 0 && t.hi > 0 && t.count >= 2, "constant 0..0 widened");
 
-	plot_ticks_compute(0, 0.0023, 6, 0, 0, &t, NULL);
+	mrlg_axis_fit(0, 0.0023, 6, 0, 0, &t, NULL);
 	check_abs(t.exponent, -3, 0, "range 0..0.0023: labels in units of 10^-3");
-	plot_ticks_label(&t, 1, label, sizeof label);
+	mrlg_axis_label(&t, 1, 0, label, sizeof label);
 	check_true(strcmp(label, "0.5") == 0, "range 0..0.0023: second label \"0.5\"");
-	plot_ticks_label(&t, t.count - 1, label, sizeof label);
+	mrlg_axis_label(&t, t.count - 1, 0, label, sizeof label);
 	check_true(strcmp(label, "2.5") == 0, "range 0..0.0023: last label \"2.5\"");
 
-	plot_ticks_compute(0, 2.4e5, 6, 0, 0, &t, NULL);
+	mrlg_axis_fit(0, 2.4e5, 6, 0, 0, &t, NULL);
 	check_abs(t.exponent, 3, 0, "range 0..2.4e5: labels in units of 10^3");
 
-	plot_ticks_compute(10, 0, 5, 0, 0, &t, NULL);
+	mrlg_axis_fit(10, 0, 5, 0, 0, &t, NULL);
 	check_true(t.lo == 0 && t.hi == 10, "reversed range 10..0 is taken as 0..10");
 
-	status = plot_ticks_compute(0, NAN, 5, 0, 0, &t, &cause);
+	status = mrlg_axis_fit(0, NAN, 5, 0, 0, &t, &cause);
 	check_true(status == -1 && cause != NULL, "NaN range: -1 with a message");
 	free(cause);
 	cause = NULL;
-	status = plot_ticks_compute(0, 1, 5, 0, 1e-9, &t, &cause);
+	status = mrlg_axis_fit(0, 1, 5, 0, 1e-9, &t, &cause);
 	check_true(status == -1 && cause != NULL, "forced step too small: -1 with a message");
 	free(cause);
 	cause = NULL;
@@ -140,8 +141,8 @@ test_ticks(void)
 	/* Whatever the locale, a point. */
 	if (setlocale(LC_NUMERIC, "de_DE.UTF-8") != NULL ||
 	    setlocale(LC_NUMERIC, "fr_FR.UTF-8") != NULL) {
-		plot_ticks_compute(0, 2, 4, 0, 0.5, &t, NULL);
-		plot_ticks_label(&t, 1, label, sizeof label);
+		mrlg_axis_fit(0, 2, 4, 0, 0.5, &t, NULL);
+		mrlg_axis_label(&t, 1, 0, label, sizeof label);
 		check_true(strcmp(label, "0.5") == 0, "decimal point under a comma locale");
 		setlocale(LC_NUMERIC, "C");
 	} else

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "axis.h"
 #include "canvas.h"
 #include "error.h"
 
@@ -444,63 +445,6 @@ canvas_dot(struct canvas *c, const struct canvas_rect *clip, int dx, int dy,
 		dot_unchecked(c, dx, dy, style, ascii);
 }
 
-/* Region bits of a point against a clip box, for Cohen-Sutherland. */
-#define OUT_LEFT	1
-#define OUT_RIGHT	2
-#define OUT_TOP		4
-#define OUT_BOTTOM	8
-
-static int
-outcode(double x, double y, double xl, double xr, double yt, double yb)
-{
-	return (x < xl ? OUT_LEFT : x > xr ? OUT_RIGHT : 0) |
-	    (y < yt ? OUT_TOP : y > yb ? OUT_BOTTOM : 0);
-}
-
-/* Cohen-Sutherland: cut the segment to the dot box widened by just under
- * half a dot, so every rounded point is a dot of the box; 0 if nothing is
- * left.  Each cut puts one coordinate exactly on the edge and interpolates
- * the other from the far end, which keeps precision even when the point cut
- * was astronomically far away. */
-static int
-clip_segment(double *x0, double *y0, double *x1, double *y1, const struct dot_box *b)
-{
-	double xl = (double)b->x0 - 0.49, xr = (double)b->x1 - 0.51;
-	double yt = (double)b->y0 - 0.49, yb = (double)b->y1 - 0.51;
-	double x, y, *px, *py, ox, oy;
-	int c0, c1, out, k;
-
-	c0 = outcode(*x0, *y0, xl, xr, yt, yb);
-	c1 = outcode(*x1, *y1, xl, xr, yt, yb);
-	for (k = 0; k < 8; k++) {
-		if ((c0 | c1) == 0)
-			return 1;
-		if ((c0 & c1) != 0)
-			return 0;
-		if (c0 != 0) {
-			out = c0, px = x0, py = y0, ox = *x1, oy = *y1;
-		} else {
-			out = c1, px = x1, py = y1, ox = *x0, oy = *y0;
-		}
-		if (out & (OUT_TOP | OUT_BOTTOM)) {
-			y = out & OUT_TOP ? yt : yb;
-			x = ox + (*px - ox) * ((y - oy) / (*py - oy));
-		} else {
-			x = out & OUT_LEFT ? xl : xr;
-			y = oy + (*py - oy) * ((x - ox) / (*px - ox));
-		}
-		if (!isfinite(x) || !isfinite(y))
-			return 0;
-		*px = x;
-		*py = y;
-		if (px == x0)
-			c0 = outcode(x, y, xl, xr, yt, yb);
-		else
-			c1 = outcode(x, y, xl, xr, yt, yb);
-	}
-	return (c0 | c1) == 0;
-}
-
 void
 canvas_segment(struct canvas *c, const struct canvas_rect *clip, double x0,
     double y0, double x1, double y1, int style, char ascii)
@@ -513,7 +457,10 @@ canvas_segment(struct canvas *c, const struct canvas_rect *clip, double x0,
 	if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
 		return;
 	if (!box_has_f(&b, x0, y0) || !box_has_f(&b, x1, y1)) {
-		if (!clip_segment(&x0, &y0, &x1, &y1, &b))
+		/* Cut to the dot box widened by just under half a dot, so
+		 * every rounded point is a dot of the box. */
+		if (!mrlg_axis_clip(&x0, &y0, &x1, &y1, (double)b.x0 - 0.49,
+		    (double)b.y0 - 0.49, (double)b.x1 - 0.51, (double)b.y1 - 0.51))
 			return;
 	}
 	ax = lround(x0), ay = lround(y0);

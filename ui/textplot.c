@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "axis.h"
 #include "canvas.h"
 #include "textplot.h"
 
@@ -38,10 +39,11 @@ static const struct frame frame_ascii = {
 	.htick = "+", .legend = NULL, .mark = "@",
 };
 
-/* An axis being laid out: its range and tick step. */
+/* An axis being laid out: its range and ticks. */
 struct axis {
-	double	lo, hi, step;
-	int	given;		/* range from the caller, not fitted */
+	double			lo, hi;
+	int			given;	/* range from the caller, not fitted */
+	struct mrlg_axis	t;	/* t.step 0: no ticks */
 };
 
 /* Everything the drawing steps share. */
@@ -50,61 +52,9 @@ struct plotter {
 	const struct textplot	*p;
 	const struct frame	*frame;
 	struct textplot_layout	 l;
+	struct axis		 xa, ya;
 	int			 dpx, dpy;
 };
-
-double
-textplot_nice_step(double lo, double hi, int maxn)
-{
-	static const double mult[] = { 1.0, 2.0, 5.0, 10.0 };
-	double range = hi - lo, raw, p;
-	size_t i;
-
-	if (!isfinite(lo) || !isfinite(hi) || !isfinite(range) || !(range > 0.0))
-		return 0.0;
-	if (maxn < 2)
-		maxn = 2;
-	raw = range / (maxn - 1);
-	p = pow(10.0, floor(log10(raw)));
-	for (i = 0; i < sizeof mult / sizeof mult[0]; i++) {
-		if (mult[i] * p >= raw * (1.0 - TEXTPLOT_TICK_EPS))
-			return mult[i] * p;
-	}
-	return 10.0 * p;
-}
-
-int
-textplot_ticks(double lo, double hi, double step, double *ticks, int cap)
-{
-	double k0, k1;
-	int i, n;
-
-	if (!(step > 0.0) || !isfinite(lo) || !isfinite(hi) || !(hi >= lo))
-		return 0;
-	k0 = ceil(lo / step - TEXTPLOT_TICK_EPS);
-	k1 = floor(hi / step + TEXTPLOT_TICK_EPS);
-	if (!isfinite(k0) || !isfinite(k1) || k1 < k0)
-		return 0;
-	n = k1 - k0 >= INT_MAX - 1 ? INT_MAX : (int)(k1 - k0) + 1;
-	for (i = 0; i < n && i < cap; i++)
-		ticks[i] = k0 + i == 0.0 ? 0.0 : (k0 + i) * step;
-	return n;
-}
-
-int
-textplot_tick_label(double v, double step, char *buf, size_t len)
-{
-	double e;
-	int dec;
-
-	if (fabs(v) < fabs(step) * 1e-6 || v == 0.0)
-		v = 0.0;	/* also turns -0 into 0 */
-	e = step > 0.0 ? floor(log10(step) + TEXTPLOT_TICK_EPS) : 0.0;
-	if (!isfinite(e) || e <= -7.0 || e >= 7.0 || fabs(v) >= 1e9)
-		return snprintf(buf, len, "%.3g", v);
-	dec = e < 0.0 ? (int)-e : 0;
-	return snprintf(buf, len, "%.*f", dec, v);
-}
 
 /* How many series and limits there are, counting a NULL array as none. */
 static size_t
@@ -163,67 +113,65 @@ data_extent(const struct textplot *p, const struct axis *xa, double x[2], double
 		extend(&y[0], &y[1], 0.0);
 }
 
-/* Set up an axis: the caller's range if it has one, else [dlo, dhi] with
- * a step giving at most maxn ticks inside it, its ends widened to whole steps
- * when that wastes at most a quarter of the axis, else to whole fifths of a
- * step (quarters if the step is a 2). */
+/* Set up an axis: the caller's range if it has one, else [dlo, dhi], with
+ * a step giving at most maxn ticks, its ends rounded out to whole steps or
+ * to fifths of one (the axis module's MRLG_AXIS_SNUG). */
 static void
 axis_fit(struct axis *a, double dlo, double dhi, int maxn)
 {
-	double d, s, lo, hi, minor, mant;
+	int flags = MRLG_AXIS_AT_MOST | MRLG_AXIS_SNUG;
 
 	if (a->given) {
-		a->step = textplot_nice_step(a->lo, a->hi, maxn);
-		return;
-	}
-	if (!(dlo <= dhi)) {
+		dlo = a->lo;
+		dhi = a->hi;
+		flags |= MRLG_AXIS_FIX_LO | MRLG_AXIS_FIX_HI;
+	} else if (!(dlo <= dhi)) {
 		dlo = 0.0;
 		dhi = 1.0;
 	}
-	if (dlo == dhi) {
-		d = fabs(dlo) * 0.1;
-		if (d == 0.0 || !isfinite(dlo - d) || !isfinite(dhi + d))
-			d = 1.0;
-		dlo -= d;
-		dhi += d;
-	}
-	a->lo = dlo;
-	a->hi = dhi;
-	if ((a->step = s = textplot_nice_step(dlo, dhi, maxn)) == 0.0)
+	if (mrlg_axis_fit(dlo, dhi, maxn, flags, 0, &a->t, NULL) != 0) {
+		memset(&a->t, 0, sizeof a->t);
+		a->lo = dlo;
+		a->hi = dhi;
 		return;
-	lo = floor(dlo / s + TEXTPLOT_TICK_EPS) * s;
-	hi = ceil(dhi / s - TEXTPLOT_TICK_EPS) * s;
-	if (!isfinite(lo) || !isfinite(hi) || !(hi > lo))
-		return;
-	if ((dlo - lo) + (hi - dhi) > 0.25 * (hi - lo)) {
-		mant = s / pow(10.0, floor(log10(s) + TEXTPLOT_TICK_EPS));
-		minor = s / (fabs(mant - 2.0) < 0.5 ? 4.0 : 5.0);
-		lo = floor(dlo / minor + TEXTPLOT_TICK_EPS) * minor;
-		hi = ceil(dhi / minor - TEXTPLOT_TICK_EPS) * minor;
-		if (!isfinite(lo) || !isfinite(hi) || !(hi > lo))
-			return;
 	}
-	a->lo = lo;
-	a->hi = hi;
+	a->lo = a->t.lo;
+	a->hi = a->t.hi;
+}
+
+/* Label of tick i of a, in the canvas's characters. */
+static int
+axis_label(const struct axis *a, int i, enum canvas_mode m, char *buf, size_t len)
+{
+	return mrlg_axis_label(&a->t, i, m == CANVAS_ASCII ? MRLG_AXIS_ASCII : 0,
+	    buf, len);
 }
 
 /* Width of the widest tick label of an axis. */
 static int
-axis_label_width(const struct axis *a)
+axis_label_width(const struct axis *a, enum canvas_mode m)
 {
-	double ticks[TEXTPLOT_MAX_TICKS];
 	char buf[TEXTPLOT_LABEL_LEN];
-	int i, n, w = 0, k;
+	int i, w = 0, k;
 
-	n = textplot_ticks(a->lo, a->hi, a->step, ticks, TEXTPLOT_MAX_TICKS);
-	if (n > TEXTPLOT_MAX_TICKS)
-		n = TEXTPLOT_MAX_TICKS;
-	for (i = 0; i < n; i++) {
-		k = textplot_tick_label(ticks[i], a->step, buf, sizeof buf);
+	for (i = 0; i < a->t.count && i < TEXTPLOT_MAX_TICKS; i++) {
+		axis_label(a, i, m, buf, sizeof buf);
+		k = canvas_text_width(buf);
 		if (k > w)
 			w = k;
 	}
 	return w;
+}
+
+/* Markup-free "×10^e" of an axis, or "" when its labels are plain. */
+static void
+axis_exponent(const struct axis *a, enum canvas_mode m, char *buf, size_t len)
+{
+	if (a->t.exponent == 0)
+		buf[0] = '\0';
+	else
+		snprintf(buf, len, "%s10^%d", m == CANVAS_ASCII ? "x" : "\u00d7",
+		    a->t.exponent);
 }
 
 /* Dot coordinates (canvas-wide, as doubles) of data values.  draw_series()
@@ -438,37 +386,50 @@ static void
 draw_yaxis(struct plotter *pl, const struct canvas_rect *box, int labelw)
 {
 	const struct textplot_layout *l = &pl->l;
-	double ticks[TEXTPLOT_MAX_TICKS];
+	enum canvas_mode m = canvas_mode(pl->c);
 	char buf[TEXTPLOT_LABEL_LEN];
-	int i, n, row, last = -1, x = l->area.x - 1, len;
+	int i, row, last = -1, x = l->area.x - 1;
 	struct canvas_rect gutter = { box->x, box->y, labelw, box->h };
 
 	for (row = l->area.y; row < l->area.y + l->area.h; row++)
 		canvas_glyph(pl->c, x, row, pl->frame->vline, '|', CANVAS_STYLE_AXIS);
-	n = textplot_ticks(l->ymin, l->ymax, l->ystep, ticks, TEXTPLOT_MAX_TICKS);
-	if (n > TEXTPLOT_MAX_TICKS)
-		n = TEXTPLOT_MAX_TICKS;
-	for (i = n - 1; i >= 0; i--) {
-		row = textplot_row(l, canvas_mode(pl->c), ticks[i]);
+	for (i = pl->ya.t.count - 1; i >= 0; i--) {
+		if (i >= TEXTPLOT_MAX_TICKS)
+			continue;
+		row = textplot_row(l, m, mrlg_axis_value(&pl->ya.t, i));
 		if (row < 0 || row == last)
 			continue;
 		last = row;
 		canvas_glyph(pl->c, x, row, pl->frame->vtick, '+', CANVAS_STYLE_AXIS);
-		len = textplot_tick_label(ticks[i], l->ystep, buf, sizeof buf);
-		canvas_text(pl->c, &gutter, box->x + labelw - len, row, buf,
-		    CANVAS_STYLE_LABEL);
+		axis_label(&pl->ya, i, m, buf, sizeof buf);
+		canvas_text(pl->c, &gutter, box->x + labelw - canvas_text_width(buf),
+		    row, buf, CANVAS_STYLE_LABEL);
 	}
 }
 
+/* The columns a label of len cells centred at col takes in box. */
+static int
+label_start(const struct canvas_rect *box, int col, int len)
+{
+	int start = col - (len - 1) / 2;
+
+	if (start + len > box->x + box->w)
+		start = box->x + box->w - len;
+	return start < box->x ? box->x : start;
+}
+
 /* The x axis line under the data area, then tick labels and the axis label
- * on the row below that. */
+ * on the row below that.  The axis label goes at the right end if it
+ * clears the tick labels there, else into the rightmost gap between tick
+ * labels wide enough for it, else at the right end over them. */
 static void
 draw_xaxis(struct plotter *pl, const struct canvas_rect *box, int has_yaxis)
 {
 	const struct textplot_layout *l = &pl->l;
-	double ticks[TEXTPLOT_MAX_TICKS];
-	char buf[TEXTPLOT_LABEL_LEN];
-	int i, n, col, len, start, end = box->x - 1, limit;
+	enum canvas_mode m = canvas_mode(pl->c);
+	char buf[TEXTPLOT_LABEL_LEN], xl[TEXTPLOT_LABEL_LEN * 2], ex[TEXTPLOT_LABEL_LEN];
+	int start[TEXTPLOT_MAX_TICKS], len[TEXTPLOT_MAX_TICKS], tick[TEXTPLOT_MAX_TICKS];
+	int i, n = 0, col, end = box->x - 1, w = 0, at, gap_end;
 	int row = l->area.y + l->area.h;
 
 	for (col = l->area.x; col < l->area.x + l->area.w; col++)
@@ -477,33 +438,47 @@ draw_xaxis(struct plotter *pl, const struct canvas_rect *box, int has_yaxis)
 		canvas_glyph(pl->c, l->area.x - 1, row, pl->frame->corner, '+',
 		    CANVAS_STYLE_AXIS);
 
-	/* The axis label goes right-aligned first; tick labels keep clear. */
-	limit = box->x + box->w;
-	if (pl->p->xlabel != NULL && *pl->p->xlabel != '\0') {
-		len = canvas_text_width(pl->p->xlabel);
-		start = box->x + box->w - len;
-		if (start < box->x)
-			start = box->x;
-		canvas_text(pl->c, box, start, row + 1, pl->p->xlabel, CANVAS_STYLE_LABEL);
-		limit = start - 1;
-	}
-	n = textplot_ticks(l->xmin, l->xmax, l->xstep, ticks, TEXTPLOT_MAX_TICKS);
-	if (n > TEXTPLOT_MAX_TICKS)
-		n = TEXTPLOT_MAX_TICKS;
-	for (i = 0; i < n; i++) {
-		if ((col = textplot_col(l, canvas_mode(pl->c), ticks[i])) < 0)
+	/* The tick labels that fit side by side. */
+	for (i = 0; i < pl->xa.t.count && i < TEXTPLOT_MAX_TICKS; i++) {
+		if ((col = textplot_col(l, m, mrlg_axis_value(&pl->xa.t, i))) < 0)
 			continue;
 		canvas_glyph(pl->c, col, row, pl->frame->htick, '+', CANVAS_STYLE_AXIS);
-		len = textplot_tick_label(ticks[i], l->xstep, buf, sizeof buf);
-		start = col - (len - 1) / 2;
-		if (start + len > box->x + box->w)
-			start = box->x + box->w - len;
-		if (start < box->x)
-			start = box->x;
-		if (start <= end + 1 || start + len > limit)
+		axis_label(&pl->xa, i, m, buf, sizeof buf);
+		len[n] = canvas_text_width(buf);
+		start[n] = label_start(box, col, len[n]);
+		if (start[n] <= end + 1)
 			continue;
-		canvas_text(pl->c, box, start, row + 1, buf, CANVAS_STYLE_LABEL);
-		end = start + len - 1;
+		end = start[n] + len[n] - 1;
+		tick[n++] = i;
+	}
+
+	/* The axis label and its "×10^e". */
+	axis_exponent(&pl->xa, m, ex, sizeof ex);
+	snprintf(xl, sizeof xl, "%s%s%s", pl->p->xlabel != NULL ? pl->p->xlabel : "",
+	    ex[0] != '\0' && pl->p->xlabel != NULL && *pl->p->xlabel != '\0' ? " " : "",
+	    ex);
+	if (xl[0] != '\0') {
+		w = canvas_text_width(xl);
+		at = box->x + box->w - w;
+		if (n > 0 && start[n - 1] + len[n - 1] >= at) {
+			/* A gap with a blank cell either side of the label. */
+			for (i = n - 1; i >= 0; i--) {
+				gap_end = i + 1 < n ? start[i + 1] - 2 : box->x + box->w - 1;
+				if (gap_end - (start[i] + len[i] + 1) + 1 >= w) {
+					at = gap_end - w + 1;
+					break;
+				}
+			}
+		}
+		if (at < box->x)
+			at = box->x;
+		canvas_text(pl->c, box, at, row + 1, xl, CANVAS_STYLE_LABEL);
+	}
+	for (i = 0; i < n; i++) {
+		if (w > 0 && start[i] + len[i] > at - 1 && start[i] < at + w + 1)
+			continue;	/* under the axis label */
+		axis_label(&pl->xa, tick[i], m, buf, sizeof buf);
+		canvas_text(pl->c, box, start[i], row + 1, buf, CANVAS_STYLE_LABEL);
 	}
 }
 
@@ -590,17 +565,22 @@ draw_legend(struct plotter *pl, const struct canvas_rect *box, int header, int t
 		legend_draw_entry(pl, area, x, row, &e[i]);
 }
 
-/* The header row: y axis label, title, and its end column in *title_end. */
+/* The header row: y axis label (and its "×10^e"), title, and its end
+ * column in *title_end. */
 static void
 draw_header(struct plotter *pl, const struct canvas_rect *box, int gutter, int *title_end)
 {
 	const struct textplot *p = pl->p;
 	struct canvas_rect row = { box->x, box->y, box->w, 1 };
+	char ex[TEXTPLOT_LABEL_LEN], yl_text[TEXTPLOT_LABEL_LEN * 2];
 	int x = box->x + gutter, yl;
 
 	*title_end = box->x - 1;
-	if (p->ylabel != NULL && *p->ylabel != '\0') {
-		yl = canvas_text(pl->c, &row, box->x, box->y, p->ylabel, CANVAS_STYLE_LABEL);
+	axis_exponent(&pl->ya, canvas_mode(pl->c), ex, sizeof ex);
+	snprintf(yl_text, sizeof yl_text, "%s%s%s", p->ylabel != NULL ? p->ylabel : "",
+	    ex[0] != '\0' && p->ylabel != NULL && *p->ylabel != '\0' ? " " : "", ex);
+	if (yl_text[0] != '\0') {
+		yl = canvas_text(pl->c, &row, box->x, box->y, yl_text, CANVAS_STYLE_LABEL);
 		if (x < box->x + yl + 2)
 			x = box->x + yl + 2;
 		*title_end = box->x + yl - 1;
@@ -619,9 +599,11 @@ textplot_draw(struct canvas *c, const struct canvas_rect *r,
 {
 	struct plotter pl = { .c = c, .p = p };
 	struct canvas_rect box = canvas_clip(c, r);
-	struct axis xa = { 0 }, ya = { 0 };
+	struct axis *xa = &pl.xa, *ya = &pl.ya;
+	enum canvas_mode m = canvas_mode(c);
 	double xe[2], ye[2];
 	int header, xaxis, yaxis, rows, cols, labelw = 0, gutter, xlw, title_end = 0;
+	int namew;
 
 	canvas_clear_rect(c, &box);
 	canvas_dots_per_cell(c, &pl.dpx, &pl.dpy);
@@ -636,46 +618,49 @@ textplot_draw(struct canvas *c, const struct canvas_rect *r,
 	if (xaxis)
 		rows -= 2;
 
-	xa.given = p->xmin < p->xmax && isfinite(p->xmin) && isfinite(p->xmax) &&
+	xa->given = p->xmin < p->xmax && isfinite(p->xmin) && isfinite(p->xmax) &&
 	    isfinite(p->xmax - p->xmin);
-	ya.given = p->ymin < p->ymax && isfinite(p->ymin) && isfinite(p->ymax) &&
+	ya->given = p->ymin < p->ymax && isfinite(p->ymin) && isfinite(p->ymax) &&
 	    isfinite(p->ymax - p->ymin);
-	if (xa.given) {
-		xa.lo = p->xmin;
-		xa.hi = p->xmax;
+	if (xa->given) {
+		xa->lo = p->xmin;
+		xa->hi = p->xmax;
 	}
-	if (ya.given) {
-		ya.lo = p->ymin;
-		ya.hi = p->ymax;
+	if (ya->given) {
+		ya->lo = p->ymin;
+		ya->hi = p->ymax;
 	}
-	data_extent(p, &xa, xe, ye);
+	data_extent(p, xa, xe, ye);
 
 	/* y first: its labels decide the gutter, which decides the width. */
-	axis_fit(&ya, ye[0], ye[1], rows / 3 + 1);
+	axis_fit(ya, ye[0], ye[1], rows / 3 + 1);
 	if (box.h >= 3)
-		labelw = axis_label_width(&ya);
+		labelw = axis_label_width(ya, m);
 	gutter = labelw + 2;	/* the labels, a space, the axis */
 	yaxis = labelw > 0 && box.w >= gutter + 4;
 	if (!yaxis)
 		gutter = 0;
 	cols = box.w - gutter;
 
-	/* x: guess the label width, then fit to as many labels as fit. */
-	axis_fit(&xa, xe[0], xe[1], cols / 8 + 1);
-	xlw = axis_label_width(&xa);
+	/* x: guess the label width, then fit to as many labels as fit
+	 * beside the axis label. */
+	axis_fit(xa, xe[0], xe[1], cols / 8 + 1);
+	xlw = axis_label_width(xa, m);
+	namew = p->xlabel != NULL && *p->xlabel != '\0' ?
+	    canvas_text_width(p->xlabel) + 2 : 0;
 	if (xaxis && xlw > 0)
-		axis_fit(&xa, xe[0], xe[1], (cols - 1) / (xlw + 4) + 1);
+		axis_fit(xa, xe[0], xe[1], (cols - 1 - namew) / (xlw + 4) + 1);
 
 	pl.l.area.x = box.x + gutter;
 	pl.l.area.y = box.y + header;
 	pl.l.area.w = cols > 0 ? cols : 0;
 	pl.l.area.h = rows > 0 ? rows : 0;
-	pl.l.xmin = xa.lo;
-	pl.l.xmax = xa.hi;
-	pl.l.ymin = ya.lo;
-	pl.l.ymax = ya.hi;
-	pl.l.xstep = xaxis ? xa.step : 0.0;
-	pl.l.ystep = yaxis ? ya.step : 0.0;
+	pl.l.xmin = xa->lo;
+	pl.l.xmax = xa->hi;
+	pl.l.ymin = ya->lo;
+	pl.l.ymax = ya->hi;
+	pl.l.xstep = xaxis ? xa->t.step : 0.0;
+	pl.l.ystep = yaxis ? ya->t.step : 0.0;
 	pl.l.dots_x = pl.l.area.w * pl.dpx;
 	pl.l.dots_y = pl.l.area.h * pl.dpy;
 	if (layout != NULL)

@@ -17,9 +17,12 @@
  *
  * The header row holds the y axis label, the title and, if it fits there,
  * the legend; otherwise the legend goes into the top-right corner of the
- * data area.  Ticks are "nice" (1, 2 or 5 times a power of ten); an axis
- * fitted to the data is widened to whole ticks, or to fifths of a tick when
- * whole ticks would waste more than a quarter of it.  Small rectangles
+ * data area.  Ticks and their labels come from the engine's axis module
+ * (axis.h), as the report's do: "nice" steps (1, 2 or 5 times a power of
+ * ten), at least two ticks on an axis, the same digits and the same common
+ * power of ten ("×10^3" after the axis label).  An axis fitted to the data
+ * is widened to whole ticks, or to fifths of a tick when whole ticks would
+ * waste more than a quarter of it.  Small rectangles
  * drop the legend, then the axes, then the header, and always draw the data;
  * nothing is ever written outside the rectangle.
  *
@@ -102,18 +105,5 @@ void textplot_draw(struct canvas *c, const struct canvas_rect *r,
  * outside the data area. */
 int textplot_row(const struct textplot_layout *l, enum canvas_mode m, double y);
 int textplot_col(const struct textplot_layout *l, enum canvas_mode m, double x);
-
-/* The 1-2-5 tick step for [lo, hi] giving at most maxn (at least 2) ticks;
- * 0 if the range is empty or not finite. */
-double textplot_nice_step(double lo, double hi, int maxn);
-
-/* The ticks of step inside [lo, hi] (with a little tolerance at the ends),
- * lowest first, into ticks[0..cap-1].  Returns how many there are, which
- * may exceed cap; 0 if step is not positive. */
-int textplot_ticks(double lo, double hi, double step, double *ticks, int cap);
-
-/* Format tick value v of a step-spaced axis with just enough decimals,
- * into buf of len bytes (never "-0").  Returns its length, as snprintf. */
-int textplot_tick_label(double v, double step, char *buf, size_t len);
 
 #endif
