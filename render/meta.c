@@ -18,30 +18,18 @@
  * case gives byte-identical XLSX files (2007-01-01, the seed's year). */
 #define META_FIXED_EPOCH 1167609600
 
-/* Feed a data file into the hash: from the case's directory, else built in
- * (the order mrlg_materials_load uses). */
+/* Feed a data file into the hash: the bytes the engine reads for it. */
 static int
 hash_data(GChecksum *sum, const struct mrlg_case *c, const char *name, char **cause)
 {
-	char path[2 * MRLG_TEXT_MAX + 2];
-	const char *text;
-	gchar *data = NULL;
-	gsize len;
+	char shown[2 * MRLG_TEXT_MAX + 16], *text = NULL;
+	size_t len = 0;
 
-	if (name[0] == '/' || c->dir[0] == '\0')
-		snprintf(path, sizeof path, "%s", name);
-	else
-		snprintf(path, sizeof path, "%s/%s", c->dir, name);
-	if (g_file_get_contents(path, &data, &len, NULL)) {
-		g_checksum_update(sum, (const guchar *)data, (gssize)len);
-		g_free(data);
-		return 0;
-	}
-	if ((text = mrlg_builtin_file(name, &len)) != NULL) {
-		g_checksum_update(sum, (const guchar *)text, (gssize)len);
-		return 0;
-	}
-	return mrlg_error(cause, "%s: cannot read for the input hash", path);
+	if (mrlg_data_file_read(c, name, &text, &len, shown, sizeof shown, cause) != 0)
+		return -1;
+	g_checksum_update(sum, (const guchar *)text, (gssize)len);
+	free(text);
+	return 0;
 }
 
 int
@@ -63,7 +51,7 @@ meta_fill(struct report_meta *m, const struct mrlg_case *c, const char *const *s
 	snprintf(m->stem, sizeof m->stem, "%s", slash ? slash + 1 : c->file);
 	if ((dot = strrchr(m->stem, '.')) != NULL && dot != m->stem)
 		m->stem[dot - m->stem] = '\0';
-	if (strcmp(c->file, "(built-in)") == 0)
+	if (strcmp(c->file, MRLG_CASE_BUILTIN_FILE) == 0)
 		snprintf(m->stem, sizeof m->stem, "i23-nose");
 	snprintf(m->name, sizeof m->name, "%s", c->name[0] ? c->name : m->stem);
 	snprintf(m->version, sizeof m->version, "%s", PACKAGE_VERSION);

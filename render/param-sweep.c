@@ -82,7 +82,8 @@ sweep_run(struct sweep_table *t, const struct mrlg_case *c, const struct sweep_s
 	t->x = calloc(t->npoints, sizeof *t->x);
 	t->v = calloc(t->npoints * t->ncols, sizeof *t->v);
 	t->status = calloc(t->npoints, sizeof *t->status);
-	r = malloc(sizeof *r);
+	/* Zeroed: a point refused before run_case is freed like one run. */
+	r = calloc(1, sizeof *r);
 	pc = malloc(sizeof *pc);
 	if (t->x == NULL || t->v == NULL || t->status == NULL || r == NULL || pc == NULL)
 		goto nomem;

@@ -47,4 +47,5 @@ run_free(struct report_run *r)
 {
 	mrlg_review_free(&r->rv);
 	mrlg_flow_free(&r->f);
+	memset(r, 0, sizeof *r);
 }

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "case.h"
+#include "impact.h"
 
 #define AT(field) offsetof(struct mrlg_case, field)
 #define BIG DBL_MAX
@@ -33,7 +34,7 @@ static const struct mrlg_key case_keys[] = {
 	{ "impact", "L", MRLG_KEY_REAL, "N", "N", 0, BIG, 0, NULL, "<i>L</i>", "lift force (Table 1)", AT(L) },
 	{ "impact", "Vsink", MRLG_KEY_REAL, "m/s", "m/s", 0, BIG, 1, NULL, "<i>V</i><sub>sink</sub>", "sink velocity (Table 1)", AT(Vsink) },
 	{ "impact", "c", MRLG_KEY_REAL, "1", "", 0, BIG, 1, NULL, "<i>c</i>", "tyre constant of Ft = c zw^r, SI (N per m^r) (Table 1)", AT(c) },
-	{ "impact", "r", MRLG_KEY_REAL, "1", "", 0.5, 5, 0, NULL, "<i>r</i>", "tyre exponent (Table 1)", AT(r) },
+	{ "impact", "r", MRLG_KEY_REAL, "1", "", 1, 5, 0, NULL, "<i>r</i>", "tyre exponent (Table 1)", AT(r) },
 	{ "impact", "g", MRLG_KEY_REAL, "m/s2", "m/s2", 0, BIG, 1, "9.81 m/s2", "<i>g</i>", "acceleration due to gravity (notation table)", AT(g) },
 
 	{ "fluid", "tau_y_max", MRLG_KEY_REAL, "Pa", "kPa", 0, BIG, 1, NULL, "τ<sub>y,max</sub>", "maximum yield stress (Table 1)", AT(tau_y_max) },
@@ -79,7 +80,7 @@ static const struct mrlg_key case_keys[] = {
 	{ "vsoft", "L", MRLG_KEY_REAL, "N", "N", -1, BIG, 0, "-1", "", "lift of the very soft impact; -1 keeps the worst case's", AT(vsoft.L) },
 	{ "control", "tau_levels", MRLG_KEY_LIST, "Pa", "kPa", 0, BIG, 0, "0, 6, 55 kPa", "", "constant yield stresses of the less severe impacts (Figure 11)", AT(tau_levels) },
 
-	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
+	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, MRLG_IMPACT_RTOL_MAX, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
 	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "1 s", "", "longest simulated impact time", AT(t_end) },
 };
 

@@ -166,9 +166,9 @@ utf8_valid(const unsigned char *s)
 }
 
 /* What in text a case file could not carry back, or NULL: a line end, blanks
- * at either end (the reader strips them) or a '#' or ';' at the start or
- * after a blank (the reader takes it for a comment); or bytes that are not
- * UTF-8. */
+ * at either end (the reader strips them), a control character (a tab too) or
+ * a '#' or ';' at the start or after a blank (the reader takes it for a
+ * comment); or bytes that are not UTF-8. */
 static const char *
 text_unwritable(const char *text)
 {
@@ -181,6 +181,11 @@ text_unwritable(const char *text)
 	for (p = text; *p != '\0'; p++) {
 		if (*p == '\n')
 			return "a line end";
+		/* C0, DEL and (in UTF-8, C2 80-9F) C1: a terminal would obey them,
+		 * and XML 1.0 cannot hold most of them. */
+		if ((unsigned char)*p < 0x20 || *p == 0x7f || ((unsigned char)p[0] == 0xc2 &&
+		    (unsigned char)p[1] >= 0x80 && (unsigned char)p[1] <= 0x9f))
+			return "a control character";
 		if ((*p == '#' || *p == ';') && (p == text || isspace((unsigned char)p[-1])))
 			return "a '#' or ';' that would start a comment";
 	}
@@ -290,10 +295,10 @@ case_handler(void *arg, const char *section, const char *name, const char *value
 	if (*section == '\0')
 		return reader_fail(r, "", name, strdup("key before any [section]"));
 	if ((k = mrlg_case_key_find(dotted)) == NULL) {
-		/* A stray byte-order mark or a look-alike letter is invisible. */
-		mrlg_error(&why, "unknown %s%s", section_known(section) ? "key" : "section",
-		    ascii_only(dotted) ? "" : " (it holds bytes that are not ASCII, such as a "
-		    "byte-order mark)");
+		/* The section is known (header_check); a stray byte-order mark or a
+		 * look-alike letter is invisible. */
+		mrlg_error(&why, "unknown key%s", ascii_only(dotted) ? "" : " (it holds bytes "
+		    "that are not ASCII, such as a byte-order mark)");
 		return reader_fail(r, section, name, why);
 	}
 	idx = key_index(k);
@@ -305,6 +310,37 @@ case_handler(void *arg, const char *section, const char *name, const char *value
 		return reader_fail(r, k->section, k->name, why);
 	r->c->line[idx] = r->lineno;
 	return 1;
+}
+
+/* A section header must be "[name]" of a known section, with nothing but a
+ * comment after it: inih alone would take "[valve] junk" for [valve], and
+ * never report a section that holds no keys. */
+static int
+header_check(struct case_reader *r, const char *line)
+{
+	const char *close = strchr(line, ']'), *p, *name = line + 1;
+	char section[CASE_LINE_MAX + 1], *why = NULL;
+
+	if (close != NULL)
+		for (p = close + 1; *p != '\0' && *p != ';' && *p != '#'; p++)
+			if (!isspace((unsigned char)*p))
+				close = NULL;
+	if (close == NULL) {
+		reader_fail(r, "", "", strdup("expected '[section]' or 'key = value'"));
+		return -1;
+	}
+	snprintf(section, sizeof section, "%.*s", (int)(close - name), name);
+	if (section[0] == '\0') {
+		reader_fail(r, "", "", strdup("[]: a section header needs a name"));
+		return -1;
+	}
+	if (!section_known(section)) {
+		mrlg_error(&why, "[%s]: unknown section%s", section, ascii_only(section) ? "" :
+		    " (it holds bytes that are not ASCII, such as a byte-order mark)");
+		reader_fail(r, "", "", why);
+		return -1;
+	}
+	return 0;
 }
 
 /* inih's line reader: hands over one line at a time, counting lines,
@@ -350,6 +386,8 @@ case_read_line(char *buf, int size, void *arg)
 			break;
 		}
 	}
+	if (buf[0] == '[' && header_check(r, buf) != 0)
+		return NULL;
 	return buf;
 }
 
@@ -520,7 +558,7 @@ mrlg_case_builtin(struct mrlg_case *c, char **cause)
 
 	if (text == NULL)
 		return mrlg_error(cause, "the built-in case is missing");
-	return mrlg_case_read_text(c, text, len, "(built-in i23-nose.ini)", "", cause);
+	return mrlg_case_read_text(c, text, len, MRLG_CASE_BUILTIN_FILE, "", cause);
 }
 
 /* The largest case file read: far beyond any real case. */

@@ -85,7 +85,7 @@ struct mrlg_case {
 	/* Where each key's value came from: its line in the file, or 0 for the
 	 * schema default; indexed like the schema table. */
 	int line[64];
-	char file[MRLG_TEXT_MAX];	/* the case file, or "(built-in)" */
+	char file[MRLG_TEXT_MAX];	/* the case file, or MRLG_CASE_BUILTIN_FILE */
 	char dir[MRLG_TEXT_MAX];	/* directory that relative data files are read from */
 };
 
@@ -119,7 +119,10 @@ int mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause);
 int mrlg_case_read_text(struct mrlg_case *c, const char *text, size_t len,
     const char *file, const char *dir, char **cause);
 
-/* The built-in I-23 nose-gear case (the text of templates/i23-nose.ini). */
+/* The built-in I-23 nose-gear case (the text of templates/i23-nose.ini),
+ * named MRLG_CASE_BUILTIN_FILE, with no directory: it reads built-in data
+ * files only. */
+#define MRLG_CASE_BUILTIN_FILE "(built-in i23-nose.ini)"
 int mrlg_case_builtin(struct mrlg_case *c, char **cause);
 
 /* Set one value from text "value" for key "section.name", as the case file

@@ -64,6 +64,23 @@ flow_impact(struct mrlg_impact_ws *ws, const struct mrlg_flow *f, const struct m
 	return mrlg_impact_run(ws, &st, &ip, &f->opts, res, cause);
 }
 
+/* The preliminary worst case moved no fluid through the valve, so there is
+ * no (ΔPmax, Qmax) target to design for: say why, physically. */
+static int
+flow_no_flow(const struct mrlg_strut *st, const struct mrlg_impact_params *ip, char **cause)
+{
+	double weight = ip->mp * ip->g, preload = mrlg_strut_preload(st);
+
+	if (ip->lift >= weight)
+		return mrlg_error(cause, "the lift, %.4g N, exceeds the weight mp g = %.4g N and "
+		    "the strut never breaks out, so no fluid flows through the valve: there is "
+		    "no flow to design for", ip->lift, weight);
+	return mrlg_error(cause, "the strut never breaks out: the weight less the lift, "
+	    "%.4g N, and the sink velocity do not overcome the gas preload of %.4g N, so no "
+	    "fluid flows through the valve: there is no flow to design for",
+	    weight - ip->lift, preload);
+}
+
 /* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target. */
 static int
 flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
@@ -89,6 +106,8 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	f->target_given = c->Q_max > 0;
 	f->Q_max = f->target_given ? c->Q_max : f->prelim.Q_max;
 	f->dP_target = f->target_given ? c->dP_target : f->prelim.dP_Qmax;
+	if (!(f->Q_max > 0))
+		return flow_no_flow(&st, &ip, cause);
 	return 0;
 }
 

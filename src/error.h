@@ -6,7 +6,8 @@
 #ifndef MRLG_ERROR_H
 #define MRLG_ERROR_H
 
-/* Store a printf-formatted message in *cause (if cause is not NULL) and return -1. */
+/* Store a printf-formatted message in *cause (if cause is not NULL) and return -1;
+ * control characters in it are written as \xNN, so that it is safe to print. */
 int mrlg_error(char **cause, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 

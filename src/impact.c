@@ -855,9 +855,10 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	}
 	if (mrlg_strut_check(st, cause) != 0 || mrlg_impact_params_check(ip, cause) != 0)
 		return -1;
-	if (!(opts->rtol > 0.0 && opts->rtol < 1e-2) || !(opts->t_max > 0.0) || !isfinite(opts->t_max))
-		return mrlg_error(cause, "impact: need 0 < rtol < 0.01 and a finite t_max > 0 "
-		    "(got %g, %g s)", opts->rtol, opts->t_max);
+	if (!(opts->rtol > 0.0 && opts->rtol <= MRLG_IMPACT_RTOL_MAX) || !(opts->t_max > 0.0) ||
+	    !isfinite(opts->t_max))
+		return mrlg_error(cause, "impact: need 0 < rtol <= %g and a finite t_max > 0 "
+		    "(got %g, %g s)", MRLG_IMPACT_RTOL_MAX, opts->rtol, opts->t_max);
 	type = method_type(opts->method);
 	if (type == NULL)
 		return mrlg_error(cause, "impact: unknown integration method \"%s\"", opts->method);

@@ -42,6 +42,10 @@ enum mrlg_impact_end {
 	MRLG_IMPACT_END_TIME,		/* at t_max only */
 };
 
+/* The loosest relative tolerance an impact run accepts (the schema's maximum
+ * of solver.rtol too). */
+#define MRLG_IMPACT_RTOL_MAX 1e-2
+
 struct mrlg_impact_opts {
 	double rtol;		/* relative (and scaled absolute) tolerance; 1e-6 */
 	double t_max;		/* time limit, s; 1 */

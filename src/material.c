@@ -12,7 +12,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
@@ -164,49 +166,79 @@ table_free(struct table *t)
 		free(t->col[i]);
 }
 
-/* Read a data file named by a case: relative to the case's directory, or a
- * file built into mrlg when a bare name is not found there.  *text is heap. */
+/* The bytes of a regular file of at most MATERIAL_MAX_BYTES, into *text
+ * (heap, NUL-terminated).  Opened without blocking, so a FIFO put in its
+ * place between a look and the open cannot stall the caller. */
 static int
-data_read(const struct mrlg_case *c, const char *name, char **text, size_t *len, char *shown,
-    size_t shown_size, char **cause)
+data_read_path(const char *path, char **text, size_t *len, char **cause)
+{
+	struct stat st;
+	ssize_t got;
+	size_t have = 0;
+	int fd;
+
+	if ((fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC)) < 0)
+		return mrlg_error(cause, "%s: %s", path, strerror(errno));
+	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+		close(fd);
+		return mrlg_error(cause, "%s: not a regular file", path);
+	}
+	if (st.st_size > MATERIAL_MAX_BYTES) {
+		close(fd);
+		return mrlg_error(cause, "%s: larger than %d bytes", path, MATERIAL_MAX_BYTES);
+	}
+	if ((*text = malloc((size_t)st.st_size + 1)) == NULL) {
+		close(fd);
+		return mrlg_error(cause, "%s: out of memory", path);
+	}
+	/* A file that grows meanwhile is read up to its size at the look. */
+	while (have < (size_t)st.st_size &&
+	    (got = read(fd, *text + have, (size_t)st.st_size - have)) != 0) {
+		if (got < 0 && errno == EINTR)
+			continue;
+		if (got < 0) {
+			mrlg_error(cause, "%s: %s", path, strerror(errno));
+			close(fd);
+			free(*text);
+			*text = NULL;
+			return -1;
+		}
+		have += (size_t)got;
+	}
+	close(fd);
+	(*text)[have] = '\0';
+	*len = have;
+	return 0;
+}
+
+int
+mrlg_data_file_read(const struct mrlg_case *c, const char *name, char **text, size_t *len,
+    char *shown, size_t shown_size, char **cause)
 {
 	const char *builtin;
 	struct stat st;
-	FILE *fp;
 	char path[2 * MRLG_TEXT_MAX + 2];
-	size_t got;
+	int bare = strchr(name, '/') == NULL;
 
+	*text = NULL;
 	if (name[0] == '/' || c->dir[0] == '\0')
 		snprintf(path, sizeof path, "%s", name);
 	else
 		snprintf(path, sizeof path, "%s/%s", c->dir, name);
 	snprintf(shown, shown_size, "%s", path);
-	if (stat(path, &st) != 0 && strchr(name, '/') == NULL &&
-	    (builtin = mrlg_builtin_file(name, len)) != NULL) {
+	/* A case without a directory (the built-in one) never looks in the
+	 * current directory for a bare name. */
+	if (bare && (c->dir[0] == '\0' || (lstat(path, &st) != 0 && errno == ENOENT))) {
+		if ((builtin = mrlg_builtin_file(name, len)) == NULL)
+			return mrlg_error(cause, "%s: no such built-in data file (a case without "
+			    "a directory reads only those)", name);
 		snprintf(shown, shown_size, "%s (built-in)", name);
 		if ((*text = malloc(*len + 1)) == NULL)
 			return mrlg_error(cause, "%s: out of memory", shown);
 		memcpy(*text, builtin, *len + 1);
 		return 0;
 	}
-	if (stat(path, &st) != 0)
-		return mrlg_error(cause, "%s: %s", path, strerror(errno));
-	if (!S_ISREG(st.st_mode))
-		return mrlg_error(cause, "%s: not a regular file", path);
-	if (st.st_size > MATERIAL_MAX_BYTES)
-		return mrlg_error(cause, "%s: larger than %d bytes", path, MATERIAL_MAX_BYTES);
-	if ((fp = fopen(path, "r")) == NULL)
-		return mrlg_error(cause, "%s: %s", path, strerror(errno));
-	*text = malloc((size_t)st.st_size + 1);
-	if (*text == NULL) {
-		fclose(fp);
-		return mrlg_error(cause, "%s: out of memory", path);
-	}
-	got = fread(*text, 1, (size_t)st.st_size, fp);
-	fclose(fp);
-	(*text)[got] = '\0';
-	*len = got;
-	return 0;
+	return data_read_path(path, text, len, cause);
 }
 
 static int
@@ -217,7 +249,7 @@ load_table(const struct mrlg_case *c, const char *name, size_t ncol, struct tabl
 	size_t len = 0;
 	int rc;
 
-	if (data_read(c, name, &text, &len, shown, shown_size, cause) != 0)
+	if (mrlg_data_file_read(c, name, &text, &len, shown, shown_size, cause) != 0)
 		return -1;
 	rc = table_parse(t, text, len, ncol, shown, cause);
 	free(text);

@@ -30,6 +30,14 @@ double mrlg_curve_eval(const struct mrlg_curve *curve, double x, int *inside);
 /* The largest x of the curve's data. */
 double mrlg_curve_x_max(const struct mrlg_curve *curve);
 
+/* Read the data file that case c names: a path relative to c's directory,
+ * or, for a bare name not there (always, for a case with no directory such
+ * as the built-in one), the copy built into mrlg.  Only a regular file of at
+ * most 1 MiB is read.  *text is heap and NUL-terminated; shown (shown_size
+ * bytes) receives the name to use in messages.  Returns 0, or -1 with *cause. */
+int mrlg_data_file_read(const struct mrlg_case *c, const char *name, char **text, size_t *len,
+    char *shown, size_t shown_size, char **cause);
+
 /* The text of a data file built into mrlg by its name, or NULL. */
 const char *mrlg_builtin_file(const char *name, size_t *len);
 

@@ -36,6 +36,10 @@ EXTRA_DIST += tests/test-plot-output.sh
 TESTS += tests/test-report.sh
 EXTRA_DIST += tests/test-report.sh tests/report-read.py
 
+# The faults of hostile testing (issue 14), run as they were found.
+TESTS += tests/test-reliability.sh
+EXTRA_DIST += tests/test-reliability.sh
+
 check_PROGRAMS += tests/test-impact
 tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
 tests_test_impact_LDADD = $(MRLG_LIBS)

@@ -29,7 +29,13 @@ L_wraps=$(line_of wraps); L_Pa0=$(line_of Pa0)
 
 W=$work
 refuse unknown-key "$W/unknown-key.ini:$L_Pa0: strut.Pa00: unknown key" 's/^Pa0 =/Pa00 =/'
-refuse unknown-section "$W/unknown-section.ini:$((L_Pa0)): strutt.Pa0: unknown section" 's/^\[strut\]/[strutt]/'
+L_strut=$(grep -n '^\[strut\]' "$template" | cut -d: -f1)
+refuse unknown-section "$W/unknown-section.ini:$L_strut: [strutt]: unknown section" 's/^\[strut\]/[strutt]/'
+# A header alone, an empty one, or one with text after it (issue 14 item 11).
+refuse lone-section "$W/lone-section.ini:$L_strut: [bogus]: unknown section" 's/^\[strut\]/[bogus]\n&/'
+refuse empty-section "$W/empty-section.ini:$L_strut: []: a section header needs a name" 's/^\[strut\]/[]\n&/'
+refuse header-junk "$W/header-junk.ini:$L_strut: expected '[section]' or 'key = value'" 's/^\[strut\]/[strut] junk/'
+refuse header-blanks "$W/header-blanks.ini:$L_strut: [ strut ]: unknown section" 's/^\[strut\]/[ strut ]/'
 refuse missing "$W/missing.ini: strut.Pa0: missing (required: initial gas pressure (Table 1))" '/^Pa0 =/d'
 refuse malformed "$W/malformed.ini:$L_h: valve.h: 'abc' is not a number" 's/^h = .*/h = abc/'
 refuse nan "$W/nan.ini:$L_h: valve.h: 'nan mm' is not a number" 's/^h = .*/h = nan mm/'
