@@ -1,6 +1,6 @@
 # configure.ac for mrlg, the magnetorheological landing-gear workbench.
 AC_PREREQ([2.69])
-AC_INIT([mrlg], [0.1.0], [], [mrlg])
+AC_INIT([mrlg], [0.1.0], [maintainers@users.noreply.mrlg.example], [mrlg])
 AC_CONFIG_SRCDIR([src/valve.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
@@ -16,15 +16,27 @@ AC_PROG_AWK
 AC_REQUIRE_AUX_FILE([tap-driver.sh])
 PKG_PROG_PKG_CONFIG
 
-# Each dependency names the Debian package that provides it, so a missing one
-# tells the user exactly what to install.
-m4_define([MRLG_NEED], [PKG_CHECK_MODULES([$1], [$2], [],
-  [AC_MSG_ERROR([$2 not found: install the Debian package $3 (see ./bootstrap)])])])
+# The engine needs GSL, inih and udunits2; the report and the TUI are optional
+# parts (--without-report, --without-tui), so the library can be built and
+# installed alone.  Each dependency names the Debian package that provides it
+# (MRLG_NEED, m4/mrlg.m4).
+AC_ARG_WITH([report], [AS_HELP_STRING([--without-report],
+  [do not build mrlg-report (no cairo, pango or libxlsxwriter needed)])],
+  [], [with_report=yes])
+AC_ARG_WITH([tui], [AS_HELP_STRING([--without-tui],
+  [do not build mrlg-tui (no ncurses needed)])], [], [with_tui=yes])
+
 MRLG_NEED([GSL], [gsl >= 2.5], [libgsl-dev])
 MRLG_NEED([INIH], [inih], [libinih-dev])
-MRLG_NEED([CAIRO], [cairo >= 1.16 cairo-pdf cairo-png pangocairo >= 1.44 fontconfig], [libcairo2-dev libpango1.0-dev libfontconfig-dev])
-MRLG_NEED([XLSX], [xlsxwriter >= 1.0], [libxlsxwriter-dev])
-MRLG_NEED([NCURSES], [ncursesw >= 6], [libncurses-dev])
+AS_IF([test "x$with_report" != xno], [
+  MRLG_NEED([CAIRO], [cairo >= 1.16 cairo-pdf cairo-png pangocairo >= 1.44 fontconfig],
+    [libcairo2-dev libpango1.0-dev libfontconfig-dev])
+  MRLG_NEED([XLSX], [xlsxwriter >= 1.0], [libxlsxwriter-dev])])
+AS_IF([test "x$with_tui" != xno], [MRLG_NEED([NCURSES], [ncursesw >= 6], [libncurses-dev])])
+AM_CONDITIONAL([MRLG_REPORT], [test "x$with_report" != xno])
+AM_CONDITIONAL([MRLG_TUI], [test "x$with_tui" != xno])
+AC_SUBST([with_report])
+AC_SUBST([with_tui])
 
 # udunits2 ships a .pc file on Debian but not everywhere; fall back to a search.
 PKG_CHECK_MODULES([UDUNITS], [udunits >= 2.2], [], [
@@ -32,7 +44,7 @@ PKG_CHECK_MODULES([UDUNITS], [udunits >= 2.2], [], [
   AC_SEARCH_LIBS([ut_read_xml], [udunits2], [UDUNITS_LIBS="-ludunits2"],
     [AC_MSG_ERROR([libudunits2 not found: install libudunits2-dev])])])
 AC_SEARCH_LIBS([sqrt], [m])
-AC_OPENMP
+MRLG_PTHREAD
 
 AC_ARG_ENABLE([werror], [AS_HELP_STRING([--enable-werror], [treat warnings as errors])])
 AC_ARG_ENABLE([sanitizers],
@@ -50,5 +62,5 @@ AC_SUBST([MRLG_SAN])
 MRLG_DATE=`date -u -d "@${SOURCE_DATE_EPOCH:-$(date +%s)}" +%Y-%m-%d 2>/dev/null || date -u +%Y-%m-%d`
 AC_SUBST([MRLG_DATE])
 
-AC_CONFIG_FILES([Makefile])
+AC_CONFIG_FILES([Makefile mrlg.pc])
 AC_OUTPUT

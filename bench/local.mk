@@ -11,7 +11,9 @@ bench: bench/mrlg-bench$(EXEEXT)
 
 # The full design review of the I-23 case (PDF + XLSX, every impact) against 1 s.
 EXTRA_DIST += bench/bench-report.sh
+if MRLG_REPORT
 bench-report: render/mrlg-report$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/bench-report.sh render/mrlg-report$(EXEEXT)
 bench: bench-report
 .PHONY: bench-report
+endif

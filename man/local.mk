@@ -6,13 +6,20 @@ CLEANFILES += man/mrlg-case.5
 MAN_SUBST = sed -e 's|@VERSION@|$(PACKAGE_VERSION)|g' -e 's|@DATE@|$(MRLG_DATE)|g' \
 	-e 's|@PKGDATADIR@|$(pkgdatadir)|g'
 
-# The key reference comes from the schema table itself, through mrlg-report --keys.
-man/mrlg-case.5: $(srcdir)/man/mrlg-case.5.in $(srcdir)/man/keys.awk render/mrlg-report$(EXEEXT)
-	$(AM_V_GEN)$(MKDIR_P) man && render/mrlg-report --keys | $(AWK) -f $(srcdir)/man/keys.awk > $@-keys && \
+# The key reference comes from the schema table itself, through man/keys (the
+# text of mrlg-report --keys, built without the report's libraries).
+noinst_PROGRAMS += man/keys
+man_keys_SOURCES = man/keys.c render/key-list.c render/key-list.h
+man_keys_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
+man_keys_LDADD = $(MRLG_LIBS)
+man/mrlg-case.5: $(srcdir)/man/mrlg-case.5.in $(srcdir)/man/keys.awk man/keys$(EXEEXT)
+	$(AM_V_GEN)$(MKDIR_P) man && man/keys | $(AWK) -f $(srcdir)/man/keys.awk > $@-keys && \
 	$(MAN_SUBST) $(srcdir)/man/mrlg-case.5.in | sed -e '/@KEYS@/{r $@-keys' -e 'd;}' > $@-t && \
 	rm -f $@-keys && mv $@-t $@
 
+if MRLG_REPORT
 man_MANS += man/mrlg-report.1
+endif
 EXTRA_DIST += man/mrlg-report.1.in
 CLEANFILES += man/mrlg-report.1
 man/mrlg-report.1: $(srcdir)/man/mrlg-report.1.in Makefile
@@ -24,7 +31,9 @@ CLEANFILES += man/mrlg-model.7
 man/mrlg-model.7: $(srcdir)/man/mrlg-model.7.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-model.7.in > $@-t && mv $@-t $@
 
+if MRLG_TUI
 man_MANS += man/mrlg-tui.1
+endif
 EXTRA_DIST += man/mrlg-tui.1.in
 CLEANFILES += man/mrlg-tui.1
 man/mrlg-tui.1: $(srcdir)/man/mrlg-tui.1.in Makefile

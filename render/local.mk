@@ -1,4 +1,6 @@
-# render/local.mk - mrlg-report: the headless design review.
+# render/local.mk - mrlg-report: the headless design review (not built with
+# --without-report: no cairo, pango or libxlsxwriter then).
+if MRLG_REPORT
 
 # libmrlgplot: charts, tables and PDF/PNG pages on cairo + pangocairo; no physics.
 noinst_LIBRARIES += render/libmrlgplot.a
@@ -26,7 +28,8 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/xlsx.c render/xlsx.h \
 	render/csv.c render/csv.h \
 	render/param-sweep.c render/param-sweep.h \
-	render/text-out.c render/text-out.h
+	render/text-out.c render/text-out.h \
+	render/key-list.c render/key-list.h
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
-
+endif

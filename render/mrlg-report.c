@@ -21,6 +21,7 @@
 #include "report-pdf.h"
 #include "run.h"
 #include "param-sweep.h"
+#include "key-list.h"
 #include "text-out.h"
 #include "text.h"
 #include "xlsx.h"
@@ -466,7 +467,7 @@ main(int argc, char **argv)
 		return rc > 0 ? 0 : EXIT_INVALID;
 	quiet = o.quiet;
 	if (o.keys) {
-		text_keys(stdout);
+		key_list(stdout);
 		return fflush(stdout) == 0 ? 0 : EXIT_OUTPUT;
 	}
 	if (plan_outputs(&o, outs) != 0)

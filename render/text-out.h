@@ -15,7 +15,4 @@ void text_table1(FILE *fp, const struct mrlg_case *c);
 /* Table 2: the valve's geometry and indicators, each limit met or not. */
 void text_table2(FILE *fp, const struct mrlg_flow *f);
 
-/* Every case-file key, tab-separated: key, unit, default, minimum, maximum, help. */
-void text_keys(FILE *fp);
-
 #endif

@@ -1,6 +1,6 @@
 # src/local.mk - libmrlg, the engine: physics and case files, no terminal or drawing.
 lib_LIBRARIES += src/libmrlg.a
-src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) -pthread
+src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) $(PTHREAD_CFLAGS)
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
 	src/atomic.c src/atomic.h \
@@ -36,4 +36,9 @@ src/builtin-data.c: $(srcdir)/src/embed.sh $(MRLG_BUILTIN_FILES:%=$(srcdir)/%)
 	    $(MRLG_BUILTIN_FILES:%=$(srcdir)/%) > $@-t && mv $@-t $@
 
 # What a program linking libmrlg needs besides it.
-MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS) -lpthread
+MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS) $(PTHREAD_LIBS)
+
+# pkg-config file of the installed engine.
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = mrlg.pc
+EXTRA_DIST += mrlg.pc.in

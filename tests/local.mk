@@ -19,7 +19,8 @@ tests_test_canvas_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS)
 TESTS += tests/test-canvas
 
 # The plotting library: unit tests in C, and a sample program whose PDF and
-# PNG output a script reads back with poppler-utils.
+# PNG output a script reads back with poppler-utils (with the report only).
+if MRLG_REPORT
 check_PROGRAMS += tests/test-plot tests/test-plot-sample
 tests_test_plot_SOURCES = tests/test-plot.c tests/check.h
 tests_test_plot_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
@@ -29,7 +30,9 @@ tests_test_plot_sample_SOURCES = tests/plot-sample.c
 tests_test_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_test_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_test_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
-TESTS += tests/test-plot tests/test-plot-output.sh
+TESTS += tests/test-plot
+endif
+TESTS += tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
 
 # mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).

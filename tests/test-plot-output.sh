@@ -5,6 +5,9 @@
 # (pdftoppm, then plot-sample ink).  PNG pixel sizes follow the dpi.
 # Skips if poppler-utils is missing.  Works in a private directory.
 set -u
+if [ "${with_report:-yes}" = no ]; then
+	echo "1..0 # SKIP the plot library is not built (--without-report)"; exit 0
+fi
 
 builddir=${top_builddir:-.}
 sample=$builddir/tests/test-plot-sample

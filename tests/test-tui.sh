@@ -8,8 +8,8 @@
 # Every wait polls capture-pane for the text expected, up to a bound; no
 # fixed sleeps.  Runs without a terminal (setsid env -i), as in CI.
 . "${top_srcdir:-$(cd "$(dirname "$0")/.." && pwd)}/tests/tap.sh"
+need tui
 
-tui="$top_builddir/ui/mrlg-tui"
 sock="mrlg-test-$$"
 T() { tmux -L "$sock" -f /dev/null "$@"; }
 trap 'T kill-server 2>/dev/null; rm -rf "$work"' EXIT
@@ -230,18 +230,14 @@ check "? shows the keys" wait_for e "mrlg-tui keys"
 keys e x q
 check "q after the help quits" wait_file "$work/e.exit"
 
-# 9. e: the review PDF through mrlg-report, when it writes PDFs (-o).
-if "$report" --help 2>/dev/null | grep -q -- '--output'; then
-	cp "$template" "$work/gear.ini"
-	start f 80x24 C.UTF-8 "$work/gear.ini"
-	check "gear.ini loads" wait_for f "gear.ini"
-	keys f e
-	check "e exports the review" wait_for f "exported $work/gear.pdf" 60
-	check "the review is a PDF" sh -c "head -c 5 '$work/gear.pdf' | grep -q '%PDF-'"
-	keys f q
-else
-	ok "# SKIP this mrlg-report writes no PDF yet (no --output)"
-fi
+# 9. e: the review PDF through mrlg-report.
+cp "$template" "$work/gear.ini"
+start f 80x24 C.UTF-8 "$work/gear.ini"
+check "gear.ini loads" wait_for f "gear.ini"
+keys f e
+check "e exports the review" wait_for f "exported $work/gear.pdf" 60
+check "the review is a PDF" sh -c "head -c 5 '$work/gear.pdf' | grep -q '%PDF-'"
+keys f q
 
 # 10. Monochrome: a terminal without colours (vt100) still shows the views.
 pterm=vt100

@@ -1,4 +1,4 @@
-# ui/local.mk - mrlg-tui: the ncurses workbench.
+# ui/local.mk - mrlg-tui: the ncurses workbench (not built with --without-tui).
 
 # The text plots: cells, dots and plot layout, with no curses in them, so
 # that tests and headless snapshots can draw exactly what the TUI shows.
@@ -8,6 +8,7 @@ ui_libmrlgcanvas_a_SOURCES = \
 	ui/canvas.c ui/canvas.h \
 	ui/textplot.c ui/textplot.h
 
+if MRLG_TUI
 bin_PROGRAMS += ui/mrlg-tui
 ui_mrlg_tui_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 ui_mrlg_tui_SOURCES = \
@@ -22,3 +23,4 @@ ui_mrlg_tui_SOURCES = \
 	ui/view-fig8.c ui/view-fig9.c ui/view-table2.c ui/view-impact.c \
 	ui/casefile.c ui/recovery.c ui/export.c
 ui_mrlg_tui_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS) $(NCURSES_LIBS)
+endif
