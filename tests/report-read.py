@@ -9,6 +9,9 @@
   report-read.py xlsx-rows FILE SHEET the number of rows below the header
   report-read.py xlsx-findings FILE   the verdicts of the Findings sheet, one a line
   report-read.py xlsx-cell FILE SHEET CELL   "formula<TAB>cached value" of a cell
+  report-read.py xlsx-read FILE DIR QUERY...  the workbook read once, each query's
+      answer written to DIR/QUERY: "sheets", "header:SHEET", "rows:SHEET",
+      "summary", "table2", "findings", "cell:SHEET!CELL" (as the commands above)
 
 Only the standard library for PNG (zlib); openpyxl (Debian python3-openpyxl)
 for XLSX, as a spreadsheet user would read it."""
@@ -66,37 +69,65 @@ def book(path):
     return openpyxl.load_workbook(path)
 
 
-def main():
-    cmd, path = sys.argv[1], sys.argv[2]
-    if cmd == 'png-info':
-        png_info(path)
-        return
-    wb = book(path)
+def answer(wb, cached, cmd, args, out):
+    """Write the answer to one query (a command and its arguments) to out."""
     if cmd == 'xlsx-sheets':
-        print('\n'.join(wb.sheetnames))
+        out.write('\n'.join(wb.sheetnames) + '\n')
     elif cmd == 'xlsx-header':
-        for c in wb[sys.argv[3]][1]:
-            print(c.value)
+        for c in wb[args[0]][1]:
+            out.write('%s\n' % c.value)
     elif cmd == 'xlsx-rows':
-        print(wb[sys.argv[3]].max_row - 1)
+        out.write('%d\n' % (wb[args[0]].max_row - 1))
     elif cmd == 'xlsx-summary':
         for row in wb['Summary'].iter_rows(min_row=2, values_only=True):
-            print('%s\t%.6g\t%s' % (row[0], row[2], row[3] if row[3] != '-' else '1'))
+            out.write('%s\t%.6g\t%s\n' % (row[0], row[2], row[3] if row[3] != '-' else '1'))
     elif cmd == 'xlsx-table2':
         ws = wb['Table 2']
         for row in ws.iter_rows(min_row=2, values_only=True):
             v = row[2]
             if isinstance(v, str):      # a formula: openpyxl gives its text
                 continue
-            print('%s\t%.4g' % (row[6], v))
+            out.write('%s\t%.4g\n' % (row[6], v))
     elif cmd == 'xlsx-cell':
-        import openpyxl
-        cached = openpyxl.load_workbook(path, data_only=True)
-        print('%s\t%s' % (wb[sys.argv[3]][sys.argv[4]].value,
-                           cached[sys.argv[3]][sys.argv[4]].value))
+        out.write('%s\t%s\n' % (wb[args[0]][args[1]].value, cached()[args[0]][args[1]].value))
     elif cmd == 'xlsx-findings':
         for row in wb['Findings'].iter_rows(min_row=2, values_only=True):
-            print(row[2])
+            out.write('%s\n' % row[2])
+    else:
+        raise SystemExit('report-read.py: unknown query ' + cmd)
+
+
+def cached_book(path):
+    """The workbook with cached formula values, loaded on first use."""
+    memo = []
+
+    def get():
+        if not memo:
+            import openpyxl
+            memo.append(openpyxl.load_workbook(path, data_only=True))
+        return memo[0]
+    return get
+
+
+def read_queries(path, outdir):
+    """xlsx-read: one load of the workbook for every query of the command line."""
+    import os
+    wb, cached = book(path), cached_book(path)
+    for q in sys.argv[4:]:
+        cmd, _, arg = q.partition(':')
+        args = arg.rsplit('!', 1) if cmd == 'cell' else ([arg] if arg else [])
+        with open(os.path.join(outdir, q.replace('/', '_')), 'w') as out:
+            answer(wb, cached, 'xlsx-' + cmd, args, out)
+
+
+def main():
+    cmd, path = sys.argv[1], sys.argv[2]
+    if cmd == 'png-info':
+        png_info(path)
+    elif cmd == 'xlsx-read':
+        read_queries(path, sys.argv[3])
+    else:
+        answer(book(path), cached_book(path), cmd, sys.argv[3:], sys.stdout)
 
 
 main()

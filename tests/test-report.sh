@@ -100,36 +100,41 @@ check "all $pages pages render and none is blank" [ "$blank" = 0 -a "$(ls "$W"/p
 
 # ---- the XLSX ----
 check "the workbook is written" "$report" -q -o "$W/r.xlsx"
-sheets=$($read_back xlsx-sheets "$W/r.xlsx" | tr '\n' '|')
+# The workbook is read once; each answer is a file of $X.
+X="$W/xlsx"; mkdir "$X"
+$read_back xlsx-read "$W/r.xlsx" "$X" sheets "header:Figure 8" "header:Impact metrics" \
+    "header:TS 7 Worst final" summary table2 "rows:Figure 8" "cell:Figure 8!N2" \
+    "cell:Table 2!C2" findings
+sheets=$(tr '\n' '|' < "$X/sheets")
 for s in Review Summary "Table 1" "Table 2" "Figure 7" "Figure 8" "Impact metrics" Findings \
     "TS 7 Worst final" "TS 14 Failsafe"; do
 	case "|$sheets" in *"|$s|"*) ok "sheet '$s'" ;; *) not_ok "no sheet '$s' in $sheets" ;; esac
 done
-hdr=$($read_back xlsx-header "$W/r.xlsx" "Figure 8" | tr '\n' '|')
+hdr=$(tr '\n' '|' < "$X/header:Figure 8")
 for h in "gap h (mm)" "Bs (T)" "current I (A)" "time constant (ms)" "dPmax (MPa)"; do
 	case "|$hdr" in *"|$h|"*) ok "Figure 8 header '$h'" ;; *) not_ok "Figure 8 header '$h' not in $hdr" ;; esac
 done
-hdr=$($read_back xlsx-header "$W/r.xlsx" "Impact metrics" | tr '\n' '|')
+hdr=$(tr '\n' '|' < "$X/header:Impact metrics")
 case "$hdr" in *"Fs max (kN)"*"stroke max (mm)"*) ok "impact metrics headers carry units" ;; *) not_ok "impact metric headers: $hdr" ;; esac
-hdr=$($read_back xlsx-header "$W/r.xlsx" "TS 7 Worst final" | tr '\n' '|')
+hdr=$(tr '\n' '|' < "$X/header:TS 7 Worst final")
 case "$hdr" in "t (s)|"*"Fs (kN)"*) ok "time-series headers carry units" ;; *) not_ok "time-series headers: $hdr" ;; esac
-$read_back xlsx-summary "$W/r.xlsx" > "$W/xsummary.txt"
+cp "$X/summary" "$W/xsummary.txt"
 check "the Summary sheet equals --summary to its printed precision" cmp -s "$W/summary.txt" "$W/xsummary.txt" \
 	|| diff "$W/summary.txt" "$W/xsummary.txt" | sed 's/^/# /' | head -5
-$read_back xlsx-table2 "$W/r.xlsx" > "$W/xt2.txt"
+cp "$X/table2" "$W/xt2.txt"
 bad=$(awk -F'\t' 'NR == FNR { s[$1] = $2; next }
 	{ k = $1; sc = 1; if ($1 ~ /gap|\.ta|\.tb|\.wc|\.d$|\.D$|stage_length/) sc = 1000;
 	  if ($1 ~ /dp/) sc = 1e-6; if ($1 ~ /time_constant/) sc = 1000;
 	  if (sprintf("%.4g", s[k] * sc) != $2) print k }' "$W/summary.txt" "$W/xt2.txt")
 check "Table 2 sheet values equal --summary ($(wc -l < "$W/xt2.txt") rows${bad:+; differ: $bad})" [ -z "$bad" ]
-fig8_rows=$($read_back xlsx-rows "$W/r.xlsx" "Figure 8")
+fig8_rows=$(cat "$X/rows:Figure 8")
 check "the Figure 8 sheet has gaps x stages x wraps = 2 x 4 x 13 rows (got $fig8_rows)" [ "$fig8_rows" = 104 ]
 charts=$(unzip -l "$W/r.xlsx" | grep -c 'xl/charts/chart[0-9]*\.xml')
 check "native charts: 6 for Figure 8, 2 for Figure 7 (got $charts)" [ "$charts" = 8 ]
-set -- $($read_back xlsx-cell "$W/r.xlsx" "Figure 8" N2)
+set -- $(cat "$X/cell:Figure 8!N2")
 check "Figure 8 control ratio is a formula ($1) with its cached value ($2)" \
 	sh -c "[ '$1' = '=L2/M2' ] && awk 'BEGIN { exit !($2 > 1) }'"
-cell=$($read_back xlsx-cell "$W/r.xlsx" "Table 2" C2)
+cell=$(cat "$X/cell:Table 2!C2")
 tab=$(printf '\t'); f=${cell%%"$tab"*}; v=${cell#*"$tab"}
 case "$f|$v" in
 "='Table 1'!D"*"|15"|"='Table 1'!D"*"|15.0") ok "Table 2 stage length is a formula over Table 1 ($f) cached as $v mm" ;;
@@ -179,7 +184,7 @@ check "one PDF and one workbook per case" sh -c "ls '$W/out/a.pdf' '$W/out/a.xls
 check "no temporary files left in the directory" no_leftovers "$W/out"
 
 # ---- exit codes and failures ----
-set -- $($read_back xlsx-findings "$W/r.xlsx" | sort -u | tr '\n' ' ')
+set -- $(sort -u "$X/findings" | tr '\n' ' ')
 check "the built-in case's findings hold no NOT MET" sh -c "case ' $* ' in *' NOT MET '*) exit 1;; esac"
 "$report" -q --check -o "$W/c.pdf"; rc=$?
 check "--check exits 0 when every requirement is met (advisories aside)" [ "$rc" = 0 ]
