@@ -15,7 +15,7 @@
  * of steps or fail to integrate end with -1 and a cause naming the time.
  *
  * Integration is GSL odeiv2 (rkck by default, chosen by measurement, see
- * impact.c and mrlg-model(7)); events are located on the steps by cubic
+ * impact.c and mrlg-model(7)) with the engine's own step control; events are located on the steps by cubic
  * Hermite interpolation and a bracketing root solve.  SI units throughout. */
 #ifndef MRLG_IMPACT_H
 #define MRLG_IMPACT_H
@@ -137,10 +137,12 @@ void mrlg_impact_result_init(struct mrlg_impact_result *res);
 void mrlg_impact_result_free(struct mrlg_impact_result *res);
 
 /* Simulate one impact (opts NULL: defaults).  res must have been initialised;
- * its series is reused and grown.  Returns 0, or -1 with *cause when the
- * parameters are bad, the strut bottoms, the step or time limit is reached
- * before the run ends, or the integration fails; the metrics then describe
- * the run up to that point and contain no NaN or infinity. */
+ * its series is reused and grown.  Returns 0 when the run ends as opts->end
+ * says, or at the time limit t_max (res->stop is then MRLG_IMPACT_STOP_TIME:
+ * the time limit is an end, not a failure); -1 with *cause when the
+ * parameters are bad, the strut bottoms, the step limit is reached, or the
+ * integration fails.  The metrics describe the run up to where it stopped
+ * and contain no NaN or infinity. */
 int mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, const struct mrlg_impact_opts *opts,
     struct mrlg_impact_result *res, char **cause);

@@ -41,6 +41,11 @@ tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
 tests_test_impact_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact
 
+check_PROGRAMS += tests/test-impact-control
+tests_test_impact_control_SOURCES = tests/test-impact-control.c tests/check.h
+tests_test_impact_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-control
+
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
 tests_test_sweep_LDADD = $(MRLG_LIBS)

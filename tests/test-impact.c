@@ -505,6 +505,44 @@ test_series(void)
 	mrlg_impact_result_free(&res);
 }
 
+/* The time limit is an end, not a failure (impact.h): a run cut at t_max
+ * returns 0 with MRLG_IMPACT_STOP_TIME, its last row at t_max, and finite
+ * metrics; the step limit is a failure (-1, a cause naming it). */
+static void
+test_time_limit(void)
+{
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_impact_opts opts;
+	struct mrlg_impact_result res;
+	char *cause = NULL;
+	int rc;
+
+	setup(&st, &ip, 0.57e-3);
+	mrlg_impact_opts_default(&opts);
+	opts.t_max = 0.05;	/* inside the compression stroke (it ends at ~0.24 s) */
+	opts.series = 1;
+	mrlg_impact_result_init(&res);
+	rc = mrlg_impact_run(ws, &st, &ip, &opts, &res, &cause);
+	printf("# t_max 0.05 s: rc %d, stop %d, t_end %.17g s, %s\n", rc, res.stop, res.t_end,
+	    cause != NULL ? cause : "no cause");
+	check_true(rc == 0 && cause == NULL, "t_max inside the stroke: returns 0, no cause");
+	check_true(res.stop == MRLG_IMPACT_STOP_TIME, "t_max inside the stroke: stop is STOP_TIME");
+	check_rel(res.t_end, 0.05, 1e-15, "t_max inside the stroke: the run ends at t_max (s)");
+	check_true(res.n > 0 && res.series[res.n - 1].t == res.t_end && res.t_s_max < 0.0 &&
+	    isfinite(res.Fs_max) && isfinite(res.E_residual),
+	    "t_max inside the stroke: last row at t_end, no end of stroke, finite metrics");
+	free(cause);
+	cause = NULL;
+	opts.t_max = 1.0;
+	opts.max_steps = 100;
+	rc = mrlg_impact_run(ws, &st, &ip, &opts, &res, &cause);
+	check_true(rc == -1 && cause != NULL && strstr(cause, "step limit (100)") != NULL &&
+	    res.nsteps == 100, "max_steps 100: returns -1 naming the step limit");
+	free(cause);
+	mrlg_impact_result_free(&res);
+}
+
 int
 main(void)
 {
@@ -522,6 +560,7 @@ main(void)
 	test_events();
 	test_convergence();
 	test_series();
+	test_time_limit();
 	mrlg_impact_ws_free(ws);
 	return check_done();
 }

@@ -1,0 +1,221 @@
+/* impact-model.c - the model of the impact: its state vector and
+ * right-hand side (Eqs. 1-4 with the strut of strut.h), the strut and tyre
+ * at a state, the sample row, the mechanical energy and the scale of each
+ * state for the error control.  The boundary between the physics and the
+ * integrator: the stepper, the control and the events see only y, f and
+ * ws->ny (see impact-private.h for adding states).
+ *
+ * The core state is y = (zp, dzp/dt, zw, dzw/dt, w, X, D, Ef, Vc, P1): the
+ * two masses, the drop across the valve's active length (standing for
+ * P2), the volume passed by the valve, two running integrals for the
+ * energy balance, the valve dissipation D = ∫ Q dP dt and the fluid work
+ * Ef = ∫ P2 (a2i ds/dt - Q) dt (= ∫ P2 v2 dP2/β dt by continuity; while
+ * chamber 2 cavitates, P2 times the cavity's shrinkage), the volume Vc of
+ * the cavity in chamber 2 (0 unless it cavitates, see strut.h), and the gas
+ * pressure P1, carried with the polytropic law differentiated,
+ * dP1/dt = m P1 (aann ds/dt + Q) / va, rather than evaluated as
+ * Pa0 (va0 / va)^m: that saves an exp and a log per RHS, and the energy
+ * balance (gas work from the closed form) checks that P1 stays on the
+ * polytropic.  While the gear is locked (before break-out and after a
+ * top-out) zp = zw and both masses get the same acceleration, so the two
+ * stay bit-for-bit equal and s is exactly 0; the strut's inner state keeps
+ * evolving (it relaxes through the valve).
+ *
+ * The last RHS of a step is at its end, where the events and the sample row
+ * look at the strut again; its strut and tyre are kept (strut_at) rather
+ * than worked out a second and third time. */
+#include <config.h>
+
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "impact-private.h"
+
+/* Absolute scales for the error control, per component: a tolerance
+ * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
+ * the scale V of the landing and the energies on 10 J V², with V the sink
+ * velocity held to [V_MIN, 1] m/s: with a fixed 1 m/s, a 0.1 m/s landing
+ * was integrated ten times more loosely than rtol says, and its energy
+ * books drifted by 1.4e-4 of its impact energy in 1 s. */
+static const double abs_scale[MRLG_IMPACT_NY_CORE] = {
+	1e-2,	/* zp, m */
+	1.0,	/* dzp/dt, m/s (times V) */
+	1e-2,	/* zw, m */
+	1.0,	/* dzw/dt, m/s (times V) */
+	1e6,	/* w, Pa */
+	1e-5,	/* X, m³ */
+	10.0,	/* D, J (times V²) */
+	10.0,	/* Ef, J (times V²) */
+	1e-5,	/* Vc, m³ */
+	1e6,	/* P1, Pa */
+};
+
+#define V_MIN		0.1	/* lowest velocity scale of the error control, m/s */
+
+void
+mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip)
+{
+	ws->ny = MRLG_IMPACT_NY_CORE;
+	ws->st = st;
+	ws->ip = ip;
+	mrlg_strut_prepare(st, ip->tau_y, &ws->prep);
+	ws->M = ip->mp + ip->mw;
+	ws->imp = 1.0 / ip->mp;
+	ws->imw = 1.0 / ip->mw;
+	ws->iM = 1.0 / ws->M;
+	ws->s_lim = mrlg_strut_stroke_limit(st);
+	ws->mode = MRLG_IMPACT_LOCKED;
+	ws->cav = 0;
+	ws->nrhs = 0;
+	ws->cvalid = 0;
+}
+
+void
+mrlg_impact_model_start(const struct mrlg_impact_ws *ws, double y[])
+{
+	memset(y, 0, ws->ny * sizeof *y);
+	y[Y_VP] = ws->ip->vsink;
+	y[Y_VW] = ws->ip->vsink;
+	y[Y_W] = 0.0;	/* P2 = P1 = Pa0 */
+	y[Y_P1] = ws->st->Pa0;
+}
+
+void
+mrlg_impact_model_tolerances(const struct mrlg_impact_ws *ws, double rtol, double tol[])
+{
+	double V = fmin(1.0, fmax(ws->ip->vsink, V_MIN));
+	int i;
+
+	for (i = 0; i < MRLG_IMPACT_NY_CORE; i++)
+		tol[i] = rtol * abs_scale[i];
+	tol[Y_VP] *= V;
+	tol[Y_VW] *= V;
+	tol[Y_D] *= V * V;
+	tol[Y_EF] *= V * V;
+}
+
+double
+mrlg_impact_tyre_force(const struct mrlg_impact_params *ip, double zw)
+{
+	/* exp2(r log2 zw) is pow's value to ~5e-15 and quicker than pow or
+	 * exp(r log zw) (11 ns against 15 ns here; it is called in every RHS). */
+	return zw > 0.0 ? ip->c * exp2(ip->r * log2(zw)) : 0.0;	/* Eq. 3 */
+}
+
+double
+mrlg_impact_stroke(const struct mrlg_impact_ws *ws, const double y[])
+{
+	return ws->mode == MRLG_IMPACT_FREE ? y[Y_ZP] - y[Y_ZW] : 0.0;
+}
+
+/* The strut and the tyre force at state y in the current mode. */
+static int
+strut_eval(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
+    double *Ft)
+{
+	int rc;
+
+	if (ws->mode == MRLG_IMPACT_FREE)
+		rc = mrlg_strut_rates(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
+		    y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
+	else
+		rc = mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
+	*Ft = mrlg_impact_tyre_force(ws->ip, y[Y_ZW]);
+	return rc;
+}
+
+int
+mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
+    double *Ft)
+{
+	if (ws->cvalid && ws->cmode == ws->mode && ws->ccav == ws->cav &&
+	    memcmp(y, ws->cy, ws->ny * sizeof *y) == 0) {
+		*sr = ws->csr;
+		*Ft = ws->cFt;
+		return 0;
+	}
+	return strut_eval(ws, y, sr, Ft);
+}
+
+int
+mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
+{
+	struct mrlg_impact_ws *ws = arg;
+	const struct mrlg_impact_params *ip = ws->ip;
+	struct mrlg_strut_rates sr;
+	double Ft, a, sdot;
+
+	(void)t;
+	ws->nrhs++;
+	if (strut_eval(ws, y, &sr, &Ft) != 0) {
+		ws->cvalid = 0;
+		return GSL_EDOM;
+	}
+	ws->cvalid = 1;
+	ws->cmode = ws->mode;
+	ws->ccav = ws->cav;
+	memcpy(ws->cy, y, ws->ny * sizeof *y);
+	ws->csr = sr;
+	ws->cFt = Ft;
+	f[Y_ZP] = y[Y_VP];
+	f[Y_ZW] = y[Y_VW];
+	if (ws->mode == MRLG_IMPACT_FREE) {
+		f[Y_VP] = ip->g - (ip->lift + sr.Fs) * ws->imp;	/* Eq. 1 */
+		f[Y_VW] = ip->g + (sr.Fs - Ft) * ws->imw;	/* Eq. 2 */
+	} else {
+		a = ip->g - (ip->lift + Ft) * ws->iM;		/* Eq. 4 */
+		f[Y_VP] = a;
+		f[Y_VW] = a;
+	}
+	f[Y_W] = sr.wdot;
+	f[Y_X] = sr.Q;
+	f[Y_D] = sr.Q * sr.dP;
+	/* P2 (a2i ds/dt - Q): P2 v2 dP2/dt / β by continuity, -P2 dVc/dt
+	 * while cavitating. */
+	sdot = ws->mode == MRLG_IMPACT_FREE ? y[Y_VP] - y[Y_VW] : 0.0;
+	f[Y_EF] = sr.P2 * (ws->prep.a2i * sdot - sr.Q);
+	f[Y_VC] = sr.Vcdot;
+	f[Y_P1] = sr.P1dot;
+	return GSL_SUCCESS;
+}
+
+int
+mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const double f[],
+    struct mrlg_impact_sample *o, double *Fs_rate, double *dP_rate)
+{
+	const struct mrlg_strut_prep *p = &ws->prep;
+	struct mrlg_strut_rates sr;
+
+	o->t = t;
+	o->zp = y[Y_ZP];
+	o->zw = y[Y_ZW];
+	o->s = mrlg_impact_stroke(ws, y);
+	o->sdot = ws->mode == MRLG_IMPACT_FREE ? y[Y_VP] - y[Y_VW] : 0.0;
+	if (mrlg_impact_strut_at(ws, y, &sr, &o->Ft) != 0)
+		return -1;
+	o->Fs = sr.Fs;
+	o->P1 = sr.P1;
+	o->P2 = sr.P2;
+	o->dP = sr.dP;
+	o->Q = sr.Q;
+	o->acc = f[Y_VP];
+	*Fs_rate = p->a2i * sr.P2dot + p->aann * sr.P1dot;
+	*dP_rate = sr.P2dot - sr.P1dot;
+	return 0;
+}
+
+/* Its loss is the work done on the strut (and in top-out locks). */
+double
+mrlg_impact_mech_energy(const struct mrlg_impact_params *ip, const double y[])
+{
+	double zw = y[Y_ZW], e;
+
+	e = 0.5 * ip->mp * y[Y_VP] * y[Y_VP] + 0.5 * ip->mw * y[Y_VW] * y[Y_VW] -
+	    (ip->mp * ip->g - ip->lift) * y[Y_ZP] - ip->mw * ip->g * zw;
+	if (zw > 0.0)
+		e += ip->c * pow(zw, ip->r + 1.0) / (ip->r + 1.0);
+	return e;
+}
