@@ -9,6 +9,7 @@ render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
 	render/plot.c render/plot.h render/plot-int.h \
 	render/plot-ticks.c render/plot-draw.c render/plot-place.c \
+	render/page-table.c render/page-table.h \
 	render/page.c render/page.h
 
 # What a program drawing with libmrlgplot links, before $(MRLG_LIBS)

@@ -55,23 +55,6 @@ plot_style_auto(size_t i)
 
 /* ---- panels ---- */
 
-/* Replace *slot with a copy of markup (NULL clears) after checking it. */
-static int
-plot_set_markup(char **slot, const char *markup, const char *what, char **cause)
-{
-	char *copy = NULL;
-
-	if (markup != NULL) {
-		if (text_markup_check(markup, what, cause) != 0)
-			return -1;
-		if ((copy = strdup(markup)) == NULL)
-			return mrlg_error(cause, "%s: out of memory", what);
-	}
-	free(*slot);
-	*slot = copy;
-	return 0;
-}
-
 struct plot_panel *
 plot_panel_new(void)
 {
@@ -110,19 +93,19 @@ plot_panel_free(struct plot_panel *p)
 int
 plot_panel_set_title(struct plot_panel *p, const char *markup, char **cause)
 {
-	return plot_set_markup(&p->title, markup, "panel title", cause);
+	return text_markup_replace(&p->title, markup, "panel title", cause);
 }
 
 int
 plot_panel_set_xlabel(struct plot_panel *p, const char *markup, char **cause)
 {
-	return plot_set_markup(&p->ax.label, markup, "x axis label", cause);
+	return text_markup_replace(&p->ax.label, markup, "x axis label", cause);
 }
 
 int
 plot_panel_set_ylabel(struct plot_panel *p, const char *markup, char **cause)
 {
-	return plot_set_markup(&p->ay.label, markup, "y axis label", cause);
+	return text_markup_replace(&p->ay.label, markup, "y axis label", cause);
 }
 
 static int
@@ -343,13 +326,13 @@ plot_figure_set_trace(struct plot_figure *f, struct plot_trace *t)
 int
 plot_figure_set_title(struct plot_figure *f, const char *markup, char **cause)
 {
-	return plot_set_markup(&f->title, markup, "figure title", cause);
+	return text_markup_replace(&f->title, markup, "figure title", cause);
 }
 
 int
 plot_figure_set_caption(struct plot_figure *f, const char *markup, char **cause)
 {
-	return plot_set_markup(&f->caption, markup, "figure caption", cause);
+	return text_markup_replace(&f->caption, markup, "figure caption", cause);
 }
 
 int

@@ -1,7 +1,8 @@
-/* text.c - Pango layouts in one font at absolute point sizes, for plot.c
- * and page.c. */
+/* text.c - Pango layouts in one font at absolute point sizes, for the plot
+ * module and the page module. */
 #include <config.h>
 
+#include <stdlib.h>
 #include <string.h>
 
 #include <fontconfig/fontconfig.h>
@@ -24,6 +25,23 @@ text_markup_check(const char *markup, const char *what, char **cause)
 	if (gerr != NULL)
 		g_error_free(gerr);
 	return status;
+}
+
+int
+text_markup_replace(char **slot, const char *markup, const char *what,
+    char **cause)
+{
+	char *copy = NULL;
+
+	if (markup != NULL) {
+		if (text_markup_check(markup, what, cause) != 0)
+			return -1;
+		if ((copy = strdup(markup)) == NULL)
+			return mrlg_error(cause, "%s: out of memory", what);
+	}
+	free(*slot);
+	*slot = copy;
+	return 0;
 }
 
 /* Hinting off and unrounded positions: the same layout at every dpi. */

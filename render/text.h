@@ -31,6 +31,11 @@ enum text_align {
  * (a copy of the markup and Pango's complaint).  what prefixes the message. */
 int text_markup_check(const char *markup, const char *what, char **cause);
 
+/* Replace *slot (freed) with a checked copy of markup; NULL clears it.
+ * -1 with *cause, and *slot untouched, on bad markup or no memory. */
+int text_markup_replace(char **slot, const char *markup, const char *what,
+    char **cause);
+
 /* A new layout of markup in TEXT_FAMILY at size pt, bold if bold, wrapped at
  * width pt (width <= 0: one unwrapped line per paragraph), measured in
  * points whatever cr's matrix (cr is only the target it will be drawn on).
