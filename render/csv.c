@@ -212,6 +212,69 @@ worst(FILE *fp, const struct report_run *r)
 	series_rows(fp, &r->rv, r->rv.worst_final, 1);
 }
 
+/* The engine's verdicts, one row each. */
+static void
+requirements(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_requirement *q;
+	size_t i;
+
+	fputs("id,kind,requirement,value,sense,limit,margin,unit,verdict,found\n", fp);
+	for (i = 0; i < r->f.n_req; i++) {
+		q = &r->f.req[i];
+		field(fp, q->id, 0);
+		field(fp, mrlg_req_kind_name(q->kind), 0);
+		field(fp, q->statement, 0);
+		num(fp, q->has_value ? q->value : NAN, 0);
+		field(fp, q->has_value ? q->sense : "", 0);
+		num(fp, q->has_value ? q->limit : NAN, 0);
+		num(fp, q->has_value ? q->margin : NAN, 0);
+		field(fp, q->has_value ? si(q->unit) : "", 0);
+		field(fp, mrlg_verdict_name(q->verdict), 0);
+		field(fp, q->detail, 1);
+	}
+}
+
+/* The drop cases of the certification basis, one row each. */
+static void
+certification(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_cert *ct = &r->f.cert;
+	const struct mrlg_cert_case *k;
+	size_t i;
+
+	fputs("case,rule,fail-safe,tau_y (Pa),drop height (m),sink speed (m/s),lift ratio (-),"
+	    "unit mass (kg),travel d (m),effective mass (kg),Fs max (N),t at Fs max (s),"
+	    "Ft max (N),n_gr (-),n (-),stroke max (m),usable stroke (m),stroke margin (-),"
+	    "efficiency (-),E absorbed (J),E dissipated (J),bottoms,why\n", fp);
+	for (i = 0; i < ct->n; i++) {
+		k = &ct->cases[i];
+		field(fp, k->name, 0);
+		field(fp, k->rule, 0);
+		fprintf(fp, "%d,", k->failsafe);
+		num(fp, k->ip.tau_y, 0);
+		num(fp, k->h, 0);
+		num(fp, k->vsink, 0);
+		num(fp, k->L, 0);
+		num(fp, k->W, 0);
+		num(fp, k->d, 0);
+		num(fp, k->We, 0);
+		num(fp, k->res.Fs_max, 0);
+		num(fp, k->res.t_Fs_max, 0);
+		num(fp, k->res.Ft_max, 0);
+		num(fp, k->n_gr, 0);
+		num(fp, k->n, 0);
+		num(fp, k->res.s_max, 0);
+		num(fp, k->stroke, 0);
+		num(fp, k->margin, 0);
+		num(fp, k->res.eta, 0);
+		num(fp, k->res.E_absorbed, 0);
+		num(fp, k->res.E_dissipated, 0);
+		fprintf(fp, "%d,", k->bottoms);
+		field(fp, k->bottoms ? k->why : "", 1);
+	}
+}
+
 static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
     const struct report_run *); } csv_table[] = {
 	{ CSV_SUMMARY, "summary", summary },
@@ -221,13 +284,15 @@ static const struct { enum csv_data what; const char *name; void (*write)(FILE *
 	{ CSV_METRICS, "metrics", metrics },
 	{ CSV_SERIES, "series", series },
 	{ CSV_WORST, "worst", worst },
+	{ CSV_REQUIREMENTS, "requirements", requirements },
+	{ CSV_CERTIFICATION, "certification", certification },
 };
 
 const char *
 csv_data_name(enum csv_data what)
 {
 	static const char *names[] = { "all", "summary", "table1", "table2", "fig8", "metrics",
-		"series", "worst" };
+		"series", "worst", "requirements", "certification" };
 
 	return (size_t)what < sizeof names / sizeof names[0] ? names[what] : "?";
 }
@@ -240,7 +305,8 @@ csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0] && n < max; i++)
 		/* The worst case is in the series already. */
 		if (csv_table[i].what != CSV_WORST && (r->impacts ||
-		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)))
+		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)) &&
+		    (csv_table[i].what != CSV_CERTIFICATION || r->f.cert.basis != MRLG_CERT_NONE))
 			out[n++] = csv_table[i].what;
 	return n;
 }
@@ -252,6 +318,9 @@ csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause
 
 	if (!r->impacts && (what == CSV_METRICS || what == CSV_SERIES || what == CSV_WORST))
 		return mrlg_error(cause, "--data %s: no impacts were run", csv_data_name(what));
+	if (what == CSV_CERTIFICATION && r->f.cert.basis == MRLG_CERT_NONE)
+		return mrlg_error(cause, "--data certification: the case has no certification "
+		    "basis (certification.basis = none)");
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
 		if (csv_table[i].what == what) {
 			csv_table[i].write(fp, r);

@@ -20,7 +20,6 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \
 	render/tables.c render/tables.h \
-	render/findings.c render/findings.h \
 	render/report-figures.c render/report-figures.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \

@@ -14,7 +14,6 @@
 #include "atomic.h"
 #include "error.h"
 #include "csv.h"
-#include "findings.h"
 #include "options.h"
 #include "progress.h"
 #include "report-figures.h"
@@ -349,6 +348,29 @@ print_text(const struct report_opts *o, const struct report_run *r, int several)
 	return 0;
 }
 
+/* --check: every requirement not met, every conditional one and every
+ * failed check of the computation on stderr; EXIT_CHECK if a requirement of
+ * the design is not met. */
+static int
+check_verdicts(const struct report_run *r)
+{
+	const struct mrlg_requirement *q;
+	size_t i, bad = 0;
+
+	for (i = 0; i < r->f.n_req; i++) {
+		q = &r->f.req[i];
+		if (q->kind == MRLG_REQ_DESIGN && q->verdict == MRLG_NOT_MET)
+			bad++;
+		if (quiet || (q->verdict != MRLG_NOT_MET && q->verdict != MRLG_CONDITIONAL))
+			continue;
+		progress_clear();
+		fprintf(stderr, "mrlg-report: %s: %s%s: %s: %s\n", r->meta.file,
+		    q->kind == MRLG_REQ_CHECK ? "check of the computation " : "",
+		    mrlg_verdict_name(q->verdict), q->id, q->detail);
+	}
+	return bad > 0 ? EXIT_CHECK : EXIT_SUCCESS;
+}
+
 static int
 one_case(const struct report_opts *o, const struct output *outs, int index, int count)
 {
@@ -411,14 +433,8 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 		print_text(o, r, count > 1);
 	for (i = 0; i < o->n_outputs; i++)
 		status = worse(status, write_review(o, &outs[i], r));
-	if (o->check && !findings_all_met(r)) {
-		if (!quiet) {
-			progress_clear();
-			fprintf(stderr, "mrlg-report: %s: a requirement is not met (see the "
-			    "findings)\n", r->meta.file);
-		}
-		status = worse(status, EXIT_CHECK);
-	}
+	if (o->check)
+		status = worse(status, check_verdicts(r));
 	run_free(r);
 out:
 	free(cause);

@@ -29,13 +29,13 @@ static const struct opt_def opt_table[] = {
 	{ "figure", required_argument, O_FIGURE, "N", "one figure only: 7, 8, 9, 10, 11 or failsafe" },
 	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output, 36-1200 (default 150)" },
 	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)" },
-	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst" },
+	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst, requirements, certification" },
 	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)" },
 	{ "sweep", required_argument, O_SWEEP, "KEY=FROM:TO:STEP", "run the case at each point; one table row per point" },
 	{ "summary", no_argument, O_SUMMARY, NULL, "print every result as key, value, SI unit" },
 	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)" },
 	{ "keys", no_argument, O_KEYS, NULL, "list every case-file key with its unit, default and range" },
-	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the findings is not met" },
+	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the design is not met; print those not met and the conditional ones" },
 	{ "quiet", no_argument, O_QUIET, NULL, "no progress or notes on standard error" },
 	{ "help", no_argument, O_HELP, NULL, "print this help" },
 	{ "version", no_argument, O_VERSION, NULL, "print the version" },
@@ -54,7 +54,8 @@ static const struct { const char *name; enum figure_id id; } figures[] = {
 static const struct { const char *name; enum csv_data data; } datas[] = {
 	{ "summary", CSV_SUMMARY }, { "table1", CSV_TABLE1 }, { "table2", CSV_TABLE2 },
 	{ "fig8", CSV_FIG8 }, { "metrics", CSV_METRICS }, { "series", CSV_SERIES },
-	{ "worst", CSV_WORST },
+	{ "worst", CSV_WORST }, { "requirements", CSV_REQUIREMENTS },
+	{ "certification", CSV_CERTIFICATION },
 };
 
 void
@@ -235,7 +236,8 @@ options_parse(struct report_opts *o, int argc, char **argv)
 				}
 			if (!found)
 				return bad("data", optarg,
-				    "expected summary, table1, table2, fig8, metrics, series or worst");
+				    "expected summary, table1, table2, fig8, metrics, series, worst, "
+				    "requirements or certification");
 			break;
 		case O_SERIES:
 			if (*optarg == '\0')

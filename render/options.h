@@ -27,6 +27,8 @@ enum csv_data {
 	CSV_ALL = 0,
 	CSV_SUMMARY, CSV_TABLE1, CSV_TABLE2, CSV_FIG8, CSV_METRICS, CSV_SERIES,
 	CSV_WORST,	/* the worst case's time series alone (--series) */
+	CSV_REQUIREMENTS,	/* the verdicts of requirements.h */
+	CSV_CERTIFICATION,	/* the drop cases of [certification] */
 };
 
 /* A parsed --sweep section.key=FROM:TO:STEP (texts as given, with units). */

@@ -1,14 +1,14 @@
 /* report-pdf.c - the review's pages in the order a reviewer reads them:
- * cover, Table 1, Table 2, the figures, the findings. */
+ * cover, Table 1, Table 2, the figures, the requirements. */
 #include <config.h>
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <glib.h>
 
 #include "error.h"
-#include "findings.h"
 #include "page.h"
 #include "report-figures.h"
 #include "report-pdf.h"
@@ -28,26 +28,20 @@ static int
 cover(struct page_doc *d, const struct report_run *r, char **cause)
 {
 	const struct report_meta *m = &r->meta;
-	struct finding fs[FINDINGS_MAX];
+	const struct mrlg_flow *f = &r->f;
 	struct page_table *t;
-	size_t n = findings_list(r, fs), i, bad = 0, notes = 0;
-	char name[2 * MRLG_TEXT_MAX], file[2 * MRLG_TEXT_MAX], sets[2048], verdict[256];
-	char title[3 * MRLG_TEXT_MAX];
+	char name[2 * MRLG_TEXT_MAX], file[2 * MRLG_TEXT_MAX], sets[2048], verdict[512];
+	char title[3 * MRLG_TEXT_MAX], *v;
 	int rc = -1;
 
-	for (i = 0; i < n; i++)
-		bad += !fs[i].met && !fs[i].advisory, notes += !fs[i].met && fs[i].advisory;
 	escape(m->name, name, sizeof name);
 	escape(m->file, file, sizeof file);
 	escape(m->overrides[0] ? m->overrides : "none", sets, sizeof sets);
-	if (bad == 0)
-		snprintf(verdict, sizeof verdict, "all %zu requirements met", n - notes);
-	else
-		snprintf(verdict, sizeof verdict, "<b>%zu of %zu requirements NOT MET</b>", bad,
-		    n - notes);
-	if (notes > 0)
-		snprintf(verdict + strlen(verdict), sizeof verdict - strlen(verdict),
-		    "; %zu advisory finding%s (see the findings)", notes, notes > 1 ? "s" : "");
+	v = mrlg_requirements_summary(f->req, f->n_req);
+	snprintf(verdict, sizeof verdict, "%s%s%s", mrlg_requirements_count(f->req, f->n_req,
+	    MRLG_REQ_DESIGN, MRLG_NOT_MET) > 0 ? "<b>" : "", v ? v : "", mrlg_requirements_count(
+	    f->req, f->n_req, MRLG_REQ_DESIGN, MRLG_NOT_MET) > 0 ? "</b>" : "");
+	free(v);
 	snprintf(title, sizeof title, "Design review: %s", name);
 	if (page_doc_heading(d, 1, "MR landing gear design review", cause) != 0 ||
 	    page_doc_heading(d, 2, name, cause) != 0)
@@ -70,9 +64,11 @@ cover(struct page_doc *d, const struct report_run *r, char **cause)
 	    "(2007), <i>Magnetorheological landing gear: 1. A design methodology</i>, on the "
 	    "case above: Table 1 lists every input as used and where it came from; Table 2 "
 	    "gives the valve's geometry and indicators against their limits; the figures "
-	    "follow the paper's numbering; the last page states each requirement as met or "
-	    "not, with its numbers. The input hash covers the case as used and its material "
-	    "data files: two reviews with the same hash had the same inputs.", cause) != 0)
+	    "follow the paper's numbering; the requirements page judges each requirement of "
+	    "the design (met, conditional, not met) with its numbers and lists the checks of "
+	    "the computation apart, which are not counted as requirements. The input hash "
+	    "covers the case as used and its material data files: two reviews with the same "
+	    "hash had the same inputs.", cause) != 0)
 		goto out;
 	rc = 0;
 out:
@@ -177,13 +173,17 @@ out:
 	return rc;
 }
 
+/* The verdicts of the engine (requirements.h): the requirements of the
+ * design, then the checks of the computation, which are not requirements. */
 static int
-findings(struct page_doc *d, const struct report_run *r, char **cause)
+requirements(struct page_doc *d, const struct report_run *r, char **cause)
 {
-	struct finding fs[FINDINGS_MAX];
+	const struct mrlg_flow *f = &r->f;
+	const struct mrlg_requirement *q;
 	struct page_table *t;
-	size_t n = findings_list(r, fs), i;
-	int rc = -1;
+	char what[400], found[700], verdict[64];
+	size_t i;
+	int kind, rc = -1;
 
 	if ((t = page_table_new(3, cause)) == NULL)
 		return -1;
@@ -191,11 +191,24 @@ findings(struct page_doc *d, const struct report_run *r, char **cause)
 	    page_table_set_column(t, 1, "Found", TEXT_LEFT, cause) != 0 ||
 	    page_table_set_column(t, 2, "Verdict", TEXT_LEFT, cause) != 0)
 		goto out;
-	for (i = 0; i < n; i++)
-		if (page_table_add(t, cause, fs[i].what, fs[i].numbers,
-		    fs[i].met || fs[i].advisory ? finding_verdict(&fs[i]) : "<b>NOT MET</b>") != 0)
+	for (kind = MRLG_REQ_DESIGN; kind <= MRLG_REQ_CHECK; kind++) {
+		if (kind == MRLG_REQ_CHECK && page_table_add(t, cause, "<b>Checks of the "
+		    "computation</b> (not requirements of the design)", "", "") != 0)
 			goto out;
-	return table_page(d, "Findings", t, NULL, cause);
+		for (i = 0; i < f->n_req; i++) {
+			q = &f->req[i];
+			if ((int)q->kind != kind)
+				continue;
+			escape(q->statement, what, sizeof what);
+			escape(q->detail, found, sizeof found);
+			snprintf(verdict, sizeof verdict, q->verdict == MRLG_NOT_MET ?
+			    "<b>NOT MET</b>" : q->verdict == MRLG_CONDITIONAL ? "<b>conditional</b>" :
+			    "%s", mrlg_verdict_name(q->verdict));
+			if (page_table_add(t, cause, what, found, verdict) != 0)
+				goto out;
+		}
+	}
+	return table_page(d, "Requirements", t, NULL, cause);
 out:
 	page_table_free(t);
 	return rc;
@@ -237,7 +250,7 @@ report_pdf_write(const char *path, const struct report_run *r, char **cause)
 	for (i = 0; i < n; i++)
 		if (figure_page(d, r, &defs[i], cause) != 0)
 			goto fail;
-	if (findings(d, r, cause) != 0)
+	if (requirements(d, r, cause) != 0)
 		goto fail;
 	return page_doc_close(d, cause);
 fail:

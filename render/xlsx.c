@@ -9,12 +9,12 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <xlsxwriter.h>
 
 #include "error.h"
-#include "findings.h"
 #include "tables.h"
 #include "xlsx.h"
 
@@ -314,24 +314,36 @@ sheet_fig8(struct book *b, const struct report_run *r)
 	}
 }
 
+/* The engine's verdicts (requirements.h), the same rows as the PDF's page. */
 static void
-sheet_findings(struct book *b, const struct report_run *r)
+sheet_requirements(struct book *b, const struct report_run *r)
 {
-	static const char *cols[] = { "requirement", "found", "verdict" };
-	static const double widths[] = { 60, 90, 10 };
-	struct finding fs[FINDINGS_MAX];
-	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Findings");
-	size_t n = findings_list(r, fs), i;
-	char what[200], num[400];
+	static const char *cols[] = { "id", "kind", "requirement", "value", "sense", "limit",
+		"margin", "unit", "verdict", "found" };
+	static const double widths[] = { 26, 11, 60, 12, 8, 12, 12, 8, 12, 90 };
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Requirements");
+	const struct mrlg_requirement *q;
+	lxw_row_t row;
+	size_t i;
 
-	header(b, ws, cols, widths, 3);
-	for (i = 0; i < n; i++) {
-		markup_plain(fs[i].what, what, sizeof what);
-		markup_plain(fs[i].numbers, num, sizeof num);
-		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, what, b->wrap);
-		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, num, b->wrap);
-		worksheet_write_string(ws, (lxw_row_t)(i + 1), 2, finding_verdict(&fs[i]),
-		    fs[i].met || fs[i].advisory ? NULL : b->bad);
+	header(b, ws, cols, widths, 10);
+	for (i = 0; i < r->f.n_req; i++) {
+		q = &r->f.req[i];
+		row = (lxw_row_t)(i + 1);
+		worksheet_write_string(ws, row, 0, q->id, NULL);
+		worksheet_write_string(ws, row, 1, mrlg_req_kind_name(q->kind), NULL);
+		worksheet_write_string(ws, row, 2, q->statement, b->wrap);
+		if (q->has_value) {
+			worksheet_write_number(ws, row, 3, q->value, NULL);
+			worksheet_write_string(ws, row, 4, q->sense, NULL);
+			worksheet_write_number(ws, row, 5, q->limit, NULL);
+			worksheet_write_number(ws, row, 6, q->margin, NULL);
+			worksheet_write_string(ws, row, 7, strcmp(q->unit, "1") ? q->unit : "-",
+			    NULL);
+		}
+		worksheet_write_string(ws, row, 8, mrlg_verdict_name(q->verdict),
+		    q->verdict == MRLG_NOT_MET ? b->bad : NULL);
+		worksheet_write_string(ws, row, 9, q->detail, b->wrap);
 	}
 }
 
@@ -342,13 +354,13 @@ sheet_about(struct book *b, const struct report_run *r)
 	static const double widths[] = { 22, 80 };
 	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Review");
 	const struct report_meta *m = &r->meta;
+	char *verdict = mrlg_requirements_summary(r->f.req, r->f.n_req);
 	const char *items[][2] = {
 		{ "case", m->name }, { "case file", m->file },
 		{ "overrides (--set)", m->overrides[0] ? m->overrides : "none" },
 		{ "date", m->date }, { "mrlg version", m->version },
 		{ "input hash (SHA-256)", m->hash },
-		{ "verdict", findings_all_met(r) ? "all requirements met" :
-		  "requirements NOT MET (see Findings)" },
+		{ "verdict", verdict ? verdict : "" },
 	};
 	size_t i;
 
@@ -357,6 +369,7 @@ sheet_about(struct book *b, const struct report_run *r)
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, items[i][0], NULL);
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, items[i][1], NULL);
 	}
+	free(verdict);
 }
 
 /* A sheet name for run i: at most 31 characters, none of []:*?/\\. */
@@ -517,7 +530,7 @@ xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 		for (i = 0; i < r->rv.n; i++)
 			sheet_series(&b, &r->rv.runs[i], i);
 	}
-	sheet_findings(&b, r);
+	sheet_requirements(&b, r);
 	return book_close(&b, path, cause);
 }
 

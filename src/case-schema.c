@@ -81,6 +81,16 @@ static const struct mrlg_key case_keys[] = {
 
 	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
 	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "1 s", "", "longest simulated impact time", AT(t_end) },
+
+	{ "certification", "basis", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "none", "", "airworthiness basis of the drop cases: none, far23 (14 CFR 23 before 23-64, CS-23 before its rewrite) or far25", AT(cert.basis) },
+	{ "certification", "mass", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 0, "0 kg", "<i>W</i>", "design landing mass of the aircraft; required with a basis", AT(cert.mass) },
+	{ "certification", "wing_area", MRLG_KEY_REAL, "m2", "m2", 0, BIG, 0, "0 m2", "<i>S</i>", "wing area, for the wing loading W/S; required with a basis", AT(cert.wing_area) },
+	{ "certification", "unit_mass", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 0, "0 kg", "<i>W</i><sub>N</sub>", "static mass on this gear unit (nose unit: 1.0 g down, 0.33 g forward at the CG, 23.725(b)); required with a basis", AT(cert.unit_mass) },
+	{ "certification", "lift_ratio", MRLG_KEY_REAL, "1", "", -1, 1, 0, "-1", "<i>L</i>", "wing lift / weight in the limit drop; -1: the rule's (far23 0.667, far25 1.0)", AT(cert.lift_ratio) },
+	{ "certification", "n_limit", MRLG_KEY_REAL, "1", "", 0, BIG, 0, "0", "<i>n</i>", "design limit inertia load factor of the airframe (far23: at least 2.67, 23.473(g)); required with a basis", AT(cert.n_limit) },
+	{ "certification", "takeoff_mass", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 0, "0 kg", "", "far25 only: take-off mass of the 6 ft/s case (25.473); required with far25", AT(cert.takeoff_mass) },
+	{ "certification", "stroke_margin", MRLG_KEY_REAL, "1", "%", 0, 1, 0, "10 %", "", "usable stroke that must remain at the limit drop", AT(cert.stroke_margin) },
+	{ "certification", "efficiency_min", MRLG_KEY_REAL, "1", "", 0, 1, 0, "0.80", "η<sub>min</sub>", "shock-absorber efficiency the design must reach at the limit drop", AT(cert.efficiency_min) },
 };
 
 const struct mrlg_key *

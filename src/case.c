@@ -24,7 +24,7 @@
 
 #define CASE_LINE_MAX 199	/* inih's INI_MAX_LINE less the NUL */
 
-_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 55,
+_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 64,
     "struct mrlg_case.line must have a slot per schema key");
 
 struct case_reader {
@@ -476,6 +476,69 @@ check_lists(const struct mrlg_case *c, char **cause)
 	return 0;
 }
 
+/* The far23 rules' limits: L at most 0.667 (23.725(b)), n at least 2.67
+ * (23.473(g)). */
+#define CERT_FAR23_LIFT_MAX 0.667
+#define CERT_FAR23_N_MIN 2.67
+
+/* A key the basis needs but the case does not give: named with the line of
+ * the basis, which is what asks for it. */
+static int
+cert_missing(char **cause, const struct mrlg_case *c, const char *name)
+{
+	const struct mrlg_key *k = mrlg_case_key_find("certification.basis");
+	int line = c->line[key_index(k)];
+
+	if (line > 0)
+		return mrlg_error(cause, "%s:%d: certification.%s: missing: certification.basis "
+		    "= %s needs it", c->file, line, name, c->cert.basis);
+	return mrlg_error(cause, "%s: certification.%s: missing: certification.basis = %s "
+	    "needs it", c->file, name, c->cert.basis);
+}
+
+/* [certification]: a known basis, the keys it needs, the rules' limits. */
+static int
+check_certification(const struct mrlg_case *c, char **cause)
+{
+	const struct mrlg_case_cert *x = &c->cert;
+	int far23 = strcmp(x->basis, "far23") == 0;
+
+	if (strcmp(x->basis, "none") == 0)
+		return 0;
+	if (!far23 && strcmp(x->basis, "far25") != 0)
+		return case_fail(cause, c, "certification.basis", "'%s' is not a basis: "
+		    "none, far23 or far25", x->basis);
+	if (x->mass <= 0)
+		return cert_missing(cause, c, "mass");
+	if (x->wing_area <= 0)
+		return cert_missing(cause, c, "wing_area");
+	if (x->unit_mass <= 0)
+		return cert_missing(cause, c, "unit_mass");
+	if (x->n_limit <= 0)
+		return cert_missing(cause, c, "n_limit");
+	if (x->unit_mass > x->mass)
+		return case_fail(cause, c, "certification.unit_mass", "%g kg exceeds the "
+		    "aircraft's certification.mass = %g kg", x->unit_mass, x->mass);
+	if (x->lift_ratio < 0 && x->lift_ratio != -1)
+		return case_fail(cause, c, "certification.lift_ratio", "must be -1 (the "
+		    "rule's) or from 0 to 1");
+	if (far23 && x->lift_ratio > CERT_FAR23_LIFT_MAX)
+		return case_fail(cause, c, "certification.lift_ratio", "%g exceeds the %g "
+		    "that far23 allows (23.725(b))", x->lift_ratio, CERT_FAR23_LIFT_MAX);
+	if (far23 && x->n_limit < CERT_FAR23_N_MIN)
+		return case_fail(cause, c, "certification.n_limit", "%g is below the %g "
+		    "that far23 asks for (23.473(g))", x->n_limit, CERT_FAR23_N_MIN);
+	if (far23 && x->takeoff_mass > 0)
+		return case_fail(cause, c, "certification.takeoff_mass", "is for far25 "
+		    "only: far23 has no take-off drop case");
+	if (!far23 && x->takeoff_mass <= 0)
+		return cert_missing(cause, c, "takeoff_mass");
+	if (!far23 && x->takeoff_mass < x->mass)
+		return case_fail(cause, c, "certification.takeoff_mass", "%g kg is below "
+		    "the landing mass certification.mass = %g kg", x->takeoff_mass, x->mass);
+	return 0;
+}
+
 int
 mrlg_case_check(const struct mrlg_case *c, char **cause)
 {
@@ -504,7 +567,8 @@ mrlg_case_check(const struct mrlg_case *c, char **cause)
 	if ((c->Q_max > 0) != (c->dP_target > 0))
 		return case_fail(cause, c, c->Q_max > 0 ? "sizing.dP_target" : "sizing.Q_max",
 		    "sizing.Q_max and sizing.dP_target are given together or not at all");
-	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0)
+	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0 ||
+	    check_certification(c, cause) != 0)
 		return -1;
 	if (mrlg_materials_load(&mat, c, cause) != 0)
 		return -1;

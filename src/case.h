@@ -25,6 +25,19 @@ struct mrlg_case_impact {
 	double L;		/* lift, N; negative: the worst case's lift */
 };
 
+/* [certification]: the drop cases of an airworthiness basis (certification.h). */
+struct mrlg_case_cert {
+	char basis[MRLG_TEXT_MAX];	/* "none", "far23" or "far25" */
+	double mass;		/* design landing mass of the aircraft W, kg; 0: not given */
+	double wing_area;	/* wing area S, m²; 0: not given */
+	double unit_mass;	/* static mass on this gear unit, kg; 0: not given */
+	double lift_ratio;	/* L = lift / weight in the limit drop; negative: the rule's */
+	double n_limit;		/* design limit inertia load factor; 0: not given */
+	double takeoff_mass;	/* far25 take-off mass, kg; 0: not given */
+	double stroke_margin;	/* stroke that must remain at the limit drop, fraction */
+	double efficiency_min;	/* least shock-absorber efficiency at the limit drop */
+};
+
 struct mrlg_case {
 	char name[MRLG_TEXT_MAX];
 	/* [strut] shock strut, Table 1 */
@@ -81,10 +94,11 @@ struct mrlg_case {
 	/* [solver] */
 	double rtol;		/* relative tolerance of the impact integration */
 	double t_end;		/* longest simulated time, s */
+	struct mrlg_case_cert cert;	/* [certification] */
 
 	/* Where each key's value came from: its line in the file, or 0 for the
 	 * schema default; indexed like the schema table. */
-	int line[64];
+	int line[128];
 	char file[MRLG_TEXT_MAX];	/* the case file, or "(built-in)" */
 	char dir[MRLG_TEXT_MAX];	/* directory that relative data files are read from */
 };

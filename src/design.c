@@ -151,9 +151,11 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 {
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_valve v;
+	struct mrlg_strut st;
 	char *why = NULL;
 
 	v = mrlg_geometry_valve(&f->valve.geo, c->mu);
+	mrlg_case_strut(c, &v, &st);
 	if (flow_impact(ws, f, &v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
 		return -1;
 	flow_progress(p, 0.55, 0.75);
@@ -173,6 +175,9 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 		snprintf(f->failsafe_cause, sizeof f->failsafe_cause, "%s", why ? why : "");
 	}
 	free(why);
+	flow_progress(p, 0.9, 0.92);
+	if (mrlg_cert_run(&f->cert, c, &st, ws, &f->opts, cause) != 0)
+		return -1;
 	return 0;
 }
 
@@ -206,6 +211,7 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	memset(f, 0, sizeof *f);
 	f->c = *c;
 	flow_each_result(f, mrlg_impact_result_init);
+	mrlg_cert_init(&f->cert);
 	mrlg_case_impact_opts(c, opts != NULL && opts->series, &f->opts);
 	if (mrlg_materials_load(&f->mat, c, cause) != 0)
 		return -1;
@@ -221,12 +227,13 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	if (flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "optimal design (steps F-I)";
-	flow_progress(&p, 0.9, 1.0);
+	flow_progress(&p, 0.92, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
 		goto done;
 	step = "results";
 	if (flow_finite(f, cause) != 0)
 		goto done;
+	f->n_req = mrlg_requirements_judge(f, f->req, MRLG_REQUIREMENTS_MAX);
 	flow_progress(&p, 1.0, 1.0);
 	rc = 0;
 done:
@@ -248,6 +255,79 @@ mrlg_flow_free(struct mrlg_flow *f)
 	mrlg_materials_free(&f->mat);
 	mrlg_sweep_free(&f->sweep);
 	flow_each_result(f, mrlg_impact_result_free);
+	mrlg_cert_free(&f->cert);
+}
+
+/* The drop cases of [certification], after the n results out already holds. */
+static size_t
+flow_cert_quantities(const struct mrlg_cert *ct, struct mrlg_quantity *out, size_t n,
+    size_t max)
+{
+	const struct mrlg_cert_case *l = mrlg_cert_find(ct, MRLG_CERT_LIMIT, 0);
+	const struct mrlg_cert_case *r = mrlg_cert_find(ct, MRLG_CERT_RESERVE, 0);
+	const struct mrlg_cert_case *t = mrlg_cert_find(ct, MRLG_CERT_TAKEOFF, 0);
+	const struct mrlg_cert_case *fl = mrlg_cert_find(ct, MRLG_CERT_LIMIT, 1);
+	const struct mrlg_cert_case *fr = mrlg_cert_find(ct, MRLG_CERT_RESERVE, 1);
+	size_t i;
+
+	if (ct->basis == MRLG_CERT_NONE)
+		return n;
+	{
+		const struct mrlg_quantity all[] = {
+			{ "cert.wing_loading", ct->wing_loading, "Pa", "wing loading W g / S" },
+			{ "cert.limit.drop_height", l->h, "m", "limit drop: drop height h" },
+			{ "cert.limit.sink_speed", l->vsink, "m/s", "limit drop: sink speed" },
+			{ "cert.limit.lift_ratio", l->L, "1", "limit drop: lift / weight L" },
+			{ "cert.limit.effective_mass", l->We, "kg", "limit drop: effective drop-rig mass We" },
+			{ "cert.limit.travel", l->d, "m", "limit drop: tyre deflection plus axle travel d" },
+			{ "cert.limit.peak_force", l->res.Fs_max, "N", "limit drop: peak strut force" },
+			{ "cert.limit.peak_tyre_force", l->res.Ft_max, "N", "limit drop: peak tyre force" },
+			{ "cert.limit.ground_factor", l->n_gr, "1", "limit drop: ground-reaction factor n_gr" },
+			{ "cert.limit.load_factor", l->n, "1", "limit drop: inertia load factor n" },
+			{ "cert.limit.max_stroke", l->res.s_max, "m", "limit drop: maximum stroke" },
+			{ "cert.limit.stroke_margin", l->margin, "1", "limit drop: usable stroke left" },
+			{ "cert.limit.efficiency", l->res.eta, "1", "limit drop: shock-absorber efficiency" },
+			{ "cert.limit.energy_absorbed", l->res.E_absorbed, "J", "limit drop: work of Fs, compression" },
+			{ "cert.reserve.drop_height", r->h, "m", "reserve drop: drop height" },
+			{ "cert.reserve.sink_speed", r->vsink, "m/s", "reserve drop: sink speed" },
+			{ "cert.reserve.effective_mass", r->We, "kg", "reserve drop: effective drop-rig mass We" },
+			{ "cert.reserve.peak_force", r->res.Fs_max, "N", "reserve drop: peak strut force" },
+			{ "cert.reserve.load_factor", r->n, "1", "reserve drop: inertia load factor n" },
+			{ "cert.reserve.max_stroke", r->res.s_max, "m", "reserve drop: maximum stroke" },
+			{ "cert.reserve.bottoms", r->bottoms, "1", "reserve drop: 1 if the strut bottoms" },
+			{ "cert.failsafe.limit.peak_force", fl->res.Fs_max, "N", "fail-safe limit drop: peak strut force" },
+			{ "cert.failsafe.limit.load_factor", fl->n, "1", "fail-safe limit drop: inertia load factor n" },
+			{ "cert.failsafe.limit.bottoms", fl->bottoms, "1", "fail-safe limit drop: 1 if the strut bottoms" },
+			{ "cert.failsafe.reserve.peak_force", fr->res.Fs_max, "N", "fail-safe reserve drop: peak strut force" },
+			{ "cert.failsafe.reserve.bottoms", fr->bottoms, "1", "fail-safe reserve drop: 1 if the strut bottoms" },
+		};
+
+		for (i = 0; i < sizeof all / sizeof all[0]; i++, n++)
+			if (n < max)
+				out[n] = all[i];
+	}
+	if (ct->basis == MRLG_CERT_FAR23) {
+		if (n < max)
+			out[n] = (struct mrlg_quantity){ "cert.design_sink_speed", ct->v_design,
+			    "m/s", "23.473(d) design sink speed 4.4 (W/S)^(1/4) ft/s" };
+		n++;
+	}
+	if (t != NULL) {
+		const struct mrlg_cert_case *ft = mrlg_cert_find(ct, MRLG_CERT_TAKEOFF, 1);
+		const struct mrlg_quantity all[] = {
+			{ "cert.takeoff.sink_speed", t->vsink, "m/s", "take-off drop: sink speed" },
+			{ "cert.takeoff.effective_mass", t->We, "kg", "take-off drop: effective drop-rig mass We" },
+			{ "cert.takeoff.peak_force", t->res.Fs_max, "N", "take-off drop: peak strut force" },
+			{ "cert.takeoff.load_factor", t->n, "1", "take-off drop: inertia load factor n" },
+			{ "cert.takeoff.max_stroke", t->res.s_max, "m", "take-off drop: maximum stroke" },
+			{ "cert.failsafe.takeoff.bottoms", ft->bottoms, "1", "fail-safe take-off drop: 1 if the strut bottoms" },
+		};
+
+		for (i = 0; i < sizeof all / sizeof all[0]; i++, n++)
+			if (n < max)
+				out[n] = all[i];
+	}
+	return n;
 }
 
 size_t
@@ -336,5 +416,5 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 			out[n] = all[i];
 		n++;
 	}
-	return n;
+	return flow_cert_quantities(&f->cert, out, n, max);
 }

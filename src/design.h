@@ -8,16 +8,21 @@
  * case with it (the final valve, Figure 10).  Beside the flow's choice, the
  * case's own [valve] is evaluated (Table 2) and impacted: the worst case, the
  * less severe cases at each yield-stress level with the best constant yield
- * stress (Figure 11), and the fail-safe worst case at zero field. */
+ * stress (Figure 11), and the fail-safe worst case at zero field.  With a
+ * certification basis, the drop cases of the rules are run with the case's
+ * valve (certification.h); last, every requirement is judged
+ * (requirements.h). */
 #ifndef MRLG_DESIGN_H
 #define MRLG_DESIGN_H
 
 #include <stddef.h>
 
 #include "case.h"
+#include "certification.h"
 #include "gaptune.h"
 #include "impact.h"
 #include "material.h"
+#include "requirements.h"
 #include "sizing.h"
 
 /* A less severe impact of §4.4 with the case's valve. */
@@ -65,6 +70,9 @@ struct mrlg_flow {
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
 	int failsafe_bottoms;		/* 1: the fail-safe run bottoms the strut */
 	char failsafe_cause[256];	/* then why */
+	struct mrlg_cert cert;		/* the drop cases of [certification] */
+	size_t n_req;			/* the review's verdicts */
+	struct mrlg_requirement req[MRLG_REQUIREMENTS_MAX];
 };
 
 /* Run the flow on case c (opts may be NULL: no series, no progress).  Returns

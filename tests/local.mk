@@ -71,3 +71,11 @@ EXTRA_DIST += tests/test-adversarial.sh
 # The README's worked example stays true.
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
+
+# The drop cases of [certification] and the verdicts of requirements.c.
+check_PROGRAMS += tests/test-cert
+tests_test_cert_SOURCES = tests/test-cert.c tests/check.h
+tests_test_cert_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-cert
+TESTS += tests/test-cert.sh
+EXTRA_DIST += tests/test-cert.sh

@@ -7,7 +7,7 @@
   report-read.py xlsx-summary FILE    "key<TAB>value<TAB>unit" of the Summary sheet, %.6g
   report-read.py xlsx-table2 FILE     "summary key<TAB>value" of the Table 2 sheet, %.4g
   report-read.py xlsx-rows FILE SHEET the number of rows below the header
-  report-read.py xlsx-findings FILE   the verdicts of the Findings sheet, one a line
+  report-read.py xlsx-requirements FILE   kind and verdict of each Requirements row
   report-read.py xlsx-cell FILE SHEET CELL   "formula<TAB>cached value" of a cell
 
 Only the standard library for PNG (zlib); openpyxl (Debian python3-openpyxl)
@@ -94,9 +94,9 @@ def main():
         cached = openpyxl.load_workbook(path, data_only=True)
         print('%s\t%s' % (wb[sys.argv[3]][sys.argv[4]].value,
                            cached[sys.argv[3]][sys.argv[4]].value))
-    elif cmd == 'xlsx-findings':
-        for row in wb['Findings'].iter_rows(min_row=2, values_only=True):
-            print(row[2])
+    elif cmd == 'xlsx-requirements':
+        for row in wb['Requirements'].iter_rows(min_row=2, values_only=True):
+            print('%s %s' % (row[1], row[8]))
 
 
 main()

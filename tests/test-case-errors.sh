@@ -66,6 +66,34 @@ expect_error set-unit "valve.h: unit 'kg' cannot be converted to m" --set valve.
 expect_error set-key "valve.hh: unknown key" --set valve.hh=1mm
 expect_error set-syntax "valve.h: expected section.key=value" --set valve.h
 
+# [certification]: the keys a basis needs and the rules' limits (on the far23 template).
+far23="$top_srcdir/templates/far23-example.ini"
+cline() { grep -n "^$1 *=" "$far23" | head -n1 | cut -d: -f1; }
+refuse23() {
+	local name=$1 want=$2 expr=$3 f="$work/$1.ini"
+	sed -e "$expr" "$far23" > "$f"
+	expect_error "$name" "$want" "$f"
+}
+L_basis=$(cline basis)
+for k in mass wing_area unit_mass n_limit; do
+	refuse23 "cert-no-$k" "$W/cert-no-$k.ini:$L_basis: certification.$k: missing: certification.basis = far23 needs it" "/^$k =/d"
+done
+refuse23 cert-lift "$W/cert-lift.ini:$(cline lift_ratio): certification.lift_ratio: 0.7 exceeds the 0.667 that far23 allows (23.725(b))" 's/^lift_ratio = .*/lift_ratio = 0.7/'
+refuse23 cert-lift-range "$W/cert-lift-range.ini:$(cline lift_ratio): certification.lift_ratio: must be at least -1 and at most 1" 's/^lift_ratio = .*/lift_ratio = 1.2/'
+refuse23 cert-lift-negative "$W/cert-lift-negative.ini:$(cline lift_ratio): certification.lift_ratio: must be -1 (the rule's) or from 0 to 1" 's/^lift_ratio = .*/lift_ratio = -0.5/'
+refuse23 cert-n-limit "$W/cert-n-limit.ini:$(cline n_limit): certification.n_limit: 2.5 is below the 2.67 that far23 asks for (23.473(g))" 's/^n_limit = .*/n_limit = 2.5/'
+refuse23 cert-unit-mass "$W/cert-unit-mass.ini:$(cline unit_mass): certification.unit_mass: 1200 kg exceeds the aircraft's certification.mass = 1080 kg" 's/^unit_mass = .*/unit_mass = 1200 kg/'
+refuse23 cert-takeoff-far23 "$W/cert-takeoff-far23.ini:$(($(cline n_limit) + 1)): certification.takeoff_mass: is for far25 only: far23 has no take-off drop case" 's/^n_limit = .*/&\ntakeoff_mass = 1100 kg/'
+refuse23 cert-basis "$W/cert-basis.ini:$L_basis: certification.basis: 'far26' is not a basis: none, far23 or far25" 's/^basis = .*/basis = far26/'
+refuse23 cert-far25-takeoff "$W/cert-far25-takeoff.ini:$L_basis: certification.takeoff_mass: missing: certification.basis = far25 needs it" 's/^basis = .*/basis = far25/; s/^lift_ratio = .*/lift_ratio = 1/'
+refuse23 cert-far25-light "$W/cert-far25-light.ini:$(($(cline n_limit) + 1)): certification.takeoff_mass: 1000 kg is below the landing mass certification.mass = 1080 kg" 's/^basis = .*/basis = far25/; s/^lift_ratio = .*/lift_ratio = 1/; s/^n_limit = .*/&\ntakeoff_mass = 1000 kg/'
+expect_error cert-set "(built-in i23-nose.ini): certification.mass: missing: certification.basis = far23 needs it" --set certification.basis=far23
+# Nothing is written for a refused case.
+sed -e '/^mass =/d' "$far23" > "$W/cert-nothing.ini"
+"$report" -o "$W/cert-nothing.pdf" -o "$W/cert-nothing.csv" --data requirements "$W/cert-nothing.ini" 2>/dev/null
+check "a refused certification case writes no file" test ! -e "$W/cert-nothing.pdf" -a ! -e "$W/cert-nothing.csv"
+check "the far23 template is accepted" sh -c "'$report' --summary '$far23' >/dev/null"
+
 # The template itself is accepted, from another directory too (its data files are built in).
 check "the template is accepted" sh -c "'$report' --summary '$template' >/dev/null"
 cp "$template" "$W/copy.ini"; rm "$W/1018-steel.bh" "$W/mr-fluid.bht"

@@ -18,4 +18,10 @@ check "README: the design flow's summary lines" cmp -s "$work/flow" "$work/flow.
 "$report" --set valve.h=0.55mm --summary | grep -E '^valve.(dp_max|current)' > "$work/set"
 shown 'valve.current' 'valve.dp_max' > "$work/set.readme"
 check "README: the --set example" cmp -s "$work/set" "$work/set.readme"
+"$report" --check --summary "$top_srcdir/templates/far23-example.ini" 2>&1 |
+    sed "s|$top_srcdir/||" | grep -E '^(mrlg-report|cert.(limit|reserve).(drop_height|sink_speed|effective_mass|load_factor|max_stroke|efficiency|bottoms))' > "$work/cert"
+shown 'mrlg-report: templates.far23-example.ini: conditional: valve' 'cert.reserve.bottoms' > "$work/cert.readme"
+check "README: the certification example" cmp -s "$work/cert" "$work/cert.readme"
+"$report" --check --set certification.n_limit=3.8 --summary "$top_srcdir/templates/far23-example.ini" >/dev/null 2>&1
+check "README: with n_limit 3.8 --check exits 3" [ $? = 3 ]
 done_testing

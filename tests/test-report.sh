@@ -34,12 +34,12 @@ expect() {
 # ---- the PDF ----
 check "the review PDF is written" "$report" -q -o "$W/r.pdf"
 pages=$(pdfinfo "$W/r.pdf" | awk '/^Pages:/ { print $2 }')
-# cover, Table 1 (3 pages), Table 2, Figures 7-11, fail-safe, findings
+# cover, Table 1 (3 pages), Table 2, Figures 7-11, fail-safe, requirements
 check "the PDF has 12 pages (got $pages)" [ "$pages" = 12 ]
 check "the PDF is A4" sh -c "pdfinfo '$W/r.pdf' | grep -q 'Page size: *595.* x 842'"
 pdftotext -layout "$W/r.pdf" "$W/r.txt"
 for want in "Table 1:" "Table 2:" "Figure 7:" "Figure 8:" "Figure 9:" "Figure 10:" \
-    "Figure 11:" "Fail-safe case:" "Findings" "Input hash (SHA-256)"; do
+    "Figure 11:" "Fail-safe case:" "Requirements" "Checks of the computation" "Input hash (SHA-256)"; do
 	check "the PDF shows '$want'" grep -q "$want" "$W/r.txt"
 done
 
@@ -101,7 +101,7 @@ check "all $pages pages render and none is blank" [ "$blank" = 0 -a "$(ls "$W"/p
 # ---- the XLSX ----
 check "the workbook is written" "$report" -q -o "$W/r.xlsx"
 sheets=$($read_back xlsx-sheets "$W/r.xlsx" | tr '\n' '|')
-for s in Review Summary "Table 1" "Table 2" "Figure 7" "Figure 8" "Impact metrics" Findings \
+for s in Review Summary "Table 1" "Table 2" "Figure 7" "Figure 8" "Impact metrics" Requirements \
     "TS 7 Worst final" "TS 14 Failsafe"; do
 	case "|$sheets" in *"|$s|"*) ok "sheet '$s'" ;; *) not_ok "no sheet '$s' in $sheets" ;; esac
 done
@@ -179,8 +179,9 @@ check "one PDF and one workbook per case" sh -c "ls '$W/out/a.pdf' '$W/out/a.xls
 check "no temporary files left in the directory" no_leftovers "$W/out"
 
 # ---- exit codes and failures ----
-set -- $($read_back xlsx-findings "$W/r.xlsx" | sort -u | tr '\n' ' ')
-check "the built-in case's findings hold no NOT MET" sh -c "case ' $* ' in *' NOT MET '*) exit 1;; esac"
+verdicts=$($read_back xlsx-requirements "$W/r.xlsx" | sort -u | tr '\n' '|')
+check "the built-in case's requirements hold no 'not met' ($verdicts)" sh -c "case '|$verdicts' in *'|requirement not met|'*) exit 1;; esac"
+check "the I-23's coil current is conditional, not met ($verdicts)" sh -c "case '|$verdicts' in *'|requirement conditional|'*) exit 0;; esac; exit 1"
 "$report" -q --check -o "$W/c.pdf"; rc=$?
 check "--check exits 0 when every requirement is met (advisories aside)" [ "$rc" = 0 ]
 "$report" -q --check --set limits.Bs_max=1.1T -o "$W/c.pdf"; rc=$?

@@ -1,0 +1,205 @@
+/* certification.c - the drop cases of far23 and far25 run as impacts, and
+ * the drop-rig figures of each (see certification.h for the formulas). */
+#include <config.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case-model.h"
+#include "certification.h"
+#include "error.h"
+
+#define CERT_LB 0.45359237	/* kg */
+#define CERT_FT 0.3048		/* m */
+#define CERT_IN 0.0254		/* m */
+
+/* 23.725(a) and 23.727(a). */
+#define FAR23_H_COEF 3.6	/* in per (lb/ft²)^½ */
+#define FAR23_H_MIN 9.2		/* in */
+#define FAR23_H_MAX 18.7	/* in */
+#define FAR23_RESERVE 1.44	/* reserve drop height / limit drop height */
+#define FAR23_LIFT 0.667	/* the rule's lift ratio of the limit drop */
+/* 23.473(d). */
+#define FAR23_V_COEF 4.4	/* ft/s per (lb/ft²)^¼ */
+#define FAR23_V_MIN 7.0		/* ft/s */
+#define FAR23_V_MAX 10.0	/* ft/s */
+/* 25.473(a) and 25.723(b), ft/s. */
+#define FAR25_V_LIMIT 10.0
+#define FAR25_V_TAKEOFF 6.0
+#define FAR25_V_RESERVE 12.0
+
+enum mrlg_cert_basis
+mrlg_cert_basis_of(const char *text)
+{
+	if (strcmp(text, "far23") == 0)
+		return MRLG_CERT_FAR23;
+	if (strcmp(text, "far25") == 0)
+		return MRLG_CERT_FAR25;
+	return MRLG_CERT_NONE;
+}
+
+/* W/S in lb/ft²: the rules take the mass in pounds as its weight. */
+static double
+wing_loading_psf(double mass, double wing_area)
+{
+	return (mass / CERT_LB) / (wing_area / (CERT_FT * CERT_FT));
+}
+
+double
+mrlg_cert_far23_height(double mass, double wing_area)
+{
+	double h = FAR23_H_COEF * sqrt(wing_loading_psf(mass, wing_area));
+
+	return fmin(fmax(h, FAR23_H_MIN), FAR23_H_MAX) * CERT_IN;
+}
+
+double
+mrlg_cert_far23_sink_speed(double mass, double wing_area)
+{
+	double v = FAR23_V_COEF * pow(wing_loading_psf(mass, wing_area), 0.25);
+
+	return fmin(fmax(v, FAR23_V_MIN), FAR23_V_MAX) * CERT_FT;
+}
+
+double
+mrlg_cert_effective_mass(double W, double h, double d, double L)
+{
+	return W * (h + (1.0 - L) * d) / (h + d);
+}
+
+void
+mrlg_cert_init(struct mrlg_cert *ct)
+{
+	size_t i;
+
+	memset(ct, 0, sizeof *ct);
+	for (i = 0; i < MRLG_CERT_CASES_MAX; i++)
+		mrlg_impact_result_init(&ct->cases[i].res);
+}
+
+void
+mrlg_cert_free(struct mrlg_cert *ct)
+{
+	size_t i;
+
+	for (i = 0; i < MRLG_CERT_CASES_MAX; i++)
+		mrlg_impact_result_free(&ct->cases[i].res);
+	mrlg_cert_init(ct);
+}
+
+/* Add a case given by its height h (m) or, when h is 0, its sink speed v. */
+static struct mrlg_cert_case *
+cert_add(struct mrlg_cert *ct, const struct mrlg_case *c, enum mrlg_cert_kind kind,
+    const char *name, const char *rule, double h, double v, double L, double W)
+{
+	struct mrlg_cert_case *k = &ct->cases[ct->n++];
+
+	k->kind = kind;
+	k->name = name;
+	k->rule = rule;
+	k->vsink = h > 0 ? sqrt(2.0 * c->g * h) : v;
+	k->h = h > 0 ? h : v * v / (2.0 * c->g);
+	k->L = L;
+	k->W = W;
+	return k;
+}
+
+/* The powered cases of the basis. */
+static void
+cert_cases(struct mrlg_cert *ct, const struct mrlg_case *c)
+{
+	const struct mrlg_case_cert *x = &c->cert;
+	double h;
+
+	if (ct->basis == MRLG_CERT_FAR23) {
+		h = mrlg_cert_far23_height(x->mass, x->wing_area);
+		ct->v_design = mrlg_cert_far23_sink_speed(x->mass, x->wing_area);
+		cert_add(ct, c, MRLG_CERT_LIMIT, "limit drop", "23.725(a)", h, 0,
+		    x->lift_ratio < 0 ? FAR23_LIFT : x->lift_ratio, x->unit_mass);
+		cert_add(ct, c, MRLG_CERT_RESERVE, "reserve energy drop", "23.727(a)",
+		    FAR23_RESERVE * h, 0, 1.0, x->unit_mass);
+		return;
+	}
+	/* The unit carries the same share of the take-off mass (the same CG). */
+	cert_add(ct, c, MRLG_CERT_LIMIT, "limit drop", "25.473(a)", 0, FAR25_V_LIMIT * CERT_FT,
+	    x->lift_ratio < 0 ? 1.0 : x->lift_ratio, x->unit_mass);
+	cert_add(ct, c, MRLG_CERT_RESERVE, "reserve energy drop", "25.723(b)", 0,
+	    FAR25_V_RESERVE * CERT_FT, 1.0, x->unit_mass);
+	cert_add(ct, c, MRLG_CERT_TAKEOFF, "take-off drop", "25.473(a)", 0,
+	    FAR25_V_TAKEOFF * CERT_FT, x->lift_ratio < 0 ? 1.0 : x->lift_ratio,
+	    x->unit_mass * x->takeoff_mass / x->mass);
+}
+
+/* Run case k at yield stress tau_y and work out its drop-rig figures. */
+static int
+cert_impact(struct mrlg_cert_case *k, const struct mrlg_case *c, const struct mrlg_strut *st,
+    struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, double tau_y,
+    char **cause)
+{
+	char *why = NULL;
+	size_t i;
+
+	mrlg_case_impact(c, MRLG_WORST, tau_y, &k->ip);
+	k->ip.mp = k->W;
+	k->ip.lift = k->L * k->W * c->g;
+	k->ip.vsink = k->vsink;
+	if (mrlg_impact_run(ws, st, &k->ip, opts, &k->res, &why) != 0) {
+		if (!k->res.bottomed) {
+			mrlg_error(cause, "%s%s (%s): %s", k->name, k->failsafe ? ", fail-safe" : "",
+			    k->rule, why ? why : "failed");
+			free(why);
+			return -1;
+		}
+		k->bottoms = 1;
+		snprintf(k->why, sizeof k->why, "%s", why ? why : "the strut bottoms");
+	}
+	free(why);
+	k->d = 0;
+	for (i = 0; i < k->res.n; i++)
+		k->d = fmax(k->d, k->res.series[i].zp);
+	k->We = mrlg_cert_effective_mass(k->W, k->h, k->d, k->L);
+	k->n_gr = k->res.Ft_max / (k->W * c->g);
+	k->n = k->n_gr + k->L;
+	k->stroke = mrlg_strut_stroke_limit(st);
+	k->margin = k->bottoms ? 0.0 : (k->stroke - k->res.s_max) / k->stroke;
+	return 0;
+}
+
+int
+mrlg_cert_run(struct mrlg_cert *ct, const struct mrlg_case *c, const struct mrlg_strut *st,
+    struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, char **cause)
+{
+	struct mrlg_impact_opts o = *opts;
+	size_t i, n;
+
+	mrlg_cert_free(ct);
+	ct->basis = mrlg_cert_basis_of(c->cert.basis);
+	if (ct->basis == MRLG_CERT_NONE)
+		return 0;
+	ct->wing_loading = c->cert.mass * c->g / c->cert.wing_area;
+	cert_cases(ct, c);
+	n = ct->n;
+	for (i = 0; i < n; i++) {
+		ct->cases[ct->n] = ct->cases[i];
+		ct->cases[ct->n++].failsafe = 1;
+	}
+	o.series = 1;
+	for (i = 0; i < ct->n; i++)
+		if (cert_impact(&ct->cases[i], c, st, ws, &o,
+		    ct->cases[i].failsafe ? 0.0 : c->tau_y_max, cause) != 0)
+			return -1;
+	return 0;
+}
+
+const struct mrlg_cert_case *
+mrlg_cert_find(const struct mrlg_cert *ct, enum mrlg_cert_kind kind, int failsafe)
+{
+	size_t i;
+
+	for (i = 0; i < ct->n; i++)
+		if (ct->cases[i].kind == kind && ct->cases[i].failsafe == failsafe)
+			return &ct->cases[i];
+	return NULL;
+}
