@@ -29,3 +29,9 @@ EXTRA_DIST += man/mrlg-tui.1.in
 CLEANFILES += man/mrlg-tui.1
 man/mrlg-tui.1: $(srcdir)/man/mrlg-tui.1.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-tui.1.in > $@-t && mv $@-t $@
+
+man_MANS += man/mrlg-survey.1
+EXTRA_DIST += man/mrlg-survey.1.in
+CLEANFILES += man/mrlg-survey.1
+man/mrlg-survey.1: $(srcdir)/man/mrlg-survey.1.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-survey.1.in > $@-t && mv $@-t $@

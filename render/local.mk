@@ -30,3 +30,12 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
 
+
+# mrlg-survey: the landing survey, engine only (no cairo, pango or
+# libxlsxwriter: it starts in a few milliseconds on every node of a cluster).
+bin_PROGRAMS += render/mrlg-survey
+render_mrlg_survey_SOURCES = render/mrlg-survey.c \
+	render/survey-out.c render/survey-out.h \
+	render/survey-read.c render/survey-read.h \
+	render/survey-stats.c render/survey-stats.h
+render_mrlg_survey_LDADD = $(MRLG_LIBS)

@@ -81,6 +81,9 @@ static const struct mrlg_key case_keys[] = {
 
 	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
 	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "1 s", "", "longest simulated impact time", AT(t_end) },
+
+	{ "survey", "samples", MRLG_KEY_INT, "1", "", 1, 1e9, 0, "1000", "", "Monte Carlo samples of mrlg-survey, per grid point; other keys of [survey] are distributions (mrlg-survey(1))", AT(survey_samples) },
+	{ "survey", "seed", MRLG_KEY_INT, "1", "", 0, 2147483647, 0, "1", "", "seed of mrlg-survey's counter-based generator", AT(survey_seed) },
 };
 
 const struct mrlg_key *

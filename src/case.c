@@ -20,6 +20,7 @@
 #include "error.h"
 #include "geometry.h"
 #include "material.h"
+#include "survey.h"
 #include "units.h"
 
 #define CASE_LINE_MAX 199	/* inih's INI_MAX_LINE less the NUL */
@@ -242,6 +243,43 @@ store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, cha
 	return mrlg_error(cause, "unknown kind of key");
 }
 
+/* Store "key = dist" of the [survey] section (line: its line, -1 by hand):
+ * a new key is added, a key given by hand replaces the file's. */
+static int
+vary_store(struct mrlg_case *c, const char *key, const char *dist, int line, char **cause)
+{
+	struct mrlg_survey_var v;
+	const char *why;
+	int i;
+
+	if (mrlg_survey_var_parse(&v, key, dist, cause) != 0)
+		return -1;
+	if (strlen(dist) >= MRLG_TEXT_MAX || strlen(key) + 3 + strlen(dist) > CASE_LINE_MAX)
+		return mrlg_error(cause, "longer than a case-file line holds");
+	if ((why = text_unwritable(dist)) != NULL)
+		return mrlg_error(cause, "holds %s, which a case file cannot carry", why);
+	for (i = 0; i < c->n_vary; i++)
+		if (strcasecmp(c->vary[i].key, key) == 0)
+			break;
+	if (i < c->n_vary && line > 0 && c->vary[i].line > 0)
+		return mrlg_error(cause, "given twice (first on line %d)", c->vary[i].line);
+	if (i == MRLG_VARY_MAX)
+		return mrlg_error(cause, "more than %d keys vary", MRLG_VARY_MAX);
+	snprintf(c->vary[i].key, sizeof c->vary[i].key, "%s.%s", v.key->section, v.key->name);
+	snprintf(c->vary[i].dist, sizeof c->vary[i].dist, "%s", dist);
+	c->vary[i].line = line;
+	if (i == c->n_vary)
+		c->n_vary++;
+	return 0;
+}
+
+/* Whether section.name is a varied key of the [survey] section. */
+static int
+vary_key(const char *section, const char *name)
+{
+	return strcasecmp(section, "survey") == 0 && strchr(name, '.') != NULL;
+}
+
 /* Record the first error at the current line, as "section.key: reason". */
 static int
 reader_fail(struct case_reader *r, const char *section, const char *name, char *reason)
@@ -289,6 +327,11 @@ case_handler(void *arg, const char *section, const char *name, const char *value
 	snprintf(dotted, sizeof dotted, "%s.%s", section, name);
 	if (*section == '\0')
 		return reader_fail(r, "", name, strdup("key before any [section]"));
+	if (vary_key(section, name)) {
+		if (vary_store(r->c, name, value, r->lineno, &why) != 0)
+			return reader_fail(r, "survey", name, why);
+		return 1;
+	}
 	if ((k = mrlg_case_key_find(dotted)) == NULL) {
 		/* A stray byte-order mark or a look-alike letter is invisible. */
 		mrlg_error(&why, "unknown %s%s", section_known(section) ? "key" : "section",
@@ -597,6 +640,14 @@ case_assign(struct mrlg_case *c, const char *assignment, char **cause)
 		return mrlg_error(cause, "%s: expected section.key=value", assignment);
 	memcpy(dotted, assignment, len);
 	dotted[len] = '\0';
+	if (strncasecmp(dotted, "survey.", 7) == 0 && vary_key("survey", dotted + 7)) {
+		if (vary_store(c, dotted + 7, eq + 1, -1, &why) != 0) {
+			mrlg_error(cause, "%s: %s", dotted, why ? why : "invalid");
+			free(why);
+			return -1;
+		}
+		return 0;
+	}
 	if ((k = mrlg_case_key_find(dotted)) == NULL)
 		return mrlg_error(cause, "%s: unknown key", dotted);
 	if (store_value(c, k, eq + 1, &why) != 0) {
@@ -679,6 +730,7 @@ mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause)
 	const char *section = "";
 	char value[512];
 	size_t n, i;
+	int j;
 
 	keys = mrlg_case_keys(&n);
 	fprintf(fp, "# mrlg case file; see mrlg-case(5).\n");
@@ -689,6 +741,10 @@ mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause)
 		}
 		mrlg_case_format(c, &keys[i], value, sizeof value);
 		fprintf(fp, "%s = %s\n", keys[i].name, value);
+		if (strcmp(section, "survey") == 0 &&
+		    (i + 1 == n || strcmp(keys[i + 1].section, section) != 0))
+			for (j = 0; j < c->n_vary; j++)
+				fprintf(fp, "%s = %s\n", c->vary[j].key, c->vary[j].dist);
 	}
 	if (ferror(fp))
 		return mrlg_error(cause, "write error");

@@ -18,6 +18,15 @@ struct mrlg_list {
 	double v[MRLG_LIST_MAX];
 };
 
+#define MRLG_VARY_MAX 16		/* most keys a [survey] varies */
+
+/* A key varied by a survey: "impact.Vsink = normal(2 m/s, 0.4 m/s)". */
+struct mrlg_case_vary {
+	char key[64];			/* section.name as written */
+	char dist[MRLG_TEXT_MAX];	/* the distribution, as written (see dist.h) */
+	int line;			/* its line in the file; -1: set by hand */
+};
+
 /* A less severe impact of §4.4 (soft, very soft). */
 struct mrlg_case_impact {
 	double mp;		/* drop mass, kg */
@@ -82,9 +91,15 @@ struct mrlg_case {
 	double rtol;		/* relative tolerance of the impact integration */
 	double t_end;		/* longest simulated time, s */
 
+	/* [survey] mrlg-survey's landing survey (survey.h) */
+	int survey_samples;	/* Monte Carlo samples per grid point */
+	int survey_seed;	/* seed of the counter-based generator */
+	int n_vary;
+	struct mrlg_case_vary vary[MRLG_VARY_MAX];	/* the varied keys, in order */
+
 	/* Where each key's value came from: its line in the file, or 0 for the
 	 * schema default; indexed like the schema table. */
-	int line[64];
+	int line[128];
 	char file[MRLG_TEXT_MAX];	/* the case file, or "(built-in)" */
 	char dir[MRLG_TEXT_MAX];	/* directory that relative data files are read from */
 };

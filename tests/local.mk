@@ -71,3 +71,10 @@ EXTRA_DIST += tests/test-adversarial.sh
 # The README's worked example stays true.
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
+
+# The survey's generator, distributions, statistics and plan.
+check_PROGRAMS += tests/test-survey
+tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
+tests_test_survey_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-survey tests/test-survey.sh
+EXTRA_DIST += tests/test-survey.sh

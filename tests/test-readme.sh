@@ -18,4 +18,11 @@ check "README: the design flow's summary lines" cmp -s "$work/flow" "$work/flow.
 "$report" --set valve.h=0.55mm --summary | grep -E '^valve.(dp_max|current)' > "$work/set"
 shown 'valve.current' 'valve.dp_max' > "$work/set.readme"
 check "README: the --set example" cmp -s "$work/set" "$work/set.readme"
+survey="$top_builddir/render/mrlg-survey"
+"$survey" --vary 'impact.Vsink=truncnormal(2 m/s, 0.4 m/s, 0.5 m/s, 3.5 m/s)' \
+    --vary 'impact.mp=uniform(430, 520 kg)' --samples 2000 -q -o "$work/survey.csv"
+{ head -n 2 "$work/survey.csv"; "$survey" --stats --limit load_factor=4 "$work/survey.csv" |
+    grep -E '^(load_factor.p99|exceed.*(probability|ci95))'; } > "$work/survey"
+{ shown 'index,impact.Vsink' '^    0,'; shown 'load_factor.p99	' 'ci95_high'; } > "$work/survey.readme"
+check "README: the survey example" cmp -s "$work/survey" "$work/survey.readme"
 done_testing
