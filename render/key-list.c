@@ -18,6 +18,11 @@ format_bound(const struct mrlg_key *k, double si, char *buf, size_t size)
 		snprintf(buf, size, "-");
 		return;
 	}
+	if (k->kind == MRLG_KEY_INT) {
+		/* A whole number in full: 1e+09 would not read back as one. */
+		snprintf(buf, size, "%.0f", si);
+		return;
+	}
 	if (k->shown[0] != '\0')
 		mrlg_units_from_si(si, k->unit, k->shown, &v, NULL);
 	snprintf(buf, size, "%s%.6g", k->min_open && si == k->min ? ">" : "", v);
