@@ -92,6 +92,9 @@ static const struct mrlg_key case_keys[] = {
 	{ "certification", "takeoff_mass", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 0, "0 kg", "", "far25 only: take-off mass of the 6 ft/s case (25.473); required with far25", AT(cert.takeoff_mass) },
 	{ "certification", "stroke_margin", MRLG_KEY_REAL, "1", "%", 0, 1, 0, "10 %", "", "usable stroke that must remain at the limit drop", AT(cert.stroke_margin) },
 	{ "certification", "efficiency_min", MRLG_KEY_REAL, "1", "", 0, 1, 0, "0.80", "η<sub>min</sub>", "shock-absorber efficiency the design must reach at the limit drop", AT(cert.efficiency_min) },
+
+	{ "survey", "samples", MRLG_KEY_INT, "1", "", 1, 1e9, 0, "1000", "", "Monte Carlo samples of mrlg-survey, per grid point; other keys of [survey] are distributions (mrlg-survey(1))", AT(survey_samples) },
+	{ "survey", "seed", MRLG_KEY_INT, "1", "", 0, 2147483647, 0, "1", "", "seed of mrlg-survey's counter-based generator", AT(survey_seed) },
 };
 
 const struct mrlg_key *
