@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "atomic.h"
 #include "error.h"
@@ -235,9 +237,10 @@ emit(const struct output *out, const char *stem, const char *suffix, struct job 
 	return rc;
 }
 
-/* Every file that output out asks for, for run r. */
+/* Every file of the kinds in lane that output out asks for, for run r. */
 static int
-write_review(const struct report_opts *o, const struct output *out, const struct report_run *r)
+write_review(const struct report_opts *o, const struct output *out, const struct report_run *r,
+    unsigned lane)
 {
 	const struct figure_def *defs;
 	enum csv_data tables[16];
@@ -248,7 +251,7 @@ write_review(const struct report_opts *o, const struct output *out, const struct
 	char suffix[32];
 
 	for (kind = OUT_PDF; kind <= OUT_CSV; kind <<= 1) {
-		if (!(out->kinds & kind))
+		if (!(out->kinds & kind & lane))
 			continue;
 		j.kind = kind;
 		j.figure = o->figure;
@@ -281,6 +284,60 @@ write_review(const struct report_opts *o, const struct output *out, const struct
 		}
 	}
 	return status;
+}
+
+/* The review's files in two lanes: the drawings (cairo: PDF, PNG) and the
+ * tables (XLSX, CSV).  They only read the run, so with both asked for and a
+ * second processor, the tables are written by a forked child while this
+ * process draws: a full review then costs about the longer lane, not the
+ * sum.  A process, not a thread: udunits2 and the drawing stack need not be
+ * thread-safe, and the child's memory is the run as it is, copied on write. */
+#define LANE_DRAW (OUT_PDF | OUT_PNG)
+#define LANE_TABLES (OUT_XLSX | OUT_CSV)
+
+static int
+write_lane(const struct report_opts *o, const struct output *outs, const struct report_run *r,
+    unsigned lane)
+{
+	int status = 0, i;
+
+	for (i = 0; i < o->n_outputs; i++)
+		status = worse(status, write_review(o, &outs[i], r, lane));
+	return status;
+}
+
+static int
+write_outputs(const struct report_opts *o, const struct output *outs, const struct report_run *r)
+{
+	unsigned kinds = 0;
+	int status, child_status, i;
+	pid_t pid;
+
+	for (i = 0; i < o->n_outputs; i++)
+		kinds |= outs[i].kinds;
+	if (!(kinds & LANE_DRAW) || !(kinds & LANE_TABLES) || sysconf(_SC_NPROCESSORS_ONLN) < 2)
+		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
+	fflush(NULL);	/* nothing buffered may be written twice */
+	if ((pid = fork()) < 0)
+		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
+	if (pid == 0) {
+		progress_off();
+		status = write_lane(o, outs, r, LANE_TABLES);
+		fflush(NULL);
+		_exit(status);
+	}
+	status = write_lane(o, outs, r, LANE_DRAW);
+	while (waitpid(pid, &child_status, 0) < 0) {
+		if (errno != EINTR) {
+			complain("the table writer was lost");
+			return EXIT_OUTPUT;
+		}
+	}
+	if (!WIFEXITED(child_status)) {
+		complain("the table writer (XLSX, CSV) died");
+		return EXIT_OUTPUT;
+	}
+	return worse(status, WEXITSTATUS(child_status));
 }
 
 static int
@@ -410,8 +467,7 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	}
 	if (o->summary || o->table || o->n_outputs == 0)
 		print_text(o, r, count > 1);
-	for (i = 0; i < o->n_outputs; i++)
-		status = worse(status, write_review(o, &outs[i], r));
+	status = worse(status, write_outputs(o, outs, r));
 	if (o->check && !findings_all_met(r)) {
 		if (!quiet) {
 			progress_clear();

@@ -92,3 +92,9 @@ progress_clear(void)
 		fputs("\r\033[K", stderr);
 	drawn = 0;
 }
+
+void
+progress_off(void)
+{
+	enabled = 0;
+}

@@ -22,4 +22,7 @@ void progress_step(void *arg, const char *what, int done, int total);
 /* Erase the line if one was drawn. */
 void progress_clear(void);
 
+/* Draw no more lines (a second process writing beside the first). */
+void progress_off(void);
+
 #endif

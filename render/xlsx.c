@@ -423,6 +423,34 @@ sheet_metrics(struct book *b, const struct report_run *r)
 	}
 }
 
+/* A simulated value to the digits it carries: the integration's relative
+ * tolerance is 1e-6, so 7 significant digits hold all its meaning.  Written
+ * as the double nearest that decimal, a cell then takes 7 digits of XML
+ * where 17 would be noise (and the zip's deflate has less to do). */
+#define SERIES_DIGITS 7
+
+static double
+series_value(double v)
+{
+	double a = fabs(v), p;
+	int e;
+
+	if (a == 0.0 || !isfinite(v))
+		return v;
+	e = (int)floor(log10(a));
+	/* An exact power of ten, so that the division or product is the one
+	 * rounding: the result is the double nearest the 7-digit decimal. */
+	if (e - (SERIES_DIGITS - 1) >= 0 && e - (SERIES_DIGITS - 1) <= 22) {
+		p = pow(10.0, e - (SERIES_DIGITS - 1));
+		return nearbyint(v / p) * p;
+	}
+	if ((SERIES_DIGITS - 1) - e <= 22) {
+		p = pow(10.0, (SERIES_DIGITS - 1) - e);
+		return nearbyint(v * p) / p;
+	}
+	return v;
+}
+
 /* Run i's time series on a sheet of its own. */
 static void
 sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
@@ -440,21 +468,23 @@ sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
 	run_sheet_name(x, i, name, sizeof name);
 	ws = workbook_add_worksheet(b->wb, name);
 	header(b, ws, cols, widths, 12);
+	worksheet_write_string(ws, 0, 12, "values rounded to 7 significant digits, all the "
+	    "integration's 1e-6 tolerance gives them", b->wrap);
 	for (k = 0; k < x->res->n; k++) {
 		s = &x->res->series[k];
 		row = (lxw_row_t)(k + 1);
-		worksheet_write_number(ws, row, 0, s->t, b->num6);
-		worksheet_write_number(ws, row, 1, s->zp * 1e3, b->num);
-		worksheet_write_number(ws, row, 2, s->zw * 1e3, b->num);
-		worksheet_write_number(ws, row, 3, s->s * 1e3, b->num);
-		worksheet_write_number(ws, row, 4, s->sdot, b->num);
-		worksheet_write_number(ws, row, 5, s->Fs * 1e-3, b->num);
-		worksheet_write_number(ws, row, 6, s->Ft * 1e-3, b->num);
-		worksheet_write_number(ws, row, 7, s->P1 * 1e-6, b->num);
-		worksheet_write_number(ws, row, 8, s->P2 * 1e-6, b->num);
-		worksheet_write_number(ws, row, 9, s->dP * 1e-6, b->num);
-		worksheet_write_number(ws, row, 10, s->Q, b->num6);
-		worksheet_write_number(ws, row, 11, s->acc, b->num);
+		worksheet_write_number(ws, row, 0, series_value(s->t), b->num6);
+		worksheet_write_number(ws, row, 1, series_value(s->zp * 1e3), b->num);
+		worksheet_write_number(ws, row, 2, series_value(s->zw * 1e3), b->num);
+		worksheet_write_number(ws, row, 3, series_value(s->s * 1e3), b->num);
+		worksheet_write_number(ws, row, 4, series_value(s->sdot), b->num);
+		worksheet_write_number(ws, row, 5, series_value(s->Fs * 1e-3), b->num);
+		worksheet_write_number(ws, row, 6, series_value(s->Ft * 1e-3), b->num);
+		worksheet_write_number(ws, row, 7, series_value(s->P1 * 1e-6), b->num);
+		worksheet_write_number(ws, row, 8, series_value(s->P2 * 1e-6), b->num);
+		worksheet_write_number(ws, row, 9, series_value(s->dP * 1e-6), b->num);
+		worksheet_write_number(ws, row, 10, series_value(s->Q), b->num6);
+		worksheet_write_number(ws, row, 11, series_value(s->acc), b->num);
 	}
 }
 

@@ -104,7 +104,7 @@ check "the workbook is written" "$report" -q -o "$W/r.xlsx"
 X="$W/xlsx"; mkdir "$X"
 $read_back xlsx-read "$W/r.xlsx" "$X" sheets "header:Figure 8" "header:Impact metrics" \
     "header:TS 7 Worst final" summary table2 "rows:Figure 8" "cell:Figure 8!N2" \
-    "cell:Table 2!C2" findings
+    "cell:Table 2!C2" findings "cell:TS 7 Worst final!F100" "header:TS 7 Worst final"
 sheets=$(tr '\n' '|' < "$X/sheets")
 for s in Review Summary "Table 1" "Table 2" "Figure 7" "Figure 8" "Impact metrics" Findings \
     "TS 7 Worst final" "TS 14 Failsafe"; do
@@ -140,6 +140,25 @@ case "$f|$v" in
 "='Table 1'!D"*"|15"|"='Table 1'!D"*"|15.0") ok "Table 2 stage length is a formula over Table 1 ($f) cached as $v mm" ;;
 *) not_ok "Table 2 stage length: formula '$f', cached '$v'" ;;
 esac
+# Time series to the 7 significant digits the integration gives them: the
+# cell is the engine's value (--series, in N) rounded, and says so.
+"$report" -q --series "$W/ts.csv"
+set -- $(cat "$X/cell:TS 7 Worst final!F100")
+fs=$(awk -F, 'NR == 100 { printf "%.7g", $(NF - 6) / 1000 }' "$W/ts.csv")	# Fs, counted from the end: the case name holds a comma
+check "a time-series cell (Fs $1 kN) is the engine's $fs kN to 7 digits" \
+	awk -v a="$1" -v b="$fs" 'BEGIN { exit !(a == b && length(a) <= 9) }'
+check "the time-series sheet says its values are rounded to 7 digits" \
+	grep -q "rounded to 7 significant digits" "$X/header:TS 7 Worst final"
+# PDF and XLSX at once: the tables are written by a second process while the
+# PDF is drawn; the workbook is the same, a failing lane fails the run.
+"$report" -q -o "$W/lanes.pdf" -o "$W/lanes.xlsx"
+check "PDF + XLSX together: the same workbook as XLSX alone" cmp -s "$W/r.xlsx" "$W/lanes.xlsx"
+check "PDF + XLSX together: the PDF has its $pages pages" \
+	sh -c "pdfinfo '$W/lanes.pdf' | grep -q '^Pages: *$pages\$'"
+expect 2 "no/such/dir" -q -o "$W/lanes2.pdf" -o "$W/no/such/dir/x.xlsx"
+check "a failing XLSX lane leaves the PDF lane's file written" test -s "$W/lanes2.pdf"
+expect 2 "no/such/dir" -q -o "$W/no/such/dir/x.pdf" -o "$W/lanes3.xlsx"
+check "a failing PDF lane leaves the XLSX lane's file written" cmp -s "$W/r.xlsx" "$W/lanes3.xlsx"
 SOURCE_DATE_EPOCH= "$report" -q -o "$W/again.xlsx"
 check "the same case gives the same XLSX, byte for byte" cmp -s "$W/r.xlsx" "$W/again.xlsx"
 

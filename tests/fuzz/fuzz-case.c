@@ -1,11 +1,18 @@
-/* fuzz-case.c - the libFuzzer target: every input through harness.c, which
- * aborts on a broken promise so that libFuzzer keeps the input. */
+/* fuzz-case.c - the libFuzzer targets: every input through one entry of
+ * harness.c, which aborts on a broken promise so that libFuzzer keeps the
+ * input.  The entry is chosen at build time (tests/fuzz/local.mk):
+ * FUZZ_ENTRY=fuzz_one (the whole flow, the default), fuzz_case_only (the
+ * reader, --set and the round trip) or fuzz_curves (the curve readers). */
 #include <config.h>
 
 #include <stdint.h>
 #include <stdlib.h>
 
 #include "harness.h"
+
+#ifndef FUZZ_ENTRY
+#define FUZZ_ENTRY fuzz_one
+#endif
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -33,6 +40,6 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	struct fuzz_result res;
 
-	fuzz_one(data, size, &res);
+	FUZZ_ENTRY(data, size, &res);
 	return 0;
 }

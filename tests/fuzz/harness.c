@@ -21,6 +21,7 @@
 #include "case.h"
 #include "design.h"
 #include "harness.h"
+#include "material.h"
 
 #define FUZZ_SET_KEY_MAX 128	/* mrlg-report's own limit on a --set key */
 #define FUZZ_QUANTITIES 128
@@ -328,10 +329,11 @@ run_flow(const struct mrlg_case *c, struct fuzz_result *res)
 	free(f);
 }
 
-void
-fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
+/* Read the case of an input and apply its --set lines: the case, or NULL
+ * when there is nothing more to run (res says why). */
+static struct mrlg_case *
+read_case(const uint8_t *data, size_t size, struct segment seg[SEG_N], struct fuzz_result *res)
 {
-	struct segment seg[SEG_N];
 	struct mrlg_case *c;
 	char *text, *cause = NULL;
 	int rc;
@@ -344,12 +346,12 @@ fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
 	put_file(fuzz_bht, &seg[SEG_BHT]);
 	/* A copy of exactly the case's length, so that reading past it is caught. */
 	if ((text = malloc(seg[SEG_CASE].len)) == NULL && seg[SEG_CASE].len > 0)
-		return;
+		return NULL;
 	if (seg[SEG_CASE].len > 0)
 		memcpy(text, seg[SEG_CASE].p, seg[SEG_CASE].len);
 	if ((c = malloc(sizeof *c)) == NULL) {
 		free(text);
-		return;
+		return NULL;
 	}
 	rc = mrlg_case_read_text(c, text, seg[SEG_CASE].len, "fuzz.ini", fuzz_dir, &cause);
 	free(text);
@@ -366,7 +368,7 @@ fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
 				fault(res, "the built-in case is refused: %s", cause ? cause : "");
 			free(cause);
 			free(c);
-			return;
+			return NULL;
 		}
 		snprintf(c->dir, sizeof c->dir, "%s", fuzz_dir);
 	}
@@ -374,6 +376,99 @@ fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
 	if (seg[SEG_SET].present)
 		apply_sets(c, &seg[SEG_SET], res);
 	round_trip(c, res);
+	return c;
+}
+
+void
+fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res)
+{
+	struct segment seg[SEG_N];
+	struct mrlg_case *c;
+
+	if ((c = read_case(data, size, seg, res)) == NULL)
+		return;
 	run_flow(c, res);
+	free(c);
+}
+
+void
+fuzz_case_only(const uint8_t *data, size_t size, struct fuzz_result *res)
+{
+	struct segment seg[SEG_N];
+
+	free(read_case(data, size, seg, res));
+}
+
+/* An accepted curve gives finite values inside, at and beyond its data. */
+static void
+check_curve(const struct mrlg_curve *curve, const char *what, struct fuzz_result *res)
+{
+	static const double at[] = { -1.0, 0.0, 0.25, 0.5, 1.0, 2.0 };
+	double x_max = mrlg_curve_x_max(curve), y;
+	size_t i;
+
+	if (!isfinite(x_max)) {
+		fault(res, "%s: the data's largest x is %g", what, x_max);
+		return;
+	}
+	for (i = 0; i < sizeof at / sizeof at[0]; i++) {
+		y = mrlg_curve_eval(curve, at[i] * x_max, NULL);
+		if (!isfinite(y))
+			fault(res, "%s at %g gives %g", what, at[i] * x_max, y);
+	}
+}
+
+void
+fuzz_curves(const uint8_t *data, size_t size, struct fuzz_result *res)
+{
+	static struct mrlg_case *builtin;
+	struct segment seg[SEG_N];
+	struct mrlg_materials m;
+	struct mrlg_case *c;
+	char *cause = NULL;
+
+	memset(res, 0, sizeof *res);
+	fuzz_data = data;
+	fuzz_size = size;
+	split(data, size, seg);
+	if (!seg[SEG_BH].present && !seg[SEG_BHT].present)
+		seg[SEG_BH] = seg[SEG_BHT] = seg[SEG_CASE];
+	put_file(fuzz_bh, &seg[SEG_BH]);
+	put_file(fuzz_bht, &seg[SEG_BHT]);
+	/* The built-in case is read once: this target is the curves' alone. */
+	if (builtin == NULL) {
+		if ((builtin = malloc(sizeof *builtin)) == NULL)
+			return;
+		if (mrlg_case_builtin(builtin, &cause) != 0) {
+			fault(res, "the built-in case is refused: %s", cause ? cause : "");
+			free(cause);
+			free(builtin);
+			builtin = NULL;
+			return;
+		}
+	}
+	if ((c = malloc(sizeof *c)) == NULL)
+		return;
+	*c = *builtin;
+	snprintf(c->dir, sizeof c->dir, "%s", fuzz_dir);
+	if (seg[SEG_BH].present)
+		snprintf(c->steel_curve, sizeof c->steel_curve, "fuzz.bh");
+	if (seg[SEG_BHT].present)
+		snprintf(c->fluid_curve, sizeof c->fluid_curve, "fuzz.bht");
+	if (mrlg_materials_load(&m, c, &cause) != 0) {
+		if (cause == NULL)
+			fault(res, "a curve was refused without a message");
+		else
+			note(res, cause);
+		goto out;
+	}
+	res->accepted = res->ran = 1;
+	check_curve(m.steel_H_of_B, "the steel's H(B)", res);
+	check_curve(m.fluid_B_of_H, "the fluid's B(H)", res);
+	check_curve(m.fluid_tau_of_H, "the fluid's tau_y(H)", res);
+	check_curve(m.fluid_H_of_tau, "the fluid's H(tau_y)", res);
+	mrlg_materials_free(&m);
+out:
+	free(cause);
 	free(c);
 }

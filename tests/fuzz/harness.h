@@ -8,7 +8,7 @@
  *		refused)
  *	%%bh	the text of fuzz.bh, a steel curve the case may name
  *	%%bht	the text of fuzz.bht, a fluid curve the case may name
- * The libFuzzer target and the replay test of make check share this code. */
+ * The libFuzzer targets and the replay test of make check share this code. */
 #ifndef MRLG_FUZZ_HARNESS_H
 #define MRLG_FUZZ_HARNESS_H
 
@@ -18,7 +18,7 @@
 /* What happened to one input. */
 struct fuzz_result {
 	int accepted;		/* the case (with its --set lines) was accepted */
-	int ran;		/* the design flow ran to the end */
+	int ran;		/* the design flow (or the curve checks) ran to the end */
 	int faults;		/* broken promises: NaN, no message, changed case... */
 	char what[256];		/* the first message, or the first fault */
 };
@@ -32,7 +32,18 @@ int fuzz_init(void);
 /* Remove that directory. */
 void fuzz_cleanup(void);
 
-/* Run one input. */
+/* Run one input: the case reader, --set, the write/read round trip and the
+ * design flow (the whole-flow target and the corpus replay). */
 void fuzz_one(const uint8_t *data, size_t size, struct fuzz_result *res);
+
+/* The same without the design flow: the reader, --set and the round trip
+ * only, at reading speed. */
+void fuzz_case_only(const uint8_t *data, size_t size, struct fuzz_result *res);
+
+/* The curve readers alone: the input's %%bh and %%bht segments (or, with
+ * neither marker, the whole input as both curves) loaded as the built-in
+ * case's steel and fluid curves; a refusal must come with a message, an
+ * accepted curve must give finite values over and beyond its data. */
+void fuzz_curves(const uint8_t *data, size_t size, struct fuzz_result *res);
 
 #endif

@@ -1,5 +1,6 @@
 /* replay.c - make check's replay of the fuzz corpus: every file of
- * tests/fuzz/corpus/ and tests/fuzz/crashes/ through the fuzz harness, one
+ * tests/fuzz/corpus/ and tests/fuzz/crashes/ through the whole-flow harness,
+ * and of tests/fuzz/corpus-curves/ through the curve readers' harness, one
  * TAP line each, saying whether the case was accepted and the design flow
  * ran, or the first message.  A crash fails the test by itself; a broken
  * promise (NaN, a refusal without a message...) is a "not ok". */
@@ -56,9 +57,10 @@ tap_safe(char *s)
 			*s = '?';
 }
 
-/* Replay every file of one directory; returns how many there were. */
+/* Replay every file of one directory through run; returns how many there were. */
 static int
-replay_dir(const char *top, const char *sub)
+replay_dir(const char *top, const char *sub,
+    void (*run)(const uint8_t *, size_t, struct fuzz_result *))
 {
 	struct dirent **names;
 	struct fuzz_result res;
@@ -78,12 +80,12 @@ replay_dir(const char *top, const char *sub)
 			check_report(0, "%s/%s: cannot read: %s", sub, names[i]->d_name,
 			    strerror(errno));
 		} else {
-			fuzz_one(data, size, &res);
+			run(data, size, &res);
 			tap_safe(res.what);
 			if (res.faults)
 				check_report(0, "%s/%s: %s", sub, names[i]->d_name, res.what);
 			else if (res.ran)
-				check_report(1, "%s/%s: flow ran, all results finite", sub,
+				check_report(1, "%s/%s: ran, all results finite", sub,
 				    names[i]->d_name);
 			else
 				check_report(1, "%s/%s: %s: %s", sub, names[i]->d_name,
@@ -106,8 +108,9 @@ main(void)
 		top = ".";
 	if (fuzz_init() != 0)
 		return 99;
-	n = replay_dir(top, "corpus");
-	n += replay_dir(top, "crashes");
+	n = replay_dir(top, "corpus", fuzz_one);
+	n += replay_dir(top, "crashes", fuzz_one);
+	n += replay_dir(top, "corpus-curves", fuzz_curves);
 	check_true(n > 0, "the corpus is not empty");
 	fuzz_cleanup();
 	return check_done();
