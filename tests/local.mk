@@ -39,10 +39,19 @@ EXTRA_DIST += tests/test-plot-output.sh
 TESTS += tests/test-report.sh
 EXTRA_DIST += tests/test-report.sh tests/report-read.py
 
+# The faults of hostile testing (issue 14), run as they were found.
+TESTS += tests/test-reliability.sh
+EXTRA_DIST += tests/test-reliability.sh
+
 check_PROGRAMS += tests/test-impact
 tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
 tests_test_impact_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact
+
+check_PROGRAMS += tests/test-impact-control
+tests_test_impact_control_SOURCES = tests/test-impact-control.c tests/check.h
+tests_test_impact_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-control
 
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
