@@ -5,15 +5,15 @@ bench_mrlg_bench_SOURCES = bench/bench.c
 bench_mrlg_bench_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 bench_mrlg_bench_LDADD = $(MRLG_LIBS)
 
-bench: bench/mrlg-bench$(EXEEXT)
-	./bench/mrlg-bench$(EXEEXT)
-.PHONY: bench
-
-# The full design review of the I-23 case (PDF + XLSX, every impact) against 1 s.
+# The full design review of the I-23 case (PDF + XLSX, every impact), with
+# the report only.
 EXTRA_DIST += bench/bench-report.sh
+BENCH_MORE =
 if MRLG_REPORT
+BENCH_MORE += bench-report
+endif
+bench: bench/mrlg-bench$(EXEEXT) $(BENCH_MORE)
+	./bench/mrlg-bench$(EXEEXT)
 bench-report: render/mrlg-report$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/bench-report.sh render/mrlg-report$(EXEEXT)
-bench: bench-report
-.PHONY: bench-report
-endif
+.PHONY: bench bench-report
