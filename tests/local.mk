@@ -84,6 +84,13 @@ EXTRA_DIST += tests/test-adversarial.sh
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
 
+# The survey's generator, distributions, statistics and plan.
+check_PROGRAMS += tests/test-survey
+tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
+tests_test_survey_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-survey tests/test-survey.sh
+EXTRA_DIST += tests/test-survey.sh
+
 # The drop cases of [certification] and the verdicts of requirements.c.
 check_PROGRAMS += tests/test-cert
 tests_test_cert_SOURCES = tests/test-cert.c tests/check.h
