@@ -1,30 +1,41 @@
 #!/bin/sh
 # bench-report.sh - time the full design review of the I-23 case (PDF + XLSX,
-# every impact) with the mrlg-report given; target 1 s.  Prints each run's
-# wall time, then the best and the median; exits 1 if the median misses the
-# target.  Usage: bench-report.sh MRLG-REPORT [RUNS]
+# every impact) with the mrlg-report given, against its 250 ms target, and,
+# in the same run, the PDF alone and the XLSX alone: the full review writes
+# them side by side (two processes), so it should cost about the longer of
+# the two, not their sum.  Prints each run's wall time, the best and the
+# median; exits 1 if the full review's median misses the target.
+# Usage: bench-report.sh MRLG-REPORT [RUNS]
 set -u
 report=$1
 runs=${2:-7}
-target_ms=1000
+target_ms=250
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/mrlg-bench.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 
-: > "$tmp/times"
-i=0
-while [ "$i" -lt "$runs" ]; do
-	t0=$(date +%s%N)
-	"$report" -q -o "$tmp/review.pdf" -o "$tmp/review.xlsx" || exit 2
-	t1=$(date +%s%N)
-	echo $(( (t1 - t0) / 1000000 )) >> "$tmp/times"
-	i=$((i + 1))
-done
-sort -n "$tmp/times" > "$tmp/sorted"
-best=$(head -n1 "$tmp/sorted")
-median=$(sed -n "$(( (runs + 1) / 2 ))p" "$tmp/sorted")
-cpu=$( { /usr/bin/time -f '%U %S' "$report" -q -o "$tmp/review.pdf" -o "$tmp/review.xlsx"; } 2>&1 | awk '{ printf "%d", ($1 + $2) * 1000 }')
-echo "mrlg-report full review of the I-23 case (PDF + XLSX), $runs runs:"
-echo "  wall ms: $(tr '\n' ' ' < "$tmp/times")"
-echo "  best ${best} ms, median ${median} ms, CPU ${cpu:-?} ms; target ${target_ms} ms;" \
-    "load $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
-[ "$median" -le "$target_ms" ]
+# time_runs NAME ARGS...: RUNS timed runs; prints a line, sets $median.
+time_runs() {
+	local name=$1 i=0 t0 t1 best
+	shift
+	: > "$tmp/times"
+	while [ "$i" -lt "$runs" ]; do
+		t0=$(date +%s%N)
+		"$report" -q "$@" || exit 2
+		t1=$(date +%s%N)
+		echo $(( (t1 - t0) / 1000000 )) >> "$tmp/times"
+		i=$((i + 1))
+	done
+	sort -n "$tmp/times" > "$tmp/sorted"
+	best=$(head -n1 "$tmp/sorted")
+	median=$(sed -n "$(( (runs + 1) / 2 ))p" "$tmp/sorted")
+	printf '  %-22s median %4d ms, best %4d ms (runs: %s)\n' "$name" "$median" "$best" \
+	    "$(tr '\n' ' ' < "$tmp/sorted" | sed 's/ $//')"
+}
+
+echo "mrlg-report, the I-23 case, $runs runs each; load $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null):"
+time_runs "PDF alone" -o "$tmp/review.pdf"
+time_runs "XLSX alone" -o "$tmp/review.xlsx"
+time_runs "full review (PDF+XLSX)" -o "$tmp/review.pdf" -o "$tmp/review.xlsx"
+full=$median
+echo "  full review: median ${full} ms; target ${target_ms} ms"
+[ "$full" -le "$target_ms" ]
