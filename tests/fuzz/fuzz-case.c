@@ -2,7 +2,8 @@
  * harness.c, which aborts on a broken promise so that libFuzzer keeps the
  * input.  The entry is chosen at build time (tests/fuzz/local.mk):
  * FUZZ_ENTRY=fuzz_one (the whole flow, the default), fuzz_case_only (the
- * reader, --set and the round trip) or fuzz_curves (the curve readers). */
+ * reader, --set and the round trip), fuzz_curves (the curve readers) or
+ * fuzz_dist (a survey's distribution parser). */
 #include <config.h>
 
 #include <stdint.h>

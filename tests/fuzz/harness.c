@@ -20,6 +20,7 @@
 
 #include "case.h"
 #include "design.h"
+#include "dist.h"
 #include "harness.h"
 #include "material.h"
 
@@ -471,4 +472,80 @@ fuzz_curves(const uint8_t *data, size_t size, struct fuzz_result *res)
 out:
 	free(cause);
 	free(c);
+}
+
+/* A grid point of an accepted distribution: finite and within the key's range. */
+static void
+check_point(const struct mrlg_key *k, double v, int at, struct fuzz_result *res)
+{
+	if (!isfinite(v) || v > k->max || v < k->min || (k->min_open && v == k->min))
+		fault(res, "%s.%s: grid point %d is %g, outside [%g, %g]", k->section, k->name,
+		    at, v, k->min, k->max);
+}
+
+/* A draw of an accepted distribution: finite, and within the distribution's
+ * own bounds where it has them (a normal's tail may leave the key's range:
+ * the survey marks such a sample out of range, it does not clip it). */
+static void
+check_draw(const struct mrlg_dist *d, double v, double u, struct fuzz_result *res)
+{
+	double lo = -HUGE_VAL, hi = HUGE_VAL;
+	int j, listed = d->kind != MRLG_DIST_LIST;
+
+	if (d->kind == MRLG_DIST_UNIFORM)
+		lo = d->a, hi = d->b;
+	else if (d->kind == MRLG_DIST_TRUNCNORMAL)
+		lo = d->lo, hi = d->hi;
+	for (j = 0; !listed && j < d->n; j++)
+		listed = v == d->v[j];
+	if (!isfinite(v) || v < lo || v > hi || !listed)
+		fault(res, "the draw at u = %g is %g (bounds %g, %g%s)", u, v, lo, hi,
+		    listed ? "" : ", not a listed value");
+}
+
+void
+fuzz_dist(const uint8_t *data, size_t size, struct fuzz_result *res)
+{
+	static const double u[] = { 1e-300, 1e-12, 0.001, 0.3, 0.5, 0.7, 0.999, 1 - 1e-12 };
+	const struct mrlg_key *k = NULL;
+	struct mrlg_dist d;
+	char *text, *eq, *cause = NULL;
+	const char *dist;
+	size_t i;
+	int j;
+
+	memset(res, 0, sizeof *res);
+	fuzz_data = data;
+	fuzz_size = size;
+	/* An argument or a case value: no NUL inside, so the text ends at one. */
+	if ((text = strndup((const char *)data, size)) == NULL)
+		return;
+	dist = text;
+	if ((eq = strchr(text, '=')) != NULL) {
+		*eq = '\0';
+		k = mrlg_case_key_find(text);
+		dist = eq + 1;
+	}
+	if (k == NULL || (k->kind != MRLG_KEY_REAL))
+		k = mrlg_case_key_find("impact.Vsink");
+	if (mrlg_dist_parse(&d, dist, k->unit, k->min, k->max, k->min_open, &cause) != 0) {
+		if (cause == NULL)
+			fault(res, "a distribution was refused without a message");
+		else
+			note(res, cause);
+		goto out;
+	}
+	res->accepted = res->ran = 1;
+	if (mrlg_dist_is_random(&d)) {
+		for (i = 0; i < sizeof u / sizeof u[0]; i++)
+			check_draw(&d, mrlg_dist_quantile(&d, u[i]), u[i], res);
+	} else if (d.n < 2 || d.n > MRLG_DIST_GRID_MAX) {
+		fault(res, "a grid of %d points was accepted", d.n);
+	} else {
+		for (j = 0; j < d.n; j += j < 3 || j + 4 > d.n ? 1 : d.n / 7 + 1)
+			check_point(k, mrlg_dist_grid_point(&d, j), j, res);
+	}
+out:
+	free(cause);
+	free(text);
 }

@@ -46,4 +46,11 @@ void fuzz_case_only(const uint8_t *data, size_t size, struct fuzz_result *res);
  * accepted curve must give finite values over and beyond its data. */
 void fuzz_curves(const uint8_t *data, size_t size, struct fuzz_result *res);
 
+/* A survey's distribution parser alone: the input is "KEY=DIST" (the key
+ * gives the unit and range; impact.Vsink when there is no "=" or the key is
+ * unknown).  A refusal must come with a message; an accepted distribution
+ * must give finite values inside the key's range at every probability and
+ * grid point. */
+void fuzz_dist(const uint8_t *data, size_t size, struct fuzz_result *res);
+
 #endif
