@@ -10,6 +10,8 @@ src_libmrlg_a_SOURCES = \
 	src/material.c src/material.h \
 	src/geometry.c src/geometry.h \
 	src/magnet.c src/magnet.h \
+	src/coil.c src/coil.h \
+	src/control.c src/control.h \
 	src/sizing.c src/sizing.h \
 	src/design.c src/design.h \
 	src/case-model.c src/case-model.h \
@@ -21,7 +23,7 @@ src_libmrlg_a_SOURCES = \
 	src/impact-sweep.c src/impact-sweep.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
-	src/geometry.h src/magnet.h src/sizing.h src/design.h \
+	src/geometry.h src/magnet.h src/coil.h src/control.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
 	src/figures.h src/review.h
 

@@ -109,6 +109,8 @@ mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_
 	p->ka = 12.0 * v->mu * v->la / bh3;
 	p->ki = 12.0 * v->mu * v->li / bh3;
 	p->y = mrlg_valve_yield_dp(v, fabs(tau_y));
+	p->km = mrlg_valve_minor(v);
+	p->y_per_tau = 2.0 * v->la / v->h;
 }
 
 /* Over the active length, with u = |w| - y the excess over the yield
@@ -173,5 +175,66 @@ mrlg_strut_eval(const struct mrlg_strut *st, double s, double sdot, double P2,
 	e->Q = mrlg_valve_q(&st->valve, e->dP, tau_y);
 	e->Fs = P2 * st->a2i + e->P1 * (st->a2o - st->a2i);
 	e->dP2 = st->beta / v2 * (st->a2i * sdot - e->Q);
+	return 0;
+}
+
+/* The gas, chamber 2 and the force balance once Q and dP are known. */
+static void
+strut_balance(const struct mrlg_strut_prep *p, double sdot, double P1, double iva, double v2,
+    int cav, struct mrlg_strut_rates *r)
+{
+	r->P1 = P1;
+	r->P2 = r->P1 + r->dP;
+	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
+	r->P1dot = p->m * P1 * (p->aann * sdot + r->Q) * iva;		/* polytropic */
+	if (cav) {
+		r->P2dot = 0.0;						/* at the vapour pressure */
+		r->Vcdot = r->Q - p->a2i * sdot;
+	} else {
+		r->P2dot = p->beta / v2 * (p->a2i * sdot - r->Q);	/* continuity */
+		r->Vcdot = 0.0;
+	}
+}
+
+int
+mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double ydot, double s,
+    double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r)
+{
+	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
+	double y = yield, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, dQdy = 0.0, inv, kt;
+
+	if (!(va > 0.0) || !(v2 > 0.0))
+		return -1;
+	if (u > 0.0) {
+		inv = 1.0 / (p->ka * (u + y));
+		Q = copysign(u * u * (u + 1.5 * y) * inv * inv * p->ka, w);
+		dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) * inv * inv * inv * p->ka * p->ka;
+		/* ∂Q/∂y at fixed w: -(3/2) u (u + 2y) / (ka (u + y)²), signed as Q. */
+		dQdy = copysign(1.5 * u * (u + 2.0 * y) * inv * inv * p->ka, -w);
+	}
+	r->va = va;
+	r->v2 = v2;
+	r->Q = Q;
+	r->dP = w + p->ki * Q + p->km * Q * fabs(Q);
+	strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
+	kt = p->ki + 2.0 * p->km * fabs(Q);
+	r->wdot = (r->P2dot - r->P1dot - kt * dQdy * ydot) / (1.0 + kt * dQdw);
+	return 0;
+}
+
+int
+mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double s,
+    double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r)
+{
+	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
+
+	if (!(va > 0.0) || !(v2 > 0.0))
+		return -1;
+	r->va = va;
+	r->v2 = v2;
+	r->Q = copysign(sqrt(fabs(w) / kor), w);
+	r->dP = w;
+	strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
+	r->wdot = r->P2dot - r->P1dot;
 	return 0;
 }

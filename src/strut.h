@@ -66,6 +66,8 @@ struct mrlg_strut_prep {
 	double ka;	/* active-length slot resistance 12 μ la / (b h³), Pa s/m³ */
 	double ki;	/* inactive-length slot resistance 12 μ li / (b h³), Pa s/m³ */
 	double y;	/* yield pressure 2 τy la / h, Pa */
+	double km;	/* minor losses ΔP += km Q|Q|, Pa s²/m⁶ (valve.h; 0: none) */
+	double y_per_tau;	/* 2 la / h: yield pressure per yield stress, - */
 };
 
 /* The strut at one instant in the integrator's variables, with the rates
@@ -99,6 +101,21 @@ void mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_s
  * is used up. */
 int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
     double X, double P1, int cav, struct mrlg_strut_rates *r);
+
+/* As mrlg_strut_rates, with the yield pressure not p->y but yield (Pa),
+ * changing at ydot (Pa/s), and the minor losses p->km: the whole drop is
+ * dP = w + ki Q + km Q|Q| and its rate brings the term of dQ/dy,
+ *	dw/dt = (dP2/dt - dP1/dt - kt dQ/dy dy/dt) / (1 + kt dQ/dw),
+ * kt = ki + 2 km |Q|.  With yield = p->y, ydot = 0 and km = 0 it is
+ * mrlg_strut_rates. */
+int mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double ydot, double s,
+    double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r);
+
+/* The strut with a fixed turbulent orifice in place of the MR valve:
+ * ΔP = kor Q|Q|, kor = ρ / (2 Cd² A²) (Pa s²/m⁶), the valve state w being the
+ * whole drop ΔP.  Otherwise as mrlg_strut_rates. */
+int mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double s,
+    double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r);
 
 /* The active-length drop w that goes with a whole valve drop dp, Pa. */
 double mrlg_strut_w_of_dp(const struct mrlg_strut *st, double tau_y, double dp);

@@ -16,6 +16,8 @@
  * handful of iterations; the cap only guards against a pathological input. */
 #define MRLG_VALVE_MAX_ITER 60
 
+static double bingham_dp(const struct mrlg_valve *v, double q, double tau_y);
+
 static double
 slot_resistance(const struct mrlg_valve *v, double length)
 {
@@ -46,7 +48,24 @@ mrlg_valve_yield_dp(const struct mrlg_valve *v, double tau_y)
 }
 
 double
+mrlg_valve_minor(const struct mrlg_valve *v)
+{
+	double a = v->b * v->h;
+
+	return v->K > 0.0 ? 0.5 * v->rho * v->K / (a * a) : 0.0;
+}
+
+double
 mrlg_valve_dp(const struct mrlg_valve *v, double q, double tau_y)
+{
+	if (v->K > 0.0)
+		return bingham_dp(v, q, tau_y) + mrlg_valve_minor(v) * q * fabs(q);
+	return bingham_dp(v, q, tau_y);
+}
+
+/* The drop without minor losses. */
+static double
+bingham_dp(const struct mrlg_valve *v, double q, double tau_y)
 {
 	double ka = slot_resistance(v, v->la), ki = slot_resistance(v, v->li);
 	double y = mrlg_valve_yield_dp(v, fabs(tau_y)), aq = fabs(q);
@@ -70,6 +89,34 @@ mrlg_valve_dp(const struct mrlg_valve *v, double q, double tau_y)
 	return copysign(y + u + ki * aq, q);
 }
 
+/* Q with minor losses km Q²: solve u + ki Q(u) + km Q(u)² = e, Q(u) =
+ * plug_flow(u, y) / ka, convex and increasing in u, by Newton from u = e
+ * (above the root). */
+static double
+minor_q(const struct mrlg_valve *v, double dp, double tau_y)
+{
+	double ka = slot_resistance(v, v->la), ki = slot_resistance(v, v->li);
+	double km = mrlg_valve_minor(v), y = mrlg_valve_yield_dp(v, fabs(tau_y));
+	double e = fabs(dp) - y, k = ka + ki, u, q, dq, g, step;
+	int i;
+
+	if (e <= 0.0)
+		return 0.0;
+	if (y == 0.0)	/* k Q + km Q² = |dp|, the root without cancellation */
+		return copysign(2.0 * fabs(dp) / (k + sqrt(k * k + 4.0 * km * fabs(dp))), dp);
+	u = e;
+	for (i = 0; i < MRLG_VALVE_MAX_ITER; i++) {
+		q = plug_flow(u, y) / ka;
+		dq = plug_flow_slope(u, y) / ka;
+		g = u + ki * q + km * q * q - e;
+		step = g / (1.0 + (ki + 2.0 * km * q) * dq);
+		u -= step;
+		if (fabs(step) <= 1e-15 * u)
+			break;
+	}
+	return copysign(plug_flow(u, y) / ka, dp);
+}
+
 double
 mrlg_valve_q(const struct mrlg_valve *v, double dp, double tau_y)
 {
@@ -78,6 +125,8 @@ mrlg_valve_q(const struct mrlg_valve *v, double dp, double tau_y)
 	double e = fabs(dp) - y, r = ki / ka, u, g, step;
 	int i;
 
+	if (v->K > 0.0)
+		return minor_q(v, dp, tau_y);
 	if (e <= 0.0)
 		return 0.0;
 	if (y == 0.0)

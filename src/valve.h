@@ -15,7 +15,16 @@ struct mrlg_valve {
 	double la;	/* active (magnetised) length, m */
 	double li;	/* inactive length, m */
 	double mu;	/* plastic viscosity μ, Pa s */
+	double K;	/* minor (entrance + exit) loss coefficient Kin + Kout, - (0: none) */
+	double rho;	/* fluid density, kg/m³ (for the minor losses) */
 };
+
+/* The minor losses add ½ ρ K (Q / (b h))² to every drop (Q|Q| with the sign
+ * of the flow).  With K = 0 every function below computes exactly what it
+ * did without them. */
+
+/* The minor-loss coefficient km of ΔP = km Q|Q|, Pa s²/m⁶ (0 when K = 0). */
+double mrlg_valve_minor(const struct mrlg_valve *v);
 
 /* Pressure drop needed to pass flow q at yield stress tau_y (Pa). */
 double mrlg_valve_dp(const struct mrlg_valve *v, double q, double tau_y);

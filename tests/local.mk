@@ -71,3 +71,8 @@ EXTRA_DIST += tests/test-adversarial.sh
 # The README's worked example stays true.
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
+
+check_PROGRAMS += tests/test-control
+tests_test_control_SOURCES = tests/test-control.c tests/check.h
+tests_test_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-control
