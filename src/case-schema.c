@@ -79,6 +79,23 @@ static const struct mrlg_key case_keys[] = {
 	{ "vsoft", "L", MRLG_KEY_REAL, "N", "N", -1, BIG, 0, "-1", "", "lift of the very soft impact; -1 keeps the worst case's", AT(vsoft.L) },
 	{ "control", "tau_levels", MRLG_KEY_LIST, "Pa", "kPa", 0, BIG, 0, "0, 6, 55 kPa", "", "constant yield stresses of the less severe impacts (Figure 11)", AT(tau_levels) },
 
+	{ "control", "strategy", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "plateau", "", "strategy of the controlled worst case: constant, plateau or passive", AT(strategy) },
+	{ "control", "driver", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "current", "", "coil driver: current (a PI loop on the current) or voltage (plain voltage drive)", AT(driver) },
+	{ "control", "supply_voltage", MRLG_KEY_REAL, "V", "V", 0, 1e6, 1, "28 V", "<i>V</i><sub>supply</sub>", "drive voltage limit (28 V: the aircraft DC bus; the seed's series supply is 6.3 V)", AT(supply_voltage) },
+	{ "control", "delay", MRLG_KEY_REAL, "s", "ms", 0, 10, 0, "0 s", "", "sensor delay of the stroke and stroke-rate measurement", AT(delay) },
+	{ "control", "bandwidth", MRLG_KEY_REAL, "Hz", "Hz", 0, 1e6, 1, "500 Hz", "", "bandwidth of the current driver's PI loop", AT(bandwidth) },
+	{ "control", "L_scale", MRLG_KEY_REAL, "1", "", 0, 1e3, 0, "1", "", "factor on the coil's inductance (Table 2); 0: an ideal coil that follows its command", AT(L_scale) },
+	{ "control", "stroke_use", MRLG_KEY_REAL, "1", "", 0, 1, 1, "0.97", "", "fraction of the usable stroke the plateau law aims to stop in", AT(stroke_use) },
+	{ "fluid", "response_time", MRLG_KEY_REAL, "s", "ms", 0, 1, 0, "1 ms", "", "first-order response time of the yield stress to the field; 0: instant", AT(response_time) },
+	{ "valve", "K_minor", MRLG_KEY_REAL, "1", "", 0, 100, 0, "0", "<i>K</i><sub>in</sub>+<i>K</i><sub>out</sub>", "minor (entrance and exit) loss coefficient of the gap; 0: none, as the seed", AT(K_minor) },
+	{ "passive", "Cd", MRLG_KEY_REAL, "1", "", 0, 1, 1, "0.7", "<i>C</i><sub>d</sub>", "discharge coefficient of the passive strut's orifice", AT(Cd) },
+	{ "envelope", "vsink_min", MRLG_KEY_REAL, "m/s", "m/s", 0, 100, 1, "0.5 m/s", "", "lowest sink speed of the landing envelope", AT(env_v_min) },
+	{ "envelope", "vsink_max", MRLG_KEY_REAL, "m/s", "m/s", 0, 100, 1, "3 m/s", "", "highest sink speed of the landing envelope", AT(env_v_max) },
+	{ "envelope", "n_vsink", MRLG_KEY_INT, "1", "", 1, 10000, 0, "11", "", "sink speeds of the envelope grid", AT(env_n_v) },
+	{ "envelope", "mass_min", MRLG_KEY_REAL, "1", "", 0, 100, 1, "0.5", "", "lowest drop mass of the envelope, fraction of impact.mp", AT(env_m_min) },
+	{ "envelope", "mass_max", MRLG_KEY_REAL, "1", "", 0, 100, 1, "1.1", "", "highest drop mass of the envelope, fraction of impact.mp", AT(env_m_max) },
+	{ "envelope", "n_mass", MRLG_KEY_INT, "1", "", 1, 10000, 0, "7", "", "drop masses of the envelope grid", AT(env_n_m) },
+
 	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
 	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "1 s", "", "longest simulated impact time", AT(t_end) },
 };

@@ -17,6 +17,7 @@
 #include <ini.h>
 
 #include "case.h"
+#include "control.h"
 #include "error.h"
 #include "geometry.h"
 #include "material.h"
@@ -461,6 +462,32 @@ check_valve(const struct mrlg_case *c, char **cause)
 	return rc;
 }
 
+/* [control] and [envelope]: names that exist, a delay inside the run, a
+ * grid of at most MRLG_ENVELOPE_MAX points in increasing ranges. */
+static int
+check_control(const struct mrlg_case *c, char **cause)
+{
+	if (mrlg_control_strategy_parse(c->strategy) < 0)
+		return case_fail(cause, c, "control.strategy", "'%s' is not a strategy (constant, "
+		    "plateau or passive)", c->strategy);
+	if (mrlg_control_driver_parse(c->driver) < 0)
+		return case_fail(cause, c, "control.driver", "'%s' is not a driver (current or "
+		    "voltage)", c->driver);
+	if (c->delay >= c->t_end)
+		return case_fail(cause, c, "control.delay", "%g ms is longer than the impact "
+		    "(solver.t_end = %g s)", c->delay * 1e3, c->t_end);
+	if ((long)c->env_n_v * c->env_n_m > MRLG_ENVELOPE_MAX)
+		return case_fail(cause, c, c->line[key_index(mrlg_case_key_find("envelope.n_mass"))] >
+		    c->line[key_index(mrlg_case_key_find("envelope.n_vsink"))] ? "envelope.n_mass" :
+		    "envelope.n_vsink", "a grid of %d x %d = %ld points is over %d",
+		    c->env_n_v, c->env_n_m, (long)c->env_n_v * c->env_n_m, MRLG_ENVELOPE_MAX);
+	if (c->env_v_max < c->env_v_min || (c->env_n_v > 1 && c->env_v_max == c->env_v_min))
+		return case_fail(cause, c, "envelope.vsink_max", "must exceed envelope.vsink_min");
+	if (c->env_m_max < c->env_m_min || (c->env_n_m > 1 && c->env_m_max == c->env_m_min))
+		return case_fail(cause, c, "envelope.mass_max", "must exceed envelope.mass_min");
+	return 0;
+}
+
 static int
 check_lists(const struct mrlg_case *c, char **cause)
 {
@@ -504,6 +531,8 @@ mrlg_case_check(const struct mrlg_case *c, char **cause)
 	if ((c->Q_max > 0) != (c->dP_target > 0))
 		return case_fail(cause, c, c->Q_max > 0 ? "sizing.dP_target" : "sizing.Q_max",
 		    "sizing.Q_max and sizing.dP_target are given together or not at all");
+	if (check_control(c, cause) != 0)
+		return -1;
 	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0)
 		return -1;
 	if (mrlg_materials_load(&mat, c, cause) != 0)

@@ -12,6 +12,7 @@
 
 #define MRLG_LIST_MAX 8		/* most values a list key holds */
 #define MRLG_TEXT_MAX 256	/* longest text value, bytes with the NUL */
+#define MRLG_ENVELOPE_MAX 10000	/* most points of an [envelope] grid */
 
 struct mrlg_list {
 	int n;
@@ -78,13 +79,29 @@ struct mrlg_case {
 	/* [soft], [vsoft] and [control]: §4.4 */
 	struct mrlg_case_impact soft, vsoft;
 	struct mrlg_list tau_levels;	/* constant yield stresses tried, Pa */
+	/* [control] semi-active control (issue 10, control.h) */
+	char strategy[MRLG_TEXT_MAX];	/* constant, plateau or passive */
+	char driver[MRLG_TEXT_MAX];	/* current or voltage */
+	double supply_voltage;	/* drive voltage limit, V */
+	double delay;		/* sensor delay, s */
+	double bandwidth;	/* current-loop bandwidth, Hz */
+	double L_scale;		/* factor on the coil's inductance; 0: an ideal coil */
+	double stroke_use;	/* fraction of the usable stroke the plateau law aims at */
+	double response_time;	/* [fluid] response time of the yield stress, s */
+	double K_minor;		/* [valve] minor loss coefficient Kin + Kout */
+	double Cd;		/* [passive] discharge coefficient of the orifice */
+	/* [envelope] the landing envelope: sink speed x drop mass */
+	double env_v_min, env_v_max;	/* sink speeds, m/s */
+	int env_n_v;
+	double env_m_min, env_m_max;	/* drop masses, fractions of impact.mp */
+	int env_n_m;
 	/* [solver] */
 	double rtol;		/* relative tolerance of the impact integration */
 	double t_end;		/* longest simulated time, s */
 
 	/* Where each key's value came from: its line in the file, or 0 for the
 	 * schema default; indexed like the schema table. */
-	int line[64];
+	int line[128];
 	char file[MRLG_TEXT_MAX];	/* the case file, or "(built-in)" */
 	char dir[MRLG_TEXT_MAX];	/* directory that relative data files are read from */
 };
