@@ -11,6 +11,8 @@ mrlg_case_strut(const struct mrlg_case *c, const struct mrlg_valve *v, struct mr
 		.a2i = c->a2i, .a2o = c->a2o, .m = c->m, .beta = c->beta,
 		.stroke = c->stroke, .valve = *v,
 	};
+	st->valve.K = c->K_minor;
+	st->valve.rho = c->rho;
 }
 
 void

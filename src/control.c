@@ -116,12 +116,14 @@ mrlg_control_level(const struct mrlg_control *c, double s, double sdot)
 }
 
 double
-mrlg_control_law(const struct mrlg_control *c, double s, double sdot)
+mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double sddot)
 {
 	double F, va, P1, q, x, kq, r, zeta;
 
 	if (!(sdot > 0.0))
 		return 0.0;	/* rebound and rest: zero field */
+	if (sddot > 0.0)
+		return HUGE_VAL;	/* still taking up the drop mass's speed */
 	F = mrlg_control_level(c, s, sdot);
 	va = c->va0 - c->a2o * s;
 	if (!isfinite(F) || !(va > 0.0))
@@ -157,29 +159,37 @@ clamp(double v, double lo, double hi)
 
 /* The command after the driver's limit and the delay; *u the law's. */
 static double
-command(const struct mrlg_control *c, const double x[], double s, double sdot, double *u)
+command(const struct mrlg_control *c, const double x[], double s, double sdot, double sddot,
+    double *u)
 {
-	*u = clamp(mrlg_control_law(c, s, sdot), 0.0, c->I_max);
+	*u = clamp(mrlg_control_law(c, s, sdot, sddot), 0.0, c->I_max);
 	if (c->delay > 0.0)
 		return clamp(2.0 * x[MRLG_CTL_DELAY] - *u, 0.0, c->I_max);
 	return *u;
 }
 
+int
+mrlg_control_instant(const struct mrlg_control *c)
+{
+	return !(c->L > 0.0) && !(c->t_fluid > 0.0);
+}
+
 double
 mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double *I)
+    double s, double sdot, double sddot, double *I)
 {
 	double u;
 
-	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, sdot, &u);
+	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, sdot, sddot, &u);
 	if (c->t_fluid > 0.0)
 		return x[MRLG_CTL_TAU];
 	return mrlg_coil_map_tau(c->map, *I, NULL);
 }
 
-/* d icmd / dt of an ideal coil without delay, by a central difference of
- * the law along the motion (ds/dt, d²s/dt²): the law is a function of the
- * measurements only, so this is its exact rate to O(DT²). */
+/* d icmd / dt of an ideal coil, by a central difference of the law along
+ * the motion (ds/dt, d²s/dt²): the law is a function of the measurements
+ * only, so this is its rate to O(DT²).  (Its dependence on d²s/dt² is a
+ * switch, not a slope: it is held.) */
 #define LAW_DT 1e-7	/* s */
 
 static double
@@ -188,16 +198,16 @@ command_rate(const struct mrlg_control *c, const double x[], double s, double sd
 {
 	double up, um, u0, i0;
 
-	i0 = command(c, x, s, sdot, &u0);
+	i0 = command(c, x, s, sdot, sddot, &u0);
 	if (c->delay > 0.0) {
 		if (i0 <= 0.0 || i0 >= c->I_max)
 			return 0.0;
-		up = clamp(mrlg_control_law(c, s + LAW_DT * sdot, sdot + LAW_DT * sddot), 0.0, c->I_max);
-		um = clamp(mrlg_control_law(c, s - LAW_DT * sdot, sdot - LAW_DT * sddot), 0.0, c->I_max);
+		up = clamp(mrlg_control_law(c, s + LAW_DT * sdot, sdot + LAW_DT * sddot, sddot), 0.0, c->I_max);
+		um = clamp(mrlg_control_law(c, s - LAW_DT * sdot, sdot - LAW_DT * sddot, sddot), 0.0, c->I_max);
 		return 2.0 * dx[MRLG_CTL_DELAY] - (up - um) / (2.0 * LAW_DT);
 	}
-	up = clamp(mrlg_control_law(c, s + LAW_DT * sdot, sdot + LAW_DT * sddot), 0.0, c->I_max);
-	um = clamp(mrlg_control_law(c, s - LAW_DT * sdot, sdot - LAW_DT * sddot), 0.0, c->I_max);
+	up = clamp(mrlg_control_law(c, s + LAW_DT * sdot, sdot + LAW_DT * sddot, sddot), 0.0, c->I_max);
+	um = clamp(mrlg_control_law(c, s - LAW_DT * sdot, sdot - LAW_DT * sddot, sddot), 0.0, c->I_max);
 	return (up - um) / (2.0 * LAW_DT);
 }
 
@@ -207,7 +217,7 @@ mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
 {
 	double u, icmd, i, e, vu, Vs = c->V_supply, tss, slope;
 
-	icmd = command(c, x, s, sdot, &u);
+	icmd = command(c, x, s, sdot, sddot, &u);
 	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
 	if (c->L > 0.0) {
 		i = x[MRLG_CTL_I];

@@ -44,6 +44,8 @@ const char *mrlg_control_strategy_name(int k);
 enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_NX };
 
 struct mrlg_control {
+	enum mrlg_control_strategy strategy;	/* PLATEAU or PASSIVE (CONSTANT needs none) */
+	double kor;		/* PASSIVE: the orifice's ρ / (2 Cd² A²), Pa s²/m⁶ (orifice.h) */
 	enum mrlg_control_driver driver;
 	double V_supply;	/* supply voltage limit, V (> 0; HUGE_VAL: unlimited) */
 	double I_max;		/* the driver's current limit, A */
@@ -68,9 +70,12 @@ struct mrlg_control {
 void mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double stroke_use);
 
-/* The plateau law: the current commanded at measured stroke s (m) and
- * stroke rate sdot (m/s), before the delay and the driver's limit, A. */
-double mrlg_control_law(const struct mrlg_control *c, double s, double sdot);
+/* The plateau law: the current commanded at measured stroke s (m), stroke
+ * rate sdot (m/s) and its rate sddot (m/s²), before the delay and the
+ * driver's limit, A: while the stroke rate still rises (the tyre is still
+ * handing its motion to the strut, so sdot is not yet the drop mass's
+ * speed) all the current there is; then the level's (mrlg_control_level). */
+double mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double sddot);
 
 /* The strut force level the law holds at (s, sdot): the constant force that
  * absorbs ½ mp sdot² + W (se - s) between s and se, se the target stroke or
@@ -81,9 +86,14 @@ double mrlg_control_level(const struct mrlg_control *c, double s, double sdot);
 void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX]);
 
 /* The current in the coil and the yield stress the valve sees now, from the
- * states x and the measurements (s, sdot): τ (Pa) returned, *I (A). */
+ * states x and the measurements (s, sdot, sddot; sddot matters only when
+ * neither the coil nor the fluid lags): τ (Pa) returned, *I (A). */
 double mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double *I);
+    double s, double sdot, double sddot, double *I);
+
+/* Non-zero when the yield stress follows the law without a lag (an ideal
+ * coil, L = 0, and an instant fluid), so that mrlg_control_tau needs sddot. */
+int mrlg_control_instant(const struct mrlg_control *c);
 
 /* The rates of the states dx and of the yield stress *taudot (Pa/s), given
  * the stroke's acceleration sddot (m/s²; needed only when neither the coil

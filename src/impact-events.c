@@ -54,8 +54,7 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 			if (mrlg_impact_strut_at(ws, y, &sr, &Ft) != 0)
 				return 0.0;
 		} else {
-			if (mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1],
-			    ws->cav, &sr) != 0)
+			if (mrlg_impact_strut_rest(ws, y, &sr) != 0)
 				return 0.0;
 			Ft = mrlg_impact_tyre_force(ip, y[Y_ZW]);
 		}

@@ -31,7 +31,14 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "control.h"
 #include "impact-private.h"
+
+/* The control law's states (control.h) follow the core ones. */
+#define Y_CTL MRLG_IMPACT_NY_CORE
+
+/* Their absolute scales: current, its integral, yield stress, delayed command. */
+static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1 };
 
 /* Absolute scales for the error control, per component: a tolerance
  * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
@@ -62,6 +69,11 @@ mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	ws->st = st;
 	ws->ip = ip;
 	mrlg_strut_prepare(st, ip->tau_y, &ws->prep);
+	ws->law_ctl = ip->control;
+	ws->plateau = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PLATEAU;
+	ws->law = ws->law_ctl != NULL || ws->prep.km != 0.0;
+	if (ws->plateau)
+		ws->ny = Y_CTL + MRLG_CTL_NX;
 	ws->M = ip->mp + ip->mw;
 	ws->imp = 1.0 / ip->mp;
 	ws->imw = 1.0 / ip->mw;
@@ -81,6 +93,8 @@ mrlg_impact_model_start(const struct mrlg_impact_ws *ws, double y[])
 	y[Y_VW] = ws->ip->vsink;
 	y[Y_W] = 0.0;	/* P2 = P1 = Pa0 */
 	y[Y_P1] = ws->st->Pa0;
+	if (ws->plateau)
+		mrlg_control_init(ws->law_ctl, y + Y_CTL);
 }
 
 void
@@ -95,6 +109,8 @@ mrlg_impact_model_tolerances(const struct mrlg_impact_ws *ws, double rtol, doubl
 	tol[Y_VW] *= V;
 	tol[Y_D] *= V * V;
 	tol[Y_EF] *= V * V;
+	for (i = Y_CTL; i < ws->ny; i++)
+		tol[i] = rtol * ctl_scale[i - Y_CTL];
 }
 
 double
@@ -111,14 +127,60 @@ mrlg_impact_stroke(const struct mrlg_impact_ws *ws, const double y[])
 	return ws->mode == MRLG_IMPACT_FREE ? y[Y_ZP] - y[Y_ZW] : 0.0;
 }
 
-/* The strut and the tyre force at state y in the current mode. */
+/* d²s/dt² at state y with the valve at full field, for a law without lag
+ * (mrlg_control_instant), which asks whether the stroke rate still rises
+ * at full field; 0 for the other laws, which see it in mrlg_control_rates,
+ * and while locked. */
+static double
+stroke_accel(struct mrlg_impact_ws *ws, const double y[], double s, double sdot)
+{
+	const struct mrlg_control *c = ws->law_ctl;
+	struct mrlg_strut_rates sr;
+	double dwdy, Ft;
+
+	if (!mrlg_control_instant(c) || ws->mode != MRLG_IMPACT_FREE)
+		return 0.0;
+	if (mrlg_strut_rates_y(&ws->prep, ws->prep.y_per_tau * mrlg_coil_map_tau(c->map,
+	    c->I_max, NULL), s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav, &sr, &dwdy) != 0)
+		return 0.0;
+	Ft = mrlg_impact_tyre_force(ws->ip, y[Y_ZW]);
+	return -(ws->ip->lift + sr.Fs) * ws->imp - (sr.Fs - Ft) * ws->imw;	/* Eqs. 1, 2 */
+}
+
+/* The strut at state y, stroke s and rate sdot under ip->control (or with
+ * the minor losses of the valve): the orifice, or the MR valve at the yield
+ * stress the control's states give now.  *dwdy as mrlg_strut_rates_y. */
+static int
+strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
+    struct mrlg_strut_rates *sr, double *dwdy)
+{
+	const struct mrlg_control *c = ws->law_ctl;
+	double yield = ws->prep.y, I;
+
+	*dwdy = 0.0;
+	if (c != NULL && c->strategy == MRLG_CONTROL_PASSIVE)
+		return mrlg_strut_rates_orifice(&ws->prep, c->kor, s, sdot, y[Y_W], y[Y_X],
+		    y[Y_P1], ws->cav, sr);
+	if (ws->plateau)
+		yield = ws->prep.y_per_tau * mrlg_control_tau(c, y + Y_CTL, s, sdot,
+		    stroke_accel(ws, y, s, sdot), &I);
+	return mrlg_strut_rates_y(&ws->prep, yield, s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav,
+	    sr, dwdy);
+}
+
+/* The strut and the tyre force at state y in the current mode, and the
+ * factor of dy/dt in dw/dt (0 unless the yield pressure varies). */
 static int
 strut_eval(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
-    double *Ft)
+    double *Ft, double *dwdy)
 {
 	int rc;
 
-	if (ws->mode == MRLG_IMPACT_FREE)
+	*dwdy = 0.0;
+	if (ws->law)
+		rc = strut_law(ws, y, mrlg_impact_stroke(ws, y), ws->mode == MRLG_IMPACT_FREE ?
+		    y[Y_VP] - y[Y_VW] : 0.0, sr, dwdy);
+	else if (ws->mode == MRLG_IMPACT_FREE)
 		rc = mrlg_strut_rates(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
 		    y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
 	else
@@ -128,16 +190,28 @@ strut_eval(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates 
 }
 
 int
+mrlg_impact_strut_rest(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr)
+{
+	double dwdy;
+
+	if (ws->law)
+		return strut_law(ws, y, 0.0, 0.0, sr, &dwdy);
+	return mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
+}
+
+int
 mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
     double *Ft)
 {
+	double dwdy;
+
 	if (ws->cvalid && ws->cmode == ws->mode && ws->ccav == ws->cav &&
 	    memcmp(y, ws->cy, ws->ny * sizeof *y) == 0) {
 		*sr = ws->csr;
 		*Ft = ws->cFt;
 		return 0;
 	}
-	return strut_eval(ws, y, sr, Ft);
+	return strut_eval(ws, y, sr, Ft, &dwdy);
 }
 
 int
@@ -146,11 +220,11 @@ mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
 	struct mrlg_impact_ws *ws = arg;
 	const struct mrlg_impact_params *ip = ws->ip;
 	struct mrlg_strut_rates sr;
-	double Ft, a, sdot;
+	double Ft, a, sdot, dwdy, taudot, v;
 
 	(void)t;
 	ws->nrhs++;
-	if (strut_eval(ws, y, &sr, &Ft) != 0) {
+	if (strut_eval(ws, y, &sr, &Ft, &dwdy) != 0) {
 		ws->cvalid = 0;
 		return GSL_EDOM;
 	}
@@ -179,6 +253,12 @@ mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
 	f[Y_EF] = sr.P2 * (ws->prep.a2i * sdot - sr.Q);
 	f[Y_VC] = sr.Vcdot;
 	f[Y_P1] = sr.P1dot;
+	if (ws->plateau) {
+		/* The law's states, and the yield pressure's rate in dw/dt. */
+		mrlg_control_rates(ws->law_ctl, y + Y_CTL, mrlg_impact_stroke(ws, y), sdot,
+		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, f + Y_CTL, &taudot, &v);
+		f[Y_W] -= dwdy * ws->prep.y_per_tau * taudot;
+	}
 	return GSL_SUCCESS;
 }
 
@@ -202,6 +282,17 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	o->dP = sr.dP;
 	o->Q = sr.Q;
 	o->acc = f[Y_VP];
+	o->I = 0.0;
+	o->V = 0.0;
+	o->tau_y = ws->law_ctl != NULL && !ws->plateau ? 0.0 : ws->ip->tau_y;
+	if (ws->plateau) {
+		double dx[MRLG_CTL_NX], taudot;
+
+		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, o->sdot,
+		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, &o->I);
+		mrlg_control_rates(ws->law_ctl, y + Y_CTL, o->s, o->sdot,
+		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, dx, &taudot, &o->V);
+	}
 	*Fs_rate = p->a2i * sr.P2dot + p->aann * sr.P1dot;
 	*dP_rate = sr.P2dot - sr.P1dot;
 	return 0;

@@ -82,6 +82,9 @@ struct mrlg_impact_ws {
 	const struct mrlg_strut *st;
 	const struct mrlg_impact_params *ip;
 	struct mrlg_strut_prep prep;	/* st at ip->tau_y */
+	const struct mrlg_control *law_ctl;	/* ip->control */
+	int plateau;		/* law_ctl is the plateau law: its states follow the core ones */
+	int law;		/* the strut goes through strut_law (a control or minor losses) */
 	int mode;		/* MRLG_IMPACT_LOCKED or MRLG_IMPACT_FREE */
 	int cav;		/* non-zero while chamber 2 cavitates */
 	double M;		/* mp + mw, kg */
@@ -135,6 +138,10 @@ int mrlg_impact_rhs(double t, const double y[], double f[], void *ws);
  * last RHS when it was at y).  0, or -1 when the strut is used up. */
 int mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[],
     struct mrlg_strut_rates *sr, double *Ft);
+
+/* The strut at state y held at rest (s = ds/dt = 0), for the break-out
+ * reaction.  0, or -1 when the strut is used up. */
+int mrlg_impact_strut_rest(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr);
 
 /* The tyre force at deflection zw, N (Eq. 3). */
 double mrlg_impact_tyre_force(const struct mrlg_impact_params *ip, double zw);

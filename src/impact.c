@@ -188,6 +188,10 @@ account_step(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *a,
 	r->Q_prev = sb->Q;
 	r->Fs_rate = Fs_rate;
 	r->dP_rate = dP_rate;
+	if (sb->I > res->I_max)
+		res->I_max = sb->I;
+	if (sb->V * sb->I > res->P_coil_max)
+		res->P_coil_max = sb->V * sb->I;
 	if (sb->Ft > res->Ft_max)
 		res->Ft_max = sb->Ft;
 	if (decel > res->decel_max)

@@ -24,6 +24,8 @@
 
 #include "strut.h"
 
+struct mrlg_control;
+
 struct mrlg_impact_params {
 	double mp;	/* drop (aircraft) mass, kg */
 	double mw;	/* wheel and tyre mass, kg */
@@ -33,6 +35,9 @@ struct mrlg_impact_params {
 	double r;	/* tyre exponent r, - */
 	double g;	/* gravity, m/s² (9.81) */
 	double tau_y;	/* MR yield stress, held constant through the run, Pa */
+	/* NULL: tau_y constant, the seed's model.  Else the semi-active law or
+	 * the passive orifice of control.h, whose states join the run's. */
+	const struct mrlg_control *control;
 };
 
 /* How a run ends. */
@@ -65,6 +70,9 @@ struct mrlg_impact_sample {
 	double dP;	/* valve pressure drop P2 - P1, Pa */
 	double Q;	/* valve flow, m³/s */
 	double acc;	/* drop-mass acceleration d²zp/dt², m/s² (negative decelerating) */
+	double I;	/* coil current under ip->control's plateau law, A (else 0) */
+	double tau_y;	/* yield stress in the gap, Pa (ip->tau_y; 0 for the orifice) */
+	double V;	/* drive voltage of the coil, V (0 without the plateau law) */
 };
 
 /* Why a successful run stopped. */
@@ -102,6 +110,8 @@ struct mrlg_impact_result {
 	double E_fluid;		/* fluid work ∫ P2 (a2i ds/dt - Q) dt over the run, J (compression) */
 	double E_topout;	/* kinetic energy lost in top-out locks, J */
 	double E_residual;	/* E_strut - E_dissipated - E_gas - E_fluid, J */
+	double I_max;		/* peak coil current under the plateau law, A (else 0) */
+	double P_coil_max;	/* peak power into the coil, max of V I, W (else 0) */
 	enum mrlg_impact_stop stop;	/* why the run stopped */
 	int bottomed;		/* 1: the run failed because the strut bottomed */
 	/* Work counts. */

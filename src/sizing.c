@@ -35,6 +35,8 @@ mrlg_design_eval(struct mrlg_design *d, const struct mrlg_case *c,
 	d->feasible = 1;
 	mrlg_magnet_solve(&d->mag, &d->geo, mat, c->Bf, c->Hf, c->resistivity);
 	v = mrlg_geometry_valve(&d->geo, c->mu);
+	v.K = c->K_minor;
+	v.rho = c->rho;
 	d->dp_max = mrlg_valve_dp(&v, Q, c->tau_y_max);
 	d->dp0 = mrlg_valve_dp(&v, Q, 0.0);
 	d->control_ratio = d->dp_max / d->dp0;
@@ -132,6 +134,8 @@ tune_residual(double h, void *p)
 	if (mrlg_geometry_solve(&g, NULL) != 0)
 		return GSL_NAN;
 	v = mrlg_geometry_valve(&g, a->c->mu);
+	v.K = a->c->K_minor;
+	v.rho = a->c->rho;
 	return log(mrlg_valve_dp(&v, a->Q, a->c->tau_y_max) / a->target);
 }
 

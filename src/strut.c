@@ -11,11 +11,9 @@ void
 mrlg_strut_valve_set(struct mrlg_valve *v, double l, double d, double alpha,
     double h, double mu)
 {
-	v->b = M_PI * d;
-	v->h = h;
-	v->la = alpha * l;
-	v->li = l - v->la;
-	v->mu = mu;
+	*v = (struct mrlg_valve){
+		.b = M_PI * d, .h = h, .la = alpha * l, .li = l - alpha * l, .mu = mu,
+	};
 }
 
 /* A parameter that must be finite and strictly positive. */
@@ -197,8 +195,8 @@ strut_balance(const struct mrlg_strut_prep *p, double sdot, double P1, double iv
 }
 
 int
-mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double ydot, double s,
-    double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r)
+mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, double sdot,
+    double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy)
 {
 	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
 	double y = yield, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, dQdy = 0.0, inv, kt;
@@ -218,7 +216,8 @@ mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double ydot, d
 	r->dP = w + p->ki * Q + p->km * Q * fabs(Q);
 	strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
 	kt = p->ki + 2.0 * p->km * fabs(Q);
-	r->wdot = (r->P2dot - r->P1dot - kt * dQdy * ydot) / (1.0 + kt * dQdw);
+	r->wdot = (r->P2dot - r->P1dot) / (1.0 + kt * dQdw);
+	*dwdy = kt * dQdy / (1.0 + kt * dQdw);
 	return 0;
 }
 

@@ -103,13 +103,15 @@ int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, dou
     double X, double P1, int cav, struct mrlg_strut_rates *r);
 
 /* As mrlg_strut_rates, with the yield pressure not p->y but yield (Pa),
- * changing at ydot (Pa/s), and the minor losses p->km: the whole drop is
- * dP = w + ki Q + km Q|Q| and its rate brings the term of dQ/dy,
+ * and the minor losses p->km: the whole drop is dP = w + ki Q + km Q|Q|, and
+ * a yield pressure changing at dy/dt brings the term of dQ/dy,
  *	dw/dt = (dP2/dt - dP1/dt - kt dQ/dy dy/dt) / (1 + kt dQ/dw),
- * kt = ki + 2 km |Q|.  With yield = p->y, ydot = 0 and km = 0 it is
- * mrlg_strut_rates. */
-int mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double ydot, double s,
-    double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r);
+ * kt = ki + 2 km |Q|.  r->wdot is that at dy/dt = 0, and *dwdy the factor
+ * kt dQ/dy / (1 + kt dQ/dw) to take off times dy/dt (the caller knows dy/dt
+ * only once the accelerations are known).  With yield = p->y and km = 0,
+ * r is what mrlg_strut_rates gives. */
+int mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, double sdot,
+    double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy);
 
 /* The strut with a fixed turbulent orifice in place of the MR valve:
  * ΔP = kor Q|Q|, kor = ρ / (2 Cd² A²) (Pa s²/m⁶), the valve state w being the

@@ -144,13 +144,129 @@ test_law(void)
 	ke = 0.5 * 473 * sdot * sdot;
 	se = fmin(ctl.s_target, 0.17e-3 / 13.85e-4 * (1.0 - pow(9.5e5 * 13.85e-4 / F, 1.0 / 1.1)));
 	check_rel((F - ctl.W) * (se - s), ke, 1e-9, "the level absorbs the kinetic energy by se, J");
-	I = mrlg_control_law(&ctl, s, sdot);
+	I = mrlg_control_law(&ctl, s, sdot, -1.0);
 	tau = mrlg_coil_map_tau(&m, I, NULL);
 	P1 = 9.5e5 * pow(0.17e-3 / (0.17e-3 - 13.85e-4 * s), 1.1);
 	dp = mrlg_valve_dp(&v, 10.18e-4 * sdot, tau);
 	check_rel(P1 * 13.85e-4 + dp * 10.18e-4, F, 1e-9,
 	    "the law's yield stress makes the valve drop the level's force, N");
-	check_abs(mrlg_control_law(&ctl, s, -1.0), 0.0, 0.0, "no field in rebound");
+	check_abs(mrlg_control_law(&ctl, s, -1.0, -1.0), 0.0, 0.0, "no field in rebound");
+}
+
+/* One worst-case run of the case's valve under ctl (NULL: constant tau_y,max). */
+static int
+run(struct mrlg_control *ctl, struct mrlg_impact_result *res, int series, char **cause)
+{
+	static struct mrlg_impact_ws *ws;
+	struct mrlg_impact_opts o;
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu);
+
+	if (ws == NULL)
+		ws = mrlg_impact_ws_new();
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact(&c, MRLG_WORST, ctl ? 0.0 : c.tau_y_max, &ip);
+	mrlg_case_impact_opts(&c, series, &o);
+	if (ctl != NULL)
+		mrlg_control_setup(ctl, &st, &ip, 0.97);
+	ip.control = ctl;
+	return mrlg_impact_run(ws, &st, &ip, &o, res, cause);
+}
+
+static struct mrlg_coil_map map;
+
+static void
+control_default(struct mrlg_control *ctl)
+{
+	*ctl = (struct mrlg_control){
+		.strategy = MRLG_CONTROL_PLATEAU, .driver = MRLG_DRIVER_CURRENT,
+		.V_supply = 28.0, .I_max = c.I_short, .R = map.R, .L = map.L,
+		.w_loop = 2 * M_PI * 500, .delay = 0.0, .t_fluid = 1e-3, .map = &map,
+	};
+}
+
+static void
+test_plateau(void)
+{
+	struct mrlg_control ctl;
+	struct mrlg_impact_result res;
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu);
+	char *cause = NULL;
+	double bound, F28;
+	int rc;
+
+	mrlg_coil_map_init(&map, &d.geo, &mat, c.tau_y_max, c.resistivity, 1.25 * c.I_short, NULL);
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact(&c, MRLG_WORST, 0.0, &ip);
+	bound = mrlg_control_bound(&st, &ip, 1.0, NULL);
+	mrlg_impact_result_init(&res);
+	control_default(&ctl);
+	rc = run(&ctl, &res, 0, &cause);
+	printf("# plateau, 28 V current driver: peak %.1f N (bound %.1f N), eta %.4f, stroke %.2f mm, "
+	    "%.3f A, %.1f W, %lu RHS\n", res.Fs_max, bound, res.eta, res.s_max * 1e3, res.I_max,
+	    res.P_coil_max, res.nrhs);
+	check_true(rc == 0 && !res.bottomed, "plateau, 28 V current driver: the worst case runs");
+	check_abs(res.E_residual / res.E_impact, 0.0, 1e-6,
+	    "plateau, 28 V: energy balance, residual / impact energy");
+	check_true(res.I_max <= c.I_short * (1.0 + 1e-3), "plateau: the current stays within limits.I_short");
+	F28 = res.Fs_max;
+	control_default(&ctl);
+	ctl.driver = MRLG_DRIVER_VOLTAGE;
+	ctl.V_supply = 6.3;
+	rc = run(&ctl, &res, 0, &cause);
+	printf("# plateau, 6.3 V voltage drive: peak %.1f N, eta %.4f, stroke %.2f mm, %.3f A, %.1f W\n",
+	    res.Fs_max, res.eta, res.s_max * 1e3, res.I_max, res.P_coil_max);
+	check_true(rc == 0 && !res.bottomed, "plateau, 6.3 V voltage drive: the worst case runs");
+	check_abs(res.E_residual / res.E_impact, 0.0, 1e-6,
+	    "plateau, 6.3 V: energy balance, residual / impact energy");
+	check_true(res.Fs_max > 1.02 * F28,
+	    "the 18.7 ms coil at 6.3 V is measurably worse than the 28 V current driver (> 2 %)");
+	mrlg_impact_result_free(&res);
+}
+
+/* valve.K_minor: with K = 0 the law path (mrlg_strut_rates_y) is the seed's
+ * path bit for bit; with K > 0 the drop gains exactly km Q|Q|. */
+static void
+test_minor(void)
+{
+	struct mrlg_control ctl = { .strategy = MRLG_CONTROL_CONSTANT };
+	struct mrlg_impact_result a, b;
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu), vk;
+	double q = 2e-3, km, worst = 0.0, dp;
+	int k, same;
+
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
+	mrlg_impact_result_init(&a);
+	mrlg_impact_result_init(&b);
+	mrlg_impact_run(ws, &st, &ip, NULL, &a, NULL);
+	ip.control = &ctl;
+	mrlg_impact_run(ws, &st, &ip, NULL, &b, NULL);
+	same = a.Fs_max == b.Fs_max && a.s_max == b.s_max && a.eta == b.eta &&
+	    a.Q_max == b.Q_max && a.E_dissipated == b.E_dissipated && a.nrhs == b.nrhs &&
+	    a.t_end == b.t_end;
+	check_true(same, "K_minor = 0 through the law's path: the worst case bit for bit");
+	vk = v;
+	vk.K = 1.5;
+	vk.rho = c.rho;
+	km = 0.5 * c.rho * 1.5 / pow(v.b * v.h, 2);
+	check_rel(mrlg_valve_dp(&vk, q, c.tau_y_max) - mrlg_valve_dp(&v, q, c.tau_y_max),
+	    km * q * q, 1e-12, "K = 1.5 adds 1/2 rho K (Q / (b h))^2 to the drop, Pa");
+	for (k = 1; k <= 100; k++) {
+		q = 3e-3 * k / 100.0;
+		dp = mrlg_valve_dp(&vk, q, k % 2 ? c.tau_y_max : 0.0);
+		worst = fmax(worst, fabs(mrlg_valve_q(&vk, dp, k % 2 ? c.tau_y_max : 0.0) - q) / q);
+	}
+	check_abs(worst, 0.0, 1e-10, "with minor losses Q(dP(Q)) round trip, worst relative error");
+	mrlg_impact_result_free(&a);
+	mrlg_impact_result_free(&b);
+	mrlg_impact_ws_free(ws);
 }
 
 int
@@ -161,6 +277,8 @@ main(void)
 	test_map();
 	test_bound();
 	test_law();
+	test_minor();
+	test_plateau();
 	mrlg_materials_free(&mat);
 	return check_done();
 }
