@@ -7,7 +7,8 @@ noinst_LIBRARIES += render/libmrlgplot.a
 render_libmrlgplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
-	render/plot.c render/plot.h \
+	render/plot.c render/plot.h render/plot-int.h \
+	render/plot-ticks.c render/plot-draw.c render/plot-place.c \
 	render/page.c render/page.h
 
 # What a program drawing with libmrlgplot links, before $(MRLG_LIBS)
@@ -22,7 +23,6 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \
 	render/tables.c render/tables.h \
-	render/findings.c render/findings.h \
 	render/report-figures.c render/report-figures.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \
@@ -33,3 +33,12 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
 endif
+
+# mrlg-survey: the landing survey, engine only (no cairo, pango or
+# libxlsxwriter: it starts in a few milliseconds on every node of a cluster).
+bin_PROGRAMS += render/mrlg-survey
+render_mrlg_survey_SOURCES = render/mrlg-survey.c \
+	render/survey-out.c render/survey-out.h \
+	render/survey-read.c render/survey-read.h \
+	render/survey-stats.c render/survey-stats.h
+render_mrlg_survey_LDADD = $(MRLG_LIBS)

@@ -19,11 +19,33 @@ struct mrlg_list {
 	double v[MRLG_LIST_MAX];
 };
 
+#define MRLG_VARY_MAX 16		/* most keys a [survey] varies */
+
+/* A key varied by a survey: "impact.Vsink = normal(2 m/s, 0.4 m/s)". */
+struct mrlg_case_vary {
+	char key[64];			/* section.name as written */
+	char dist[MRLG_TEXT_MAX];	/* the distribution, as written (see dist.h) */
+	int line;			/* its line in the file; -1: set by hand */
+};
+
 /* A less severe impact of §4.4 (soft, very soft). */
 struct mrlg_case_impact {
 	double mp;		/* drop mass, kg */
 	double Vsink;		/* sink velocity, m/s */
 	double L;		/* lift, N; negative: the worst case's lift */
+};
+
+/* [certification]: the drop cases of an airworthiness basis (certification.h). */
+struct mrlg_case_cert {
+	char basis[MRLG_TEXT_MAX];	/* "none", "far23" or "far25" */
+	double mass;		/* design landing mass of the aircraft W, kg; 0: not given */
+	double wing_area;	/* wing area S, m²; 0: not given */
+	double unit_mass;	/* static mass on this gear unit, kg; 0: not given */
+	double lift_ratio;	/* L = lift / weight in the limit drop; negative: the rule's */
+	double n_limit;		/* design limit inertia load factor; 0: not given */
+	double takeoff_mass;	/* far25 take-off mass, kg; 0: not given */
+	double stroke_margin;	/* stroke that must remain at the limit drop, fraction */
+	double efficiency_min;	/* least shock-absorber efficiency at the limit drop */
 };
 
 struct mrlg_case {
@@ -98,6 +120,13 @@ struct mrlg_case {
 	/* [solver] */
 	double rtol;		/* relative tolerance of the impact integration */
 	double t_end;		/* longest simulated time, s */
+	struct mrlg_case_cert cert;	/* [certification] */
+
+	/* [survey] mrlg-survey's landing survey (survey.h) */
+	int survey_samples;	/* Monte Carlo samples per grid point */
+	int survey_seed;	/* seed of the counter-based generator */
+	int n_vary;
+	struct mrlg_case_vary vary[MRLG_VARY_MAX];	/* the varied keys, in order */
 
 	/* Where each key's value came from: its line in the file, or 0 for the
 	 * schema default; indexed like the schema table. */

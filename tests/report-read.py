@@ -7,11 +7,11 @@
   report-read.py xlsx-summary FILE    "key<TAB>value<TAB>unit" of the Summary sheet, %.6g
   report-read.py xlsx-table2 FILE     "summary key<TAB>value" of the Table 2 sheet, %.4g
   report-read.py xlsx-rows FILE SHEET the number of rows below the header
-  report-read.py xlsx-findings FILE   the verdicts of the Findings sheet, one a line
+  report-read.py xlsx-requirements FILE   kind and verdict of each Requirements row
   report-read.py xlsx-cell FILE SHEET CELL   "formula<TAB>cached value" of a cell
   report-read.py xlsx-read FILE DIR QUERY...  the workbook read once, each query's
       answer written to DIR/QUERY: "sheets", "header:SHEET", "rows:SHEET",
-      "summary", "table2", "findings", "cell:SHEET!CELL" (as the commands above)
+      "summary", "table2", "requirements", "cell:SHEET!CELL" (as the commands above)
 
 Only the standard library for PNG (zlib); openpyxl (Debian python3-openpyxl)
 for XLSX, as a spreadsheet user would read it."""
@@ -90,9 +90,9 @@ def answer(wb, cached, cmd, args, out):
             out.write('%s\t%.4g\n' % (row[6], v))
     elif cmd == 'xlsx-cell':
         out.write('%s\t%s\n' % (wb[args[0]][args[1]].value, cached()[args[0]][args[1]].value))
-    elif cmd == 'xlsx-findings':
-        for row in wb['Findings'].iter_rows(min_row=2, values_only=True):
-            out.write('%s\n' % row[2])
+    elif cmd == 'xlsx-requirements':
+        for row in wb['Requirements'].iter_rows(min_row=2, values_only=True):
+            out.write('%s %s\n' % (row[1], row[8]))
     else:
         raise SystemExit('report-read.py: unknown query ' + cmd)
 
