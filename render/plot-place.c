@@ -13,20 +13,23 @@
 #include "plot-int.h"
 #include "text.h"
 
-/* The scores: data covered counts one per segment or marker plus one per
- * COST_LENGTH pt of line; overlapping a label or leaving the area is
+/* The scores: data covered counts one per segment plus one per
+ * COST_LENGTH pt of line, and COST_MARKER per marker; overlapping a label or leaving the area is
  * worse than covering any data a panel has. */
 #define COST_LENGTH	3.0
-#define COST_MARKER	3.0
+#define COST_MARKER	200.0	/* a data point hidden: worse than a line crossed */
 #define COST_LABEL	1000.0
 #define COST_OUTSIDE	5000.0
 /* Data this close to a box counts as covered (the line's own width is
  * added). */
 #define CLEARANCE	1.0
+#define MARKER_CLEARANCE 3.0	/* around a marker */
 /* The legend is tried on a grid of LEGEND_GRID_X × LEGEND_GRID_Y places
  * inside the area, corners included. */
 #define LEGEND_GRID_X	11
 #define LEGEND_GRID_Y	9
+/* A reference line's label is tried at this many places along it. */
+#define HLINE_STEPS	48
 
 void
 plot_legend_clear(struct plot_legend_rows *lg)
@@ -168,7 +171,7 @@ data_cost(const struct plot_panel *p, const struct plot_frame *f,
 		if (s->style.marker == PLOT_MARK_NONE)
 			continue;
 		every = s->style.marker_every > 0 ? s->style.marker_every : 1;
-		r = plot_marker_radius(&s->style) + CLEARANCE;
+		r = plot_marker_radius(&s->style) + MARKER_CLEARANCE;
 		for (j = 0; j < s->n; j += every) {
 			if (plot_series_point(f, s, j, &bx, &by) &&
 			    bx > b->x - r && bx < b->x + b->w + r &&
@@ -253,34 +256,45 @@ plot_place_legend(const struct plot_panel *p, const struct plot_frame *f,
 
 /* Candidate k of the box (w × h) of the annotation of m, in the order
  * tried; 0 when there is no candidate k.  A reference line's label sits
- * above or below it, at the right end, the left end, or inside; a vertical
+ * above or below it, at the right end, the left end, or inside (and then
+ * the same one label height further off); a vertical
  * line's beside it, at the top, the bottom, or between; a point's label
  * at a diagonal, straight above or below, or beside it. */
 static int
 annotation_candidate(const struct plot_mark *m, const struct plot_frame *f,
     double w, double h, int k, struct plot_box *b)
 {
-	static const double along[] = { 1, 0, 0.75, 0.5, 0.25 };
+	static const double along[] = { 1, 0, 0.9375, 0.875, 0.8125, 0.75,
+	    0.6875, 0.625, 0.5625, 0.5, 0.4375, 0.375, 0.3125, 0.25, 0.1875,
+	    0.125, 0.0625 };
+	const int nalong = (int)(sizeof along / sizeof along[0]);
 	double px, py, r, t;
+	int far;
 
 	b->w = w;
 	b->h = h;
 	switch (m->kind) {
 	case MARK_HLINE:
-		if (k >= 4 * 5)
+		/* Next to the line, then (where the data crowds it) one
+		 * label height further off; the ends above, the ends below,
+		 * then inside above and below, every HLINE_STEPS-th of the way. */
+		far = k / (4 + 2 * (HLINE_STEPS - 1));
+		k %= 4 + 2 * (HLINE_STEPS - 1);
+		if (far > 1)
 			return 0;
 		py = plot_frame_y(f, m->y);
-		t = along[k < 4 ? k % 2 : 2 + (k - 4) / 4];
+		t = k < 4 ? (k % 2 == 0 ? 1 : 0) : 1 - (double)((k - 4) / 2 + 1) / HLINE_STEPS;
 		b->x = f->x0 + PLOT_LINE_LABEL_INSET +
 		    t * (f->x1 - f->x0 - 2 * PLOT_LINE_LABEL_INSET - w);
-		b->y = (k < 4 ? k < 2 : (k - 4) % 4 < 2) ?
-		    py - PLOT_LINE_LABEL_GAP - h : py + PLOT_LINE_LABEL_GAP;
+		b->y = (k < 4 ? k < 2 : k % 2 == 0) ?
+		    py - PLOT_LINE_LABEL_GAP - h - far * h : py + PLOT_LINE_LABEL_GAP + far * h;
 		return 1;
 	case MARK_VLINE:
-		if (k >= 4 * 5)
+		if (k >= 4 + 2 * (nalong - 2))
 			return 0;
 		px = plot_frame_x(f, m->x);
-		t = along[k < 4 ? k / 2 : 2 + (k - 4) / 4];
+		/* Top and bottom on either side, then between. */
+		t = along[k < 4 ? k / 2 : 2 + (k - 4) / 2];
 		b->x = k % 2 == 0 ? px + PLOT_VLINE_LABEL_GAP : px - PLOT_VLINE_LABEL_GAP - w;
 		b->y = f->y1 - PLOT_VLINE_LABEL_GAP - h -
 		    t * (f->y1 - f->y0 - 2 * PLOT_VLINE_LABEL_GAP - h);

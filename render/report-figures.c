@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "axis.h"
 #include "error.h"
 #include "figures.h"
 #include "case-model.h"
@@ -55,6 +56,16 @@ indicator(const struct mrlg_design *d, enum fig8_panel p)
 	default:
 		return NAN;
 	}
+}
+
+/* The top of Figure 8(c): three times the short-time current, rounded up
+ * to a whole step of about four (the seed cuts its axis near there). */
+static double
+current_cut(const struct mrlg_case *c)
+{
+	double step = mrlg_axis_nice(3 * c->I_short / 4, 0);
+
+	return step > 0 ? ceil(3 * c->I_short / step) * step : 3 * c->I_short;
 }
 
 static int
@@ -107,7 +118,7 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 				/* The legend names the stage counts; the caption the gaps. */
 				snprintf(label, sizeof label, "<i>n</i> = %d", n);
 				if (plot_panel_add_series(p, x, y, (size_t)nw, &st,
-				    gi == 0 ? label : NULL, cause) != 0)
+				    gi == 0 && k == P_RE ? label : NULL, cause) != 0)
 					goto fail;
 			}
 		}
@@ -119,10 +130,20 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 			break;
 		case P_CURRENT:
 			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
+			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0)
+				goto fail;
+			/* The short-time allowance, which the verdict also reads:
+			 * dotted, apart from the rating's dashes. */
+			st = (struct plot_style)PLOT_STYLE_INIT;
+			st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.3;
+			st.dash = PLOT_DOTTED;
+			st.width = 1.2;
+			snprintf(label, sizeof label, "short-time %.3g A", c->I_short);
 			/* Currents far beyond the allowance (many stages, few wraps)
-			 * leave the frame, as in the seed's Figure 8(c). */
-			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 3 * c->I_short, cause) != 0)
+			 * leave the frame, as in the seed's Figure 8(c); the cut is
+			 * on a tick, so the axis top is labelled. */
+			if (plot_panel_add_hline(p, c->I_short, &st, label, cause) != 0 ||
+			    plot_panel_set_yrange(p, 0, current_cut(c), cause) != 0)
 				goto fail;
 			break;
 		case P_RE:
@@ -132,9 +153,18 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 				goto fail;
 			break;
 		case P_DP:
+			/* The data crowd this line wherever a label could go, so
+			 * the line is named in a legend of its own, placed where
+			 * no data is: an empty series in the line's style. */
+			st = (struct plot_style)PLOT_STYLE_INIT;
+			st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.3;
+			st.dash = PLOT_DASHED;
+			st.width = 1.0;
 			snprintf(label, sizeof label, "desired %.3g MPa", f->dP_target * 1e-6);
-			if (plot_panel_add_hline(p, f->dP_target * 1e-6, NULL, label, cause) != 0)
+			if (plot_panel_add_hline(p, f->dP_target * 1e-6, &st, NULL, cause) != 0 ||
+			    plot_panel_add_series(p, NULL, NULL, 0, &st, label, cause) != 0)
 				goto fail;
+			plot_panel_set_legend(p, PLOT_LEGEND_BEST);
 			break;
 		default:
 			break;
@@ -158,10 +188,11 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "%.3g mm (solid, filled) and %.3g mm (dashed, open). <i>Q</i> = %.3g × "
 		    "10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = %.3g kPa. Ring: the chosen "
 		    "design, %d stages and %d wraps with <i>h</i> tuned to %.4g mm. Missing "
-		    "points: no geometry (Eq. 6); (c) is cut at three times the short-time current.",
+		    "points: no geometry (Eq. 6); (c) is cut at %.3g A, three times the "
+		    "short-time current rounded up to a tick.",
 		    s->stages_min, s->stages_max,
 		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
-		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
+		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3, current_cut(c));
 	}
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -398,6 +429,41 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
+/* run's strut force at time t, kN, interpolated in its series. */
+static double
+force_at(const struct mrlg_impact_result *res, double t)
+{
+	size_t i;
+
+	for (i = 1; i + 1 < res->n && res->series[i].t < t; i++)
+		;
+	if (res->n < 2 || res->series[i].t <= res->series[i - 1].t)
+		return res->series[i].Fs * 1e-3;
+	return (res->series[i - 1].Fs + (res->series[i].Fs - res->series[i - 1].Fs) *
+	    (t - res->series[i - 1].t) / (res->series[i].t - res->series[i - 1].t)) * 1e-3;
+}
+
+/* A diamond in the run's colour on a force/time panel where the strut
+ * first returns to full extension (the engine's t_topout), labelled when
+ * label is not NULL. */
+static int
+mark_topout(struct plot_panel *p, const struct mrlg_review_run *run,
+    const struct plot_style *run_style, const char *label, char **cause)
+{
+	const struct mrlg_impact_result *res = run->res;
+	struct plot_style st = PLOT_STYLE_INIT;
+
+	if (!run->ok || res->n == 0 || res->t_topout < 0 || res->t_topout > res->t_end)
+		return 0;
+	memcpy(st.rgb, run_style->rgb, sizeof st.rgb);
+	st.marker = PLOT_MARK_DIAMOND;
+	st.marker_size = 7;
+	st.marker_filled = 1;
+	st.width = 1;
+	return plot_panel_add_point(p, res->t_topout, force_at(res, res->t_topout), &st,
+	    label, cause);
+}
+
 static int
 build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 {
@@ -407,6 +473,7 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	const char *rt[2] = { rt0, rt1 };
 	size_t first[2] = { rv->soft0, rv->vsoft0 }, count[2] = { rv->n_tau, rv->n_tau };
 	size_t best[2] = { rv->soft_best, rv->vsoft_best }, i;
+	int named[2] = { 0, 0 };
 
 	if (need_impacts(r, cause) != 0)
 		return -1;
@@ -421,6 +488,18 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	snprintf(rt1, sizeof rt1, "Very soft impact");
 	if (impact_figure(r, 2, first, count, best, rt, labels, out, cause) != 0)
 		return -1;
+	/* The top-outs, as in the seed's Figure 11 the steps near the end;
+	 * the first of each panel named, the rest by colour. */
+	for (i = 0; i < 2 * rv->n_tau && i < 2 * MRLG_LIST_MAX; i++) {
+		struct plot_style st = plot_style_auto(i % rv->n_tau);
+		const struct mrlg_review_run *run = &rv->runs[rv->soft0 + i];
+		int g = i < rv->n_tau ? 0 : 1;
+
+		if (mark_topout(plot_figure_panel(*out, g, 0), run, &st,
+		    named[g] ? NULL : "top-out", cause) != 0)
+			return -1;
+		named[g] |= run->ok && run->res->t_topout >= 0;
+	}
 	snprintf(caption, sizeof caption, "<b>Figure 11:</b> Landing impacts with less severe "
 	    "inputs and constant yield stress (open loop), final valve. Soft: <i>m</i><sub>p</sub> "
 	    "= %.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s; very soft: <i>m</i><sub>p</sub> = "
@@ -435,6 +514,13 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 		snprintf(caption + used, sizeof caption - used, " Searched over 0–%.3g kPa, the "
 		    "best constant τ<sub>y</sub> is %.3g kPa (soft) and %.3g kPa (very soft).",
 		    r->c.tau_y_max * 1e-3, r->f.soft.best.tau_y * 1e-3, r->f.vsoft.best.tau_y * 1e-3);
+		used = strlen(caption);
+		snprintf(caption + used, sizeof caption - used, " Each run ends after its "
+		    "first rebound (the tyre leaves the ground or the drop mass stops rising), so "
+		    "the curves end at different times. ◆: first return to full extension "
+		    "(top-out); the step up in force that follows comes when the top-out "
+		    "stop takes the load or, after chamber 2 has cavitated, when its cavity "
+		    "has closed.");
 	}
 	return plot_figure_set_caption(*out, caption, cause);
 }

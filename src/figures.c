@@ -7,10 +7,19 @@ void
 mrlg_pq_curve(const struct mrlg_valve *v, double tau_y, double q_max, size_t n,
     double *q, double *dp)
 {
-	size_t i;
+	size_t i, k = 0;
 
-	for (i = 0; i < n; i++) {
-		q[i] = q_max * (double)i / (double)(n - 1);
-		dp[i] = mrlg_valve_dp(v, q[i], tau_y);
+	/* A Bingham valve holds its yield pressure without flowing: at
+	 * q = 0 the curve rises straight from 0 to it, not on a slant to the
+	 * first flowing point. */
+	if (tau_y != 0 && n >= 3) {
+		q[0] = 0;
+		dp[0] = 0;
+		k = 1;
+	}
+	for (i = k; i < n; i++) {
+		q[i] = q_max * (double)(i - k) / (double)(n - 1 - k);
+		dp[i] = i == k && k == 1 ? mrlg_valve_yield_dp(v, tau_y) :
+		    mrlg_valve_dp(v, q[i], tau_y);
 	}
 }

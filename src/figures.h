@@ -7,8 +7,11 @@
 
 #include "valve.h"
 
-/* n >= 2 points of valve v's characteristic at yield stress tau_y: q[i]
- * from 0 to q_max evenly, dp[i] = ΔP(q[i]) (Pa; Figure 9). */
+/* n >= 2 points of valve v's characteristic at yield stress tau_y (Pa;
+ * Figure 9): dp[i] = ΔP(q[i]) with q from 0 to q_max evenly.  At tau_y != 0
+ * (and n >= 3) the first two points are both at q = 0, at 0 and at the yield
+ * pressure (mrlg_valve_yield_dp), so the curve jumps there as a Bingham
+ * valve does; the other n - 1 points then run from 0 to q_max evenly. */
 void mrlg_pq_curve(const struct mrlg_valve *v, double tau_y, double q_max, size_t n,
     double *q, double *dp);
 

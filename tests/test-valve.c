@@ -4,6 +4,7 @@
 #include "check.h"
 #include <stdlib.h>
 
+#include "figures.h"
 #include "valve.h"
 
 /* The seed's preliminary valve (§4.2): d 30 mm, α 0.5 of l = 45 mm, h 0.57 mm. */
@@ -71,6 +72,27 @@ test_preliminary(void)
 	check_rel(mrlg_valve_reynolds(&prelim, 2e-3, 3290), 3290 * 2e-3 / (0.1 * M_PI * 0.030), 1e-15, "Reynolds number Eq. 8");
 }
 
+/* Figure 9's curves: a Bingham valve jumps at Q = 0 to its yield pressure
+ * 2 τy la / h = 2 × 55e3 × 0.0225 / 0.57e-3 = 4.342 MPa, straight up. */
+static void
+test_pq_curve(void)
+{
+	double q[11], dp[11], y = 2.0 * 55e3 * 0.0225 / 0.57e-3;
+	int even = 1, i;
+
+	mrlg_pq_curve(&prelim, 55e3, 2.5e-3, 11, q, dp);
+	check_true(q[0] == 0 && dp[0] == 0 && q[1] == 0,
+	    "P-Q at 55 kPa: two points at Q = 0, the first at 0 Pa");
+	check_rel(dp[1], y, 1e-15, "P-Q at 55 kPa: the second at the yield pressure 4.342 MPa");
+	for (i = 2; i < 11; i++)
+		even &= fabs(q[i] - 2.5e-3 * (i - 1) / 9) < 1e-18 &&
+		    fabs(dp[i] - mrlg_valve_dp(&prelim, q[i], 55e3)) <= 1e-9 * dp[i];
+	check_true(even && dp[2] > y, "P-Q at 55 kPa: then 9 flowing points to Q_max, above it");
+	mrlg_pq_curve(&prelim, 0, 2.5e-3, 11, q, dp);
+	check_true(q[0] == 0 && dp[0] == 0 && q[1] > 0 && fabs(q[10] - 2.5e-3) < 1e-18,
+	    "P-Q at 0 kPa: no jump, 11 points from 0 to Q_max");
+}
+
 int
 main(void)
 {
@@ -78,5 +100,6 @@ main(void)
 	test_round_trip();
 	test_yield();
 	test_preliminary();
+	test_pq_curve();
 	return check_done();
 }
