@@ -90,6 +90,10 @@ tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
 tests_test_survey_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-survey tests/test-survey.sh
 EXTRA_DIST += tests/test-survey.sh
+# The same survey as a Slurm job array on a private one-node cluster, and
+# through GNU parallel.
+TESTS += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
+EXTRA_DIST += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
 
 # The drop cases of [certification] and the verdicts of requirements.c.
 check_PROGRAMS += tests/test-cert
