@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "csv.h"
@@ -38,6 +39,28 @@ num(FILE *fp, double v, int last)
 	if (isfinite(v))
 		fprintf(fp, "%.17g", v);
 	fputc(last ? '\n' : ',', fp);
+}
+
+/* The shortest text that reads back as v (a swept value: "0.56", as typed). */
+static void
+num_short(FILE *fp, double v)
+{
+	char buf[32], best[32] = "";
+	int digits;
+
+	/* The fewest digits, without an exponent if some form without one reads back. */
+	for (digits = 1; digits <= 17; digits++) {
+		snprintf(buf, sizeof buf, "%.*g", digits, v);
+		if (strtod(buf, NULL) != v)
+			continue;
+		if (best[0] == '\0')
+			strcpy(best, buf);
+		if (strchr(buf, 'e') == NULL) {
+			strcpy(best, buf);
+			break;
+		}
+	}
+	fprintf(fp, "%s,", best);
 }
 
 static const char *
@@ -340,7 +363,7 @@ csv_write_sweep(FILE *fp, const struct sweep_table *t, char **cause)
 		fprintf(fp, ",%s (%s)", t->col_key[j], si(t->col_unit[j]));
 	fputs(",status\n", fp);
 	for (i = 0; i < t->npoints; i++) {
-		num(fp, t->x[i], 0);
+		num_short(fp, t->x[i]);
 		for (j = 0; j < t->ncols; j++)
 			num(fp, t->v[i * t->ncols + j], 0);
 		field(fp, t->status[i], 1);

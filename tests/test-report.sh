@@ -193,6 +193,16 @@ for i in 0 1 2; do
 	got=$(awk -F, -v r=$((i + 2)) -v c="$col" 'NR == r { printf "%.6g", $c }' "$W/sweep.csv")
 	check "sweep row h = $h mm: valve.dp_max $got equals the single run's $want" [ "$got" = "$want" ]
 done
+check "a sweep shows the swept values in the unit typed: valve.h (mm) 0.58 0.59 0.6" \
+	[ "$(cut -d, -f1 "$W/sweep.csv" | tr '\n' ' ')" = "valve.h (mm) 0.58 0.59 0.6 " ]
+# The cap is judged on the point count, slack included: exactly 1000 points
+# run (on every core), 1001 are refused.
+"$report" -q --sweep 'valve.h=0.5mm:1.499mm:0.001mm' -o "$W/sweep1000.csv"; rc=$?
+check "a sweep of exactly 1000 points runs (exit $rc)" [ "$rc" = 0 ] && \
+	[ "$(wc -l < "$W/sweep1000.csv")" = 1001 ] && \
+	[ "$(tail -n 1 "$W/sweep1000.csv" | cut -d, -f1)" = 1.499 ]
+msg=$("$report" -q --sweep 'valve.h=0.5mm:1.5mm:0.001mm' 2>&1 > /dev/null)
+check "1001 points are refused: $msg" [ "$msg" = "mrlg-report: --sweep valve.h: more than 1000 points" ]
 "$report" -q --sweep valve.stages=1:4:1 -o "$W/stages.xlsx"
 check "an integer sweep to XLSX has 4 rows" [ "$($read_back xlsx-rows "$W/stages.xlsx" Sweep)" = 4 ]
 
