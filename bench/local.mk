@@ -12,6 +12,12 @@ BENCH_MORE =
 if MRLG_REPORT
 BENCH_MORE += bench-report
 endif
+# mrlg-survey: start, first sample, 10^6 landings, cost, bytes on 1 and 2 threads.
+EXTRA_DIST += bench/bench-survey.sh
+BENCH_MORE += bench-survey
+bench-survey: render/mrlg-survey$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/bench-survey.sh render/mrlg-survey$(EXEEXT)
+.PHONY: bench-survey
 bench: bench/mrlg-bench$(EXEEXT) $(BENCH_MORE)
 	./bench/mrlg-bench$(EXEEXT)
 bench-report: render/mrlg-report$(EXEEXT)
