@@ -27,7 +27,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_VARY = 256, O_SET, O_SAMPLES, O_SEED, O_SHARD, O_THREADS, O_START, O_END, O_PLAN,
-	O_STATS, O_LIMIT, O_HISTOGRAM, O_BINS, O_MERGE,
+	O_STATS, O_LIMIT, O_CASE, O_HISTOGRAM, O_BINS, O_MERGE,
 };
 
 /* One option: getopt's view of it and what --help says. */
@@ -50,6 +50,7 @@ static const struct opt_def {
 	{ "plan", no_argument, O_PLAN, NULL, "print the sample count and this shard's range, run nothing" },
 	{ "stats", no_argument, O_STATS, NULL, "statistics of the survey outputs FILE... instead of a run" },
 	{ "limit", required_argument, O_LIMIT, "COLUMN=VALUE", "with --stats: probability of COLUMN exceeding VALUE, e.g. load_factor=2.67" },
+	{ "case", required_argument, O_CASE, "CASE", "with --stats: the limit is load_factor=certification.n_limit of CASE" },
 	{ "histogram", required_argument, O_HISTOGRAM, "FILE.csv", "with --stats: write a histogram of every column" },
 	{ "bins", required_argument, O_BINS, "N", "with --histogram: bins per column, 1-10000 (default 50)" },
 	{ "merge", no_argument, O_MERGE, NULL, "the outputs FILE... as one, checked for gaps and overlaps" },
@@ -71,6 +72,8 @@ struct survey_opts {
 	enum mrlg_impact_end end;
 	int plan, stats, merge, quiet;
 	struct stats_opts st;
+	const char *stats_case;		/* --case */
+	char limit[64];			/* the limit made from it */
 	const char *const *args;
 	int n_args;
 };
@@ -229,6 +232,9 @@ parse_options(struct survey_opts *o, int argc, char **argv)
 				return bad("limit", optarg, "expected COLUMN=VALUE");
 			o->st.limit = optarg;
 			break;
+		case O_CASE:
+			o->stats_case = optarg;
+			break;
 		case O_HISTOGRAM:
 			o->st.histogram = optarg;
 			break;
@@ -266,8 +272,12 @@ parse_options(struct survey_opts *o, int argc, char **argv)
 		    "options of a run\n");
 		return -1;
 	}
-	if (!o->stats && (o->st.limit || o->st.histogram)) {
-		fprintf(stderr, "mrlg-survey: --limit and --histogram go with --stats\n");
+	if (!o->stats && (o->st.limit || o->st.histogram || o->stats_case)) {
+		fprintf(stderr, "mrlg-survey: --limit, --case and --histogram go with --stats\n");
+		return -1;
+	}
+	if (o->st.limit && o->stats_case) {
+		fprintf(stderr, "mrlg-survey: --limit or --case, not both\n");
 		return -1;
 	}
 	if ((o->stats || o->merge) && o->n_args == 0) {
@@ -346,13 +356,30 @@ check_resume(const char *path, const char *header, unsigned long long start)
 }
 
 static int
-run_stats_or_merge(const struct survey_opts *o)
+run_stats_or_merge(struct survey_opts *o)
 {
 	struct mrlg_atomic_out a = { 0 };
 	char *cause = NULL;
 	FILE *fp = stdout;
 	int rc;
 
+	if (o->stats_case != NULL) {
+		/* The case's certification limit, the inertia load factor n. */
+		struct mrlg_case c;
+
+		if (mrlg_case_read_file(&c, o->stats_case, &cause) != 0) {
+			fprintf(stderr, "mrlg-survey: %s\n", cause ? cause : o->stats_case);
+			free(cause);
+			return 1;
+		}
+		if (!(c.cert.n_limit > 0)) {
+			fprintf(stderr, "mrlg-survey: --case %s: certification.n_limit is not given: "
+			    "give it, or the limit with --limit\n", o->stats_case);
+			return 1;
+		}
+		snprintf(o->limit, sizeof o->limit, "load_factor=%.17g", c.cert.n_limit);
+		o->st.limit = o->limit;
+	}
 	if (o->output != NULL) {
 		if (mrlg_atomic_begin(&a, o->output, &cause) != 0 ||
 		    (fp = fopen(a.tmp, "w")) == NULL) {

@@ -129,6 +129,12 @@ check "histogram: every column's 10 bins count the 120 rows" test "$(awk -F, \
 	'NR > 1 && $1 == "load_factor" { n += $6 } END { print n }' "$work/h.csv")" = 120
 check "--stats of the merged file equals --stats of the shards" \
 	sh -c "'$survey' --stats --limit load_factor=3.5 '$work/merged.csv' | cmp -s - '$work/stats.txt'"
+cp "$top_srcdir/templates/far23-example.ini" "$work/far23.ini"
+"$survey" --stats --case "$work/far23.ini" "$work/all.csv" > "$work/stats-case.txt" 2> "$work/stats-case.err"
+want=$(sed -n 's/^n_limit *= *\([0-9.]*\).*/\1/p' "$work/far23.ini")
+check "--stats --case: the limit is the case's certification.n_limit ($want)" \
+	grep -q "^exceed.load_factor.limit	$want	1" "$work/stats-case.txt"
+refuse stats-no-limit "--case $template: certification.n_limit is not given: give it, or the limit with --limit" --stats --case "$template" "$work/all.csv"
 refuse stats-mixed "$work/bar.csv:1: not the same survey as $work/all.csv (the headers differ)" --stats "$work/all.csv" "$work/bar.csv"
 refuse stats-limit "--limit peak_Fs=3 kg: unit 'kg' cannot be converted to N" --stats --limit 'peak_Fs=3 kg' "$work/all.csv"
 head -c 300 "$work/all.csv" > "$work/partial.csv"
