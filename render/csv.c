@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "csv.h"
@@ -31,12 +32,27 @@ field(FILE *fp, const char *s, int last)
 	fputc(last ? '\n' : ',', fp);
 }
 
-/* A number at full precision; empty when not finite. */
+/* A number as the shortest text that reads back to the same double (at
+ * most 17 significant digits); empty when not finite. */
 static void
 num(FILE *fp, double v, int last)
 {
-	if (isfinite(v))
-		fprintf(fp, "%.17g", v);
+	char buf[32];
+	int digits;
+
+	if (isfinite(v)) {
+		for (digits = 1; digits < 17; digits++) {
+			snprintf(buf, sizeof buf, "%.*g", digits, v);
+			if (strtod(buf, NULL) == v)
+				break;
+		}
+		/* A whole number as one, 3120 rather than 3.12e+03. */
+		if (v == floor(v) && fabs(v) < 1e15)
+			snprintf(buf, sizeof buf, "%.0f", v);
+		else
+			snprintf(buf, sizeof buf, "%.*g", digits, v);
+		fputs(buf, fp);
+	}
 	fputc(last ? '\n' : ',', fp);
 }
 
@@ -90,68 +106,95 @@ table2(FILE *fp, const struct report_run *r)
 {
 	struct table2_row rows[TABLE2_MAX];
 	size_t n = table2_rows(&r->f, rows), i;
-	char label[160], sym[32], lim[96];
+	char label[160], sym[32];
 
 	fputs("parameter,symbol,value,unit,limit,status,summary key\n", fp);
 	for (i = 0; i < n; i++) {
-		markup_plain(rows[i].label, label, sizeof label);
-		markup_plain(rows[i].symbol, sym, sizeof sym);
-		markup_plain(rows[i].limit, lim, sizeof lim);
+		markup_plain(rows[i].q->title, label, sizeof label);
+		markup_plain(rows[i].q->symbol, sym, sizeof sym);
 		field(fp, label, 0);
 		field(fp, sym, 0);
 		num(fp, rows[i].value, 0);
-		field(fp, rows[i].unit, 0);
-		field(fp, lim, 0);
-		field(fp, limit_word(rows[i].status), 0);
+		field(fp, mrlg_qty_unit_text(rows[i].q), 0);
+		field(fp, rows[i].limit, 0);
+		field(fp, mrlg_verdict_word(rows[i].verdict), 0);
 		field(fp, rows[i].key, 1);
 	}
 }
 
+/* The Figure 8 grid: gap, stages, wraps, then the indicators of the
+ * engine's grid, each limit's verdict after its value. */
 static void
 fig8(FILE *fp, const struct report_run *r)
 {
 	const struct mrlg_sweep *s = &r->f.sweep;
 	const struct mrlg_design *d;
-	size_t i;
+	const struct mrlg_qty *q, *t;
+	struct mrlg_limits lim;
+	char head[64];
+	size_t i, k, n;
 
-	fputs("gap (mm),stages,wraps,feasible,Bs (T),Bs ok,current (A),current rating,"
-	    "time constant (ms),Re (-),Re ok,dPmax (MPa),dP0 (MPa),control ratio (-),"
-	    "admissible,chosen\n", fp);
+	t = mrlg_qty_design(&n);
+	mrlg_flow_limits(&r->f, &lim);
+	for (k = 0; k < 3; k++) {
+		mrlg_qty_heading(mrlg_qty_find(t, n, k == 0 ? "gap" : k == 1 ? "stages" : "wraps"),
+		    head, sizeof head);
+		field(fp, head, 0);
+	}
+	fputs("feasible,", fp);
+	for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
+		q = mrlg_qty_grid(k);
+		mrlg_qty_heading(q, head, sizeof head);
+		field(fp, head, 0);
+		if (q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP) {
+			snprintf(head, sizeof head, "%s verdict", q->column);
+			field(fp, head, 0);
+		}
+	}
+	fputs("admissible,chosen\n", fp);
 	for (i = 0; i < s->n; i++) {
 		d = &s->rows[i];
-		fprintf(fp, "%.17g,%d,%d,%d,", d->geo.h * 1e3, d->geo.stages, d->geo.wraps,
-		    d->feasible);
-		if (d->feasible) {
-			num(fp, d->mag.Bs, 0);
-			fprintf(fp, "%d,", d->Bs_ok);
-			num(fp, d->mag.current, 0);
-			field(fp, d->current == MRLG_CURRENT_RATED ? "rated" :
-			    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time" : "over", 0);
-			num(fp, d->mag.tau * 1e3, 0);
-			num(fp, d->reynolds, 0);
-			fprintf(fp, "%d,", d->Re_ok);
-			num(fp, d->dp_max * 1e-6, 0);
-			num(fp, d->dp0 * 1e-6, 0);
-			num(fp, d->control_ratio, 0);
-		} else {
-			fputs(",,,,,,,,,,", fp);
+		num(fp, mrlg_qty_shown(mrlg_qty_find(t, n, "gap"), d->geo.h), 0);
+		fprintf(fp, "%d,%d,%d,", d->geo.stages, d->geo.wraps, d->feasible);
+		for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
+			q = mrlg_qty_grid(k);
+			num(fp, mrlg_qty_shown(q, mrlg_qty_indicator(q, d)), 0);
+			if (q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP)
+				field(fp, d->feasible ? mrlg_verdict_word(mrlg_qty_judge(q, d, &lim)) :
+				    "", 0);
 		}
 		fprintf(fp, "%d,%d\n", d->admissible, d->geo.stages == r->f.sel_stages &&
 		    d->geo.wraps == r->f.sel_wraps);
 	}
 }
 
+/* A heading in SI: "Fs (N)". */
+static void
+si_heading(FILE *fp, const struct mrlg_qty *q, int last)
+{
+	char head[64];
+
+	snprintf(head, sizeof head, "%s (%s)", q->column, si(q->unit));
+	field(fp, head, last);
+}
+
+/* One row per impact run: the run's inputs, then the engine's impact metrics. */
 static void
 metrics(FILE *fp, const struct report_run *r)
 {
 	const struct mrlg_review *rv = &r->rv;
 	const struct mrlg_review_run *x;
-	size_t i;
+	const struct mrlg_qty *t;
+	char head[64];
+	size_t i, k, n;
 
-	fputs("case,ok,mp (kg),Vsink (m/s),L (N),tau_y (kPa),gap (mm),Fs max (kN),"
-	    "t at Fs max (s),Ft max (kN),stroke max (mm),decel max (g),Q max (m3/s),"
-	    "dP at Q max (MPa),breakout td (s),P2 min (MPa),efficiency (-),E impact (J),"
-	    "E absorbed (J),end (s),why\n", fp);
+	t = mrlg_qty_impact(&n);
+	fputs("case,ok,mp (kg),Vsink (m/s),L (N),tau_y (kPa),gap (mm),", fp);
+	for (k = 0; k < n; k++) {
+		mrlg_qty_heading(&t[k], head, sizeof head);
+		field(fp, head, 0);
+	}
+	fputs("why\n", fp);
 	for (i = 0; i < rv->n; i++) {
 		x = &rv->runs[i];
 		field(fp, x->name, 0);
@@ -161,39 +204,28 @@ metrics(FILE *fp, const struct report_run *r)
 		num(fp, x->ip.lift, 0);
 		num(fp, x->ip.tau_y * 1e-3, 0);
 		num(fp, x->valve.h * 1e3, 0);
-		num(fp, x->res->Fs_max * 1e-3, 0);
-		num(fp, x->res->t_Fs_max, 0);
-		num(fp, x->res->Ft_max * 1e-3, 0);
-		num(fp, x->res->s_max * 1e3, 0);
-		num(fp, x->res->decel_max, 0);
-		num(fp, x->res->Q_max, 0);
-		num(fp, x->res->dP_Qmax * 1e-6, 0);
-		num(fp, x->res->td, 0);
-		num(fp, x->res->P2_min * 1e-6, 0);
-		num(fp, x->res->eta, 0);
-		num(fp, x->res->E_impact, 0);
-		num(fp, x->res->E_absorbed, 0);
-		num(fp, x->res->t_end, 0);
+		for (k = 0; k < n; k++)
+			num(fp, mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], x->res)), 0);
 		field(fp, x->ok ? "" : x->why, 1);
 	}
 }
 
-/* The time series of runs [first, first + n), one block of rows per run. */
+/* The time series of runs [first, first + n), one block of rows per run, SI. */
 static void
 series_rows(FILE *fp, const struct mrlg_review *rv, size_t first, size_t n)
 {
-	const struct mrlg_impact_sample *s;
-	size_t i, k;
+	const struct mrlg_qty *t;
+	size_t i, k, j, nq;
 
-	fputs("case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),"
-	    "P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2)\n", fp);
+	t = mrlg_qty_sample(&nq);
+	fputs("case,", fp);
+	for (j = 0; j < nq; j++)
+		si_heading(fp, &t[j], j + 1 == nq);
 	for (i = first; i < first + n; i++) {
 		for (k = 0; k < rv->runs[i].res->n; k++) {
-			s = &rv->runs[i].res->series[k];
 			field(fp, rv->runs[i].name, 0);
-			fprintf(fp, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
-			    s->t, s->zp, s->zw, s->s, s->sdot, s->Fs, s->Ft, s->P1, s->P2, s->dP,
-			    s->Q, s->acc);
+			for (j = 0; j < nq; j++)
+				num(fp, mrlg_qty_si(&t[j], &rv->runs[i].res->series[k]), j + 1 == nq);
 		}
 	}
 }

@@ -11,6 +11,7 @@
 #include "figures.h"
 #include "case-model.h"
 #include "report-figures.h"
+#include "tables.h"
 
 #define PQ_POINTS 101
 
@@ -31,54 +32,33 @@ stage_style(int stages, int gap_index)
 	return s;
 }
 
-/* The six indicators of Figure 8, from one design. */
-enum fig8_panel { P_BS, P_LAMBDA, P_CURRENT, P_TAU, P_RE, P_DP, N_PANELS };
-
+/* Indicator q of design d in its shown unit, NAN without a geometry. */
 static double
-indicator(const struct mrlg_design *d, enum fig8_panel p)
+indicator(const struct mrlg_qty *q, const struct mrlg_design *d)
 {
-	if (!d->feasible)
-		return NAN;
-	switch (p) {
-	case P_BS:
-		return d->mag.Bs;
-	case P_LAMBDA:
-		return d->control_ratio;
-	case P_CURRENT:
-		return d->mag.current;
-	case P_TAU:
-		return d->mag.tau * 1e3;
-	case P_RE:
-		return d->reynolds;
-	case P_DP:
-		return d->dp_max * 1e-6;
-	default:
-		return NAN;
-	}
+	return mrlg_qty_shown(q, mrlg_qty_indicator(q, d));
 }
 
 static int
 build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 {
-	static const char *titles[N_PANELS] = {
-		"(a) Magnetic flux density in the steel", "(b) Control ratio", "(c) Current",
-		"(d) Time constant", "(e) Reynolds number", "(f) Maximum pressure drop",
-	};
-	static const char *ylabels[N_PANELS] = {
-		"<i>B</i><sub>s</sub> / T", "λ", "<i>I</i> / A", "τ / ms", "<i>Re</i>",
-		"Δ<i>P</i><sub>max</sub> / MPa",
-	};
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_sweep *s = &f->sweep;
 	const struct mrlg_case *c = &r->c;
 	const struct mrlg_design *d;
+	const struct mrlg_qty *q;
+	struct mrlg_limit_line lines[2];
+	struct mrlg_limits lim;
 	struct plot_figure *fig;
 	struct plot_panel *p;
 	struct plot_style st;
-	char label[128], caption[768];
-	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w, k;
-	double *x = NULL, *y = NULL;
+	const char *words;
+	char label[128], caption[768], title[96], unit[64];
+	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w;
+	size_t k, l, nl;
+	double *x = NULL, *y = NULL, top;
 
+	mrlg_flow_limits(f, &lim);
 	if ((fig = plot_figure_new(3, 2, cause)) == NULL)
 		return -1;
 	if ((x = calloc((size_t)nw, sizeof *x)) == NULL ||
@@ -88,20 +68,28 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	}
 	for (w = 0; w < nw; w++)
 		x[w] = s->wraps_min + w;
-	for (k = 0; k < N_PANELS; k++) {
-		p = plot_figure_panel(fig, k / 2, k % 2);
-		if (plot_panel_set_title(p, titles[k], cause) != 0 ||
+	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
+		q = mrlg_qty_fig8(k, &words);
+		p = plot_figure_panel(fig, (int)k / 2, (int)k % 2);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
+		unit_markup(q->shown, unit, sizeof unit);
+		if (strcmp(q->shown, "1") == 0)
+			snprintf(label, sizeof label, "%s", q->symbol);
+		else
+			snprintf(label, sizeof label, "%s / %s", q->symbol, unit);
+		if (plot_panel_set_title(p, title, cause) != 0 ||
 		    plot_panel_set_xlabel(p, "Wrap number", cause) != 0 ||
-		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
+		    plot_panel_set_ylabel(p, label, cause) != 0)
 			goto fail;
 		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
 		/* One legend, above the Reynolds numbers (whose axis goes to twice the critical value). */
-		plot_panel_set_legend(p, k == P_RE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		plot_panel_set_legend(p, q->limit == MRLG_LIMIT_RE ? PLOT_LEGEND_TOP_LEFT :
+		    PLOT_LEGEND_NONE);
 		for (n = s->stages_min; n <= s->stages_max; n++) {
 			for (gi = 0; gi < s->n_gaps; gi++) {
 				for (w = 0; w < nw; w++) {
 					d = mrlg_sweep_at(s, gi, n, s->wraps_min + w);
-					y[w] = indicator(d, (enum fig8_panel)k);
+					y[w] = indicator(q, d);
 				}
 				st = stage_style(n, gi);
 				/* The legend names the stage counts; the caption the gaps. */
@@ -111,38 +99,19 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 					goto fail;
 			}
 		}
-		switch (k) {
-		case P_BS:
-			snprintf(label, sizeof label, "saturation limit %.3g T", c->Bs_max);
-			if (plot_panel_add_hline(p, c->Bs_max, NULL, label, cause) != 0)
+		nl = mrlg_qty_limit_lines(q, &lim, lines);
+		for (l = 0; l < nl; l++)
+			if (plot_panel_add_hline(p, mrlg_qty_shown(q, lines[l].si), NULL,
+			    lines[l].label, cause) != 0)
 				goto fail;
-			break;
-		case P_CURRENT:
-			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
-			/* Currents far beyond the allowance (many stages, few wraps)
-			 * leave the frame, as in the seed's Figure 8(c). */
-			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 3 * c->I_short, cause) != 0)
-				goto fail;
-			break;
-		case P_RE:
-			snprintf(label, sizeof label, "critical <i>Re</i> %.4g", c->Re_max);
-			if (plot_panel_add_hline(p, c->Re_max, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 2 * c->Re_max, cause) != 0)
-				goto fail;
-			break;
-		case P_DP:
-			snprintf(label, sizeof label, "desired %.3g MPa", f->dP_target * 1e-6);
-			if (plot_panel_add_hline(p, f->dP_target * 1e-6, NULL, label, cause) != 0)
-				goto fail;
-			break;
-		default:
-			break;
-		}
+		/* Values far beyond a limit leave the frame, as in the seed's Figure 8(c). */
+		top = mrlg_qty_axis_max(q, &lim);
+		if (isfinite(top) && plot_panel_set_yrange(p, 0, mrlg_qty_shown(q, top), cause) != 0)
+			goto fail;
 		/* The chosen design, at its tuned gap. */
 		if (f->selected.feasible &&
-		    plot_panel_add_point(p, f->sel_wraps, indicator(&f->selected,
-		    (enum fig8_panel)k), NULL, NULL, cause) != 0)
+		    plot_panel_add_point(p, f->sel_wraps, indicator(q, &f->selected), NULL, NULL,
+		    cause) != 0)
 			goto fail;
 	}
 	snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results against "
@@ -181,7 +150,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_case *c = &r->c;
-	const struct mrlg_valve *valves[2] = { &r->pre, &r->fin };
+	const struct mrlg_valve *valves[2] = { &f->prelim_valve, &f->case_valve };
 	const double taus[2] = { 0, c->tau_y_max };
 	double q[PQ_POINTS], dp[PQ_POINTS];
 	struct plot_figure *fig;
@@ -201,7 +170,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	plot_panel_set_legend(p, PLOT_LEGEND_TOP_LEFT);
 	for (vi = 0; vi < 2; vi++) {
 		for (ti = 1; ti >= 0; ti--) {
-			mrlg_pq_curve(valves[vi], taus[ti], 1.25 * f->Q_max, PQ_POINTS, q, dp);
+			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), PQ_POINTS, q, dp);
 			for (i = 0; i < PQ_POINTS; i++) {
 				q[i] *= 1e3;
 				dp[i] *= 1e-6;
@@ -221,10 +190,10 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "of the preliminary valve (1 stage, <i>d</i> = %.3g mm, α = %.3g, <i>h</i> = %.3g mm) "
 	    "and the final valve (%d stages, %d wraps, <i>h</i> = %.3g mm, α = %.3g) at "
 	    "τ<sub>y</sub> = 0 (dashed) and τ<sub>y,max</sub> = %.3g kPa (solid).",
-	    c->d_pre * 1e3, c->alpha_pre, r->pre.h * 1e3,
+	    c->d_pre * 1e3, c->alpha_pre, f->prelim_valve.h * 1e3,
 	    f->valve.feasible ? f->valve.geo.stages : f->selected.geo.stages,
 	    f->valve.feasible ? f->valve.geo.wraps : f->selected.geo.wraps,
-	    r->fin.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
+	    f->case_valve.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
 	    c->tau_y_max * 1e-3);
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;

@@ -141,7 +141,7 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	struct table2_row rows[TABLE2_MAX];
 	struct page_table *t;
 	size_t n = table2_rows(&r->f, rows), i;
-	char value[64], unit[64], status[64], para[512];
+	char unit[64], status[64], para[512], limit[192];
 	int rc = -1;
 
 	if ((t = page_table_new(6, cause)) == NULL)
@@ -156,15 +156,13 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	    page_table_set_column(t, 5, "Status", TEXT_LEFT, cause) != 0)
 		goto out;
 	for (i = 0; i < n; i++) {
-		if (rows[i].is_int)
-			snprintf(value, sizeof value, "%.0f", rows[i].value);
-		else
-			snprintf(value, sizeof value, "%.4g", rows[i].value);
-		unit_markup(strcmp(rows[i].unit, "-") == 0 ? "" : rows[i].unit, unit, sizeof unit);
-		snprintf(status, sizeof status, rows[i].status == LIMIT_NOT_MET ? "<b>%s</b>" : "%s",
-		    limit_word(rows[i].status));
-		if (page_table_add(t, cause, rows[i].label, rows[i].symbol, value, unit,
-		    rows[i].limit, status) != 0)
+		unit_markup(strcmp(rows[i].q->shown, "1") == 0 ? "" : rows[i].q->shown, unit,
+		    sizeof unit);
+		escape(rows[i].limit, limit, sizeof limit);
+		snprintf(status, sizeof status, rows[i].verdict == MRLG_VERDICT_NOT_MET ?
+		    "<b>%s</b>" : "%s", mrlg_verdict_word(rows[i].verdict));
+		if (page_table_add(t, cause, rows[i].q->title, rows[i].q->symbol, rows[i].text,
+		    unit, limit, status) != 0)
 			goto out;
 	}
 	snprintf(para, sizeof para, "The indicators are taken at <i>Q</i><sub>max</sub> = "

@@ -3,7 +3,6 @@
 
 #include <string.h>
 
-#include "geometry.h"
 #include "run.h"
 
 /* The engine's fraction done, as a progress line. */
@@ -30,8 +29,6 @@ run_case(struct report_run *r, const struct mrlg_case *c, const char *const *set
 		return -1;
 	if (mrlg_flow_run(&r->f, c, &o, cause) != 0)
 		return -1;
-	r->pre = r->f.prelim_valve;
-	r->fin = mrlg_geometry_valve(&r->f.valve.geo, c->mu);
 	if (impacts) {
 		if (progress)
 			progress(arg, "Figure 7 gaps", 0, 1);

@@ -13,8 +13,6 @@ struct report_run {
 	struct mrlg_case c;		/* the case as used (after --set) */
 	struct mrlg_flow f;		/* Figure 3: valve, sweep, chosen design */
 	struct report_meta meta;
-	struct mrlg_valve pre, fin;	/* the preliminary valve at its tuned gap and
-					   the case's valve (Figures 9, 10) */
 	int impacts;			/* 1: rv holds the impacts */
 	struct mrlg_review rv;		/* Figures 7, 10, 11 and the fail-safe case */
 	void (*progress)(void *, const char *, int, int);	/* for the engine's callback */

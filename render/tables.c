@@ -1,4 +1,4 @@
-/* tables.c - Table 2 from the engine's named results. */
+/* tables.c - Table 2 from the engine's quantity table, and Table 1's cells. */
 #include <config.h>
 
 #include <math.h>
@@ -7,104 +7,30 @@
 
 #include "tables.h"
 
-#define MAX_Q 256
-
-double
-summary_value(const struct mrlg_flow *f, const char *key)
-{
-	struct mrlg_quantity q[MAX_Q];
-	size_t n = mrlg_flow_quantities(f, q, MAX_Q), i;
-
-	for (i = 0; i < n && i < MAX_Q; i++)
-		if (strcmp(q[i].key, key) == 0)
-			return q[i].value;
-	return NAN;
-}
-
-const char *
-limit_word(enum limit_status s)
-{
-	switch (s) {
-	case LIMIT_MET:
-		return "met";
-	case LIMIT_NOT_MET:
-		return "NOT MET";
-	case LIMIT_SHORT_TIME:
-		return "short-time only";
-	default:
-		return "";
-	}
-}
-
-/* Rows in the order of the seed's Table 2: label, symbol, plain, unit, key, scale. */
-static const struct {
-	const char *label, *symbol, *plain, *unit, *key;
-	double scale;
-	int is_int;
-} t2[] = {
-	{ "Length of 1 valve (stage)", "<i>l</i>/<i>n</i>", "l/n", "mm", "valve.stage_length", 1e3, 0 },
-	{ "Stage number", "<i>n</i>", "n", "-", "valve.stages", 1, 1 },
-	{ "Wrap number", "", "", "-", "valve.wraps", 1, 1 },
-	{ "Valve gap height", "<i>h</i>", "h", "mm", "valve.gap", 1e3, 0 },
-	{ "Bobbin core radius", "<i>t</i><sub>a</sub>", "ta", "mm", "valve.ta", 1e3, 0 },
-	{ "Flange height", "<i>t</i><sub>b</sub>", "tb", "mm", "valve.tb", 1e3, 0 },
-	{ "Coil width", "<i>w</i><sub>c</sub>", "wc", "mm", "valve.wc", 1e3, 0 },
-	{ "Mean valve diameter", "<i>d</i>", "d", "mm", "valve.d", 1e3, 0 },
-	{ "Valve diameter", "<i>D</i>", "D", "mm", "valve.D", 1e3, 0 },
-	{ "Number of turns per stage", "<i>N</i>", "N", "-", "valve.turns", 1, 1 },
-	{ "Dimensionless valve length", "α", "alpha", "-", "valve.alpha", 1, 0 },
-	{ "Flux density in the steel", "<i>B</i><sub>s</sub>", "Bs", "T", "valve.Bs", 1, 0 },
-	{ "Current to achieve τ<sub>y,max</sub>", "<i>I</i>", "I", "A", "valve.current", 1, 0 },
-	{ "Power to achieve τ<sub>y,max</sub>", "<i>P</i>", "P", "W", "valve.power", 1, 0 },
-	{ "Coil resistance, stages in series", "<i>R</i>", "R", "Ω", "valve.resistance", 1, 0 },
-	{ "Supply voltage, stages in series", "<i>V</i>", "V", "V", "valve.voltage_series", 1, 0 },
-	{ "Supply voltage, stages in parallel", "<i>V</i><sub>par</sub>", "Vpar", "V", "valve.voltage_parallel", 1, 0 },
-	{ "Maximum pressure drop at <i>Q</i><sub>max</sub>", "Δ<i>P</i><sub>max</sub>", "dPmax", "MPa", "valve.dp_max", 1e-6, 0 },
-	{ "Zero-field pressure drop at <i>Q</i><sub>max</sub>", "Δ<i>P</i><sub>0</sub>", "dP0", "MPa", "valve.dp0", 1e-6, 0 },
-	{ "Control ratio (Eq. 7)", "λ", "lambda", "-", "valve.control_ratio", 1, 0 },
-	{ "Reynolds number (Eq. 8)", "<i>Re</i>", "Re", "-", "valve.reynolds", 1, 0 },
-	{ "Time constant", "τ", "tau", "ms", "valve.time_constant", 1e3, 0 },
-};
-
 size_t
 table2_rows(const struct mrlg_flow *f, struct table2_row *rows)
 {
-	const struct mrlg_design *d = &f->valve;
-	const struct mrlg_case *c = &f->c;
-	size_t i, n = sizeof t2 / sizeof t2[0];
+	const struct mrlg_qty *t;
+	struct mrlg_limits lim;
 	struct table2_row *r;
+	size_t i, n, k = 0;
 
-	for (i = 0; i < n && i < TABLE2_MAX; i++) {
-		r = &rows[i];
+	t = mrlg_qty_design(&n);
+	mrlg_flow_limits(f, &lim);
+	for (i = 0; i < n && k < TABLE2_MAX; i++) {
+		if (!(t[i].flags & MRLG_QTY_TABLE2))
+			continue;
+		r = &rows[k++];
 		memset(r, 0, sizeof *r);
-		r->label = t2[i].label;
-		r->symbol = t2[i].symbol;
-		r->plain = t2[i].plain;
-		r->unit = t2[i].unit;
-		r->key = t2[i].key;
-		r->si = summary_value(f, t2[i].key);
-		r->value = r->si * t2[i].scale;
-		r->is_int = t2[i].is_int;
-		r->status = LIMIT_NONE;
-		if (strcmp(r->key, "valve.Bs") == 0) {
-			snprintf(r->limit, sizeof r->limit, "&lt; %.3g T", c->Bs_max);
-			r->status = d->Bs_ok ? LIMIT_MET : LIMIT_NOT_MET;
-		} else if (strcmp(r->key, "valve.current") == 0) {
-			snprintf(r->limit, sizeof r->limit, "≤ %.3g A (short-time %.3g A)",
-			    c->I_rating, c->I_short);
-			r->status = d->current == MRLG_CURRENT_RATED ? LIMIT_MET :
-			    d->current == MRLG_CURRENT_SHORT_TIME ? LIMIT_SHORT_TIME : LIMIT_NOT_MET;
-		} else if (strcmp(r->key, "valve.dp_max") == 0) {
-			snprintf(r->limit, sizeof r->limit, "%.3g MPa ± %g %%", f->dP_target * 1e-6,
-			    REVIEW_TOLERANCE * 100);
-			r->status = fabs(d->dp_max - f->dP_target) <= REVIEW_TOLERANCE * f->dP_target ?
-			    LIMIT_MET : LIMIT_NOT_MET;
-		} else if (strcmp(r->key, "valve.reynolds") == 0) {
-			snprintf(r->limit, sizeof r->limit, "&lt; %.4g", c->Re_max);
-			r->status = d->Re_ok ? LIMIT_MET : LIMIT_NOT_MET;
-		}
+		r->q = &t[i];
+		snprintf(r->key, sizeof r->key, "valve.%s", t[i].key);
+		r->si = mrlg_qty_si(&t[i], &f->valve);
+		r->value = mrlg_qty_shown(&t[i], r->si);
+		mrlg_qty_format(&t[i], r->si, r->text, sizeof r->text);
+		mrlg_qty_limit_text(&t[i], &lim, r->limit, sizeof r->limit);
+		r->verdict = mrlg_qty_judge(&t[i], &f->valve, &lim);
 	}
-	return i;
+	return k;
 }
 
 void
@@ -135,6 +61,17 @@ markup_plain(const char *in, char *out, size_t size)
 		}
 	}
 	out[o] = '\0';
+}
+
+void
+unit_plain(const char *unit, char *out, size_t size)
+{
+	if (unit[0] == '\0' || strcmp(unit, "1") == 0)
+		snprintf(out, size, "-");
+	else if (strcmp(unit, "ohm") == 0)
+		snprintf(out, size, "Ω");
+	else
+		snprintf(out, size, "%s", unit);
 }
 
 void

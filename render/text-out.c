@@ -78,23 +78,22 @@ text_table2(FILE *fp, const struct mrlg_flow *f)
 {
 	struct table2_row rows[TABLE2_MAX];
 	size_t n = table2_rows(f, rows), i;
-	char label[160], sym[32], lim[96], unit[16], param[200];
+	char label[160], unit[16], param[200];
 
 	fprintf(fp, "Table 2: geometry and key performance indicators of the valve\n\n");
 	fprintf(fp, "%-46s %-6s %10s  %-28s %s\n", "parameter", "unit", "value", "limit", "status");
 	for (i = 0; i < n; i++) {
-		markup_plain(rows[i].label, label, sizeof label);
-		markup_plain(rows[i].plain, sym, sizeof sym);
-		markup_plain(rows[i].limit, lim, sizeof lim);
-		markup_plain(rows[i].unit, unit, sizeof unit);
-		snprintf(param, sizeof param, "%s%s%s", label, sym[0] ? ", " : "", sym);
+		markup_plain(rows[i].q->title, label, sizeof label);
+		unit_plain(rows[i].q->shown, unit, sizeof unit);
+		snprintf(param, sizeof param, "%s%s%s", label, rows[i].q->plain[0] ? ", " : "",
+		    rows[i].q->plain);
 		pad(fp, param, 47);
 		pad(fp, unit, 7);
-		fprintf(fp, rows[i].is_int ? "%10.0f" : "%10.4g", rows[i].value);
-		if (lim[0]) {
+		fprintf(fp, "%10s", rows[i].text);
+		if (rows[i].limit[0]) {
 			fputs("  ", fp);
-			pad(fp, lim, 29);
-			fputs(limit_word(rows[i].status), fp);
+			pad(fp, rows[i].limit, 29);
+			fputs(mrlg_verdict_word(rows[i].verdict), fp);
 		}
 		fputc('\n', fp);
 	}

@@ -195,122 +195,161 @@ sheet_table2(struct book *b, const struct report_run *r)
 	}
 	for (i = 0; i < n; i++) {
 		row = (lxw_row_t)(i + 1);
-		markup_plain(rows[i].label, label, sizeof label);
-		markup_plain(rows[i].symbol, sym, sizeof sym);
-		markup_plain(rows[i].unit, unit, sizeof unit);
+		markup_plain(rows[i].q->title, label, sizeof label);
+		markup_plain(rows[i].q->symbol, sym, sizeof sym);
+		unit_plain(rows[i].q->shown, unit, sizeof unit);
 		worksheet_write_string(ws, row, 0, label, NULL);
 		worksheet_write_string(ws, row, 1, sym, NULL);
 		if (strcmp(rows[i].key, "valve.stage_length") == 0) {
 			/* l/n: the total length of Table 1 (m) over n, with its cached value. */
-			snprintf(formula, sizeof formula, "='Table 1'!D%zu*1000/C%zu",
-			    row_l + 2, i_n + 2);
+			snprintf(formula, sizeof formula, "='Table 1'!D%zu*%g/C%zu",
+			    row_l + 2, rows[i].q->scale, i_n + 2);
 			worksheet_write_formula_num(ws, row, 2, formula, b->num, rows[i].value);
 		} else {
-			number(ws, row, 2, rows[i].value, rows[i].is_int ? b->integer : b->num);
+			number(ws, row, 2, rows[i].value,
+			    rows[i].q->flags & MRLG_QTY_INT ? b->integer : b->num);
 		}
 		worksheet_write_string(ws, row, 3, unit, NULL);
 		if (rows[i].limit[0]) {
-			char lim[96];
-
-			markup_plain(rows[i].limit, lim, sizeof lim);
-			worksheet_write_string(ws, row, 4, lim, NULL);
-			worksheet_write_string(ws, row, 5, limit_word(rows[i].status),
-			    rows[i].status == LIMIT_NOT_MET ? b->bad : NULL);
+			worksheet_write_string(ws, row, 4, rows[i].limit, NULL);
+			worksheet_write_string(ws, row, 5, mrlg_verdict_word(rows[i].verdict),
+			    rows[i].verdict == MRLG_VERDICT_NOT_MET ? b->bad : NULL);
 		}
 		worksheet_write_string(ws, row, 6, rows[i].key, NULL);
 	}
 }
 
-/* The Figure 8 grid's columns. */
-enum { G_GAP, G_STAGES, G_WRAPS, G_FEASIBLE, G_BS, G_BS_OK, G_I, G_I_RATING, G_TAU, G_RE,
-	G_RE_OK, G_DP, G_DP0, G_LAMBDA, G_ADMISSIBLE, G_CHOSEN, G_WHY, G_NCOLS };
-
+/* The Figure 8 grid: gap, stages, wraps, feasible, then the engine's grid
+ * indicators, each limit's verdict after its value, then admissible, chosen
+ * and why a design has no geometry.  The control ratio is a formula over the
+ * two pressure drops (Eq. 7). */
 static void
 sheet_fig8(struct book *b, const struct report_run *r)
 {
-	static const char *cols[G_NCOLS] = { "gap h (mm)", "stages n", "wraps", "feasible",
-		"Bs (T)", "Bs below limit", "current I (A)", "current rating", "time constant (ms)",
-		"Reynolds number Re", "Re below critical", "dPmax (MPa)", "dP0 (MPa)",
-		"control ratio lambda = dPmax/dP0", "admissible", "chosen", "why infeasible" };
-	static const double widths[G_NCOLS] = { 9, 8, 7, 8, 9, 9, 10, 13, 11, 11, 10, 10, 10,
-		14, 10, 8, 40 };
-	static const struct { int col; const char *title, *axis; } charts[] = {
-		{ G_BS, "(a) Magnetic flux density", "Bs (T)" },
-		{ G_LAMBDA, "(b) Control ratio", "lambda" },
-		{ G_I, "(c) Current", "I (A)" },
-		{ G_TAU, "(d) Time constant", "tau (ms)" },
-		{ G_RE, "(e) Reynolds number", "Re" },
-		{ G_DP, "(f) Maximum pressure drop", "dPmax (MPa)" },
-	};
 	const struct mrlg_sweep *s = &r->f.sweep;
 	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 8");
+	const struct mrlg_qty *t, *q, *gap;
 	const struct mrlg_design *d;
-	const char *rating;
-	char formula[64], name[64];
+	struct mrlg_limits lim;
+	lxw_col_t col[MRLG_GRID_COLUMNS], c, c_dp = 0, c_dp0 = 0, c_lambda = 0;
+	char head[64], formula[64], name[64];
 	lxw_chart *ch;
 	lxw_chart_series *se;
 	lxw_chart_options copt = { .x_scale = 1.0, .y_scale = 1.0 };
-	size_t i, k;
-	int gi, n, nw = s->wraps_max - s->wraps_min + 1;
+	size_t i, k, n;
+	int gi, st, nw = s->wraps_max - s->wraps_min + 1, judged;
 	lxw_row_t row, first;
 
-	header(b, ws, cols, widths, G_NCOLS);
+	t = mrlg_qty_design(&n);
+	gap = mrlg_qty_find(t, n, "gap");
+	mrlg_flow_limits(&r->f, &lim);
+	c = 0;
+	mrlg_qty_heading(gap, head, sizeof head);
+	worksheet_write_string(ws, 0, c++, head, b->head);
+	mrlg_qty_heading(mrlg_qty_find(t, n, "stages"), head, sizeof head);
+	worksheet_write_string(ws, 0, c++, head, b->head);
+	mrlg_qty_heading(mrlg_qty_find(t, n, "wraps"), head, sizeof head);
+	worksheet_write_string(ws, 0, c++, head, b->head);
+	worksheet_write_string(ws, 0, c++, "feasible", b->head);
+	worksheet_set_column(ws, 0, c - 1, 9, NULL);
+	for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
+		q = mrlg_qty_grid(k);
+		col[k] = c;
+		if (strcmp(q->key, "dp_max") == 0)
+			c_dp = c;
+		else if (strcmp(q->key, "dp0") == 0)
+			c_dp0 = c;
+		else if (strcmp(q->key, "control_ratio") == 0)
+			c_lambda = c;
+		mrlg_qty_heading(q, head, sizeof head);
+		worksheet_write_string(ws, 0, c, head, b->head);
+		worksheet_set_column(ws, c, c, 11, NULL);
+		c++;
+		if (q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP) {
+			snprintf(head, sizeof head, "%s verdict", q->column);
+			worksheet_write_string(ws, 0, c, head, b->head);
+			worksheet_set_column(ws, c, c, 13, NULL);
+			c++;
+		}
+	}
+	worksheet_write_string(ws, 0, c, "admissible", b->head);
+	worksheet_write_string(ws, 0, c + 1, "chosen", b->head);
+	worksheet_write_string(ws, 0, c + 2, "why infeasible", b->head);
+	worksheet_set_column(ws, c, c + 1, 10, NULL);
+	worksheet_set_column(ws, c + 2, c + 2, 40, NULL);
+	worksheet_freeze_panes(ws, 1, 0);
 	for (i = 0; i < s->n; i++) {
 		d = &s->rows[i];
 		row = (lxw_row_t)(i + 1);
-		number(ws, row, G_GAP, d->geo.h * 1e3, b->num3);
-		worksheet_write_number(ws, row, G_STAGES, d->geo.stages, b->integer);
-		worksheet_write_number(ws, row, G_WRAPS, d->geo.wraps, b->integer);
-		worksheet_write_boolean(ws, row, G_FEASIBLE, d->feasible, NULL);
-		worksheet_write_boolean(ws, row, G_ADMISSIBLE, d->admissible, NULL);
-		worksheet_write_boolean(ws, row, G_CHOSEN, d->geo.stages == r->f.sel_stages &&
+		number(ws, row, 0, mrlg_qty_shown(gap, d->geo.h), b->num3);
+		worksheet_write_number(ws, row, 1, d->geo.stages, b->integer);
+		worksheet_write_number(ws, row, 2, d->geo.wraps, b->integer);
+		worksheet_write_boolean(ws, row, 3, d->feasible, NULL);
+		worksheet_write_boolean(ws, row, c, d->admissible, NULL);
+		worksheet_write_boolean(ws, row, c + 1, d->geo.stages == r->f.sel_stages &&
 		    d->geo.wraps == r->f.sel_wraps, NULL);
 		if (!d->feasible) {
-			worksheet_write_string(ws, row, G_WHY, d->why, NULL);
+			worksheet_write_string(ws, row, c + 2, d->why, NULL);
 			continue;
 		}
-		number(ws, row, G_BS, d->mag.Bs, b->num);
-		worksheet_write_boolean(ws, row, G_BS_OK, d->Bs_ok, NULL);
-		number(ws, row, G_I, d->mag.current, b->num);
-		rating = d->current == MRLG_CURRENT_RATED ? "rated" :
-		    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time" : "over";
-		worksheet_write_string(ws, row, G_I_RATING, rating, NULL);
-		number(ws, row, G_TAU, d->mag.tau * 1e3, b->num);
-		number(ws, row, G_RE, d->reynolds, b->num3);
-		worksheet_write_boolean(ws, row, G_RE_OK, d->Re_ok, NULL);
-		number(ws, row, G_DP, d->dp_max * 1e-6, b->num);
-		number(ws, row, G_DP0, d->dp0 * 1e-6, b->num);
-		/* λ = ΔPmax / ΔP0 (Eq. 7), as a formula over the two cells. */
-		snprintf(formula, sizeof formula, "=L%u/M%u", (unsigned)row + 1, (unsigned)row + 1);
-		worksheet_write_formula_num(ws, row, G_LAMBDA, formula, b->num, d->control_ratio);
+		for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
+			q = mrlg_qty_grid(k);
+			judged = q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP;
+			if (col[k] == c_lambda) {
+				/* λ = ΔPmax / ΔP0 (Eq. 7), as a formula over the two cells. */
+				snprintf(formula, sizeof formula, "=%c%u/%c%u", 'A' + c_dp,
+				    (unsigned)row + 1, 'A' + c_dp0, (unsigned)row + 1);
+				worksheet_write_formula_num(ws, row, col[k], formula, b->num,
+				    mrlg_qty_shown(q, mrlg_qty_indicator(q, d)));
+			} else {
+				number(ws, row, col[k], mrlg_qty_shown(q, mrlg_qty_indicator(q, d)),
+				    b->num);
+			}
+			if (judged)
+				worksheet_write_string(ws, row, col[k] + 1,
+				    mrlg_verdict_word(mrlg_qty_judge(q, d, &lim)),
+				    mrlg_qty_judge(q, d, &lim) == MRLG_VERDICT_NOT_MET ? b->bad : NULL);
+		}
 	}
-	worksheet_autofilter(ws, 0, 0, (lxw_row_t)s->n, G_NCOLS - 1);
+	worksheet_autofilter(ws, 0, 0, (lxw_row_t)s->n, c + 2);
 
-	/* Native scatter charts: one series per (gap, stages), wraps along x. */
-	for (k = 0; k < sizeof charts / sizeof charts[0]; k++) {
+	/* Native scatter charts, one per indicator of Figure 8: one series per
+	 * (gap, stages), wraps along x. */
+	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
+		const char *words;
+		char title[96];
+		lxw_col_t vc = 0;
+		size_t j;
+
+		q = mrlg_qty_fig8(k, &words);
+		for (j = 0; j < MRLG_GRID_COLUMNS; j++)
+			if (mrlg_qty_grid(j) == q)
+				vc = col[j];
 		ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT_WITH_MARKERS);
 		for (gi = 0; gi < s->n_gaps; gi++) {
-			for (n = s->stages_min; n <= s->stages_max; n++) {
+			for (st = s->stages_min; st <= s->stages_max; st++) {
 				first = (lxw_row_t)(((size_t)gi * (size_t)(s->stages_max -
-				    s->stages_min + 1) + (size_t)(n - s->stages_min)) * (size_t)nw + 1);
+				    s->stages_min + 1) + (size_t)(st - s->stages_min)) * (size_t)nw + 1);
 				se = chart_add_series(ch, NULL, NULL);
-				chart_series_set_categories(se, "Figure 8", first, G_WRAPS,
-				    first + (lxw_row_t)nw - 1, G_WRAPS);
-				chart_series_set_values(se, "Figure 8", first, (lxw_col_t)charts[k].col,
-				    first + (lxw_row_t)nw - 1, (lxw_col_t)charts[k].col);
-				snprintf(name, sizeof name, "n = %d, h = %.3g mm", n,
-				    r->c.gaps.v[gi] * 1e3);
+				chart_series_set_categories(se, "Figure 8", first, 2,
+				    first + (lxw_row_t)nw - 1, 2);
+				chart_series_set_values(se, "Figure 8", first, vc,
+				    first + (lxw_row_t)nw - 1, vc);
+				snprintf(name, sizeof name, "n = %d, h = %.3g mm", st,
+				    mrlg_qty_shown(gap, r->c.gaps.v[gi]));
 				chart_series_set_name(se, name);
 			}
 		}
-		chart_title_set_name(ch, charts[k].title);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
+		mrlg_qty_heading(q, head, sizeof head);
+		chart_title_set_name(ch, title);
 		chart_axis_set_name(ch->x_axis, "wrap number");
-		chart_axis_set_name(ch->y_axis, charts[k].axis);
+		chart_axis_set_name(ch->y_axis, head);
 		chart_axis_set_min(ch->x_axis, s->wraps_min);
 		chart_axis_set_max(ch->x_axis, s->wraps_max);
 		chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
 		worksheet_insert_chart_opt(ws, (lxw_row_t)(1 + 20 * (k / 2)),
-		    (lxw_col_t)(G_NCOLS + 1 + 8 * (k % 2)), ch, &copt);
+		    (lxw_col_t)(c + 4 + 8 * (k % 2)), ch, &copt);
 	}
 }
 
@@ -374,25 +413,36 @@ run_sheet_name(const struct mrlg_review_run *x, size_t i, char *out, size_t size
 		snprintf(out, size, "TS %zu %s", i + 1, kinds[x->kind]);
 }
 
-/* The impact metrics: one row per run, with a link to its time series. */
+/* The impact metrics: one row per run, its inputs and the engine's impact
+ * metrics, with the name of its time-series sheet. */
 static void
 sheet_metrics(struct book *b, const struct report_run *r)
 {
-	static const char *cols[] = { "case", "completed", "mp (kg)", "Vsink (m/s)", "L (N)",
-		"tau_y (kPa)", "gap h (mm)", "Fs max (kN)", "t at Fs max (s)", "Ft max (kN)",
-		"stroke max (mm)", "decel max (g)", "Q max (m3/s)", "dP at Q max (MPa)",
-		"breakout td (s)", "P2 min (MPa)", "efficiency (-)", "E impact (J)",
-		"E absorbed (J)", "end (s)", "time series sheet", "why it failed" };
-	static const double widths[] = { 30, 10, 8, 9, 8, 9, 9, 10, 10, 10, 10, 10, 12, 11, 10,
-		10, 10, 10, 10, 8, 26, 40 };
+	static const char *inputs[] = { "case", "completed", "mp (kg)", "Vsink (m/s)", "L (N)",
+		"tau_y (kPa)", "gap h (mm)" };
+	static const double widths[] = { 30, 10, 8, 9, 8, 9, 9 };
 	const struct mrlg_review *rv = &r->rv;
 	const struct mrlg_review_run *x;
 	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Impact metrics");
-	char sheet[64];
-	size_t i;
+	const struct mrlg_qty *t;
+	char sheet[64], head[64];
+	size_t i, k, n, ni = sizeof inputs / sizeof inputs[0];
 	lxw_row_t row;
+	lxw_col_t c;
 
-	header(b, ws, cols, widths, (int)(sizeof cols / sizeof cols[0]));
+	t = mrlg_qty_impact(&n);
+	header(b, ws, inputs, widths, (int)ni);
+	for (k = 0; k < n; k++) {
+		c = (lxw_col_t)(ni + k);
+		mrlg_qty_heading(&t[k], head, sizeof head);
+		worksheet_write_string(ws, 0, c, head, b->head);
+		worksheet_set_column(ws, c, c, 11, NULL);
+	}
+	c = (lxw_col_t)(ni + n);
+	worksheet_write_string(ws, 0, c, "time series sheet", b->head);
+	worksheet_write_string(ws, 0, c + 1, "why it failed", b->head);
+	worksheet_set_column(ws, c, c, 26, NULL);
+	worksheet_set_column(ws, c + 1, c + 1, 40, NULL);
 	for (i = 0; i < rv->n; i++) {
 		x = &rv->runs[i];
 		row = (lxw_row_t)(i + 1);
@@ -403,58 +453,45 @@ sheet_metrics(struct book *b, const struct report_run *r)
 		number(ws, row, 4, x->ip.lift, b->num3);
 		number(ws, row, 5, x->ip.tau_y * 1e-3, b->num3);
 		number(ws, row, 6, x->valve.h * 1e3, b->num);
-		number(ws, row, 7, x->res->Fs_max * 1e-3, b->num);
-		number(ws, row, 8, x->res->t_Fs_max, b->num);
-		number(ws, row, 9, x->res->Ft_max * 1e-3, b->num);
-		number(ws, row, 10, x->res->s_max * 1e3, b->num3);
-		number(ws, row, 11, x->res->decel_max, b->num);
-		number(ws, row, 12, x->res->Q_max, b->num6);
-		number(ws, row, 13, x->res->dP_Qmax * 1e-6, b->num);
-		number(ws, row, 14, x->res->td, b->num);
-		number(ws, row, 15, x->res->P2_min * 1e-6, b->num);
-		number(ws, row, 16, x->res->eta, b->num);
-		number(ws, row, 17, x->res->E_impact, b->num3);
-		number(ws, row, 18, x->res->E_absorbed, b->num3);
-		number(ws, row, 19, x->res->t_end, b->num);
+		for (k = 0; k < n; k++) {
+			double v = mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], x->res));
+
+			number(ws, row, (lxw_col_t)(ni + k), v, si_format(b, v));
+		}
 		run_sheet_name(x, i, sheet, sizeof sheet);
-		worksheet_write_string(ws, row, 20, sheet, NULL);
+		worksheet_write_string(ws, row, c, sheet, NULL);
 		if (!x->ok)
-			worksheet_write_string(ws, row, 21, x->why, b->bad);
+			worksheet_write_string(ws, row, c + 1, x->why, b->bad);
 	}
 }
 
-/* Run i's time series on a sheet of its own. */
+/* Run i's time series on a sheet of its own, in the units shown. */
 static void
 sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
 {
-	static const char *cols[] = { "t (s)", "zp (mm)", "zw (mm)", "stroke (mm)",
-		"stroke rate (m/s)", "Fs (kN)", "Ft (kN)", "P1 (MPa)", "P2 (MPa)", "dP (MPa)",
-		"Q (m3/s)", "acceleration (m/s2)" };
-	static const double widths[] = { 10, 9, 9, 10, 10, 9, 9, 9, 9, 9, 12, 12 };
-	const struct mrlg_impact_sample *s;
+	const struct mrlg_qty *t;
 	lxw_worksheet *ws;
-	char name[64];
-	size_t k;
+	char name[64], head[64];
+	size_t k, j, n;
 	lxw_row_t row;
 
+	t = mrlg_qty_sample(&n);
 	run_sheet_name(x, i, name, sizeof name);
 	ws = workbook_add_worksheet(b->wb, name);
-	header(b, ws, cols, widths, 12);
+	for (j = 0; j < n; j++) {
+		mrlg_qty_heading(&t[j], head, sizeof head);
+		worksheet_write_string(ws, 0, (lxw_col_t)j, head, b->head);
+		worksheet_set_column(ws, (lxw_col_t)j, (lxw_col_t)j, 11, NULL);
+	}
+	worksheet_freeze_panes(ws, 1, 0);
 	for (k = 0; k < x->res->n; k++) {
-		s = &x->res->series[k];
 		row = (lxw_row_t)(k + 1);
-		worksheet_write_number(ws, row, 0, s->t, b->num6);
-		worksheet_write_number(ws, row, 1, s->zp * 1e3, b->num);
-		worksheet_write_number(ws, row, 2, s->zw * 1e3, b->num);
-		worksheet_write_number(ws, row, 3, s->s * 1e3, b->num);
-		worksheet_write_number(ws, row, 4, s->sdot, b->num);
-		worksheet_write_number(ws, row, 5, s->Fs * 1e-3, b->num);
-		worksheet_write_number(ws, row, 6, s->Ft * 1e-3, b->num);
-		worksheet_write_number(ws, row, 7, s->P1 * 1e-6, b->num);
-		worksheet_write_number(ws, row, 8, s->P2 * 1e-6, b->num);
-		worksheet_write_number(ws, row, 9, s->dP * 1e-6, b->num);
-		worksheet_write_number(ws, row, 10, s->Q, b->num6);
-		worksheet_write_number(ws, row, 11, s->acc, b->num);
+		for (j = 0; j < n; j++) {
+			double v = mrlg_qty_shown(&t[j], mrlg_qty_si(&t[j], &x->res->series[k]));
+
+			worksheet_write_number(ws, row, (lxw_col_t)j, v,
+			    j == 0 || strcmp(t[j].shown, "m3/s") == 0 ? b->num6 : b->num);
+		}
 	}
 }
 

@@ -13,6 +13,14 @@
 
 #define FLOW_MAX_QUANTITIES 256
 
+/* A getter of a --summary row read from the flow itself. */
+#define F(name, expr)							\
+	static double							\
+	flow_##name(const struct mrlg_flow *f)				\
+	{								\
+		return (expr);						\
+	}
+
 /* Every result must be a finite number: values the schema allows can still
  * overflow together (a resistivity of 1e300 ohm m gives an infinite power). */
 static int
@@ -23,8 +31,9 @@ flow_finite(const struct mrlg_flow *f, char **cause)
 
 	for (i = 0; i < n && i < FLOW_MAX_QUANTITIES; i++)
 		if (!isfinite(q[i].value))
-			return mrlg_error(cause, "%s (%s) is out of range: the case's values "
-			    "are too extreme for it", q[i].key, q[i].label);
+			return mrlg_error(cause, "%s (%s%s%s) is out of range: the case's "
+			    "values are too extreme for it", q[i].key, q[i].of,
+			    q[i].of[0] ? ": " : "", q[i].label);
 	return 0;
 }
 
@@ -89,6 +98,7 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	f->target_given = c->Q_max > 0;
 	f->Q_max = f->target_given ? c->Q_max : f->prelim.Q_max;
 	f->dP_target = f->target_given ? c->dP_target : f->prelim.dP_Qmax;
+	f->done |= MRLG_FLOW_PRELIM;
 	return 0;
 }
 
@@ -98,11 +108,11 @@ static int
 flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
-	struct mrlg_valve v;
 	char *why = NULL;
 
 	if (mrlg_sweep_run(&f->sweep, c, &f->mat, f->Q_max, cause) != 0)
 		return -1;
+	f->done |= MRLG_FLOW_SWEEP;
 	if (mrlg_sweep_select(&f->sweep, &f->sel_stages, &f->sel_wraps, &why) != 0 ||
 	    mrlg_sizing_tune_gap(c, f->sel_stages, f->sel_wraps, f->Q_max, f->dP_target,
 	    &f->sel_h, &why) != 0) {
@@ -113,8 +123,12 @@ flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
 	f->sel_ok = 1;
 	mrlg_design_eval(&f->selected, c, &f->mat, f->sel_stages, f->sel_wraps, f->sel_h,
 	    f->Q_max);
-	v = mrlg_geometry_valve(&f->selected.geo, c->mu);
-	return flow_impact(ws, f, &v, MRLG_WORST, c->tau_y_max, &f->final_run, cause);
+	f->sel_valve = mrlg_geometry_valve(&f->selected.geo, c->mu);
+	if (flow_impact(ws, f, &f->sel_valve, MRLG_WORST, c->tau_y_max, &f->final_run,
+	    cause) != 0)
+		return -1;
+	f->done |= MRLG_FLOW_SELECTED;
+	return 0;
 }
 
 /* Figure 11: a less severe impact at each level and at its best yield stress. */
@@ -150,20 +164,19 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
     char **cause)
 {
 	const struct mrlg_case *c = &f->c;
-	struct mrlg_valve v;
+	const struct mrlg_valve *v = &f->case_valve;
 	char *why = NULL;
 
-	v = mrlg_geometry_valve(&f->valve.geo, c->mu);
-	if (flow_impact(ws, f, &v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
+	if (flow_impact(ws, f, v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
 		return -1;
 	flow_progress(p, 0.55, 0.75);
-	if (flow_soft(f, ws, &v, MRLG_SOFT, &f->soft, p, cause) != 0)
+	if (flow_soft(f, ws, v, MRLG_SOFT, &f->soft, p, cause) != 0)
 		return -1;
 	flow_progress(p, 0.75, 0.9);
-	if (flow_soft(f, ws, &v, MRLG_VSOFT, &f->vsoft, p, cause) != 0)
+	if (flow_soft(f, ws, v, MRLG_VSOFT, &f->vsoft, p, cause) != 0)
 		return -1;
 	/* Power lost: a strut that bottoms is a finding here, not a failure. */
-	if (flow_impact(ws, f, &v, MRLG_WORST, 0.0, &f->failsafe_run, &why) != 0) {
+	if (flow_impact(ws, f, v, MRLG_WORST, 0.0, &f->failsafe_run, &why) != 0) {
 		if (!f->failsafe_run.bottomed) {
 			mrlg_error(cause, "fail-safe case: %s", why ? why : "failed");
 			free(why);
@@ -173,6 +186,7 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 		snprintf(f->failsafe_cause, sizeof f->failsafe_cause, "%s", why ? why : "");
 	}
 	free(why);
+	f->done |= MRLG_FLOW_IMPACTS;
 	return 0;
 }
 
@@ -216,6 +230,8 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	if (flow_preliminary(f, ws, &p, opts ? opts->reuse : NULL, cause) != 0)
 		goto done;
 	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
+	f->case_valve = mrlg_geometry_valve(&f->valve.geo, c->mu);
+	f->done |= MRLG_FLOW_VALVE;
 	step = "the case's valve";
 	flow_progress(&p, 0.5, 0.55);
 	if (flow_case_valve(f, ws, &p, cause) != 0)
@@ -250,91 +266,168 @@ mrlg_flow_free(struct mrlg_flow *f)
 	flow_each_result(f, mrlg_impact_result_free);
 }
 
+/* What a --summary row is read from. */
+enum flow_of {
+	OF_FLOW,	/* the flow itself: get */
+	OF_VALVE,	/* the case's valve: a design quantity */
+	OF_SELECTED,	/* the sweep's chosen design */
+	OF_WORST,	/* the case's valve, worst case: an impact metric */
+	OF_FINAL,	/* the chosen design, worst case */
+	OF_FAILSAFE,	/* the case's valve, worst case at zero field */
+};
+
+/* Words before the label of a quantity of each kind of row. */
+static const char *const flow_of_words[] = {
+	"", "", "chosen design", "case valve, worst case", "final valve, worst case",
+	"fail-safe (zero field) worst case",
+};
+
+F(prelim_h, f->prelim.h)
+F(prelim_Fs, f->prelim.Fs_max)
+F(prelim_Q, f->prelim.Q_max)
+F(prelim_dP, f->prelim.dP_Qmax)
+F(prelim_s, f->prelim.s_max)
+F(target_Q, f->Q_max)
+F(target_dP, f->dP_target)
+F(target_given, f->target_given)
+F(soft_tau, f->soft.best.tau_y)
+F(soft_I, f->soft.best_current)
+F(soft_Fs, f->soft.best.Fs_max)
+F(soft_Fs0, f->soft.best.Fs_zero)
+F(soft_Fs1, f->soft.best.Fs_top)
+F(vsoft_tau, f->vsoft.best.tau_y)
+F(vsoft_I, f->vsoft.best_current)
+F(vsoft_Fs, f->vsoft.best.Fs_max)
+F(failsafe_bottoms, f->failsafe_bottoms)
+
+#define ROW(k, o) { .key = (k), .of = (o) }
+#define FLOW(k, l, u, g) { .key = (k), .of = OF_FLOW, .label = (l), .unit = (u), .get = (g) }
+
+/* Every --summary row in order.  A row of a design or an impact names its
+ * quantity by the part of the key after the dot; a row of the flow itself
+ * has its own label, unit and getter. */
+static const struct flow_row {
+	const char *key;
+	enum flow_of of;
+	const char *label, *unit;
+	double (*get)(const struct mrlg_flow *);
+} flow_rows[] = {
+	ROW("valve.stages", OF_VALVE), ROW("valve.wraps", OF_VALVE), ROW("valve.gap", OF_VALVE),
+	ROW("valve.l", OF_VALVE), ROW("valve.stage_length", OF_VALVE), ROW("valve.D", OF_VALVE),
+	ROW("valve.ta", OF_VALVE), ROW("valve.tb", OF_VALVE), ROW("valve.wc", OF_VALVE),
+	ROW("valve.hc", OF_VALVE), ROW("valve.d", OF_VALVE), ROW("valve.turns", OF_VALVE),
+	ROW("valve.alpha", OF_VALVE), ROW("valve.Bs", OF_VALVE), ROW("valve.Hs", OF_VALVE),
+	ROW("valve.current", OF_VALVE), ROW("valve.power", OF_VALVE),
+	ROW("valve.resistance", OF_VALVE), ROW("valve.voltage_series", OF_VALVE),
+	ROW("valve.voltage_parallel", OF_VALVE), ROW("valve.inductance", OF_VALVE),
+	ROW("valve.time_constant", OF_VALVE), ROW("valve.q_max", OF_VALVE),
+	ROW("valve.dp_max", OF_VALVE), ROW("valve.dp0", OF_VALVE),
+	ROW("valve.control_ratio", OF_VALVE), ROW("valve.reynolds", OF_VALVE),
+	FLOW("prelim.gap", "preliminary gap of least worst-case peak force", "m", flow_prelim_h),
+	FLOW("prelim.peak_force", "preliminary worst-case peak strut force", "N", flow_prelim_Fs),
+	FLOW("prelim.q_max", "preliminary peak valve flow Q_max", "m3/s", flow_prelim_Q),
+	FLOW("prelim.dp_at_q_max", "preliminary valve drop at Q_max", "Pa", flow_prelim_dP),
+	FLOW("prelim.max_stroke", "preliminary maximum stroke", "m", flow_prelim_s),
+	FLOW("target.q_max", "design flow Q_max of steps F-I", "m3/s", flow_target_Q),
+	FLOW("target.dp_max", "design pressure drop at Q_max", "Pa", flow_target_dP),
+	ROW("sizing.stages", OF_SELECTED), ROW("sizing.wraps", OF_SELECTED),
+	ROW("sizing.gap", OF_SELECTED), ROW("sizing.current", OF_SELECTED),
+	ROW("sizing.control_ratio", OF_SELECTED), ROW("sizing.dp_max", OF_SELECTED),
+	FLOW("target.given", "1: target from the case, 0: from the preliminary", "1",
+	  flow_target_given),
+	ROW("final.peak_force", OF_FINAL), ROW("final.max_stroke", OF_FINAL),
+	ROW("final.efficiency", OF_FINAL), ROW("final.q_max", OF_FINAL),
+	ROW("final.dp_at_q_max", OF_FINAL),
+	ROW("worst.peak_force", OF_WORST), ROW("worst.peak_force_time", OF_WORST),
+	ROW("worst.peak_tyre_force", OF_WORST), ROW("worst.max_stroke", OF_WORST),
+	ROW("worst.peak_decel", OF_WORST), ROW("worst.q_max", OF_WORST),
+	ROW("worst.dp_at_q_max", OF_WORST), ROW("worst.breakout_time", OF_WORST),
+	ROW("worst.efficiency", OF_WORST), ROW("worst.energy_absorbed", OF_WORST),
+	ROW("worst.energy_dissipated", OF_WORST),
+	FLOW("soft.best_yield_stress", "soft impact: best constant yield stress", "Pa", flow_soft_tau),
+	FLOW("soft.best_current", "soft impact: current for it", "A", flow_soft_I),
+	FLOW("soft.best_peak_force", "soft impact: peak force at it", "N", flow_soft_Fs),
+	FLOW("soft.peak_force_zero_field", "soft impact: peak force at zero field", "N", flow_soft_Fs0),
+	FLOW("soft.peak_force_max_field", "soft impact: peak force at tau_y_max", "N", flow_soft_Fs1),
+	FLOW("vsoft.best_yield_stress", "very soft impact: best constant yield stress", "Pa", flow_vsoft_tau),
+	FLOW("vsoft.best_current", "very soft impact: current for it", "A", flow_vsoft_I),
+	FLOW("vsoft.best_peak_force", "very soft impact: peak force at it", "N", flow_vsoft_Fs),
+	ROW("failsafe.peak_force", OF_FAILSAFE), ROW("failsafe.max_stroke", OF_FAILSAFE),
+	FLOW("failsafe.bottoms", "fail-safe worst case: 1 if the strut bottoms", "1",
+	  flow_failsafe_bottoms),
+};
+
+/* Row r of f as a named quantity; 0 if f has no such result (no chosen design). */
+static int
+flow_row_get(const struct mrlg_flow *f, const struct flow_row *r, struct mrlg_quantity *out)
+{
+	const char *sub = strchr(r->key, '.') + 1;
+	const void *obj = NULL;
+	const struct mrlg_qty *t;
+	size_t n;
+
+	memset(out, 0, sizeof *out);
+	out->key = r->key;
+	out->of = flow_of_words[r->of];
+	if (r->of == OF_FLOW) {
+		out->value = r->get(f);
+		out->unit = r->unit;
+		out->label = r->label;
+		return 1;
+	}
+	/* Without an admissible design there is no choice to report. */
+	if ((r->of == OF_SELECTED || r->of == OF_FINAL) && !f->sel_ok)
+		return 0;
+	switch (r->of) {
+	case OF_VALVE:
+		obj = &f->valve;
+		break;
+	case OF_SELECTED:
+		obj = &f->selected;
+		break;
+	case OF_WORST:
+		obj = &f->worst_run;
+		break;
+	case OF_FINAL:
+		obj = &f->final_run;
+		break;
+	default:
+		obj = &f->failsafe_run;
+		break;
+	}
+	if (r->of == OF_VALVE || r->of == OF_SELECTED)
+		t = mrlg_qty_design(&n);
+	else
+		t = mrlg_qty_impact(&n);
+	out->q = mrlg_qty_find(t, n, sub);
+	out->value = mrlg_qty_si(out->q, obj);
+	out->unit = out->q->unit;
+	out->label = out->q->label;
+	return 1;
+}
+
 size_t
 mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_t max)
 {
-	const struct mrlg_design *v = &f->valve, *s = &f->selected;
-	const struct mrlg_impact_result *w = &f->worst_run;
-	const struct mrlg_quantity all[] = {
-		{ "valve.stages", v->geo.stages, "1", "stage number" },
-		{ "valve.wraps", v->geo.wraps, "1", "coil wraps" },
-		{ "valve.gap", v->geo.h, "m", "valve gap height" },
-		{ "valve.l", v->geo.l, "m", "total valve length" },
-		{ "valve.stage_length", v->geo.stage_l, "m", "length of one stage" },
-		{ "valve.D", v->geo.D, "m", "valve diameter" },
-		{ "valve.ta", v->geo.ta, "m", "bobbin core radius" },
-		{ "valve.tb", v->geo.tb, "m", "flange height" },
-		{ "valve.wc", v->geo.wc, "m", "coil width" },
-		{ "valve.hc", v->geo.hc, "m", "coil height" },
-		{ "valve.d", v->geo.d, "m", "mean valve diameter" },
-		{ "valve.turns", v->geo.turns, "1", "turns per stage" },
-		{ "valve.alpha", v->geo.alpha, "1", "dimensionless valve length" },
-		{ "valve.Bs", v->mag.Bs, "T", "flux density in the steel at tau_y_max" },
-		{ "valve.Hs", v->mag.Hs, "A/m", "field strength in the steel" },
-		{ "valve.current", v->mag.current, "A", "current to achieve tau_y_max" },
-		{ "valve.power", v->mag.power, "W", "power to achieve tau_y_max" },
-		{ "valve.resistance", v->mag.R_stage * v->geo.stages, "ohm", "coil resistance, stages in series" },
-		{ "valve.voltage_series", v->mag.v_series, "V", "supply voltage, stages in series" },
-		{ "valve.voltage_parallel", v->mag.v_parallel, "V", "supply voltage, stages in parallel" },
-		{ "valve.inductance", v->mag.L_stage * v->geo.stages, "H", "inductance, stages in series" },
-		{ "valve.time_constant", v->mag.tau, "s", "time constant (constant voltage)" },
-		{ "valve.q_max", v->Q, "m3/s", "flow of the indicators" },
-		{ "valve.dp_max", v->dp_max, "Pa", "pressure drop at Q_max and tau_y_max" },
-		{ "valve.dp0", v->dp0, "Pa", "pressure drop at Q_max and zero field" },
-		{ "valve.control_ratio", v->control_ratio, "1", "control ratio (Eq. 7)" },
-		{ "valve.reynolds", v->reynolds, "1", "Reynolds number (Eq. 8)" },
-		{ "prelim.gap", f->prelim.h, "m", "preliminary gap of least worst-case peak force" },
-		{ "prelim.peak_force", f->prelim.Fs_max, "N", "preliminary worst-case peak strut force" },
-		{ "prelim.q_max", f->prelim.Q_max, "m3/s", "preliminary peak valve flow Q_max" },
-		{ "prelim.dp_at_q_max", f->prelim.dP_Qmax, "Pa", "preliminary valve drop at Q_max" },
-		{ "prelim.max_stroke", f->prelim.s_max, "m", "preliminary maximum stroke" },
-		{ "target.q_max", f->Q_max, "m3/s", "design flow Q_max of steps F-I" },
-		{ "target.dp_max", f->dP_target, "Pa", "design pressure drop at Q_max" },
-		{ "sizing.stages", s->geo.stages, "1", "chosen stage number" },
-		{ "sizing.wraps", s->geo.wraps, "1", "chosen wraps" },
-		{ "sizing.gap", s->geo.h, "m", "gap tuned to the target" },
-		{ "sizing.current", s->mag.current, "A", "current of the chosen design" },
-		{ "sizing.control_ratio", s->control_ratio, "1", "control ratio of the chosen design" },
-		{ "sizing.dp_max", s->dp_max, "Pa", "pressure drop of the chosen design at Q_max" },
-		{ "target.given", f->target_given, "1", "1: target from the case, 0: from the preliminary" },
-		{ "final.peak_force", f->final_run.Fs_max, "N", "final valve: worst-case peak strut force" },
-		{ "final.max_stroke", f->final_run.s_max, "m", "final valve: maximum stroke" },
-		{ "final.efficiency", f->final_run.eta, "1", "final valve: shock-strut efficiency" },
-		{ "final.q_max", f->final_run.Q_max, "m3/s", "final valve: peak valve flow" },
-		{ "final.dp_at_q_max", f->final_run.dP_Qmax, "Pa", "final valve: drop at peak flow" },
-		{ "worst.peak_force", w->Fs_max, "N", "case valve, worst case: peak strut force" },
-		{ "worst.peak_force_time", w->t_Fs_max, "s", "case valve, worst case: time of the peak force" },
-		{ "worst.peak_tyre_force", w->Ft_max, "N", "case valve, worst case: peak tyre force" },
-		{ "worst.max_stroke", w->s_max, "m", "case valve, worst case: maximum stroke" },
-		{ "worst.peak_decel", w->decel_max, "1", "case valve, worst case: peak deceleration, g" },
-		{ "worst.q_max", w->Q_max, "m3/s", "case valve, worst case: peak valve flow" },
-		{ "worst.dp_at_q_max", w->dP_Qmax, "Pa", "case valve, worst case: drop at peak flow" },
-		{ "worst.breakout_time", w->td, "s", "case valve, worst case: break-out time td" },
-		{ "worst.efficiency", w->eta, "1", "case valve, worst case: shock-strut efficiency" },
-		{ "worst.energy_absorbed", w->E_absorbed, "J", "case valve, worst case: work of Fs, compression" },
-		{ "worst.energy_dissipated", w->E_dissipated, "J", "case valve, worst case: valve dissipation" },
-		{ "soft.best_yield_stress", f->soft.best.tau_y, "Pa", "soft impact: best constant yield stress" },
-		{ "soft.best_current", f->soft.best_current, "A", "soft impact: current for it" },
-		{ "soft.best_peak_force", f->soft.best.Fs_max, "N", "soft impact: peak force at it" },
-		{ "soft.peak_force_zero_field", f->soft.best.Fs_zero, "N", "soft impact: peak force at zero field" },
-		{ "soft.peak_force_max_field", f->soft.best.Fs_top, "N", "soft impact: peak force at tau_y_max" },
-		{ "vsoft.best_yield_stress", f->vsoft.best.tau_y, "Pa", "very soft impact: best constant yield stress" },
-		{ "vsoft.best_current", f->vsoft.best_current, "A", "very soft impact: current for it" },
-		{ "vsoft.best_peak_force", f->vsoft.best.Fs_max, "N", "very soft impact: peak force at it" },
-		{ "failsafe.peak_force", f->failsafe_run.Fs_max, "N", "fail-safe (zero field) worst case: peak strut force" },
-		{ "failsafe.max_stroke", f->failsafe_run.s_max, "m", "fail-safe worst case: maximum stroke" },
-		{ "failsafe.bottoms", f->failsafe_bottoms, "1", "fail-safe worst case: 1 if the strut bottoms" },
-	};
+	struct mrlg_quantity one;
 	size_t i, n = 0;
 
-	for (i = 0; i < sizeof all / sizeof all[0]; i++) {
-		/* Without an admissible design there is no choice to report. */
-		if (!f->sel_ok && (strncmp(all[i].key, "sizing.", 7) == 0 ||
-		    strncmp(all[i].key, "final.", 6) == 0))
+	for (i = 0; i < sizeof flow_rows / sizeof flow_rows[0]; i++) {
+		if (!flow_row_get(f, &flow_rows[i], &one))
 			continue;
 		if (n < max)
-			out[n] = all[i];
+			out[n] = one;
 		n++;
 	}
 	return n;
+}
+
+void
+mrlg_flow_limits(const struct mrlg_flow *f, struct mrlg_limits *lim)
+{
+	lim->Bs_max = f->c.Bs_max;
+	lim->I_rating = f->c.I_rating;
+	lim->I_short = f->c.I_short;
+	lim->Re_max = f->c.Re_max;
+	lim->dP_target = f->dP_target;
 }

@@ -18,6 +18,7 @@
 #include "gaptune.h"
 #include "impact.h"
 #include "material.h"
+#include "quantity.h"
 #include "sizing.h"
 
 /* A less severe impact of §4.4 with the case's valve. */
@@ -40,7 +41,17 @@ struct mrlg_flow_opts {
 	const struct mrlg_flow *reuse;
 };
 
+/* The steps of the flow, as bits of mrlg_flow.done once each has finished. */
+enum mrlg_flow_step {
+	MRLG_FLOW_PRELIM = 1 << 0,	/* steps A-E: prelim_valve, prelim, prelim_run, target */
+	MRLG_FLOW_VALVE = 1 << 1,	/* the case's valve evaluated: valve (Table 2) */
+	MRLG_FLOW_IMPACTS = 1 << 2,	/* its impacts: worst_run, soft, vsoft, failsafe_run */
+	MRLG_FLOW_SWEEP = 1 << 3,	/* the Figure 8 sweep: sweep */
+	MRLG_FLOW_SELECTED = 1 << 4,	/* steps F-I chose and tuned a design: selected, final_run */
+};
+
 struct mrlg_flow {
+	unsigned done;			/* enum mrlg_flow_step bits: what holds results */
 	struct mrlg_case c;		/* the case as used */
 	struct mrlg_materials mat;
 	struct mrlg_impact_opts opts;
@@ -57,9 +68,11 @@ struct mrlg_flow {
 	int sel_stages, sel_wraps;	/* the admissible design of best control ratio */
 	double sel_h;			/* its gap tuned to the target */
 	struct mrlg_design selected;	/* evaluated at sel_h */
+	struct mrlg_valve sel_valve;	/* its valve, as impacted */
 	struct mrlg_impact_result final_run;	/* the worst case with it */
 	/* the case's own valve */
 	struct mrlg_design valve;	/* Table 2, at Q_max */
+	struct mrlg_valve case_valve;	/* its valve, as impacted (Figures 9-11) */
 	struct mrlg_impact_result worst_run;	/* the worst case at tau_y_max */
 	struct mrlg_flow_soft soft, vsoft;	/* Figure 11 */
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
@@ -81,10 +94,15 @@ struct mrlg_quantity {
 	const char *key;
 	double value;
 	const char *unit;	/* SI unit, "1" for a pure number */
+	const char *of;		/* what it is of, in words ("case valve, worst case"), or "" */
 	const char *label;	/* what it is, in words */
+	const struct mrlg_qty *q;	/* how it is shown, or NULL: in SI */
 };
 
 /* Fill out[] with at most max results of f; returns how many there are. */
 size_t mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_t max);
+
+/* The limits f's designs are judged against (quantity.h). */
+void mrlg_flow_limits(const struct mrlg_flow *f, struct mrlg_limits *lim);
 
 #endif

@@ -14,3 +14,9 @@ mrlg_pq_curve(const struct mrlg_valve *v, double tau_y, double q_max, size_t n,
 		dp[i] = mrlg_valve_dp(v, q[i], tau_y);
 	}
 }
+
+double
+mrlg_pq_q_range(const struct mrlg_flow *f)
+{
+	return 1.25 * f->Q_max;
+}

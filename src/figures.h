@@ -5,7 +5,12 @@
 
 #include <stddef.h>
 
+#include "design.h"
 #include "valve.h"
+
+/* The flow range of Figure 9 for flow f: from 0 to a quarter beyond the
+ * design flow Q_max, m³/s. */
+double mrlg_pq_q_range(const struct mrlg_flow *f);
 
 /* n >= 2 points of valve v's characteristic at yield stress tau_y: q[i]
  * from 0 to q_max evenly, dp[i] = ΔP(q[i]) (Pa; Figure 9). */

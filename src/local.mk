@@ -13,6 +13,7 @@ src_libmrlg_a_SOURCES = \
 	src/sizing.c src/sizing.h \
 	src/design.c src/design.h \
 	src/case-model.c src/case-model.h \
+	src/quantity.c src/quantity.h \
 	src/figures.c src/figures.h \
 	src/review.c src/review.h \
 	src/strut.c src/strut.h \
@@ -23,7 +24,7 @@ nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
-	src/figures.h src/review.h
+	src/figures.h src/review.h src/quantity.h
 
 # The default case and its data, built into the library.
 MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht

@@ -80,7 +80,7 @@ int
 mrlg_review_run(struct mrlg_review *rv, const struct mrlg_flow *f, int gaps, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
-	struct mrlg_valve fin = mrlg_geometry_valve(&f->valve.geo, c->mu);
+	const struct mrlg_valve *fin = &f->case_valve;
 	struct mrlg_review_run *r;
 	char name[64];
 	int k;
@@ -98,22 +98,22 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_flow *f, int gaps, cha
 	add(rv, MRLG_REVIEW_WORST_PRE, MRLG_WORST, c->tau_y_max, &f->prelim_valve, &f->prelim_run,
 	    "worst case, preliminary");
 	rv->worst_final = rv->n;
-	add(rv, MRLG_REVIEW_WORST_FINAL, MRLG_WORST, c->tau_y_max, &fin, &f->worst_run,
+	add(rv, MRLG_REVIEW_WORST_FINAL, MRLG_WORST, c->tau_y_max, fin, &f->worst_run,
 	    "worst case, final");
 	rv->n_tau = (size_t)f->soft.n;
 	rv->soft0 = rv->n;
 	for (k = 0; k < f->soft.n; k++) {
 		snprintf(name, sizeof name, "soft, tau_y = %.3g kPa", f->soft.tau[k] * 1e-3);
-		add(rv, MRLG_REVIEW_SOFT, MRLG_SOFT, f->soft.tau[k], &fin, &f->soft.level[k], name);
+		add(rv, MRLG_REVIEW_SOFT, MRLG_SOFT, f->soft.tau[k], fin, &f->soft.level[k], name);
 	}
 	rv->vsoft0 = rv->n;
 	for (k = 0; k < f->vsoft.n; k++) {
 		snprintf(name, sizeof name, "very soft, tau_y = %.3g kPa", f->vsoft.tau[k] * 1e-3);
-		add(rv, MRLG_REVIEW_VSOFT, MRLG_VSOFT, f->vsoft.tau[k], &fin, &f->vsoft.level[k],
+		add(rv, MRLG_REVIEW_VSOFT, MRLG_VSOFT, f->vsoft.tau[k], fin, &f->vsoft.level[k],
 		    name);
 	}
 	rv->failsafe = rv->n;
-	r = add(rv, MRLG_REVIEW_FAILSAFE, MRLG_WORST, 0.0, &fin, &f->failsafe_run,
+	r = add(rv, MRLG_REVIEW_FAILSAFE, MRLG_WORST, 0.0, fin, &f->failsafe_run,
 	    "fail-safe, tau_y = 0");
 	if (f->failsafe_bottoms) {
 		r->ok = 0;

@@ -4,6 +4,11 @@ tests_test_valve_SOURCES = tests/test-valve.c tests/check.h
 tests_test_valve_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-valve
 
+check_PROGRAMS += tests/test-quantity
+tests_test_quantity_SOURCES = tests/test-quantity.c tests/check.h
+tests_test_quantity_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-quantity
+
 check_PROGRAMS += tests/test-sizing tests/test-case
 tests_test_sizing_SOURCES = tests/test-sizing.c tests/check.h
 tests_test_sizing_LDADD = $(MRLG_LIBS)

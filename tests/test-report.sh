@@ -155,7 +155,7 @@ check "CSV summary: header and one row per result" \
 nkeys=$(($(wc -l < "$W/table1.txt") - 3))
 check "CSV Table 1: one row per case key ($nkeys)" [ "$(($(wc -l < "$W/t-table1.csv") - 1))" = "$nkeys" ]
 check "CSV Figure 8: header with units and 104 rows" \
-	sh -c "head -n1 '$W/t-fig8.csv' | grep -q '^gap (mm),stages,wraps,feasible,Bs (T),' && [ \$((\$(wc -l < '$W/t-fig8.csv') - 1)) = 104 ]"
+	sh -c "head -n1 '$W/t-fig8.csv' | grep -q '^gap h (mm),stages n,wraps,feasible,Bs (T),' && [ \$((\$(wc -l < '$W/t-fig8.csv') - 1)) = 104 ]"
 check "CSV metrics: one row per impact (14)" [ "$(($(wc -l < "$W/t-metrics.csv") - 1))" = 14 ]
 check "CSV series: header with units" sh -c "head -n1 '$W/t-series.csv' | grep -q '^case,t (s),zp (m),'"
 

@@ -100,33 +100,54 @@ summary() { "$report" "$@" --summary; }
 value_of() { awk -F'\t' -v k="$1" '$1 == k { print $2 }'; }
 fmt3() { printf '%.3g' "$1"; }
 
+# Table 2 as rows of "value unit verdict": from mrlg-report --table 2 (its
+# columns are two or more spaces apart) and from the TUI's pane (right of
+# the last vertical line; name, value, unit and the verdict, if any).
+report_t2() {
+	"$report" --table 2 "$@" | awk -F '  +' 'NR > 3 && NF >= 3 { print $3, $2, $5 }' |
+	    sed 's/ *$//'
+}
+tui_t2() {
+	screen "$1" | sed 's/.*│//' | sed -n '/Table 2: the valve/,/^ *$/p' | sed -nE \
+	    's/^(.*[^ ]) +([-0-9.e+]+) +(mm|-|T|A|W|Ω|V|MPa|ms)( +(met|NOT MET|short-time only))? *$/\2 \3 \5/p' |
+	    sed 's/ *$//'
+}
+# t2_value LABEL [--set ...]: the value --table 2 shows on the row whose
+# parameter starts with LABEL.
+t2_value() {
+	local label=$1
+	shift
+	"$report" --table 2 "$@" | awk -F '  +' -v l="$label" 'index($1, l) == 1 { print $3 }'
+}
+
 # 1. The built-in case, in UTF-8: Table 2's numbers as mrlg-report prints them.
 start a 80x24 C.UTF-8
 check "starts on the built-in case" wait_for a "built-in case"
 keys a 4
 check "Table 2 is shown" wait_for a "Table 2: the valve"
-s=$(summary)
-cur=$(fmt3 "$(echo "$s" | value_of valve.current)")
-dpm=$(fmt3 "$(echo "$s" | value_of valve.dp_max | awk '{ print $1 * 1e-6 }')")
-re=$(fmt3 "$(echo "$s" | value_of valve.reynolds)")
-check "Table 2: current $cur A as mrlg-report" wait_for a "Current, I +$cur A"
-check "Table 2: dPmax $dpm MPa as mrlg-report" wait_for a "dPmax at tau_y,max +$dpm MPa"
-check "Table 2: Re $re as mrlg-report" wait_for a "Reynolds, Re +$re "
+cur=$(t2_value "Current to achieve")
+dpm=$(t2_value "Maximum pressure drop")
+re=$(t2_value "Reynolds number")
+check "Table 2: current $cur A as mrlg-report --table 2" wait_for a "current I +$cur A +short-time only"
+check "Table 2: dPmax $dpm MPa as mrlg-report --table 2" wait_for a "dPmax +$dpm MPa +met"
 check "Table 2: 3 stages, 12 wraps, 0.59 mm" sh -c "screen() { tmux -L $sock -f /dev/null capture-pane -p -t a; }; \
-    screen | grep -Eq 'Stage number, n +3\$' && screen | grep -Eq 'Wrap number +12\$' && \
-    screen | grep -Eq 'Gap height, h +0.59 mm'"
+    screen | grep -Eq 'stages n +3 -\$' && screen | grep -Eq 'wraps +12 -\$' && \
+    screen | grep -Eq 'gap h +0.59 mm\$'"
+# The last rows are below the pane at 80x24: scroll to them and back.
+keys a Tab j j j j j
+check "Table 2: Re $re as mrlg-report --table 2, scrolled to" wait_for a "Re +$re - +met"
+keys a k k k k k Tab
 check "UTF-8 locale: box drawing used" wait_for a "│"
 
 # 2. Change the gap and see the valve and the impact follow.
 to_gap a
 check "valve.h selected, with its help" wait_for a "valve.h: valve gap"
 keys a Enter C-u "0.62 mm" Enter
-s=$(summary --set valve.h=0.62mm)
-cur=$(fmt3 "$(echo "$s" | value_of valve.current)")
-dpm=$(fmt3 "$(echo "$s" | value_of valve.dp_max | awk '{ print $1 * 1e-6 }')")
+cur=$(t2_value "Current to achieve" --set valve.h=0.62mm)
+dpm=$(t2_value "Maximum pressure drop" --set valve.h=0.62mm)
 check "valve.h = 0.62 mm accepted" wait_for a "valve.h = 0.62 mm"
-check "current $cur A as mrlg-report --set valve.h=0.62mm" wait_for a "Current, I +$cur A"
-check "dPmax $dpm MPa as mrlg-report --set valve.h=0.62mm" wait_for a "dPmax at tau_y,max +$dpm MPa"
+check "current $cur A as mrlg-report --set valve.h=0.62mm" wait_for a "current I +$cur A"
+check "dPmax $dpm MPa as mrlg-report --set valve.h=0.62mm" wait_for a "dPmax +$dpm MPa"
 lat=$(screen a | sed -n 's/.*edit.*redraw \([0-9.]*\) ms, max \([0-9.]*\).*/\1 \2/p')
 echo "# edit to redraw: ${lat:-not shown} ms (last, max)"
 # Speed is a measurement, not a pass mark (load varies): the status line must
@@ -156,6 +177,14 @@ T resize-window -t a -x 120 -y 40
 check "resized to 120x40: the views follow" wait_for a "Fs,max"
 check "resized to 120x40: drawn to the new width" sh -c \
     "tmux -L $sock -f /dev/null capture-pane -p -t a | awk 'length > 100 { f = 1 } END { exit !f }'"
+keys a 4
+check "120x40: Table 2 shown whole" wait_for a "time constant +[0-9.]+ ms"
+report_t2 --set valve.h=0.62mm > "$work/t2-report.txt"
+tui_t2 a > "$work/t2-tui.txt"
+diff "$work/t2-report.txt" "$work/t2-tui.txt" | sed 's/^/# /'
+check "the TUI's Table 2 is mrlg-report --table 2, row for row ($(wc -l < "$work/t2-tui.txt") rows)" \
+    sh -c "[ -s '$work/t2-tui.txt' ] && cmp -s '$work/t2-report.txt' '$work/t2-tui.txt'"
+keys a 1
 T resize-window -t a -x 60 -y 20
 check "60x20: terminal too small" wait_for a "terminal too small: 60x20"
 T resize-window -t a -x 80 -y 24
@@ -178,7 +207,7 @@ check "q: the shell's screen is back" wait_for a "SHELL-AGAIN"
 start b 80x24 C.UTF-8 "$work/saved.ini"
 check "the saved case loads" wait_for b "saved.ini"
 keys b 4
-check "reloaded: gap 0.62 mm" wait_for b "Gap height, h +0.62 mm"
+check "reloaded: gap 0.62 mm" wait_for b "gap h +0.62 mm"
 keys b +
 check "+ steps the first key's value? no: case.name is text" wait_for b "step numbers"
 keys b j j +
@@ -249,7 +278,7 @@ start g 80x24 C
 pterm=screen
 check "vt100 (no colour): starts" wait_for g "built-in case"
 keys g 4
-check "vt100: Table 2 with its limits in words" wait_for g "Reynolds, Re +[0-9.]+ +ok <1000"
+check "vt100: Table 2 with its verdicts in words" wait_for g "Bs +[0-9.]+ T +met"
 keys g 2
 check "vt100: Figure 8 drawn" wait_for g "Fig 8"
 keys g q

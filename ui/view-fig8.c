@@ -7,41 +7,21 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "textplot.h"
 #include "views.h"
 
-struct indicator {
-	const char *title, *ylabel;
-};
-
-static const struct indicator indicators[VIEWS_FIG8_COUNT] = {
-	{ "(a) flux density in the steel", "Bs T" },
-	{ "(b) control ratio", "lambda" },
-	{ "(c) current for tau_y,max", "I A" },
-	{ "(d) time constant", "tau ms" },
-	{ "(e) Reynolds number", "Re" },
-	{ "(f) pressure drop at Q_max", "dPmax MPa" },
-};
-
+/* Indicator q of design d in its shown unit; NAN without a geometry. */
 static double
-value(const struct mrlg_design *d, int ind)
+value(const struct mrlg_qty *q, const struct mrlg_design *d)
 {
-	if (d == NULL || !d->feasible)
-		return NAN;
-	switch (ind) {
-	case 0: return d->mag.Bs;
-	case 1: return d->control_ratio;
-	case 2: return d->mag.current;
-	case 3: return d->mag.tau * 1e3;
-	case 4: return d->reynolds;
-	default: return d->dp_max * 1e-6;
-	}
+	return mrlg_qty_shown(q, mrlg_qty_indicator(q, d));
 }
 
 /* Series of one sweep: per gap and stage count, y over the wraps in ys. */
 static size_t
-add_sweep(const struct mrlg_sweep *s, int ind, int faint, const double *xs, double *ys,
+add_sweep(const struct mrlg_sweep *s, const struct mrlg_qty *q, int faint, const double *xs, double *ys,
     struct textplot_series *out, char (*names)[16])
 {
 	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w;
@@ -52,7 +32,7 @@ add_sweep(const struct mrlg_sweep *s, int ind, int faint, const double *xs, doub
 			double *y = ys + k * (size_t)nw;
 
 			for (w = 0; w < nw; w++)
-				y[w] = value(mrlg_sweep_at(s, gi, n, s->wraps_min + w), ind);
+				y[w] = value(q, mrlg_sweep_at(s, gi, n, s->wraps_min + w));
 			out[k] = (struct textplot_series){
 				.x = xs, .y = y, .n = (size_t)nw,
 				.style = faint ? CANVAS_STYLE_FAINT :
@@ -77,20 +57,25 @@ view_fig8_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	const struct mrlg_case *c = &t->c;
 	struct textplot_series *series = NULL;
 	struct textplot_limit limits[2];
+	struct mrlg_limit_line lines[2];
+	struct mrlg_limits lim;
+	const struct mrlg_qty *q = mrlg_qty_fig8((size_t)t->fig8_ind, NULL);
+	const char *words;
 	struct textplot p = { 0 };
 	struct canvas_rect plot = *r;
-	char title[96], foot[160], mark[64], (*names)[16] = NULL;
-	double *xs = NULL, *ys = NULL;
+	char title[96], foot[160], mark[64], ylabel[32], (*names)[16] = NULL;
+	double *xs = NULL, *ys = NULL, top;
 	int ind = t->fig8_ind, nw, i, use_prev;
 	size_t nser, k;
 
-	if (cur == NULL || !cur->have_sweep) {
+	mrlg_qty_fig8((size_t)ind, &words);
+	if (cur == NULL || !(cur->f.done & MRLG_FLOW_SWEEP)) {
 		views_text(cv, r, 0, "Figure 8: no sweep", CANVAS_STYLE_TITLE);
 		views_text(cv, r, 1, cur ? cur->cause : "", CANVAS_STYLE_LIMIT);
 		return;
 	}
 	s = &cur->f.sweep;
-	use_prev = prev != NULL && prev->have_sweep && prev->f.sweep.n == s->n &&
+	use_prev = prev != NULL && (prev->f.done & MRLG_FLOW_SWEEP) && prev->f.sweep.n == s->n &&
 	    prev->f.sweep.wraps_min == s->wraps_min && prev->f.sweep.stages_min == s->stages_min;
 	nw = s->wraps_max - s->wraps_min + 1;
 	nser = (size_t)s->n_gaps * (size_t)(s->stages_max - s->stages_min + 1);
@@ -106,45 +91,41 @@ view_fig8_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 		xs[i] = s->wraps_min + i;
 	k = 0;
 	if (use_prev)
-		k += add_sweep(&prev->f.sweep, ind, 1, xs, ys, series, names);
-	k += add_sweep(s, ind, 0, xs, ys + k * (size_t)nw, series + k, names);
+		k += add_sweep(&prev->f.sweep, q, 1, xs, ys, series, names);
+	k += add_sweep(s, q, 0, xs, ys + k * (size_t)nw, series + k, names);
 
 	p.series = series;
 	p.nseries = k;
 	p.limits = limits;
-	switch (ind) {
-	case 0:
-		limits[0] = (struct textplot_limit){ .y = c->Bs_max, .name = "Bs,max" };
-		p.nlimits = 1;
-		break;
-	case 2:
-		limits[0] = (struct textplot_limit){ .y = c->I_rating, .name = "rated" };
-		limits[1] = (struct textplot_limit){ .y = c->I_short, .name = "short" };
-		p.nlimits = 2;
-		break;
-	case 4:
-		limits[0] = (struct textplot_limit){ .y = c->Re_max, .name = "Re,c" };
-		p.nlimits = 1;
-		break;
-	case 5:
-		limits[0] = (struct textplot_limit){ .y = cur->f.dP_target * 1e-6, .name = "target" };
-		p.nlimits = 1;
-		break;
+	mrlg_flow_limits(&cur->f, &lim);
+	p.nlimits = mrlg_qty_limit_lines(q, &lim, lines);
+	for (i = 0; i < (int)p.nlimits; i++)
+		limits[i] = (struct textplot_limit){ .y = mrlg_qty_shown(q, lines[i].si),
+		    .name = lines[i].tag };
+	/* Cut the axis where the report's figure cuts it. */
+	top = mrlg_qty_axis_max(q, &lim);
+	if (isfinite(top)) {
+		p.ymin = 0;
+		p.ymax = mrlg_qty_shown(q, top);
 	}
-	if (cur->have_sel) {
+	if ((cur->f.done & MRLG_FLOW_SELECTED)) {
 		p.has_mark = 1;
 		p.mark_x = cur->f.sel_wraps;
-		p.mark_y = value(&cur->f.selected, ind);
+		p.mark_y = value(q, &cur->f.selected);
 		snprintf(mark, sizeof mark, "n=%d w=%d", cur->f.sel_stages, cur->f.sel_wraps);
 		p.mark_name = mark;
 	}
-	snprintf(title, sizeof title, "Fig 8%s", indicators[ind].title + 3);
+	snprintf(title, sizeof title, "Fig 8(%c) %s", 'a' + ind, words);
+	if (strcmp(q->shown, "1") == 0)
+		snprintf(ylabel, sizeof ylabel, "%s", q->plain);
+	else
+		snprintf(ylabel, sizeof ylabel, "%s %s", q->plain, q->shown);
 	p.title = title;
-	p.ylabel = indicators[ind].ylabel;
+	p.ylabel = ylabel;
 	p.xlabel = "wraps";
 	p.xmin = s->wraps_min;
 	p.xmax = s->wraps_max;
-	p.yzero = ind == 1 || ind == 3;
+	p.yzero = q->limit == MRLG_LIMIT_NONE;
 	plot.h -= 1;
 	textplot_draw(cv, &plot, &p, NULL);
 
@@ -155,7 +136,7 @@ view_fig8_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 		k += (size_t)snprintf(foot + k, sizeof foot - k, "%s%.3g", i == 1 ?
 		    ", dots " : " ", c->gaps.v[i] * 1e3);
 	if (k < sizeof foot)
-		snprintf(foot + k, sizeof foot - k, "%s", cur->have_sel ? "" :
+		snprintf(foot + k, sizeof foot - k, "%s", (cur->f.done & MRLG_FLOW_SELECTED) ? "" :
 		    "  no design chosen");
 	views_text(cv, r, r->h - 1, foot, CANVAS_STYLE_LABEL);
 done:

@@ -42,17 +42,17 @@ view_fig9_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	double qmax, tmax = c->tau_y_max;
 	size_t n = 0;
 
-	if (cur == NULL || !cur->have_valve || !cur->f.valve.feasible) {
+	if (cur == NULL || !(cur->f.done & MRLG_FLOW_VALVE) || !cur->f.valve.feasible) {
 		views_text(cv, r, 0, "Figure 9: the valve has no geometry", CANVAS_STYLE_TITLE);
-		views_text(cv, r, 1, cur && cur->have_valve ? cur->f.valve.why :
+		views_text(cv, r, 1, cur && (cur->f.done & MRLG_FLOW_VALVE) ? cur->f.valve.why :
 		    cur ? cur->cause : "", CANVAS_STYLE_LIMIT);
 		return;
 	}
-	qmax = 1.25 * cur->f.Q_max;
+	qmax = mrlg_pq_q_range(&cur->f);
 	pre = cur->f.prelim_valve;	/* at the gap of steps A-E */
-	val = mrlg_geometry_valve(&cur->f.valve.geo, c->mu);
-	if (prev != NULL && prev->have_valve && prev->f.valve.feasible) {
-		old = mrlg_geometry_valve(&prev->f.valve.geo, prev->f.c.mu);
+	val = cur->f.case_valve;
+	if (prev != NULL && (prev->f.done & MRLG_FLOW_VALVE) && prev->f.valve.feasible) {
+		old = prev->f.case_valve;
 		curve(&old, prev->f.c.tau_y_max, qmax, x[n], y[n]);
 		s[n] = (struct textplot_series){ .x = x[n], .y = y[n], .n = NPTS,
 		    .style = CANVAS_STYLE_FAINT, .glyph = '.' };

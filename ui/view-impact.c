@@ -7,17 +7,25 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "textplot.h"
 #include "views.h"
 
-#define SERIES_MAX (2 * WORKBENCH_IMPACTS)
+#define SERIES_MAX (2 * (1 + 2 * MRLG_LIST_MAX))
 
-static const char *const group_name[VIEWS_IMPACT_GROUPS] = {
-	"worst case", "soft", "very soft",
+/* The groups of Up/Down: the review's runs of each kind. */
+static const struct {
+	enum mrlg_review_kind kind;
+	const char *name;
+} groups[VIEWS_IMPACT_GROUPS] = {
+	{ MRLG_REVIEW_WORST_FINAL, "worst case" },
+	{ MRLG_REVIEW_SOFT, "soft" },
+	{ MRLG_REVIEW_VSOFT, "very soft" },
 };
 
-/* The time series of one impact as plot arrays: t ms, Fs kN, stroke mm. */
+/* The time series of one impact as plot arrays in the units the engine
+ * shows them: t, Fs and stroke. */
 struct arrays {
 	double *t, *f, *s;
 	size_t n;
@@ -26,8 +34,13 @@ struct arrays {
 static int
 fill(struct arrays *a, const struct mrlg_impact_result *res)
 {
-	size_t i;
+	const struct mrlg_qty *tab, *qt, *qf, *qs;
+	size_t i, n;
 
+	tab = mrlg_qty_sample(&n);
+	qt = mrlg_qty_find(tab, n, "t");
+	qf = mrlg_qty_find(tab, n, "Fs");
+	qs = mrlg_qty_find(tab, n, "stroke");
 	a->n = res->n;
 	a->t = malloc((res->n + 1) * sizeof *a->t);
 	a->f = malloc((res->n + 1) * sizeof *a->f);
@@ -35,57 +48,86 @@ fill(struct arrays *a, const struct mrlg_impact_result *res)
 	if (a->t == NULL || a->f == NULL || a->s == NULL)
 		return -1;
 	for (i = 0; i < res->n; i++) {
-		a->t[i] = res->series[i].t * 1e3;
-		a->f[i] = res->series[i].Fs * 1e-3;
-		a->s[i] = res->series[i].s * 1e3;
+		a->t[i] = mrlg_qty_shown(qt, mrlg_qty_si(qt, &res->series[i]));
+		a->f[i] = mrlg_qty_shown(qf, mrlg_qty_si(qf, &res->series[i]));
+		a->s[i] = mrlg_qty_shown(qs, mrlg_qty_si(qs, &res->series[i]));
 	}
 	return 0;
 }
 
+/* "Fs,max 14.52 kN": metric key of run x as its symbol, value and unit. */
 static int
-in_group(const struct workbench_impact *im, int group)
+metric(char *buf, size_t size, const char *key, const struct mrlg_review_run *x)
 {
-	return (int)im->kind == group;
+	const struct mrlg_qty *tab, *q;
+	char v[32];
+	size_t n;
+
+	tab = mrlg_qty_impact(&n);
+	q = mrlg_qty_find(tab, n, key);
+	mrlg_qty_format(q, mrlg_qty_si(q, x->res), v, sizeof v);
+	return snprintf(buf, size, "%s %s%s%s", q->plain, v, strcmp(q->shown, "1") ? " " : "",
+	    strcmp(q->shown, "1") ? q->shown : "");
 }
 
-/* The metrics of one impact on one line. */
+/* Metrics keys of run x, two spaces apart, into buf. */
 static void
-metrics(char *buf, size_t size, const struct workbench_impact *im)
+metrics(char *buf, size_t size, const struct mrlg_review_run *x, const char *const *keys,
+    size_t nkeys)
 {
-	const struct mrlg_impact_result *r = im->res;
+	size_t i, used = 0;
 
-	snprintf(buf, size, "tau %-4.3g Fs %.4g kN s %.4g mm eta %.0f%% Q %.3g L/s",
-	    im->tau_y * 1e-3, r->Fs_max * 1e-3, r->s_max * 1e3, r->eta * 100, r->Q_max * 1e3);
+	buf[0] = '\0';
+	for (i = 0; i < nkeys && used < size; i++) {
+		if (i > 0)
+			used += (size_t)snprintf(buf + used, size - used, "  ");
+		if (used < size)
+			used += (size_t)metric(buf + used, size - used, keys[i], x);
+	}
+}
+
+/* The yield stress of a run, kPa as the case file writes it. */
+static double
+tau_kpa(const struct mrlg_review_run *x)
+{
+	return x->ip.tau_y * 1e-3;
 }
 
 void
 view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 {
+	static const char *const line1[] = { "peak_force", "max_stroke", "efficiency" };
+	static const char *const line2[] = { "q_max", "dp_at_q_max" };
+	static const char *const soft_line[] = { "peak_force", "max_stroke" };
 	const struct workbench_run *cur = workbench_cur(&t->wb), *prev = workbench_prev(&t->wb);
 	const struct workbench_run *runs[2] = { prev, cur };
 	struct textplot_series ft[SERIES_MAX], fs[SERIES_MAX];
 	struct arrays arr[SERIES_MAX] = { { 0 } };
-	char names[SERIES_MAX][24], line[192], title[64];
+	char names[SERIES_MAX][24], line[320], title[96];
 	struct textplot p = { 0 };
 	struct canvas_rect top, bottom;
-	int group = t->impact_group, n = 0, i, k, nlines, row, failed = 0;
-	int nm = 0, wide = group == WORKBENCH_WORST;
+	const struct mrlg_review_run *x, *worst = NULL, *before = NULL;
+	int group = t->impact_group, n = 0, i, nlines, row;
+	int nm = 0, wide = group == 0;
+	size_t k, used;
 
-	if (cur == NULL || cur->nimp == 0 || cur->imp[0].rc == -2) {
+	if (cur == NULL || cur->rv.n == 0) {
 		views_text(cv, r, 0, "Impact: not computed", CANVAS_STYLE_TITLE);
-		views_text(cv, r, 1, cur ? cur->imp[0].cause : "", CANVAS_STYLE_LIMIT);
+		views_text(cv, r, 1, cur ? cur->cause : "", CANVAS_STYLE_LIMIT);
 		return;
 	}
+	worst = &cur->rv.runs[cur->rv.worst_final];
+	if (prev != NULL && prev->rv.n > 0 && prev->rv.runs[prev->rv.worst_final].ok)
+		before = &prev->rv.runs[prev->rv.worst_final];
 	/* The previous run first, so that the current one draws over it. */
 	for (i = 0; i < 2; i++) {
 		if (runs[i] == NULL)
 			continue;
-		for (k = 0; k < runs[i]->nimp && n < SERIES_MAX; k++) {
-			const struct workbench_impact *im = &runs[i]->imp[k];
-
-			if (!in_group(im, group) || im->rc == -2 || im->res->n == 0)
+		for (k = 0; k < runs[i]->rv.n && n < SERIES_MAX; k++) {
+			x = &runs[i]->rv.runs[k];
+			if (x->kind != groups[group].kind || x->res->n == 0)
 				continue;
-			if (fill(&arr[n], im->res) != 0)
+			if (fill(&arr[n], x->res) != 0)
 				goto done;
 			ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n };
 			if (i == 0) {
@@ -95,7 +137,7 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 				ft[n].style = CANVAS_STYLE_SERIES + (wide ? 0 : nm);
 				ft[n].glyph = wide ? '*' : (char)('a' + nm);
 				if (!wide) {
-					snprintf(names[n], sizeof names[n], "%.3g kPa", im->tau_y * 1e-3);
+					snprintf(names[n], sizeof names[n], "%.3g kPa", tau_kpa(x));
 					ft[n].name = names[n];
 				}
 				nm++;
@@ -113,9 +155,9 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	bottom.y = r->y + top.h;
 	bottom.h = r->h - nlines - top.h;
 
-	snprintf(title, sizeof title, "Impact, %s: Fs(t)", group_name[group]);
+	snprintf(title, sizeof title, "Impact, %s: Fs(t)", groups[group].name);
 	p.title = title;
-	p.xlabel = "t ms";
+	p.xlabel = "t s";
 	p.ylabel = "Fs kN";
 	p.series = ft;
 	p.nseries = (size_t)n;
@@ -130,40 +172,32 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 
 	row = r->h - nlines;
 	if (wide) {
-		const struct workbench_impact *im = &cur->imp[0];
-		const struct mrlg_impact_result *m = im->res;
-
-		snprintf(line, sizeof line, "Fs,max %.4g kN  stroke %.4g mm  eta %.1f%%",
-		    m->Fs_max * 1e-3, m->s_max * 1e3, m->eta * 100);
-		views_text(cv, r, row, line, im->rc == 0 ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
-		snprintf(line, sizeof line, "Qmax %.3g L/s  dP@Qmax %.3g MPa  tau_y %.3g kPa",
-		    m->Q_max * 1e3, m->dP_Qmax * 1e-6, im->tau_y * 1e-3);
+		metrics(line, sizeof line, worst, line1, 3);
+		views_text(cv, r, row, line, worst->ok ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
+		metrics(line, sizeof line, worst, line2, 2);
 		views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
-		if (im->rc != 0)
-			snprintf(line, sizeof line, "%s", im->cause);
-		else if (prev != NULL && prev->nimp > 0 && prev->imp[0].rc == 0)
-			snprintf(line, sizeof line, "before: Fs,max %.4g kN, stroke %.4g mm, eta %.1f%%",
-			    prev->imp[0].res->Fs_max * 1e-3, prev->imp[0].res->s_max * 1e3,
-			    prev->imp[0].res->eta * 100);
-		else
+		if (!worst->ok) {
+			snprintf(line, sizeof line, "%s", worst->why);
+		} else if (before != NULL) {
+			used = (size_t)snprintf(line, sizeof line, "before: ");
+			metrics(line + used, sizeof line - used, before, line1, 2);
+		} else {
 			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts");
-		views_text(cv, r, row + 2, line, im->rc != 0 ? CANVAS_STYLE_LIMIT :
+		}
+		views_text(cv, r, row + 2, line, !worst->ok ? CANVAS_STYLE_LIMIT :
 		    CANVAS_STYLE_FAINT);
 	} else {
-		for (k = 0, i = 0; k < cur->nimp && i < nlines; k++) {
-			const struct workbench_impact *im = &cur->imp[k];
-
-			if (!in_group(im, group))
+		for (k = 0, i = 0; k < cur->rv.n && i < nlines; k++) {
+			x = &cur->rv.runs[k];
+			if (x->kind != groups[group].kind)
 				continue;
-			if (im->rc != 0) {
-				failed = 1;
-				snprintf(line, sizeof line, "tau %.3g: %s", im->tau_y * 1e-3, im->cause);
-			} else {
-				metrics(line, sizeof line, im);
-			}
-			views_text(cv, r, row + i, line, failed ? CANVAS_STYLE_LIMIT :
+			used = (size_t)snprintf(line, sizeof line, "tau %.3g kPa: ", tau_kpa(x));
+			if (!x->ok)
+				snprintf(line + used, sizeof line - used, "%s", x->why);
+			else
+				metrics(line + used, sizeof line - used, x, soft_line, 2);
+			views_text(cv, r, row + i, line, !x->ok ? CANVAS_STYLE_LIMIT :
 			    CANVAS_STYLE_SERIES + i);
-			failed = 0;
 			i++;
 		}
 	}

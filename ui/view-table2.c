@@ -1,7 +1,7 @@
 /* view-table2.c - Table 2 as text: the case's valve, its geometry and its
  * indicators at Q_max with each limit met or not, then the design the
- * Figure 8 sweep chooses.  Numbers are printed as mrlg-report --table 2
- * prints them. */
+ * Figure 8 sweep chooses.  The rows, values, units and verdicts are those of
+ * mrlg-report --table 2, from the engine's quantity table (quantity.h). */
 #include <config.h>
 
 #include <curses.h>
@@ -37,44 +37,52 @@ add(struct table *tb, enum term_role role, const char *fmt, ...)
 	tb->r[tb->n++].role = role;
 }
 
+/* A shown unit as text: "1" is "-", "ohm" is "Ω" where the terminal has it. */
+static const char *
+unit_text(const struct tui *t, const struct mrlg_qty *q)
+{
+	if (strcmp(q->shown, "ohm") == 0 && !t->ascii)
+		return "Ω";
+	return mrlg_qty_unit_text(q);
+}
+
+/* Table 2 of the engine's design quantities: the rows of mrlg-report
+ * --table 2, in its order, with its values, units and verdicts; the names
+ * are the quantities' short column names, to fit the pane. */
 static void
 build(const struct tui *t, const struct workbench_run *run, struct table *tb)
 {
 	const struct mrlg_design *d = &run->f.valve;
-	const struct mrlg_case *c = &t->c;
 	const struct mrlg_design *s = &run->f.selected;
+	const struct mrlg_qty *q, *all;
+	struct mrlg_limits lim;
+	enum mrlg_verdict v;
+	char value[32];
+	size_t i, n;
+	int wname = 0;
 
 	add(tb, TERM_HEADING, "Table 2: the valve at Q_max %.4g m3/s", d->Q);
 	if (!d->feasible) {
 		add(tb, TERM_ERROR, "no geometry: %s", d->why);
 		return;
 	}
-	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Stage length, l/n", d->geo.stage_l * 1e3);
-	add(tb, TERM_NORMAL, "%-21s %7d", "Stage number, n", d->geo.stages);
-	add(tb, TERM_NORMAL, "%-21s %7d", "Wrap number", d->geo.wraps);
-	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Gap height, h", d->geo.h * 1e3);
-	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Bobbin core radius, ta", d->geo.ta * 1e3);
-	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Flange height, tb", d->geo.tb * 1e3);
-	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Mean diameter, d", d->geo.d * 1e3);
-	add(tb, TERM_NORMAL, "%-21s %7.4g mm", "Valve diameter, D", d->geo.D * 1e3);
-	add(tb, TERM_NORMAL, "%-21s %7d", "Turns per stage, N", d->geo.turns);
-	add(tb, TERM_NORMAL, "%-21s %7.3g", "Dimensionless l, alpha", d->geo.alpha);
-	add(tb, d->Bs_ok ? TERM_OK : TERM_ERROR, "%-21s %7.3g T   %s <%.3g", "Steel flux, Bs",
-	    d->mag.Bs, d->Bs_ok ? "ok" : "NOT MET", c->Bs_max);
-	add(tb, d->current == MRLG_CURRENT_RATED ? TERM_OK : d->current ==
-	    MRLG_CURRENT_SHORT_TIME ? TERM_WARN : TERM_ERROR, "%-21s %7.3g A   %s", "Current, I",
-	    d->mag.current, d->current == MRLG_CURRENT_RATED ? "ok" :
-	    d->current == MRLG_CURRENT_SHORT_TIME ? "short-time" : "NOT MET");
-	add(tb, TERM_NORMAL, "%-21s %7.3g W", "Power, P", d->mag.power);
-	add(tb, TERM_NORMAL, "%-21s %7.3g V", "Voltage, in series", d->mag.v_series);
-	add(tb, TERM_NORMAL, "%-21s %7.3g V", "Voltage, in parallel", d->mag.v_parallel);
-	add(tb, TERM_NORMAL, "%-21s %7.3g MPa", "dPmax at tau_y,max", d->dp_max * 1e-6);
-	add(tb, TERM_NORMAL, "%-21s %7.3g", "Control ratio, lambda", d->control_ratio);
-	add(tb, d->Re_ok ? TERM_OK : TERM_ERROR, "%-21s %7.3g     %s <%.4g", "Reynolds, Re",
-	    d->reynolds, d->Re_ok ? "ok" : "NOT MET", c->Re_max);
-	add(tb, TERM_NORMAL, "%-21s %7.3g ms", "Time constant, tau", d->mag.tau * 1e3);
+	all = mrlg_qty_design(&n);
+	mrlg_flow_limits(&run->f, &lim);
+	for (i = 0; i < n; i++)
+		if ((all[i].flags & MRLG_QTY_TABLE2) && (int)strlen(all[i].column) > wname)
+			wname = (int)strlen(all[i].column);
+	for (i = 0; i < n; i++) {
+		q = &all[i];
+		if (!(q->flags & MRLG_QTY_TABLE2))
+			continue;
+		mrlg_qty_format(q, mrlg_qty_si(q, d), value, sizeof value);
+		v = mrlg_qty_judge(q, d, &lim);
+		add(tb, v == MRLG_VERDICT_NONE ? TERM_NORMAL : v == MRLG_VERDICT_MET ? TERM_OK :
+		    v == MRLG_VERDICT_SHORT_TIME ? TERM_WARN : TERM_ERROR, "%-*s %7s %-3s %s",
+		    wname, q->column, value, unit_text(t, q), mrlg_verdict_word(v));
+	}
 	add(tb, TERM_NORMAL, "%s", "");
-	if (run->have_sel) {
+	if ((run->f.done & MRLG_FLOW_SELECTED)) {
 		add(tb, TERM_HEADING, "Sweep's choice: n=%d, %d wraps, h %.4g mm", run->f.sel_stages,
 		    run->f.sel_wraps, run->f.sel_h * 1e3);
 		add(tb, TERM_NORMAL, "  dPmax %.3g MPa (target %.3g), lambda %.3g, I %.3g A",
@@ -92,7 +100,7 @@ view_table2_draw(struct tui *t, int y, int x, int h, int w)
 	int i, row;
 
 	tb.n = 0;
-	if (run == NULL || !run->have_valve)
+	if (run == NULL || !(run->f.done & MRLG_FLOW_VALVE))
 		add(&tb, TERM_ERROR, "Table 2: %s", run ? run->cause : "not computed");
 	else
 		build(t, run, &tb);

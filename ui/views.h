@@ -12,7 +12,7 @@
 
 /* The indicators of Figure 8, (a)-(f). */
 #define VIEWS_FIG8_COUNT 6
-/* The impact cases: worst, soft, very soft (enum workbench_impact_kind). */
+/* The impact groups of the impact view: worst, soft, very soft. */
 #define VIEWS_IMPACT_GROUPS 3
 
 /* The tab titles, and a view's name for the key bar. */

@@ -1,6 +1,5 @@
 /* workbench.c - the live computation behind the views: the engine's design
- * flow on the case, with its impacts of the case's valve laid out for the
- * impact view. */
+ * flow on the case and the review's layout of its impacts. */
 #include <config.h>
 
 #include <stdio.h>
@@ -30,8 +29,10 @@ workbench_free(struct workbench *wb)
 {
 	int i;
 
-	for (i = 0; i < 2; i++)
+	for (i = 0; i < 2; i++) {
+		mrlg_review_free(&wb->run[i].rv);
 		mrlg_flow_free(&wb->run[i].f);
+	}
 	memset(wb, 0, sizeof *wb);
 }
 
@@ -46,27 +47,6 @@ flow_progress(void *arg, double done)
 	const struct progress_arg *p = arg;
 
 	p->fn(p->arg, done, "design flow");
-}
-
-/* The impact view's list: the worst case, then soft and very soft per level. */
-static void
-lay_out_impacts(struct workbench_run *r, const struct mrlg_case *c)
-{
-	int i, k, nl = c->tau_levels.n, ok = r->rc == 0;
-
-	r->nimp = 1 + 2 * nl;
-	r->imp[0] = (struct workbench_impact){ WORKBENCH_WORST, c->tau_y_max, 0, "",
-	    &r->f.worst_run };
-	for (i = 0; i < nl; i++) {
-		r->imp[1 + i] = (struct workbench_impact){ WORKBENCH_SOFT, c->tau_levels.v[i], 0,
-		    "", &r->f.soft.level[i] };
-		r->imp[1 + nl + i] = (struct workbench_impact){ WORKBENCH_VSOFT, c->tau_levels.v[i],
-		    0, "", &r->f.vsoft.level[i] };
-	}
-	for (k = 0; k < r->nimp && !ok; k++) {
-		r->imp[k].rc = -2;
-		snprintf(r->imp[k].cause, sizeof r->imp[k].cause, "%s", r->cause);
-	}
 }
 
 void
@@ -92,15 +72,16 @@ workbench_update(struct workbench *wb, const struct mrlg_case *c, int full,
 	wb->nruns++;
 	/* This slot holds the run before the previous one; the previous one,
 	 * which o.reuse may point at, is left alone. */
+	mrlg_review_free(&r->rv);
 	mrlg_flow_free(&r->f);
 	r->rc = mrlg_flow_run(&r->f, c, &o, &cause);
+	/* A later step's failure leaves the impacts as they are. */
+	if ((r->f.done & MRLG_FLOW_IMPACTS) && r->rc == 0)
+		r->rc = mrlg_review_run(&r->rv, &r->f, 0, &cause);
+	else if (r->f.done & MRLG_FLOW_IMPACTS)
+		mrlg_review_run(&r->rv, &r->f, 0, NULL);
 	snprintf(r->cause, sizeof r->cause, "%s", r->rc != 0 && cause ? cause : "");
 	free(cause);
-	/* mrlg_flow_run evaluates the valve, then its impacts, then the sweep. */
-	r->have_valve = r->f.Q_max > 0;
-	r->have_sweep = r->f.sweep.rows != NULL;
-	r->have_sel = r->rc == 0 && r->f.sel_ok;
-	lay_out_impacts(r, c);
 	r->ms_flow = now_ms() - t0;
 }
 

@@ -11,31 +11,16 @@
 #include "case.h"
 #include "design.h"
 #include "impact.h"
+#include "review.h"
 
-/* The impacts of one run: the worst case, then soft and very soft at each
- * of the case's tau levels. */
-#define WORKBENCH_IMPACTS (1 + 2 * MRLG_LIST_MAX)
-
-enum workbench_impact_kind { WORKBENCH_WORST, WORKBENCH_SOFT, WORKBENCH_VSOFT };
-
-struct workbench_impact {
-	enum workbench_impact_kind kind;
-	double tau_y;			/* yield stress held through the run, Pa */
-	int rc;				/* 0 ran; -2: not run (see cause) */
-	char cause[192];
-	const struct mrlg_impact_result *res;	/* in the run's flow */
-};
-
-/* One run of everything on one state of the case. */
+/* One run of everything on one state of the case.  What holds results is
+ * the flow's to say (f.done, enum mrlg_flow_step); the impacts are the
+ * review's layout of the flow's runs (review.h), when the flow got as far. */
 struct workbench_run {
 	struct mrlg_flow f;
 	int rc;			/* mrlg_flow_run's status */
 	char cause[256];	/* why it failed, or "" */
-	int have_valve;		/* f.valve is evaluated */
-	int have_sweep;		/* f.sweep holds the Figure 8 grid */
-	int have_sel;		/* f.selected is the chosen, tuned design */
-	struct workbench_impact imp[WORKBENCH_IMPACTS];
-	int nimp;		/* impacts: 1 + 2 x tau levels */
+	struct mrlg_review rv;	/* the impacts; rv.n = 0 when not run */
 	double ms_flow;		/* how long the flow took */
 };
 
