@@ -1,6 +1,6 @@
 # src/local.mk - libmrlg, the engine: physics and case files, no terminal or drawing.
 lib_LIBRARIES += src/libmrlg.a
-src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) -pthread
+src_libmrlg_a_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS) $(INIH_CFLAGS) $(UDUNITS_CFLAGS) $(PTHREAD_CFLAGS)
 src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
 	src/atomic.c src/atomic.h \
@@ -17,7 +17,9 @@ src_libmrlg_a_SOURCES = \
 	src/figures.c src/figures.h \
 	src/review.c src/review.h \
 	src/strut.c src/strut.h \
-	src/impact.c src/impact.h \
+	src/impact.c src/impact.h src/impact-private.h \
+	src/impact-model.c src/impact-step.c src/impact-events.c \
+	src/impact-control.c src/impact-control.h \
 	src/gaptune.c src/gaptune.h \
 	src/impact-sweep.c src/impact-sweep.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
@@ -37,4 +39,9 @@ src/builtin-data.c: $(srcdir)/src/embed.sh $(MRLG_BUILTIN_FILES:%=$(srcdir)/%)
 	    $(MRLG_BUILTIN_FILES:%=$(srcdir)/%) > $@-t && mv $@-t $@
 
 # What a program linking libmrlg needs besides it.
-MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS) -lpthread
+MRLG_LIBS = src/libmrlg.a $(GSL_LIBS) $(INIH_LIBS) $(UDUNITS_LIBS) $(LIBS) $(PTHREAD_LIBS)
+
+# pkg-config file of the installed engine.
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = mrlg.pc
+EXTRA_DIST += mrlg.pc.in
