@@ -20,11 +20,12 @@
 #include "error.h"
 #include "geometry.h"
 #include "material.h"
+#include "survey.h"
 #include "units.h"
 
 #define CASE_LINE_MAX 199	/* inih's INI_MAX_LINE less the NUL */
 
-_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 55,
+_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 64,
     "struct mrlg_case.line must have a slot per schema key");
 
 struct case_reader {
@@ -247,6 +248,43 @@ store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, cha
 	return mrlg_error(cause, "unknown kind of key");
 }
 
+/* Store "key = dist" of the [survey] section (line: its line, -1 by hand):
+ * a new key is added, a key given by hand replaces the file's. */
+static int
+vary_store(struct mrlg_case *c, const char *key, const char *dist, int line, char **cause)
+{
+	struct mrlg_survey_var v;
+	const char *why;
+	int i;
+
+	if (mrlg_survey_var_parse(&v, key, dist, cause) != 0)
+		return -1;
+	if (strlen(dist) >= MRLG_TEXT_MAX || strlen(key) + 3 + strlen(dist) > CASE_LINE_MAX)
+		return mrlg_error(cause, "longer than a case-file line holds");
+	if ((why = text_unwritable(dist)) != NULL)
+		return mrlg_error(cause, "holds %s, which a case file cannot carry", why);
+	for (i = 0; i < c->n_vary; i++)
+		if (strcasecmp(c->vary[i].key, key) == 0)
+			break;
+	if (i < c->n_vary && line > 0 && c->vary[i].line > 0)
+		return mrlg_error(cause, "given twice (first on line %d)", c->vary[i].line);
+	if (i == MRLG_VARY_MAX)
+		return mrlg_error(cause, "more than %d keys vary", MRLG_VARY_MAX);
+	snprintf(c->vary[i].key, sizeof c->vary[i].key, "%s.%s", v.key->section, v.key->name);
+	snprintf(c->vary[i].dist, sizeof c->vary[i].dist, "%s", dist);
+	c->vary[i].line = line;
+	if (i == c->n_vary)
+		c->n_vary++;
+	return 0;
+}
+
+/* Whether section.name is a varied key of the [survey] section. */
+static int
+vary_key(const char *section, const char *name)
+{
+	return strcasecmp(section, "survey") == 0 && strchr(name, '.') != NULL;
+}
+
 /* Record the first error at the current line, as "section.key: reason". */
 static int
 reader_fail(struct case_reader *r, const char *section, const char *name, char *reason)
@@ -294,6 +332,11 @@ case_handler(void *arg, const char *section, const char *name, const char *value
 	snprintf(dotted, sizeof dotted, "%s.%s", section, name);
 	if (*section == '\0')
 		return reader_fail(r, "", name, strdup("key before any [section]"));
+	if (vary_key(section, name)) {
+		if (vary_store(r->c, name, value, r->lineno, &why) != 0)
+			return reader_fail(r, "survey", name, why);
+		return 1;
+	}
 	if ((k = mrlg_case_key_find(dotted)) == NULL) {
 		/* The section is known (header_check); a stray byte-order mark or a
 		 * look-alike letter is invisible. */
@@ -514,6 +557,69 @@ check_lists(const struct mrlg_case *c, char **cause)
 	return 0;
 }
 
+/* The far23 rules' limits: L at most 0.667 (23.725(b)), n at least 2.67
+ * (23.473(g)). */
+#define CERT_FAR23_LIFT_MAX 0.667
+#define CERT_FAR23_N_MIN 2.67
+
+/* A key the basis needs but the case does not give: named with the line of
+ * the basis, which is what asks for it. */
+static int
+cert_missing(char **cause, const struct mrlg_case *c, const char *name)
+{
+	const struct mrlg_key *k = mrlg_case_key_find("certification.basis");
+	int line = c->line[key_index(k)];
+
+	if (line > 0)
+		return mrlg_error(cause, "%s:%d: certification.%s: missing: certification.basis "
+		    "= %s needs it", c->file, line, name, c->cert.basis);
+	return mrlg_error(cause, "%s: certification.%s: missing: certification.basis = %s "
+	    "needs it", c->file, name, c->cert.basis);
+}
+
+/* [certification]: a known basis, the keys it needs, the rules' limits. */
+static int
+check_certification(const struct mrlg_case *c, char **cause)
+{
+	const struct mrlg_case_cert *x = &c->cert;
+	int far23 = strcmp(x->basis, "far23") == 0;
+
+	if (strcmp(x->basis, "none") == 0)
+		return 0;
+	if (!far23 && strcmp(x->basis, "far25") != 0)
+		return case_fail(cause, c, "certification.basis", "'%s' is not a basis: "
+		    "none, far23 or far25", x->basis);
+	if (x->mass <= 0)
+		return cert_missing(cause, c, "mass");
+	if (x->wing_area <= 0)
+		return cert_missing(cause, c, "wing_area");
+	if (x->unit_mass <= 0)
+		return cert_missing(cause, c, "unit_mass");
+	if (x->n_limit <= 0)
+		return cert_missing(cause, c, "n_limit");
+	if (x->unit_mass > x->mass)
+		return case_fail(cause, c, "certification.unit_mass", "%g kg exceeds the "
+		    "aircraft's certification.mass = %g kg", x->unit_mass, x->mass);
+	if (x->lift_ratio < 0 && x->lift_ratio != -1)
+		return case_fail(cause, c, "certification.lift_ratio", "must be -1 (the "
+		    "rule's) or from 0 to 1");
+	if (far23 && x->lift_ratio > CERT_FAR23_LIFT_MAX)
+		return case_fail(cause, c, "certification.lift_ratio", "%g exceeds the %g "
+		    "that far23 allows (23.725(b))", x->lift_ratio, CERT_FAR23_LIFT_MAX);
+	if (far23 && x->n_limit < CERT_FAR23_N_MIN)
+		return case_fail(cause, c, "certification.n_limit", "%g is below the %g "
+		    "that far23 asks for (23.473(g))", x->n_limit, CERT_FAR23_N_MIN);
+	if (far23 && x->takeoff_mass > 0)
+		return case_fail(cause, c, "certification.takeoff_mass", "is for far25 "
+		    "only: far23 has no take-off drop case");
+	if (!far23 && x->takeoff_mass <= 0)
+		return cert_missing(cause, c, "takeoff_mass");
+	if (!far23 && x->takeoff_mass < x->mass)
+		return case_fail(cause, c, "certification.takeoff_mass", "%g kg is below "
+		    "the landing mass certification.mass = %g kg", x->takeoff_mass, x->mass);
+	return 0;
+}
+
 int
 mrlg_case_check(const struct mrlg_case *c, char **cause)
 {
@@ -542,7 +648,8 @@ mrlg_case_check(const struct mrlg_case *c, char **cause)
 	if ((c->Q_max > 0) != (c->dP_target > 0))
 		return case_fail(cause, c, c->Q_max > 0 ? "sizing.dP_target" : "sizing.Q_max",
 		    "sizing.Q_max and sizing.dP_target are given together or not at all");
-	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0)
+	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0 ||
+	    check_certification(c, cause) != 0)
 		return -1;
 	if (mrlg_materials_load(&mat, c, cause) != 0)
 		return -1;
@@ -635,6 +742,14 @@ case_assign(struct mrlg_case *c, const char *assignment, char **cause)
 		return mrlg_error(cause, "%s: expected section.key=value", assignment);
 	memcpy(dotted, assignment, len);
 	dotted[len] = '\0';
+	if (strncasecmp(dotted, "survey.", 7) == 0 && vary_key("survey", dotted + 7)) {
+		if (vary_store(c, dotted + 7, eq + 1, -1, &why) != 0) {
+			mrlg_error(cause, "%s: %s", dotted, why ? why : "invalid");
+			free(why);
+			return -1;
+		}
+		return 0;
+	}
 	if ((k = mrlg_case_key_find(dotted)) == NULL)
 		return mrlg_error(cause, "%s: unknown key", dotted);
 	if (store_value(c, k, eq + 1, &why) != 0) {
@@ -717,6 +832,7 @@ mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause)
 	const char *section = "";
 	char value[512];
 	size_t n, i;
+	int j;
 
 	keys = mrlg_case_keys(&n);
 	fprintf(fp, "# mrlg case file; see mrlg-case(5).\n");
@@ -727,6 +843,10 @@ mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause)
 		}
 		mrlg_case_format(c, &keys[i], value, sizeof value);
 		fprintf(fp, "%s = %s\n", keys[i].name, value);
+		if (strcmp(section, "survey") == 0 &&
+		    (i + 1 == n || strcmp(keys[i + 1].section, section) != 0))
+			for (j = 0; j < c->n_vary; j++)
+				fprintf(fp, "%s = %s\n", c->vary[j].key, c->vary[j].dist);
 	}
 	if (ferror(fp))
 		return mrlg_error(cause, "write error");
