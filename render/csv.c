@@ -117,7 +117,7 @@ table2(FILE *fp, const struct report_run *r)
 		num(fp, rows[i].value, 0);
 		field(fp, mrlg_qty_unit_text(rows[i].q), 0);
 		field(fp, rows[i].limit, 0);
-		field(fp, mrlg_verdict_word(rows[i].verdict), 0);
+		field(fp, table2_status(&rows[i]), 0);
 		field(fp, rows[i].key, 1);
 	}
 }
@@ -160,7 +160,7 @@ fig8(FILE *fp, const struct report_run *r)
 			q = mrlg_qty_grid(k);
 			num(fp, mrlg_qty_shown(q, mrlg_qty_indicator(q, d)), 0);
 			if (q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP)
-				field(fp, d->feasible ? mrlg_verdict_word(mrlg_qty_judge(q, d, &lim)) :
+				field(fp, d->feasible ? mrlg_verdict_name(mrlg_qty_judge(q, d, &lim)) :
 				    "", 0);
 		}
 		fprintf(fp, "%d,%d\n", d->admissible, d->geo.stages == r->f.sel_stages &&

@@ -155,8 +155,8 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 		unit_markup(strcmp(rows[i].q->shown, "1") == 0 ? "" : rows[i].q->shown, unit,
 		    sizeof unit);
 		escape(rows[i].limit, limit, sizeof limit);
-		snprintf(status, sizeof status, rows[i].verdict == MRLG_VERDICT_NOT_MET ?
-		    "<b>%s</b>" : "%s", mrlg_verdict_word(rows[i].verdict));
+		snprintf(status, sizeof status, rows[i].verdict == MRLG_NOT_MET ?
+		    "<b>%s</b>" : "%s", table2_status(&rows[i]));
 		if (page_table_add(t, cause, rows[i].q->title, rows[i].q->symbol, rows[i].text,
 		    unit, limit, status) != 0)
 			goto out;

@@ -28,9 +28,16 @@ table2_rows(const struct mrlg_flow *f, struct table2_row *rows)
 		r->value = mrlg_qty_shown(&t[i], r->si);
 		mrlg_qty_format(&t[i], r->si, r->text, sizeof r->text);
 		mrlg_qty_limit_text(&t[i], &lim, r->limit, sizeof r->limit);
+		r->judged = t[i].limit != MRLG_LIMIT_NONE;
 		r->verdict = mrlg_qty_judge(&t[i], &f->valve, &lim);
 	}
 	return k;
+}
+
+const char *
+table2_status(const struct table2_row *r)
+{
+	return r->judged ? mrlg_verdict_name(r->verdict) : "";
 }
 
 void

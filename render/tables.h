@@ -16,8 +16,12 @@ struct table2_row {
 	double value;		/* in the unit shown */
 	char text[32];		/* the value as shown, to the quantity's digits */
 	char limit[96];		/* the limit in words, plain text; "" if none */
+	int judged;		/* 1: a limit applies, verdict holds it */
 	enum mrlg_verdict verdict;
 };
+
+/* The status word of row r: its verdict, or "" when no limit applies. */
+const char *table2_status(const struct table2_row *r);
 
 #define TABLE2_MAX 32
 

@@ -93,7 +93,7 @@ text_table2(FILE *fp, const struct mrlg_flow *f)
 		if (rows[i].limit[0]) {
 			fputs("  ", fp);
 			pad(fp, rows[i].limit, 29);
-			fputs(mrlg_verdict_word(rows[i].verdict), fp);
+			fputs(table2_status(&rows[i]), fp);
 		}
 		fputc('\n', fp);
 	}

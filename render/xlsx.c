@@ -212,8 +212,8 @@ sheet_table2(struct book *b, const struct report_run *r)
 		worksheet_write_string(ws, row, 3, unit, NULL);
 		if (rows[i].limit[0]) {
 			worksheet_write_string(ws, row, 4, rows[i].limit, NULL);
-			worksheet_write_string(ws, row, 5, mrlg_verdict_word(rows[i].verdict),
-			    rows[i].verdict == MRLG_VERDICT_NOT_MET ? b->bad : NULL);
+			worksheet_write_string(ws, row, 5, table2_status(&rows[i]),
+			    rows[i].verdict == MRLG_NOT_MET ? b->bad : NULL);
 		}
 		worksheet_write_string(ws, row, 6, rows[i].key, NULL);
 	}
@@ -307,8 +307,8 @@ sheet_fig8(struct book *b, const struct report_run *r)
 			}
 			if (judged)
 				worksheet_write_string(ws, row, col[k] + 1,
-				    mrlg_verdict_word(mrlg_qty_judge(q, d, &lim)),
-				    mrlg_qty_judge(q, d, &lim) == MRLG_VERDICT_NOT_MET ? b->bad : NULL);
+				    mrlg_verdict_name(mrlg_qty_judge(q, d, &lim)),
+				    mrlg_qty_judge(q, d, &lim) == MRLG_NOT_MET ? b->bad : NULL);
 		}
 	}
 	worksheet_autofilter(ws, 0, 0, (lxw_row_t)s->n, c + 2);

@@ -102,8 +102,8 @@ struct mrlg_quantity {
 	const char *key;
 	double value;
 	const char *unit;	/* SI unit, "1" for a pure number */
-	const char *of;		/* what it is of, in words ("case valve, worst case"), or "" */
 	const char *label;	/* what it is, in words */
+	const char *of;		/* what it is of, in words ("case valve, worst case"), or NULL */
 	const struct mrlg_qty *q;	/* how it is shown, or NULL: in SI */
 };
 

@@ -335,18 +335,18 @@ mrlg_qty_judge(const struct mrlg_qty *q, const struct mrlg_design *d,
 	 * sweep's choice of design is made on. */
 	switch (q->limit) {
 	case MRLG_LIMIT_BS:
-		return d->Bs_ok ? MRLG_VERDICT_MET : MRLG_VERDICT_NOT_MET;
+		return d->Bs_ok ? MRLG_MET : MRLG_NOT_MET;
 	case MRLG_LIMIT_CURRENT:
-		return d->current == MRLG_CURRENT_RATED ? MRLG_VERDICT_MET :
-		    d->current == MRLG_CURRENT_SHORT_TIME ? MRLG_VERDICT_SHORT_TIME :
-		    MRLG_VERDICT_NOT_MET;
+		return d->current == MRLG_CURRENT_RATED ? MRLG_MET :
+		    d->current == MRLG_CURRENT_SHORT_TIME ? MRLG_CONDITIONAL :
+		    MRLG_NOT_MET;
 	case MRLG_LIMIT_DP:
 		return fabs(d->dp_max - lim->dP_target) <= MRLG_TARGET_TOLERANCE * lim->dP_target ?
-		    MRLG_VERDICT_MET : MRLG_VERDICT_NOT_MET;
+		    MRLG_MET : MRLG_NOT_MET;
 	case MRLG_LIMIT_RE:
-		return d->Re_ok ? MRLG_VERDICT_MET : MRLG_VERDICT_NOT_MET;
+		return d->Re_ok ? MRLG_MET : MRLG_NOT_MET;
 	default:
-		return MRLG_VERDICT_NONE;
+		return MRLG_ADVISORY;	/* no limit: nothing to judge */
 	}
 }
 
@@ -425,20 +425,5 @@ mrlg_qty_axis_max(const struct mrlg_qty *q, const struct mrlg_limits *lim)
 		return 2 * lim->Re_max;
 	default:
 		return NAN;
-	}
-}
-
-const char *
-mrlg_verdict_word(enum mrlg_verdict v)
-{
-	switch (v) {
-	case MRLG_VERDICT_MET:
-		return "met";
-	case MRLG_VERDICT_NOT_MET:
-		return "NOT MET";
-	case MRLG_VERDICT_SHORT_TIME:
-		return "short-time only";
-	default:
-		return "";
 	}
 }

@@ -4,7 +4,7 @@
  *
  * Table 2, Figure 8, --summary, the XLSX, the CSV and the TUI loop over
  * these tables; none of them spells a label, a unit scaling or a verdict of
- * its own.  Three tables, by what a quantity is read from: a valve design
+ * its own (the verdicts are requirements.h's).  Three tables, by what a quantity is read from: a valve design
  * (Table 2, the Figure 8 indicators), an impact result (the impact metrics)
  * and one sample of an impact's time series.  To add a quantity, add a row
  * to the table of what it is read from (quantity.c); the outputs that loop
@@ -16,15 +16,8 @@
 #include <stddef.h>
 
 #include "impact.h"
+#include "requirements.h"
 #include "sizing.h"
-
-/* Whether a limit is met: one spelling, mrlg_verdict_word. */
-enum mrlg_verdict {
-	MRLG_VERDICT_NONE = -1,		/* no limit applies */
-	MRLG_VERDICT_NOT_MET = 0,
-	MRLG_VERDICT_MET = 1,
-	MRLG_VERDICT_SHORT_TIME = 2,	/* above the rating, within the short-time allowance */
-};
 
 /* The limits a quantity can be judged against. */
 enum mrlg_limit_kind {
@@ -37,7 +30,7 @@ enum mrlg_limit_kind {
 
 /* How close the valve's ΔPmax at Qmax must come to the target of steps F-I,
  * and the final valve's worst-case peak force to the preliminary one's. */
-#define MRLG_TARGET_TOLERANCE 0.05
+#define MRLG_TARGET_TOLERANCE MRLG_REVIEW_TOLERANCE
 
 /* What the limits are for one case and flow, SI. */
 struct mrlg_limits {
@@ -111,7 +104,10 @@ const char *mrlg_qty_unit_text(const struct mrlg_qty *q);
 /* A Figure 8 indicator of design d, or NAN when d is NULL or has no geometry. */
 double mrlg_qty_indicator(const struct mrlg_qty *q, const struct mrlg_design *d);
 
-/* Judge design quantity q of d against lim. */
+/* Judge design quantity q of d against lim, a quantity with a limit
+ * (q->limit != MRLG_LIMIT_NONE): the verdicts and their words are those of
+ * the requirements (requirements.h, mrlg_verdict_name); a current within
+ * the short-time allowance only is MRLG_CONDITIONAL. */
 enum mrlg_verdict mrlg_qty_judge(const struct mrlg_qty *q, const struct mrlg_design *d,
     const struct mrlg_limits *lim);
 
@@ -134,8 +130,5 @@ size_t mrlg_qty_limit_lines(const struct mrlg_qty *q, const struct mrlg_limits *
 /* Where a figure cuts q's axis, SI (values beyond leave the frame, as the
  * seed's Figure 8(c) does), or NAN to scale to the data. */
 double mrlg_qty_axis_max(const struct mrlg_qty *q, const struct mrlg_limits *lim);
-
-/* "met", "NOT MET", "short-time only" or "". */
-const char *mrlg_verdict_word(enum mrlg_verdict v);
 
 #endif

@@ -127,19 +127,14 @@ test_limits(void)
 	d.current = MRLG_CURRENT_SHORT_TIME;
 	d.Re_ok = 0;
 	d.dp_max = 12.4e6 * 1.049;
-	check_true(mrlg_qty_judge(bs, &d, &lim) == MRLG_VERDICT_MET, "Bs below its limit: met");
-	check_true(mrlg_qty_judge(cur, &d, &lim) == MRLG_VERDICT_SHORT_TIME,
-	    "current within the allowance only: short-time");
-	check_true(mrlg_qty_judge(re, &d, &lim) == MRLG_VERDICT_NOT_MET, "Re over: NOT MET");
-	check_true(mrlg_qty_judge(dp, &d, &lim) == MRLG_VERDICT_MET, "dPmax +4.9 %: met");
+	check_true(mrlg_qty_judge(bs, &d, &lim) == MRLG_MET, "Bs below its limit: met");
+	check_true(mrlg_qty_judge(cur, &d, &lim) == MRLG_CONDITIONAL,
+	    "current within the allowance only: conditional");
+	check_true(mrlg_qty_judge(re, &d, &lim) == MRLG_NOT_MET, "Re over: NOT MET");
+	check_true(mrlg_qty_judge(dp, &d, &lim) == MRLG_MET, "dPmax +4.9 %: met");
 	d.dp_max = 12.4e6 * 0.949;
-	check_true(mrlg_qty_judge(dp, &d, &lim) == MRLG_VERDICT_NOT_MET, "dPmax -5.1 %: NOT MET");
-	check_true(mrlg_qty_judge(power, &d, &lim) == MRLG_VERDICT_NONE, "power: no limit");
-	check_true(strcmp(mrlg_verdict_word(MRLG_VERDICT_SHORT_TIME), "short-time only") == 0 &&
-	    strcmp(mrlg_verdict_word(MRLG_VERDICT_NOT_MET), "NOT MET") == 0 &&
-	    strcmp(mrlg_verdict_word(MRLG_VERDICT_MET), "met") == 0 &&
-	    strcmp(mrlg_verdict_word(MRLG_VERDICT_NONE), "") == 0,
-	    "the verdicts: met, NOT MET, short-time only");
+	check_true(mrlg_qty_judge(dp, &d, &lim) == MRLG_NOT_MET, "dPmax -5.1 %: NOT MET");
+	check_true(power->limit == MRLG_LIMIT_NONE, "power: no limit");
 	mrlg_qty_limit_text(cur, &lim, buf, sizeof buf);
 	check_true(strcmp(buf, "≤ 2.5 A (short-time 2.65 A)") == 0, buf);
 	mrlg_qty_limit_text(dp, &lim, buf, sizeof buf);

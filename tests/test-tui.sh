@@ -109,7 +109,7 @@ report_t2() {
 }
 tui_t2() {
 	screen "$1" | sed 's/.*│//' | sed -n '/Table 2: the valve/,/^ *$/p' | sed -nE \
-	    's/^(.*[^ ]) +([-0-9.e+]+) +(mm|-|T|A|W|Ω|V|MPa|ms)( +(met|NOT MET|short-time only))? *$/\2 \3 \5/p' |
+	    's/^(.*[^ ]) +([-0-9.e+]+) +(mm|-|T|A|W|Ω|V|MPa|ms)( +(met|not met|conditional))? *$/\2 \3 \5/p' |
 	    sed 's/ *$//'
 }
 # t2_value LABEL [--set ...]: the value --table 2 shows on the row whose
@@ -128,7 +128,7 @@ check "Table 2 is shown" wait_for a "Table 2: the valve"
 cur=$(t2_value "Current to achieve")
 dpm=$(t2_value "Maximum pressure drop")
 re=$(t2_value "Reynolds number")
-check "Table 2: current $cur A as mrlg-report --table 2" wait_for a "current I +$cur A +short-time only"
+check "Table 2: current $cur A as mrlg-report --table 2" wait_for a "current I +$cur A +conditional"
 check "Table 2: dPmax $dpm MPa as mrlg-report --table 2" wait_for a "dPmax +$dpm MPa +met"
 check "Table 2: 3 stages, 12 wraps, 0.59 mm" sh -c "screen() { tmux -L $sock -f /dev/null capture-pane -p -t a; }; \
     screen | grep -Eq 'stages n +3 -\$' && screen | grep -Eq 'wraps +12 -\$' && \

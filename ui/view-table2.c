@@ -59,7 +59,7 @@ build(const struct tui *t, const struct workbench_run *run, struct table *tb)
 	enum mrlg_verdict v;
 	char value[32];
 	size_t i, n;
-	int wname = 0;
+	int wname = 0, judged;
 
 	add(tb, TERM_HEADING, "Table 2: the valve at Q_max %.4g m3/s", d->Q);
 	if (!d->feasible) {
@@ -77,9 +77,10 @@ build(const struct tui *t, const struct workbench_run *run, struct table *tb)
 			continue;
 		mrlg_qty_format(q, mrlg_qty_si(q, d), value, sizeof value);
 		v = mrlg_qty_judge(q, d, &lim);
-		add(tb, v == MRLG_VERDICT_NONE ? TERM_NORMAL : v == MRLG_VERDICT_MET ? TERM_OK :
-		    v == MRLG_VERDICT_SHORT_TIME ? TERM_WARN : TERM_ERROR, "%-*s %7s %-3s %s",
-		    wname, q->column, value, unit_text(t, q), mrlg_verdict_word(v));
+		judged = q->limit != MRLG_LIMIT_NONE;
+		add(tb, !judged ? TERM_NORMAL : v == MRLG_MET ? TERM_OK :
+		    v == MRLG_CONDITIONAL ? TERM_WARN : TERM_ERROR, "%-*s %7s %-3s %s",
+		    wname, q->column, value, unit_text(t, q), judged ? mrlg_verdict_name(v) : "");
 	}
 	add(tb, TERM_NORMAL, "%s", "");
 	if ((run->f.done & MRLG_FLOW_SELECTED)) {
