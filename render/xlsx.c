@@ -478,6 +478,34 @@ sheet_metrics(struct book *b, const struct report_run *r)
 	}
 }
 
+/* A simulated value to the digits it carries: the integration's relative
+ * tolerance is 1e-6, so 7 significant digits hold all its meaning.  Written
+ * as the double nearest that decimal, a cell then takes 7 digits of XML
+ * where 17 would be noise (and the zip's deflate has less to do). */
+#define SERIES_DIGITS 7
+
+static double
+series_value(double v)
+{
+	double a = fabs(v), p;
+	int e;
+
+	if (a == 0.0 || !isfinite(v))
+		return v;
+	e = (int)floor(log10(a));
+	/* An exact power of ten, so that the division or product is the one
+	 * rounding: the result is the double nearest the 7-digit decimal. */
+	if (e - (SERIES_DIGITS - 1) >= 0 && e - (SERIES_DIGITS - 1) <= 22) {
+		p = pow(10.0, e - (SERIES_DIGITS - 1));
+		return nearbyint(v / p) * p;
+	}
+	if ((SERIES_DIGITS - 1) - e <= 22) {
+		p = pow(10.0, (SERIES_DIGITS - 1) - e);
+		return nearbyint(v * p) / p;
+	}
+	return v;
+}
+
 /* Run i's time series on a sheet of its own, in the units shown. */
 static void
 sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
@@ -497,12 +525,14 @@ sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
 		worksheet_set_column(ws, (lxw_col_t)j, (lxw_col_t)j, 11, NULL);
 	}
 	worksheet_freeze_panes(ws, 1, 0);
+	worksheet_write_string(ws, 0, (lxw_col_t)n, "values rounded to 7 significant digits, "
+	    "all the integration's 1e-6 tolerance gives them", b->wrap);
 	for (k = 0; k < x->res->n; k++) {
 		row = (lxw_row_t)(k + 1);
 		for (j = 0; j < n; j++) {
 			double v = mrlg_qty_shown(&t[j], mrlg_qty_si(&t[j], &x->res->series[k]));
 
-			worksheet_write_number(ws, row, (lxw_col_t)j, v,
+			worksheet_write_number(ws, row, (lxw_col_t)j, series_value(v),
 			    j == 0 || strcmp(t[j].shown, "m3/s") == 0 ? b->num6 : b->num);
 		}
 	}
