@@ -24,6 +24,7 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/run.c render/run.h \
 	render/tables.c render/tables.h \
 	render/report-figures.c render/report-figures.h \
+	render/report-cert.c render/report-cert.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \
 	render/csv.c render/csv.h \

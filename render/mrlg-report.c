@@ -255,6 +255,8 @@ write_review(const struct report_opts *o, const struct output *out, const struct
 		if (kind == OUT_PNG && o->figure == FIG_ALL) {
 			defs = figures_table(&n);
 			for (i = 0; i < n; i++) {
+				if (!figures_applies(&defs[i], r))
+					continue;
 				j.figure = defs[i].id;
 				snprintf(suffix, sizeof suffix, "%s%s", out->is_dir ? "fig-" : "",
 				    options_figure_name(defs[i].id));

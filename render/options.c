@@ -26,7 +26,7 @@ struct opt_def {
 static const struct opt_def opt_table[] = {
 	{ "output", required_argument, O_OUTPUT, "PATH", "write to PATH: .pdf .png .xlsx .csv, or a directory DIR/ (repeatable)" },
 	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device: pdf,png,xlsx,csv (default pdf)" },
-	{ "figure", required_argument, O_FIGURE, "N", "one figure only: 7, 8, 9, 10, 11 or failsafe" },
+	{ "figure", required_argument, O_FIGURE, "N", "one figure only: 7, 8, 9, 10, 11, failsafe or cert (with a certification basis)" },
 	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output, 36-1200 (default 150)" },
 	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)" },
 	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst, requirements, certification" },
@@ -48,7 +48,7 @@ static const struct { const char *ext; unsigned kind; } kinds[] = {
 
 static const struct { const char *name; enum figure_id id; } figures[] = {
 	{ "7", FIG_7 }, { "8", FIG_8 }, { "9", FIG_9 }, { "10", FIG_10 }, { "11", FIG_11 },
-	{ "failsafe", FIG_FAILSAFE },
+	{ "failsafe", FIG_FAILSAFE }, { "cert", FIG_CERT },
 };
 
 static const struct { const char *name; enum csv_data data; } datas[] = {
@@ -220,7 +220,7 @@ options_parse(struct report_opts *o, int argc, char **argv)
 					found = 1;
 				}
 			if (!found)
-				return bad("figure", optarg, "expected 7, 8, 9, 10, 11 or failsafe");
+				return bad("figure", optarg, "expected 7, 8, 9, 10, 11, failsafe or cert");
 			break;
 		case O_DPI:
 			v = strtol(optarg, &end, 10);

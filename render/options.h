@@ -20,6 +20,7 @@ enum figure_id {
 	FIG_ALL = 0,
 	FIG_7 = 7, FIG_8, FIG_9, FIG_10, FIG_11,
 	FIG_FAILSAFE = 12,
+	FIG_CERT = 13,		/* the drop cases of [certification] */
 };
 
 /* What a CSV output holds (--data). */

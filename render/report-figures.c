@@ -10,6 +10,7 @@
 #include "error.h"
 #include "figures.h"
 #include "case-model.h"
+#include "report-cert.h"
 #include "report-figures.h"
 
 #define PQ_POINTS 101
@@ -503,19 +504,78 @@ fail:
 	return -1;
 }
 
+void
+figures_landing(const struct report_run *r, const struct mrlg_review_run *x, const char *name,
+    struct figure_landing *out)
+{
+	struct mrlg_strut st;
+
+	snprintf(out->name, sizeof out->name, "%s", name);
+	out->ok = x->ok;
+	mrlg_case_strut(&r->c, &x->valve, &st);
+	mrlg_landing_metrics(&st, &x->ip, x->res, !x->ok, &out->m);
+}
+
+/* The review runs [first, first + n) under their own names. */
+static size_t
+landings_of(const struct report_run *r, size_t first, size_t n, struct figure_landing *out,
+    size_t k)
+{
+	size_t i;
+
+	for (i = first; i < first + n && k < FIGURE_LANDINGS_MAX; i++)
+		figures_landing(r, &r->rv.runs[i], r->rv.runs[i].name, &out[k++]);
+	return k;
+}
+
+static size_t
+landings_fig7(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.gap0, r->rv.n_gaps, out, 0);
+}
+
+static size_t
+landings_fig10(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.worst_pre, 2, out, 0);
+}
+
+static size_t
+landings_fig11(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.soft0, 2 * r->rv.n_tau, out, 0);
+}
+
+static size_t
+landings_failsafe(const struct report_run *r, struct figure_landing *out)
+{
+	figures_landing(r, &r->rv.runs[r->rv.failsafe], "fail-safe, no power", &out[0]);
+	figures_landing(r, &r->rv.runs[r->rv.worst_final], "worst case, powered", &out[1]);
+	return 2;
+}
+
 static const struct figure_def figure_table[] = {
 	{ .id = FIG_7, .heading = "Figure 7: preliminary gap tuning", .height = 330,
-	  .build = build_fig7 },
+	  .build = build_fig7, .landings = landings_fig7 },
 	{ .id = FIG_8, .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
 	{ .id = FIG_9, .heading = "Figure 9: pressure/flow characteristics", .height = 420,
 	  .build = build_fig9 },
 	{ .id = FIG_10, .heading = "Figure 10: worst-case impact, final valve", .height = 330,
-	  .build = build_fig10 },
-	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 600,
-	  .build = build_fig11 },
+	  .build = build_fig10, .landings = landings_fig10 },
+	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 520,
+	  .build = build_fig11, .landings = landings_fig11 },
 	{ .id = FIG_FAILSAFE, .heading = "Fail-safe: worst case without power", .height = 330,
-	  .build = build_failsafe },
+	  .build = build_failsafe, .landings = landings_failsafe },
+	{ .id = FIG_CERT, .heading = "Certification: load against stroke of the drop cases",
+	  .height = 400, .build = cert_build_figure, .landings = cert_landings,
+	  .applies = cert_applies },
 };
+
+int
+figures_applies(const struct figure_def *def, const struct report_run *r)
+{
+	return def->applies == NULL || def->applies(r);
+}
 
 const struct figure_def *
 figures_table(size_t *n)

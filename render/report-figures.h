@@ -10,12 +10,32 @@
 #include "plot.h"
 #include "run.h"
 
+/* One landing a figure draws, for the metrics table under it. */
+struct figure_landing {
+	char name[96];		/* plain text */
+	int ok;			/* 0: the run failed (bottomed) */
+	struct mrlg_landing m;	/* the engine's figures of it */
+};
+
+#define FIGURE_LANDINGS_MAX 24
+
 struct figure_def {
 	enum figure_id id;
 	const char *heading;	/* page heading, markup */
 	double height;		/* pt on an A4 page; the PNG is the text column wide */
 	int (*build)(const struct report_run *r, struct plot_figure **out, char **cause);
+	/* The landings drawn, into out (FIGURE_LANDINGS_MAX); NULL: none. */
+	size_t (*landings)(const struct report_run *r, struct figure_landing *out);
+	/* 1 if r has the figure; NULL: every run has it. */
+	int (*applies)(const struct report_run *r);
 };
+
+/* 1 if run r has figure def (the certification figure needs a basis). */
+int figures_applies(const struct figure_def *def, const struct report_run *r);
+
+/* The landing figures of review run x of r, named name. */
+void figures_landing(const struct report_run *r, const struct mrlg_review_run *x,
+    const char *name, struct figure_landing *out);
 
 /* The figures in report order, and their count. */
 const struct figure_def *figures_table(size_t *n);

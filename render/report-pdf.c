@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "page.h"
+#include "report-cert.h"
 #include "report-figures.h"
 #include "report-pdf.h"
 #include "tables.h"
@@ -214,6 +215,49 @@ out:
 	return rc;
 }
 
+/* The metrics of the landings a figure draws, under it. */
+static int
+landings_table(struct page_doc *d, const struct report_run *r, const struct figure_def *def,
+    char **cause)
+{
+	static const char *const heads[] = { "Impact", "Peak <i>F</i><sub>s</sub> / kN",
+		"at <i>t</i> / s", "<i>n</i>", "Stroke / mm", "Margin", "η",
+		"<i>E</i><sub>abs</sub> / J", "<i>E</i><sub>diss</sub> / J" };
+	struct figure_landing l[FIGURE_LANDINGS_MAX];
+	char c[9][96];
+	const char *cells[9];
+	struct page_table *t;
+	size_t n, i, k;
+	int rc = -1;
+
+	if (def->landings == NULL || (n = def->landings(r, l)) == 0)
+		return 0;
+	if ((t = page_table_new(9, cause)) == NULL)
+		return -1;
+	for (k = 0; k < 9; k++) {
+		cells[k] = c[k];
+		if (page_table_set_column(t, k, heads[k], k ? TEXT_RIGHT : TEXT_LEFT, cause) != 0)
+			goto out;
+	}
+	for (i = 0; i < n; i++) {
+		escape(l[i].name, c[0], sizeof c[0]);
+		snprintf(c[1], sizeof c[1], "%.4g", l[i].m.Fs_max * 1e-3);
+		snprintf(c[2], sizeof c[2], "%.3g", l[i].m.t_Fs_max);
+		snprintf(c[3], sizeof c[3], "%.3g", l[i].m.n);
+		snprintf(c[4], sizeof c[4], "%.4g%s", l[i].m.s_max * 1e3, l[i].ok ? "" : " (bottoms)");
+		snprintf(c[5], sizeof c[5], "%.3g %%", l[i].m.margin * 100);
+		snprintf(c[6], sizeof c[6], "%.3g", l[i].m.eta);
+		snprintf(c[7], sizeof c[7], "%.4g", l[i].m.E_absorbed);
+		snprintf(c[8], sizeof c[8], "%.4g", l[i].m.E_dissipated);
+		if (page_table_add_row(t, cells, cause) != 0)
+			goto out;
+	}
+	rc = page_doc_table(d, t, cause);
+out:
+	page_table_free(t);
+	return rc;
+}
+
 static int
 figure_page(struct page_doc *d, const struct report_run *r, const struct figure_def *def,
     char **cause)
@@ -224,7 +268,8 @@ figure_page(struct page_doc *d, const struct report_run *r, const struct figure_
 	if (def->build(r, &fig, cause) != 0)
 		return -1;
 	rc = page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, def->heading, cause) != 0 ||
-	    page_doc_figure(d, fig, def->height, cause) != 0 ? -1 : 0;
+	    page_doc_figure(d, fig, def->height, cause) != 0 ||
+	    landings_table(d, r, def, cause) != 0 ? -1 : 0;
 	plot_figure_free(fig);
 	return rc;
 }
@@ -247,9 +292,14 @@ report_pdf_write(const char *path, const struct report_run *r, char **cause)
 	    table1(d, r, cause) != 0 || table2(d, r, cause) != 0)
 		goto fail;
 	defs = figures_table(&n);
-	for (i = 0; i < n; i++)
+	for (i = 0; i < n; i++) {
+		if (!figures_applies(&defs[i], r))
+			continue;
+		if (defs[i].id == FIG_CERT && cert_page(d, r, cause) != 0)
+			goto fail;
 		if (figure_page(d, r, &defs[i], cause) != 0)
 			goto fail;
+	}
 	if (requirements(d, r, cause) != 0)
 		goto fail;
 	return page_doc_close(d, cause);

@@ -15,6 +15,7 @@
 #include <xlsxwriter.h>
 
 #include "error.h"
+#include "report-cert.h"
 #include "tables.h"
 #include "xlsx.h"
 
@@ -347,6 +348,54 @@ sheet_requirements(struct book *b, const struct report_run *r)
 	}
 }
 
+/* The certification page's rows: one column per drop case. */
+static void
+sheet_certification(struct book *b, const struct report_run *r)
+{
+	static const double widths[] = { 30, 8, 16, 16, 16, 16, 16, 16 };
+	const struct mrlg_cert *ct = &r->f.cert;
+	const char *cols[2 + MRLG_CERT_CASES_MAX] = { "quantity", "unit" };
+	char names[MRLG_CERT_CASES_MAX][64];
+	const struct cert_row *q = NULL;
+	lxw_worksheet *ws;
+	lxw_row_t row = 1;
+	enum mrlg_verdict v;
+	size_t i, k, nq;
+
+	if (ct->basis == MRLG_CERT_NONE)
+		return;
+	ws = workbook_add_worksheet(b->wb, "Certification");
+	for (k = 0; k < ct->n; k++) {
+		cert_case_name(&ct->cases[k], names[k], sizeof names[k]);
+		cols[2 + k] = names[k];
+	}
+	header(b, ws, cols, widths, 2 + (int)ct->n);
+	worksheet_write_string(ws, row, 0, "rule", NULL);
+	for (k = 0; k < ct->n; k++)
+		worksheet_write_string(ws, row, (lxw_col_t)(2 + k), ct->cases[k].rule, NULL);
+	q = cert_rows(&nq);
+	for (i = 0; i < nq; i++) {
+		row++;
+		worksheet_write_string(ws, row, 0, q[i].plain, NULL);
+		worksheet_write_string(ws, row, 1, q[i].unit, NULL);
+		for (k = 0; k < ct->n; k++)
+			worksheet_write_number(ws, row, (lxw_col_t)(2 + k),
+			    q[i].get(&ct->cases[k]), NULL);
+	}
+	row++;
+	worksheet_write_string(ws, row, 0, "bottoms", NULL);
+	for (k = 0; k < ct->n; k++)
+		worksheet_write_string(ws, row, (lxw_col_t)(2 + k), ct->cases[k].bottoms ? "yes" :
+		    "no", ct->cases[k].bottoms ? b->bad : NULL);
+	row++;
+	worksheet_write_string(ws, row, 0, "verdict", NULL);
+	for (k = 0; k < ct->n; k++) {
+		v = cert_case_verdict(r, &ct->cases[k]);
+		worksheet_write_string(ws, row, (lxw_col_t)(2 + k), mrlg_verdict_name(v),
+		    v == MRLG_NOT_MET ? b->bad : NULL);
+	}
+}
+
 static void
 sheet_about(struct book *b, const struct report_run *r)
 {
@@ -530,6 +579,7 @@ xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 		for (i = 0; i < r->rv.n; i++)
 			sheet_series(&b, &r->rv.runs[i], i);
 	}
+	sheet_certification(&b, r);
 	sheet_requirements(&b, r);
 	return book_close(&b, path, cause);
 }

@@ -70,6 +70,24 @@ mrlg_cert_effective_mass(double W, double h, double d, double L)
 }
 
 void
+mrlg_landing_metrics(const struct mrlg_strut *st, const struct mrlg_impact_params *ip,
+    const struct mrlg_impact_result *res, int bottoms, struct mrlg_landing *m)
+{
+	double W = ip->mp * ip->g;
+
+	m->Fs_max = res->Fs_max;
+	m->t_Fs_max = res->t_Fs_max;
+	m->n_gr = res->Ft_max / W;
+	m->n = m->n_gr + ip->lift / W;	/* 23.725(f) */
+	m->s_max = res->s_max;
+	m->stroke = mrlg_strut_stroke_limit(st);
+	m->margin = bottoms ? 0.0 : (m->stroke - res->s_max) / m->stroke;
+	m->eta = res->eta;
+	m->E_absorbed = res->E_absorbed;
+	m->E_dissipated = res->E_dissipated;
+}
+
+void
 mrlg_cert_init(struct mrlg_cert *ct)
 {
 	size_t i;
@@ -138,6 +156,7 @@ cert_impact(struct mrlg_cert_case *k, const struct mrlg_case *c, const struct mr
     struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, double tau_y,
     char **cause)
 {
+	struct mrlg_landing m;
 	char *why = NULL;
 	size_t i;
 
@@ -160,10 +179,11 @@ cert_impact(struct mrlg_cert_case *k, const struct mrlg_case *c, const struct mr
 	for (i = 0; i < k->res.n; i++)
 		k->d = fmax(k->d, k->res.series[i].zp);
 	k->We = mrlg_cert_effective_mass(k->W, k->h, k->d, k->L);
-	k->n_gr = k->res.Ft_max / (k->W * c->g);
-	k->n = k->n_gr + k->L;
-	k->stroke = mrlg_strut_stroke_limit(st);
-	k->margin = k->bottoms ? 0.0 : (k->stroke - k->res.s_max) / k->stroke;
+	mrlg_landing_metrics(st, &k->ip, &k->res, k->bottoms, &m);
+	k->n_gr = m.n_gr;
+	k->n = m.n;
+	k->stroke = m.stroke;
+	k->margin = m.margin;
 	return 0;
 }
 

@@ -62,6 +62,25 @@ struct mrlg_cert {
 	struct mrlg_cert_case cases[MRLG_CERT_CASES_MAX];
 };
 
+/* The figures of one landing a review shows beside its plot. */
+struct mrlg_landing {
+	double Fs_max;		/* peak strut force, N */
+	double t_Fs_max;	/* its time, s */
+	double n_gr;		/* ground-reaction factor max Ft / (mp g) */
+	double n;		/* inertia load factor n_gr + lift / (mp g) */
+	double s_max;		/* maximum stroke, m */
+	double stroke;		/* usable stroke, m */
+	double margin;		/* (stroke - s_max) / stroke; 0 when the strut bottoms */
+	double eta;		/* efficiency over the compression stroke */
+	double E_absorbed;	/* ∫Fs ds over the compression stroke, J */
+	double E_dissipated;	/* valve dissipation over the run, J */
+};
+
+/* The landing figures of impact ip's result res on strut st; bottoms: the
+ * run ended with the strut bottomed. */
+void mrlg_landing_metrics(const struct mrlg_strut *st, const struct mrlg_impact_params *ip,
+    const struct mrlg_impact_result *res, int bottoms, struct mrlg_landing *m);
+
 /* The basis named by text ("none", "far23", "far25"); MRLG_CERT_NONE otherwise. */
 enum mrlg_cert_basis mrlg_cert_basis_of(const char *text);
 

@@ -37,6 +37,7 @@ add(struct judge *j, const char *id, enum mrlg_req_kind kind, const char *fmt, .
 	r->kind = kind;
 	r->unit = "1";
 	r->sense = "";
+	r->cert_case = -1;
 	va_start(ap, fmt);
 	vsnprintf(r->statement, sizeof r->statement, fmt, ap);
 	va_end(ap);
@@ -177,15 +178,24 @@ judge_landings(struct judge *j, const struct mrlg_flow *f)
 		detail(r, "no cavitation; lowest chamber-2 pressure %.3g MPa", w->P2_min * 1e-6);
 }
 
+/* The index of drop case k in ct. */
+static int
+case_index(const struct mrlg_cert *ct, const struct mrlg_cert_case *k)
+{
+	return (int)(k - ct->cases);
+}
+
 /* n ≤ n_limit at a drop case; the reserve drop may reach the ultimate. */
 static void
-judge_load(struct judge *j, const struct mrlg_case *c, const struct mrlg_cert_case *k,
+judge_load(struct judge *j, const struct mrlg_flow *f, const struct mrlg_cert_case *k,
     const char *id)
 {
+	const struct mrlg_case *c = &f->c;
 	struct mrlg_requirement *r;
 
 	r = add(j, id, MRLG_REQ_DESIGN, "The inertia load factor is within the airframe's "
 	    "limit in the %s (%s)", k->name, k->rule);
+	r->cert_case = case_index(&f->cert, k);
 	bound(r, k->n, c->cert.n_limit, "1", "≤", 1);
 	if (k->bottoms)
 		r->verdict = MRLG_NOT_MET;
@@ -200,12 +210,14 @@ judge_load(struct judge *j, const struct mrlg_case *c, const struct mrlg_cert_ca
 
 /* No bottoming in a drop case. */
 static void
-judge_bottoming(struct judge *j, const struct mrlg_cert_case *k, const char *id)
+judge_bottoming(struct judge *j, const struct mrlg_flow *f, const struct mrlg_cert_case *k,
+    const char *id)
 {
 	struct mrlg_requirement *r;
 
 	r = add(j, id, MRLG_REQ_DESIGN, "The gear does not bottom in the %s%s (%s)",
 	    k->failsafe ? "fail-safe (τy = 0) " : "", k->name, k->rule);
+	r->cert_case = case_index(&f->cert, k);
 	bound(r, k->res.s_max, k->stroke, "m", "<", 1);
 	if (k->bottoms) {
 		r->verdict = MRLG_NOT_MET;
@@ -235,13 +247,14 @@ judge_cert(struct judge *j, const struct mrlg_flow *f)
 
 	if (ct->basis == MRLG_CERT_NONE || lim == NULL || res == NULL)
 		return;
-	judge_load(j, c, lim, "cert.limit.load_factor");
+	judge_load(j, f, lim, "cert.limit.load_factor");
 	if (to != NULL)
-		judge_load(j, c, to, "cert.takeoff.load_factor");
-	judge_load(j, c, res, "cert.reserve.load_factor");
+		judge_load(j, f, to, "cert.takeoff.load_factor");
+	judge_load(j, f, res, "cert.reserve.load_factor");
 
 	r = add(j, "cert.limit.stroke_margin", MRLG_REQ_DESIGN, "At least %.3g %% of the "
 	    "stroke remains in the limit drop (%s)", c->cert.stroke_margin * 100, lim->rule);
+	r->cert_case = case_index(ct, lim);
 	bound(r, lim->margin, c->cert.stroke_margin, "1", "≥", 0);
 	if (lim->bottoms)
 		r->verdict = MRLG_NOT_MET;
@@ -251,6 +264,7 @@ judge_cert(struct judge *j, const struct mrlg_flow *f)
 	r = add(j, "cert.limit.efficiency", MRLG_REQ_DESIGN, "The shock absorber's "
 	    "efficiency is at least %.3g in the limit drop (%s)", c->cert.efficiency_min,
 	    lim->rule);
+	r->cert_case = case_index(ct, lim);
 	bound(r, lim->res.eta, c->cert.efficiency_min, "1", "≥", 0);
 	if (lim->bottoms)
 		r->verdict = MRLG_NOT_MET;
@@ -258,10 +272,10 @@ judge_cert(struct judge *j, const struct mrlg_flow *f)
 	    lim->res.E_absorbed * 1e-3, lim->res.Fs_max * 1e-3, lim->res.s_max * 1e3,
 	    lim->res.eta);
 
-	judge_bottoming(j, res, "cert.reserve.bottoms");
+	judge_bottoming(j, f, res, "cert.reserve.bottoms");
 	for (i = 0; i < ct->n; i++)
 		if (ct->cases[i].failsafe)
-			judge_bottoming(j, &ct->cases[i], fs_id[ct->cases[i].kind]);
+			judge_bottoming(j, f, &ct->cases[i], fs_id[ct->cases[i].kind]);
 
 	if (ct->basis == MRLG_CERT_FAR23) {
 		r = add(j, "cert.limit.sink_speed", MRLG_REQ_DESIGN, "Limit drop: its sink "
@@ -347,6 +361,23 @@ mrlg_requirements_judge(const struct mrlg_flow *f, struct mrlg_requirement *out,
 	judge_cert(&j, f);
 	judge_checks(&j, f);
 	return j.n;
+}
+
+enum mrlg_verdict
+mrlg_requirements_case_verdict(const struct mrlg_requirement *req, size_t n, int k)
+{
+	enum mrlg_verdict v = MRLG_MET;
+	size_t i;
+
+	for (i = 0; i < n; i++) {
+		if (req[i].cert_case != k || req[i].kind != MRLG_REQ_DESIGN)
+			continue;
+		if (req[i].verdict == MRLG_NOT_MET)
+			return MRLG_NOT_MET;
+		if (req[i].verdict == MRLG_CONDITIONAL)
+			v = MRLG_CONDITIONAL;
+	}
+	return v;
 }
 
 size_t

@@ -35,6 +35,7 @@ struct mrlg_requirement {
 	double margin;		/* distance to the limit, positive on the right side, SI */
 	enum mrlg_verdict verdict;
 	char detail[320];	/* the numbers that decide it, in words (plain UTF-8) */
+	int cert_case;		/* the drop case judged, an index of flow.cert.cases; -1: none */
 };
 
 #define MRLG_REQUIREMENTS_MAX 32
@@ -55,6 +56,12 @@ size_t mrlg_requirements_count(const struct mrlg_requirement *req, size_t n,
  * 4 checks of the computation: 4 met"; NULL when out of memory; the caller
  * frees it. */
 char *mrlg_requirements_summary(const struct mrlg_requirement *req, size_t n);
+
+/* The verdict of drop case k of the certification (an index of the flow's
+ * cert.cases): not met if one of its requirements is not met, else
+ * conditional if one is, else met. */
+enum mrlg_verdict mrlg_requirements_case_verdict(const struct mrlg_requirement *req, size_t n,
+    int k);
 
 /* The verdict as shown: "met", "conditional", "not met" or "advisory". */
 const char *mrlg_verdict_name(enum mrlg_verdict v);

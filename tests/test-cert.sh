@@ -51,4 +51,46 @@ check "certification CSV: the fail-safe cases are at zero field" \
 "$report" -q -o "$W/none.csv" --data certification 2>"$W/err"; rc=$?
 check "--data certification without a basis is an error (exit $rc)" [ "$rc" != 0 -a ! -e "$W/none.csv" ]
 check "... saying why" grep -q "no certification basis" "$W/err"
+
+# The PDF: the certification page, the load-stroke figure, metrics under every impact figure.
+read_back="/usr/bin/python3 $top_srcdir/tests/report-read.py"
+"$report" -q -o "$W/c.pdf" -o "$W/c.xlsx" "$far23"
+pages=$(pdfinfo "$W/c.pdf" | sed -n 's/^Pages: *//p')
+check "the far23 review has 15 pages: the 12 of a review, the certification page and figure (got $pages)" [ "$pages" = 15 ]
+pdftotext -layout "$W/c.pdf" "$W/c.txt"
+for want in "Certification drop cases" "Certification: load against stroke" "Drop-rig mass" \
+    "Inertia load factor" "23.727(a)" "usable stroke 122.7 mm" "Checks of the computation"; do
+	check "the PDF shows '$want'" grep -q "$want" "$W/c.txt"
+done
+# The certification page: W/S = 12.29 lb/ft2, h = 320.5 mm (12.62 in) by hand above.
+check "the certification page gives W/S = 12.29 lb/ft2" grep -q "12.29 lb/ft" "$W/c.txt"
+check "the certification page gives h = 320.5 mm" sh -c "grep 'Drop height' '$W/c.txt' | grep -q '320.5'"
+check "the certification page's reserve drop is conditional" sh -c "grep '^ *Verdict' '$W/c.txt' | grep -q 'met *conditional *met *met'"
+for p in 6 9 10 11 13; do
+	pdftotext -f $p -l $p -layout "$W/c.pdf" "$W/p$p.txt"
+	check "page $p has the metrics table (peak Fs, n, margin, efficiency, energies)" \
+	    sh -c "grep -q 'Margin' '$W/p$p.txt' && grep -q 'diss' '$W/p$p.txt' && grep -q 'Impact' '$W/p$p.txt'"
+done
+check "the load-stroke page's table has the four drop cases" sh -c "grep -cE '^ *(limit|reserve).* %' '$W/p13.txt' | grep -qx 4"
+pdftoppm -r 40 -png -f 13 -l 13 "$W/c.pdf" "$W/cert"
+set -- $($read_back png-info "$W"/cert-*.png)
+check "the load-stroke figure has ink (${3:-none})" [ "${3:-0}" -gt 1000 ]
+"$report" -q -o "$W/fig.png" --figure cert "$far23"
+check "--figure cert writes the figure as PNG" test -s "$W/fig.png"
+"$report" -q -o "$W/none.png" --figure cert 2>"$W/err"; rc=$?
+check "--figure cert without a basis fails (exit $rc), writing nothing" [ "$rc" != 0 -a ! -e "$W/none.png" ]
+"$report" -q -o "$W/all.png" "$far23"
+check "without --figure, the PNGs include the certification figure" test -s "$W/all-cert.png"
+"$report" -q -o "$W/i23.png"
+check "... and the built-in case (no basis) has none" test ! -e "$W/i23-cert.png"
+
+# The workbook: Certification and Requirements sheets, the same rows as the PDF and CSV.
+sheets=$($read_back xlsx-sheets "$W/c.xlsx" | tr '\n' '|')
+for s in Certification Requirements; do
+	case "|$sheets" in *"|$s|"*) ok "sheet '$s'" ;; *) not_ok "no sheet '$s' in $sheets" ;; esac
+done
+check "the Requirements sheet has the CSV's rows ($($read_back xlsx-rows "$W/c.xlsx" Requirements))" \
+    [ "$($read_back xlsx-rows "$W/c.xlsx" Requirements)" = "$(($(wc -l < "$W/req.csv") - 1))" ]
+check "the Certification sheet: a header, the rule, 18 numbers, bottoms and verdict ($($read_back xlsx-rows "$W/c.xlsx" Certification) rows)" \
+    [ "$($read_back xlsx-rows "$W/c.xlsx" Certification)" = 21 ]
 done_testing
