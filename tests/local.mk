@@ -84,6 +84,11 @@ EXTRA_DIST += tests/test-adversarial.sh
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
 
+check_PROGRAMS += tests/test-control
+tests_test_control_SOURCES = tests/test-control.c tests/check.h
+tests_test_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-control
+
 # The survey's generator, distributions, statistics and plan.
 check_PROGRAMS += tests/test-survey
 tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
