@@ -56,7 +56,21 @@ check "... saying why" grep -q "no certification basis" "$W/err"
 read_back="/usr/bin/python3 $top_srcdir/tests/report-read.py"
 "$report" -q -o "$W/c.pdf" -o "$W/c.xlsx" "$far23"
 pages=$(pdfinfo "$W/c.pdf" | sed -n 's/^Pages: *//p')
-check "the far23 review has 15 pages: the 12 of a review, the certification page and figure (got $pages)" [ "$pages" = 15 ]
+# page_of HEADING: the page whose first line starts with HEADING (0: none).
+page_of() {
+	local p=1
+	while [ "$p" -le "$pages" ]; do
+		pdftotext -f $p -l $p -layout "$W/c.pdf" - | grep -v '^ *$' | head -n1 |
+		    grep -q "^ *$1" && { echo $p; return; }
+		p=$((p + 1))
+	done
+	echo 0
+}
+P_cert=$(page_of "Certification drop cases"); P_fig=$(page_of "Certification: load")
+P_req=$(page_of "Requirements")
+check "the certification page and figure come after the fail-safe page, before the requirements (pages $P_cert, $P_fig, $P_req)" \
+    [ "$P_cert" -gt 0 -a "$P_fig" = $((P_cert + 1)) -a "$P_req" = $((P_fig + 1)) -a \
+    "$(page_of "Fail-safe")" = $((P_cert - 1)) ]
 pdftotext -layout "$W/c.pdf" "$W/c.txt"
 for want in "Certification drop cases" "Certification: load against stroke" "Drop-rig mass" \
     "Inertia load factor" "23.727(a)" "usable stroke 122.7 mm" "Checks of the computation"; do
@@ -66,13 +80,14 @@ done
 check "the certification page gives W/S = 12.29 lb/ft2" grep -q "12.29 lb/ft" "$W/c.txt"
 check "the certification page gives h = 320.5 mm" sh -c "grep 'Drop height' '$W/c.txt' | grep -q '320.5'"
 check "the certification page's reserve drop is conditional" sh -c "grep '^ *Verdict' '$W/c.txt' | grep -q 'met *conditional *met *met'"
-for p in 6 9 10 11 13; do
+for p in $(page_of "Figure 7") $(page_of "Figure 10") $(page_of "Figure 11") \
+    $(page_of "Fail-safe") $P_fig; do
 	pdftotext -f $p -l $p -layout "$W/c.pdf" "$W/p$p.txt"
-	check "page $p has the metrics table (peak Fs, n, margin, efficiency, energies)" \
+	check "page $p ($(head -n1 "$W/p$p.txt" | sed 's/^ *//')) has the metrics table (peak Fs, n, margin, efficiency, energies)" \
 	    sh -c "grep -q 'Margin' '$W/p$p.txt' && grep -q 'diss' '$W/p$p.txt' && grep -q 'Impact' '$W/p$p.txt'"
 done
-check "the load-stroke page's table has the four drop cases" sh -c "grep -cE '^ *(limit|reserve).* %' '$W/p13.txt' | grep -qx 4"
-pdftoppm -r 40 -png -f 13 -l 13 "$W/c.pdf" "$W/cert"
+check "the load-stroke page's table has the four drop cases" sh -c "grep -cE '^ *(limit|reserve).* %' '$W/p$P_fig.txt' | grep -qx 4"
+pdftoppm -r 40 -png -f $P_fig -l $P_fig "$W/c.pdf" "$W/cert"
 set -- $($read_back png-info "$W"/cert-*.png)
 check "the load-stroke figure has ink (${3:-none})" [ "${3:-0}" -gt 1000 ]
 "$report" -q -o "$W/fig.png" --figure cert "$far23"
