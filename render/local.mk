@@ -9,6 +9,7 @@ render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
 	render/plot.c render/plot.h render/plot-int.h \
 	render/plot-ticks.c render/plot-draw.c render/plot-place.c \
+	render/page-table.c render/page-table.h \
 	render/page.c render/page.h
 
 # What a program drawing with libmrlgplot links, before $(MRLG_LIBS)
@@ -24,6 +25,7 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/run.c render/run.h \
 	render/tables.c render/tables.h \
 	render/report-figures.c render/report-figures.h \
+	render/report-cert.c render/report-cert.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \
 	render/csv.c render/csv.h \
