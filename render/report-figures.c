@@ -11,7 +11,9 @@
 #include "error.h"
 #include "figures.h"
 #include "case-model.h"
+#include "report-cert.h"
 #include "report-figures.h"
+#include "tables.h"
 
 #define PQ_POINTS 101
 
@@ -32,64 +34,66 @@ stage_style(int stages, int gap_index)
 	return s;
 }
 
-/* The six indicators of Figure 8, from one design. */
-enum fig8_panel { P_BS, P_LAMBDA, P_CURRENT, P_TAU, P_RE, P_DP, N_PANELS };
-
+/* Indicator q of design d in its shown unit, NAN without a geometry. */
 static double
-indicator(const struct mrlg_design *d, enum fig8_panel p)
+indicator(const struct mrlg_qty *q, const struct mrlg_design *d)
 {
-	if (!d->feasible)
-		return NAN;
-	switch (p) {
-	case P_BS:
-		return d->mag.Bs;
-	case P_LAMBDA:
-		return d->control_ratio;
-	case P_CURRENT:
-		return d->mag.current;
-	case P_TAU:
-		return d->mag.tau * 1e3;
-	case P_RE:
-		return d->reynolds;
-	case P_DP:
-		return d->dp_max * 1e-6;
-	default:
-		return NAN;
-	}
+	return mrlg_qty_shown(q, mrlg_qty_indicator(q, d));
 }
 
-/* The top of Figure 8(c): three times the short-time current, rounded up
- * to a whole step of about four (the seed cuts its axis near there). */
+/* v rounded up to a whole step of about four over [0, v], so that a cut
+ * axis ends on a labelled tick. */
 static double
-current_cut(const struct mrlg_case *c)
+top_on_tick(double v)
 {
-	double step = mrlg_axis_nice(3 * c->I_short / 4, 0);
+	double step = mrlg_axis_nice(v / 4, 0);
 
-	return step > 0 ? ceil(3 * c->I_short / step) * step : 3 * c->I_short;
+	return step > 0 ? ceil(v / step - 1e-9) * step : v;
+}
+
+/* Limit line l of quantity q on panel p: the first grey dashed, a second
+ * (the short-time current beside the rating) dotted.  The desired ΔPmax
+ * line is crowded by the data wherever a label could go, so it is named in
+ * a legend of its own, placed where no data is (an empty series in the
+ * line's style). */
+static int
+limit_line(struct plot_panel *p, const struct mrlg_qty *q,
+    const struct mrlg_limit_line *line, size_t l, char **cause)
+{
+	struct plot_style st = PLOT_STYLE_INIT;
+	double v = mrlg_qty_shown(q, line->si);
+
+	st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.3;
+	st.dash = l == 0 ? PLOT_DASHED : PLOT_DOTTED;
+	st.width = l == 0 ? 1.0 : 1.2;
+	if (q->limit != MRLG_LIMIT_DP)
+		return plot_panel_add_hline(p, v, &st, line->label, cause);
+	plot_panel_set_legend(p, PLOT_LEGEND_BEST);
+	if (plot_panel_add_hline(p, v, &st, NULL, cause) != 0)
+		return -1;
+	return plot_panel_add_series(p, NULL, NULL, 0, &st, line->label, cause);
 }
 
 static int
 build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 {
-	static const char *titles[N_PANELS] = {
-		"(a) Magnetic flux density in the steel", "(b) Control ratio", "(c) Current",
-		"(d) Time constant", "(e) Reynolds number", "(f) Maximum pressure drop",
-	};
-	static const char *ylabels[N_PANELS] = {
-		"<i>B</i><sub>s</sub> / T", "λ", "<i>I</i> / A", "τ / ms", "<i>Re</i>",
-		"Δ<i>P</i><sub>max</sub> / MPa",
-	};
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_sweep *s = &f->sweep;
 	const struct mrlg_case *c = &r->c;
 	const struct mrlg_design *d;
+	const struct mrlg_qty *q;
+	struct mrlg_limit_line lines[2];
+	struct mrlg_limits lim;
 	struct plot_figure *fig;
 	struct plot_panel *p;
 	struct plot_style st;
-	char label[128], caption[768];
-	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w, k;
-	double *x = NULL, *y = NULL;
+	const char *words;
+	char label[128], caption[768], title[96], unit[64];
+	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w;
+	size_t k, l, nl;
+	double *x = NULL, *y = NULL, top;
 
+	mrlg_flow_limits(f, &lim);
 	if ((fig = plot_figure_new(3, 2, cause)) == NULL)
 		return -1;
 	if ((x = calloc((size_t)nw, sizeof *x)) == NULL ||
@@ -99,80 +103,53 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	}
 	for (w = 0; w < nw; w++)
 		x[w] = s->wraps_min + w;
-	for (k = 0; k < N_PANELS; k++) {
-		p = plot_figure_panel(fig, k / 2, k % 2);
-		if (plot_panel_set_title(p, titles[k], cause) != 0 ||
+	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
+		q = mrlg_qty_fig8(k, &words);
+		p = plot_figure_panel(fig, (int)k / 2, (int)k % 2);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
+		unit_markup(q->shown, unit, sizeof unit);
+		if (strcmp(q->shown, "1") == 0)
+			snprintf(label, sizeof label, "%s", q->symbol);
+		else
+			snprintf(label, sizeof label, "%s / %s", q->symbol, unit);
+		if (plot_panel_set_title(p, title, cause) != 0 ||
 		    plot_panel_set_xlabel(p, "Wrap number", cause) != 0 ||
-		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
+		    plot_panel_set_ylabel(p, label, cause) != 0)
 			goto fail;
 		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
 		/* One legend, above the Reynolds numbers (whose axis goes to twice the critical value). */
-		plot_panel_set_legend(p, k == P_RE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		plot_panel_set_legend(p, q->limit == MRLG_LIMIT_RE ? PLOT_LEGEND_TOP_LEFT :
+		    PLOT_LEGEND_NONE);
 		for (n = s->stages_min; n <= s->stages_max; n++) {
 			for (gi = 0; gi < s->n_gaps; gi++) {
 				for (w = 0; w < nw; w++) {
 					d = mrlg_sweep_at(s, gi, n, s->wraps_min + w);
-					y[w] = indicator(d, (enum fig8_panel)k);
+					y[w] = indicator(q, d);
 				}
 				st = stage_style(n, gi);
 				/* The legend names the stage counts; the caption the gaps. */
 				snprintf(label, sizeof label, "<i>n</i> = %d", n);
 				if (plot_panel_add_series(p, x, y, (size_t)nw, &st,
-				    gi == 0 && k == P_RE ? label : NULL, cause) != 0)
+				    gi == 0 && q->limit == MRLG_LIMIT_RE ? label : NULL,
+				    cause) != 0)
 					goto fail;
 			}
 		}
-		switch (k) {
-		case P_BS:
-			snprintf(label, sizeof label, "saturation limit %.3g T", c->Bs_max);
-			if (plot_panel_add_hline(p, c->Bs_max, NULL, label, cause) != 0)
+		nl = mrlg_qty_limit_lines(q, &lim, lines);
+		for (l = 0; l < nl; l++) {
+			if (limit_line(p, q, &lines[l], l, cause) != 0)
 				goto fail;
-			break;
-		case P_CURRENT:
-			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
-			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0)
-				goto fail;
-			/* The short-time allowance, which the verdict also reads:
-			 * dotted, apart from the rating's dashes. */
-			st = (struct plot_style)PLOT_STYLE_INIT;
-			st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.3;
-			st.dash = PLOT_DOTTED;
-			st.width = 1.2;
-			snprintf(label, sizeof label, "short-time %.3g A", c->I_short);
-			/* Currents far beyond the allowance (many stages, few wraps)
-			 * leave the frame, as in the seed's Figure 8(c); the cut is
-			 * on a tick, so the axis top is labelled. */
-			if (plot_panel_add_hline(p, c->I_short, &st, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, current_cut(c), cause) != 0)
-				goto fail;
-			break;
-		case P_RE:
-			snprintf(label, sizeof label, "critical <i>Re</i> %.4g", c->Re_max);
-			if (plot_panel_add_hline(p, c->Re_max, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 2 * c->Re_max, cause) != 0)
-				goto fail;
-			break;
-		case P_DP:
-			/* The data crowd this line wherever a label could go, so
-			 * the line is named in a legend of its own, placed where
-			 * no data is: an empty series in the line's style. */
-			st = (struct plot_style)PLOT_STYLE_INIT;
-			st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.3;
-			st.dash = PLOT_DASHED;
-			st.width = 1.0;
-			snprintf(label, sizeof label, "desired %.3g MPa", f->dP_target * 1e-6);
-			if (plot_panel_add_hline(p, f->dP_target * 1e-6, &st, NULL, cause) != 0 ||
-			    plot_panel_add_series(p, NULL, NULL, 0, &st, label, cause) != 0)
-				goto fail;
-			plot_panel_set_legend(p, PLOT_LEGEND_BEST);
-			break;
-		default:
-			break;
 		}
+		/* Values far beyond a limit leave the frame, as in the seed's
+		 * Figure 8(c); the cut is on a tick, so the axis top is labelled. */
+		top = mrlg_qty_axis_max(q, &lim);
+		if (isfinite(top) && plot_panel_set_yrange(p, 0,
+		    top_on_tick(mrlg_qty_shown(q, top)), cause) != 0)
+			goto fail;
 		/* The chosen design, at its tuned gap. */
 		if (f->selected.feasible &&
-		    plot_panel_add_point(p, f->sel_wraps, indicator(&f->selected,
-		    (enum fig8_panel)k), NULL, NULL, cause) != 0)
+		    plot_panel_add_point(p, f->sel_wraps, indicator(q, &f->selected), NULL, NULL,
+		    cause) != 0)
 			goto fail;
 	}
 	snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results against "
@@ -192,7 +169,8 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "short-time current rounded up to a tick.",
 		    s->stages_min, s->stages_max,
 		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
-		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3, current_cut(c));
+		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3,
+		    top_on_tick(3 * lim.I_short));
 	}
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -212,7 +190,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_case *c = &r->c;
-	const struct mrlg_valve *valves[2] = { &r->pre, &r->fin };
+	const struct mrlg_valve *valves[2] = { &f->prelim_valve, &f->case_valve };
 	const double taus[2] = { 0, c->tau_y_max };
 	double q[PQ_POINTS], dp[PQ_POINTS];
 	struct plot_figure *fig;
@@ -232,7 +210,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	plot_panel_set_legend(p, PLOT_LEGEND_TOP_LEFT);
 	for (vi = 0; vi < 2; vi++) {
 		for (ti = 1; ti >= 0; ti--) {
-			mrlg_pq_curve(valves[vi], taus[ti], 1.25 * f->Q_max, PQ_POINTS, q, dp);
+			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), PQ_POINTS, q, dp);
 			for (i = 0; i < PQ_POINTS; i++) {
 				q[i] *= 1e3;
 				dp[i] *= 1e-6;
@@ -252,10 +230,10 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "of the preliminary valve (1 stage, <i>d</i> = %.3g mm, α = %.3g, <i>h</i> = %.3g mm) "
 	    "and the final valve (%d stages, %d wraps, <i>h</i> = %.3g mm, α = %.3g) at "
 	    "τ<sub>y</sub> = 0 (dashed) and τ<sub>y,max</sub> = %.3g kPa (solid).",
-	    c->d_pre * 1e3, c->alpha_pre, r->pre.h * 1e3,
+	    c->d_pre * 1e3, c->alpha_pre, f->prelim_valve.h * 1e3,
 	    f->valve.feasible ? f->valve.geo.stages : f->selected.geo.stages,
 	    f->valve.feasible ? f->valve.geo.wraps : f->selected.geo.wraps,
-	    r->fin.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
+	    f->case_valve.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
 	    c->tau_y_max * 1e-3);
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -589,19 +567,78 @@ fail:
 	return -1;
 }
 
+void
+figures_landing(const struct report_run *r, const struct mrlg_review_run *x, const char *name,
+    struct figure_landing *out)
+{
+	struct mrlg_strut st;
+
+	snprintf(out->name, sizeof out->name, "%s", name);
+	out->ok = x->ok;
+	mrlg_case_strut(&r->c, &x->valve, &st);
+	mrlg_landing_metrics(&st, &x->ip, x->res, !x->ok, &out->m);
+}
+
+/* The review runs [first, first + n) under their own names. */
+static size_t
+landings_of(const struct report_run *r, size_t first, size_t n, struct figure_landing *out,
+    size_t k)
+{
+	size_t i;
+
+	for (i = first; i < first + n && k < FIGURE_LANDINGS_MAX; i++)
+		figures_landing(r, &r->rv.runs[i], r->rv.runs[i].name, &out[k++]);
+	return k;
+}
+
+static size_t
+landings_fig7(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.gap0, r->rv.n_gaps, out, 0);
+}
+
+static size_t
+landings_fig10(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.worst_pre, 2, out, 0);
+}
+
+static size_t
+landings_fig11(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.soft0, 2 * r->rv.n_tau, out, 0);
+}
+
+static size_t
+landings_failsafe(const struct report_run *r, struct figure_landing *out)
+{
+	figures_landing(r, &r->rv.runs[r->rv.failsafe], "fail-safe, no power", &out[0]);
+	figures_landing(r, &r->rv.runs[r->rv.worst_final], "worst case, powered", &out[1]);
+	return 2;
+}
+
 static const struct figure_def figure_table[] = {
 	{ .id = FIG_7, .heading = "Figure 7: preliminary gap tuning", .height = 330,
-	  .build = build_fig7 },
+	  .build = build_fig7, .landings = landings_fig7 },
 	{ .id = FIG_8, .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
 	{ .id = FIG_9, .heading = "Figure 9: pressure/flow characteristics", .height = 420,
 	  .build = build_fig9 },
 	{ .id = FIG_10, .heading = "Figure 10: worst-case impact, final valve", .height = 330,
-	  .build = build_fig10 },
-	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 600,
-	  .build = build_fig11 },
+	  .build = build_fig10, .landings = landings_fig10 },
+	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 520,
+	  .build = build_fig11, .landings = landings_fig11 },
 	{ .id = FIG_FAILSAFE, .heading = "Fail-safe: worst case without power", .height = 330,
-	  .build = build_failsafe },
+	  .build = build_failsafe, .landings = landings_failsafe },
+	{ .id = FIG_CERT, .heading = "Certification: load against stroke of the drop cases",
+	  .height = 400, .build = cert_build_figure, .landings = cert_landings,
+	  .applies = cert_applies },
 };
+
+int
+figures_applies(const struct figure_def *def, const struct report_run *r)
+{
+	return def->applies == NULL || def->applies(r);
+}
 
 const struct figure_def *
 figures_table(size_t *n)

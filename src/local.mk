@@ -16,6 +16,7 @@ src_libmrlg_a_SOURCES = \
 	src/sizing.c src/sizing.h \
 	src/design.c src/design.h \
 	src/case-model.c src/case-model.h \
+	src/quantity.c src/quantity.h \
 	src/figures.c src/figures.h \
 	src/review.c src/review.h \
 	src/strut.c src/strut.h \
@@ -34,7 +35,7 @@ nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/axis.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/coil.h src/control.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
-	src/figures.h src/review.h src/certification.h src/requirements.h \
+	src/figures.h src/review.h src/quantity.h src/certification.h src/requirements.h \
 	src/rng.h src/dist.h src/survey.h src/stats.h
 
 # The default case and its data, built into the library.

@@ -4,6 +4,11 @@ tests_test_valve_SOURCES = tests/test-valve.c tests/check.h
 tests_test_valve_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-valve
 
+check_PROGRAMS += tests/test-quantity
+tests_test_quantity_SOURCES = tests/test-quantity.c tests/check.h
+tests_test_quantity_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-quantity
+
 check_PROGRAMS += tests/test-sizing tests/test-case
 tests_test_sizing_SOURCES = tests/test-sizing.c tests/check.h
 tests_test_sizing_LDADD = $(MRLG_LIBS)
@@ -104,6 +109,10 @@ tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
 tests_test_survey_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-survey tests/test-survey.sh
 EXTRA_DIST += tests/test-survey.sh
+# The same survey as a Slurm job array on a private one-node cluster, and
+# through GNU parallel.
+TESTS += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
+EXTRA_DIST += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
 
 # The drop cases of [certification] and the verdicts of requirements.c.
 check_PROGRAMS += tests/test-cert
