@@ -15,3 +15,14 @@ bench-report: render/mrlg-report$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/bench-report.sh render/mrlg-report$(EXEEXT)
 bench: bench-report
 .PHONY: bench-report
+
+# --fit: a three-parameter fit to one synthetic drop (target 1 s) and to three (3 s).
+check_PROGRAMS += bench/mrlg-bench-fit
+bench_mrlg_bench_fit_SOURCES = bench/bench-fit.c tests/synth.h
+bench_mrlg_bench_fit_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
+bench_mrlg_bench_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+bench_mrlg_bench_fit_LDADD = $(MRLG_LIBS)
+bench-fit: bench/mrlg-bench-fit$(EXEEXT)
+	./bench/mrlg-bench-fit$(EXEEXT)
+bench: bench-fit
+.PHONY: bench-fit

@@ -212,6 +212,62 @@ worst(FILE *fp, const struct report_run *r)
 	series_rows(fp, &r->rv, r->rv.worst_final, 1);
 }
 
+/* A number after a comma; the comma alone when not finite. */
+static void
+then_num(FILE *fp, double v)
+{
+	fputc(',', fp);
+	if (isfinite(v))
+		fprintf(fp, "%.17g", v);
+}
+
+/* The measured tests as compared: the rows within the simulated run, each
+ * quantity measured beside the simulation (and the fit's, after --fit). */
+static void
+measured(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_validation *v = r->f.val, *fv = r->f.fitval;
+	int used[MRLG_MQ_N] = { 0 }, i, q;
+	size_t k;
+
+	for (i = 0; i < v->n; i++)
+		for (q = 0; q < MRLG_MQ_N; q++)
+			used[q] |= v->test[i].m.v[q] != NULL;
+	fputs("test,file,t (s),t from touchdown (s)", fp);
+	for (q = 0; q < MRLG_MQ_N; q++) {
+		if (!used[q])
+			continue;
+		fprintf(fp, ",%s measured (%s),%s simulated (%s)", mrlg_mq_name(q),
+		    mrlg_mq_unit(q), mrlg_mq_name(q), mrlg_mq_unit(q));
+		if (fv != NULL)
+			fprintf(fp, ",%s fitted (%s)", mrlg_mq_name(q), mrlg_mq_unit(q));
+	}
+	fputc('\n', fp);
+	for (i = 0; i < v->n; i++) {
+		const struct mrlg_test *t = &v->test[i];
+
+		for (k = t->i0; k < t->i1; k++) {
+			fprintf(fp, "%d,", i + 1);
+			field(fp, t->m.file, 0);
+			fprintf(fp, "%.17g", t->m.t[k]);
+			then_num(fp, t->m.t[k] - t->offset);
+			for (q = 0; q < MRLG_MQ_N; q++) {
+				if (!used[q])
+					continue;
+				if (t->m.v[q] == NULL) {
+					fputs(fv != NULL ? ",,," : ",,", fp);
+					continue;
+				}
+				then_num(fp, t->m.v[q][k]);
+				then_num(fp, t->sim[q][k]);
+				if (fv != NULL)
+					then_num(fp, fv->test[i].sim[q][k]);
+			}
+			fputc('\n', fp);
+		}
+	}
+}
+
 static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
     const struct report_run *); } csv_table[] = {
 	{ CSV_SUMMARY, "summary", summary },
@@ -221,13 +277,14 @@ static const struct { enum csv_data what; const char *name; void (*write)(FILE *
 	{ CSV_METRICS, "metrics", metrics },
 	{ CSV_SERIES, "series", series },
 	{ CSV_WORST, "worst", worst },
+	{ CSV_MEASURED, "measured", measured },
 };
 
 const char *
 csv_data_name(enum csv_data what)
 {
 	static const char *names[] = { "all", "summary", "table1", "table2", "fig8", "metrics",
-		"series", "worst" };
+		"series", "worst", "measured" };
 
 	return (size_t)what < sizeof names / sizeof names[0] ? names[what] : "?";
 }
@@ -240,7 +297,8 @@ csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0] && n < max; i++)
 		/* The worst case is in the series already. */
 		if (csv_table[i].what != CSV_WORST && (r->impacts ||
-		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)))
+		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)) &&
+		    (csv_table[i].what != CSV_MEASURED || r->f.val != NULL))
 			out[n++] = csv_table[i].what;
 	return n;
 }
@@ -252,6 +310,9 @@ csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause
 
 	if (!r->impacts && (what == CSV_METRICS || what == CSV_SERIES || what == CSV_WORST))
 		return mrlg_error(cause, "--data %s: no impacts were run", csv_data_name(what));
+	if (what == CSV_MEASURED && r->f.val == NULL)
+		return mrlg_error(cause, "--data measured: the case has no [measurement] "
+		    "(measurement.file)");
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
 		if (csv_table[i].what == what) {
 			csv_table[i].write(fp, r);

@@ -22,6 +22,7 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/tables.c render/tables.h \
 	render/findings.c render/findings.h \
 	render/report-figures.c render/report-figures.h \
+	render/report-validation.c render/report-validation.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \
 	render/csv.c render/csv.h \

@@ -11,7 +11,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_SUMMARY = 256, O_TABLE, O_SET, O_SWEEP, O_FORMAT, O_FIGURE, O_DPI, O_DATA,
-	O_CHECK, O_KEYS, O_SERIES,
+	O_CHECK, O_KEYS, O_SERIES, O_FIT,
 };
 
 /* One option: getopt's view of it and what --help says. */
@@ -29,8 +29,9 @@ static const struct opt_def opt_table[] = {
 	{ "figure", required_argument, O_FIGURE, "N", "one figure only: 7, 8, 9, 10, 11 or failsafe" },
 	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output, 36-1200 (default 150)" },
 	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)" },
-	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst" },
+	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst, measured" },
 	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)" },
+	{ "fit", required_argument, O_FIT, "KEY[,KEY...]", "identify these case keys from the measured tests (as measurement.fit)" },
 	{ "sweep", required_argument, O_SWEEP, "KEY=FROM:TO:STEP", "run the case at each point; one table row per point" },
 	{ "summary", no_argument, O_SUMMARY, NULL, "print every result as key, value, SI unit" },
 	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)" },
@@ -54,7 +55,7 @@ static const struct { const char *name; enum figure_id id; } figures[] = {
 static const struct { const char *name; enum csv_data data; } datas[] = {
 	{ "summary", CSV_SUMMARY }, { "table1", CSV_TABLE1 }, { "table2", CSV_TABLE2 },
 	{ "fig8", CSV_FIG8 }, { "metrics", CSV_METRICS }, { "series", CSV_SERIES },
-	{ "worst", CSV_WORST },
+	{ "worst", CSV_WORST }, { "measured", CSV_MEASURED },
 };
 
 void
@@ -235,7 +236,8 @@ options_parse(struct report_opts *o, int argc, char **argv)
 				}
 			if (!found)
 				return bad("data", optarg,
-				    "expected summary, table1, table2, fig8, metrics, series or worst");
+				    "expected summary, table1, table2, fig8, metrics, series, worst or "
+				    "measured");
 			break;
 		case O_SERIES:
 			if (*optarg == '\0')
@@ -246,6 +248,15 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			break;
 		case O_SET:
 			if (push(o->sets, &o->n_sets, optarg, "--set options") != 0)
+				return -1;
+			break;
+		case O_FIT:
+			if (o->fit[0] != '\0')
+				return bad("fit", optarg, "give the keys to fit in one --fit");
+			if (*optarg == '\0' || strlen(optarg) + 17 > sizeof o->fit)
+				return bad("fit", optarg, "expected KEY[,KEY...]");
+			snprintf(o->fit, sizeof o->fit, "measurement.fit=%s", optarg);
+			if (push(o->sets, &o->n_sets, o->fit, "--set options") != 0)
 				return -1;
 			break;
 		case O_SWEEP:

@@ -27,6 +27,7 @@ enum csv_data {
 	CSV_ALL = 0,
 	CSV_SUMMARY, CSV_TABLE1, CSV_TABLE2, CSV_FIG8, CSV_METRICS, CSV_SERIES,
 	CSV_WORST,	/* the worst case's time series alone (--series) */
+	CSV_MEASURED,	/* the measured tests as used, with the simulation beside them */
 };
 
 /* A parsed --sweep section.key=FROM:TO:STEP (texts as given, with units). */
@@ -47,6 +48,7 @@ struct report_opts {
 	unsigned formats;		/* --format: enum out_kind bits, 0 if not given */
 	const char *sets[OPT_LIST_MAX];	/* --set section.key=value, in order */
 	int n_sets;
+	char fit[256];			/* --fit as "measurement.fit=KEYS", in sets[] */
 	struct sweep_spec sweep;	/* --sweep */
 	int have_sweep;
 	const char *outputs[OPT_LIST_MAX];	/* -o */

@@ -11,6 +11,7 @@
 #include "figures.h"
 #include "case-model.h"
 #include "report-figures.h"
+#include "report-validation.h"
 
 #define PQ_POINTS 101
 
@@ -334,6 +335,18 @@ fail:
 	return -1;
 }
 
+/* The first measured drop test over both panels of a one-row impact figure. */
+static int
+add_measured_overlay(const struct report_run *r, struct plot_figure *fig, char **cause)
+{
+	if (validation_add_measured(plot_figure_panel(fig, 0, 0), r, 0, cause) != 0 ||
+	    validation_add_measured(plot_figure_panel(fig, 0, 1), r, 1, cause) != 0) {
+		plot_figure_free(fig);
+		return -1;
+	}
+	return 0;
+}
+
 static int
 need_impacts(const struct report_run *r, char **cause)
 {
@@ -347,7 +360,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
-	char names[MRLG_REVIEW_N_GAPS][64], caption[512];
+	char names[MRLG_REVIEW_N_GAPS][64], caption[768];
 	const char *rt[1] = { "" };
 	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
 
@@ -358,15 +371,16 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    rv->runs[first + i].valve.h * 1e3);
 		labels[first + i] = names[i];
 	}
-	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
+	    add_measured_overlay(r, *out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the "
 		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
 		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
 		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
-		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.", r->c.mp,
-		    r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
-		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3);
+		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.%s",
+		    r->c.mp, r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
+		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -376,7 +390,7 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
 	const char *rt[1] = { "" };
-	char pre[96], fin[96], caption[512];
+	char pre[96], fin[96], caption[768];
 	size_t first = rv->worst_pre, count = 2, best = rv->worst_final;
 
 	if (need_impacts(r, cause) != 0)
@@ -385,16 +399,17 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	snprintf(fin, sizeof fin, "final");
 	labels[rv->worst_pre] = pre;
 	labels[rv->worst_final] = fin;
-	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
+	    add_measured_overlay(r, *out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
 	    "final valve (thick; %d stages, %d wraps, <i>h</i> = %.3g mm) and the preliminary "
 	    "valve (<i>h</i> = %.3g mm), τ<sub>y</sub> = %.3g kPa: peak strut force %.4g kN "
-	    "against %.4g kN.", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
+	    "against %.4g kN.%s", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
 	    r->f.valve.feasible ? r->f.valve.geo.wraps : r->f.selected.geo.wraps,
 	    rv->runs[rv->worst_final].valve.h * 1e3, rv->runs[rv->worst_pre].valve.h * 1e3,
 	    r->c.tau_y_max * 1e-3, rv->runs[rv->worst_final].res->Fs_max * 1e-3,
-	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3);
+	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 

@@ -12,6 +12,7 @@
 #include "page.h"
 #include "report-figures.h"
 #include "report-pdf.h"
+#include "report-validation.h"
 #include "tables.h"
 
 /* Markup-escaped copy of plain text (file names, case names). */
@@ -237,7 +238,7 @@ report_pdf_write(const char *path, const struct report_run *r, char **cause)
 	for (i = 0; i < n; i++)
 		if (figure_page(d, r, &defs[i], cause) != 0)
 			goto fail;
-	if (findings(d, r, cause) != 0)
+	if (validation_pages(d, r, cause) != 0 || findings(d, r, cause) != 0)
 		goto fail;
 	return page_doc_close(d, cause);
 fail:

@@ -20,7 +20,8 @@ int
 run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
     int n_sets, int impacts, run_progress_fn progress, void *arg, char **cause)
 {
-	struct mrlg_flow_opts o = { .series = impacts, .progress = flow_progress, .arg = r };
+	struct mrlg_flow_opts o = { .series = impacts, .progress = flow_progress, .arg = r,
+	    .fit = 1 };
 
 	memset(r, 0, sizeof *r);
 	r->c = *c;

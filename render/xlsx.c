@@ -495,6 +495,118 @@ sheet_fig7(struct book *b, const struct report_run *r)
 	}
 }
 
+/* The measured tests as compared, each quantity measured beside the
+ * simulation of the case (and of the fit): one row per row compared. */
+static void
+sheet_measurement(struct book *b, const struct report_run *r)
+{
+	const struct mrlg_validation *v = r->f.val, *fv = r->f.fitval;
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Measurement");
+	int used[MRLG_MQ_N] = { 0 }, col[MRLG_MQ_N], i, q, ncol = 4;
+	char head[96];
+	lxw_row_t row = 1;
+	size_t k;
+
+	for (i = 0; i < v->n; i++)
+		for (q = 0; q < MRLG_MQ_N; q++)
+			used[q] |= v->test[i].m.v[q] != NULL;
+	worksheet_write_string(ws, 0, 0, "test", b->head);
+	worksheet_write_string(ws, 0, 1, "file", b->head);
+	worksheet_write_string(ws, 0, 2, "t (s)", b->head);
+	worksheet_write_string(ws, 0, 3, "t from touchdown (s)", b->head);
+	worksheet_set_column(ws, 0, 0, 6, NULL);
+	worksheet_set_column(ws, 1, 1, 24, NULL);
+	for (q = 0; q < MRLG_MQ_N; q++) {
+		col[q] = ncol;
+		if (!used[q])
+			continue;
+		snprintf(head, sizeof head, "%s measured (%s)", mrlg_mq_name(q), mrlg_mq_unit(q));
+		worksheet_write_string(ws, 0, (lxw_col_t)ncol++, head, b->head);
+		snprintf(head, sizeof head, "%s simulated (%s)", mrlg_mq_name(q), mrlg_mq_unit(q));
+		worksheet_write_string(ws, 0, (lxw_col_t)ncol++, head, b->head);
+		if (fv != NULL) {
+			snprintf(head, sizeof head, "%s fitted (%s)", mrlg_mq_name(q),
+			    mrlg_mq_unit(q));
+			worksheet_write_string(ws, 0, (lxw_col_t)ncol++, head, b->head);
+		}
+	}
+	worksheet_set_column(ws, 2, (lxw_col_t)(ncol - 1), 14, NULL);
+	worksheet_freeze_panes(ws, 1, 0);
+	for (i = 0; i < v->n; i++) {
+		const struct mrlg_test *t = &v->test[i];
+
+		for (k = t->i0; k < t->i1; k++, row++) {
+			worksheet_write_number(ws, row, 0, i + 1, b->integer);
+			worksheet_write_string(ws, row, 1, t->m.file, NULL);
+			number(ws, row, 2, t->m.t[k], b->num6);
+			number(ws, row, 3, t->m.t[k] - t->offset, b->num6);
+			for (q = 0; q < MRLG_MQ_N; q++) {
+				if (!used[q] || t->m.v[q] == NULL)
+					continue;
+				number(ws, row, (lxw_col_t)col[q], t->m.v[q][k], b->num6);
+				number(ws, row, (lxw_col_t)(col[q] + 1), t->sim[q][k], b->num6);
+				if (fv != NULL)
+					number(ws, row, (lxw_col_t)(col[q] + 2),
+					    fv->test[i].sim[q][k], b->num6);
+			}
+		}
+	}
+}
+
+/* The fit: each parameter with its error and interval, the residuals,
+ * the work it took, and the correlation of the parameters. */
+static void
+sheet_fit(struct book *b, const struct report_run *r)
+{
+	const struct mrlg_fit *fit = r->f.fit;
+	static const char *const cols[] = { "key", "case value", "fitted", "standard error",
+		"95 % low", "95 % high", "unit (SI)" };
+	static const double widths[] = { 24, 14, 14, 14, 14, 14, 10 };
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Fit");
+	const struct { const char *what; double v; } more[] = {
+		{ "RMS residual before, noise deviations", fit->residual_before },
+		{ "RMS residual after, noise deviations", fit->residual_after },
+		{ "iterations", fit->iterations },
+		{ "impacts run", (double)fit->impacts },
+		{ "residuals", (double)fit->nres },
+		{ "time offsets fitted", fit->noffsets },
+	};
+	lxw_row_t row = 1;
+	char unit[32];
+	size_t k;
+	int i, j;
+
+	header(b, ws, cols, widths, 7);
+	for (i = 0; i < fit->np; i++, row++) {
+		const struct mrlg_fit_param *p = &fit->p[i];
+
+		worksheet_write_string(ws, row, 0, p->k->key, NULL);
+		number(ws, row, 1, p->start, si_format(b, p->start));
+		number(ws, row, 2, p->value, si_format(b, p->value));
+		number(ws, row, 3, p->stderr_, si_format(b, p->stderr_));
+		number(ws, row, 4, p->lo95, si_format(b, p->lo95));
+		number(ws, row, 5, p->hi95, si_format(b, p->hi95));
+		unit_text(p->schema->unit, unit, sizeof unit);
+		worksheet_write_string(ws, row, 6, unit, NULL);
+	}
+	row++;
+	for (k = 0; k < sizeof more / sizeof more[0]; k++, row++) {
+		worksheet_write_string(ws, row, 0, more[k].what, NULL);
+		number(ws, row, 2, more[k].v, k < 2 ? b->num : b->integer);
+	}
+	if (fit->warning[0] != '\0')
+		worksheet_write_string(ws, row++, 0, fit->warning, b->bad);
+	row++;
+	worksheet_write_string(ws, row, 0, "correlation", b->head);
+	for (j = 0; j < fit->np; j++)
+		worksheet_write_string(ws, row, (lxw_col_t)(j + 1), fit->p[j].k->key, b->head);
+	for (i = 0, row++; i < fit->np; i++, row++) {
+		worksheet_write_string(ws, row, 0, fit->p[i].k->key, NULL);
+		for (j = 0; j < fit->np; j++)
+			number(ws, row, (lxw_col_t)(j + 1), fit->corr[i][j], b->num3);
+	}
+}
+
 int
 xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 {
@@ -517,6 +629,10 @@ xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 		for (i = 0; i < r->rv.n; i++)
 			sheet_series(&b, &r->rv.runs[i], i);
 	}
+	if (r->f.val != NULL)
+		sheet_measurement(&b, r);
+	if (r->f.fit != NULL)
+		sheet_fit(&b, r);
 	sheet_findings(&b, r);
 	return book_close(&b, path, cause);
 }

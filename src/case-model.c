@@ -9,7 +9,7 @@ mrlg_case_strut(const struct mrlg_case *c, const struct mrlg_valve *v, struct mr
 	*st = (struct mrlg_strut){
 		.Pa0 = c->Pa0, .va0 = c->va0, .v10 = c->v10, .v20 = c->v20,
 		.a2i = c->a2i, .a2o = c->a2o, .m = c->m, .beta = c->beta,
-		.stroke = c->stroke, .valve = *v,
+		.stroke = c->stroke, .friction = c->friction, .valve = *v,
 	};
 }
 

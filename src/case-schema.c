@@ -27,6 +27,7 @@ static const struct mrlg_key case_keys[] = {
 	{ "strut", "a2o", MRLG_KEY_REAL, "m2", "cm2", 0, BIG, 1, NULL, "<i>a</i><sub>2o</sub>", "outer area of the inner cylinder (Table 1)", AT(a2o) },
 	{ "strut", "m", MRLG_KEY_REAL, "1", "", 1, 2, 0, NULL, "<i>m</i>", "polytropic gas exponent (Table 1)", AT(m) },
 	{ "strut", "stroke", MRLG_KEY_REAL, "m", "mm", 0, BIG, 0, "0", "<i>s</i><sub>max</sub>", "mechanical stroke limit; 0 leaves only the gas and chamber-2 volumes", AT(stroke) },
+	{ "strut", "friction", MRLG_KEY_REAL, "N", "N", 0, BIG, 0, "0 N", "<i>F</i><sub>f</sub>", "seal friction, a Coulomb force smoothed through zero stroke rate (not in the paper; 0: none)", AT(friction) },
 
 	{ "impact", "mp", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, NULL, "<i>m</i><sub>p</sub>", "drop mass (Table 1)", AT(mp) },
 	{ "impact", "mw", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, NULL, "<i>m</i><sub>w</sub>", "wheel and tyre mass (Table 1)", AT(mw) },
@@ -78,6 +79,16 @@ static const struct mrlg_key case_keys[] = {
 	{ "vsoft", "Vsink", MRLG_KEY_REAL, "m/s", "m/s", 0, BIG, 1, "1 m/s", "", "sink velocity of the very soft impact (§4.4)", AT(vsoft.Vsink) },
 	{ "vsoft", "L", MRLG_KEY_REAL, "N", "N", -1, BIG, 0, "-1", "", "lift of the very soft impact; -1 keeps the worst case's", AT(vsoft.L) },
 	{ "control", "tau_levels", MRLG_KEY_LIST, "Pa", "kPa", 0, BIG, 0, "0, 6, 55 kPa", "", "constant yield stresses of the less severe impacts (Figure 11)", AT(tau_levels) },
+
+	{ "measurement", "file", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "none", "", "measured drop tests, CSV files separated by commas; none: no measurement", AT(meas_file) },
+	{ "measurement", "mp", MRLG_KEY_LIST, "kg", "kg", -1, BIG, 0, "-1 kg", "", "drop mass of each test (one value for all); -1: impact.mp", AT(meas_mp) },
+	{ "measurement", "Vsink", MRLG_KEY_LIST, "m/s", "m/s", -1, BIG, 0, "-1 m/s", "", "sink velocity of each test (one value for all); -1: impact.Vsink", AT(meas_Vsink) },
+	{ "measurement", "L", MRLG_KEY_LIST, "N", "N", -1, BIG, 0, "-1 N", "", "lift of each test (one value for all); -1: impact.L", AT(meas_L) },
+	{ "measurement", "tau_y", MRLG_KEY_LIST, "Pa", "Pa", -1, BIG, 0, "-1 Pa", "", "yield stress of each test (one value for all); -1: from measurement.current", AT(meas_tau_y) },
+	{ "measurement", "current", MRLG_KEY_LIST, "A", "A", -1, BIG, 0, "-1 A", "", "coil current of each test, through the case's valve (one value for all); -1: not given", AT(meas_current) },
+	{ "measurement", "time_offset", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "auto", "", "time of touchdown in each test's record (\"0.05 s, 0.1 s\"); auto: found from the data", AT(meas_offset) },
+	{ "measurement", "tau_scale", MRLG_KEY_REAL, "1", "", 0, BIG, 1, "1", "", "scale of the yield stress in the simulated tests (a calibration factor)", AT(tau_scale) },
+	{ "measurement", "fit", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "none", "", "case keys to identify from the tests, separated by commas (as --fit); none: no fit", AT(meas_fit) },
 
 	{ "solver", "rtol", MRLG_KEY_REAL, "1", "", 1e-12, 1e-2, 0, "1e-6", "", "relative tolerance of the impact integration", AT(rtol) },
 	{ "solver", "t_end", MRLG_KEY_REAL, "s", "s", 0, 10, 1, "1 s", "", "longest simulated impact time", AT(t_end) },

@@ -10,21 +10,24 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include <ini.h>
 
 #include "case.h"
 #include "error.h"
+#include "fit.h"
 #include "geometry.h"
 #include "material.h"
 #include "units.h"
 
 #define CASE_LINE_MAX 199	/* inih's INI_MAX_LINE less the NUL */
 
-_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 55,
+_Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 66,
     "struct mrlg_case.line must have a slot per schema key");
 
 struct case_reader {
@@ -477,6 +480,138 @@ check_lists(const struct mrlg_case *c, char **cause)
 }
 
 int
+mrlg_case_item(const char *list, int i, char *buf, size_t size)
+{
+	const char *p = list, *comma, *end;
+	int n = 0;
+
+	if (strcmp(list, "none") == 0)
+		return 0;
+	for (;;) {
+		comma = strchr(p, ',');
+		end = comma ? comma : p + strlen(p);
+		if (n == i && buf != NULL) {
+			while (p < end && isspace((unsigned char)*p))
+				p++;
+			while (end > p && isspace((unsigned char)end[-1]))
+				end--;
+			snprintf(buf, size, "%.*s", (int)(end - p), p);
+		}
+		n++;
+		if (comma == NULL)
+			return n;
+		p = comma + 1;
+	}
+}
+
+double
+mrlg_case_list_at(const struct mrlg_list *l, int i)
+{
+	return l->n == 1 ? l->v[0] : l->v[i];
+}
+
+/* Each value of a [measurement] list is -1 (not given) or at least (above) lo. */
+static int
+check_meas_list(const struct mrlg_list *l, double lo, int lo_open)
+{
+	int i;
+
+	for (i = 0; i < l->n; i++)
+		if (l->v[i] != -1 && (lo_open ? !(l->v[i] > lo) : !(l->v[i] >= lo)))
+			return -1;
+	return 0;
+}
+
+/* [measurement]: the tests, their conditions, offsets and the keys to fit. */
+static int
+check_measurement(const struct mrlg_case *c, char **cause)
+{
+	static const struct {
+		const char *key;
+		size_t offset;
+		double lo;
+		int lo_open;
+	} lists[] = {
+		{ "measurement.mp", offsetof(struct mrlg_case, meas_mp), 0, 1 },
+		{ "measurement.Vsink", offsetof(struct mrlg_case, meas_Vsink), 0, 1 },
+		{ "measurement.L", offsetof(struct mrlg_case, meas_L), 0, 0 },
+		{ "measurement.tau_y", offsetof(struct mrlg_case, meas_tau_y), 0, 0 },
+		{ "measurement.current", offsetof(struct mrlg_case, meas_current), 0, 0 },
+	};
+	int tests = mrlg_case_item(c->meas_file, 0, NULL, 0), n, i, j;
+	char item[MRLG_TEXT_MAX], other[MRLG_TEXT_MAX];
+	double tau, cur, v;
+
+	if (tests == 0) {
+		if (mrlg_case_item(c->meas_fit, 0, NULL, 0) > 0)
+			return case_fail(cause, c, "measurement.fit", "needs measurement.file: "
+			    "there is nothing to fit to");
+		return 0;
+	}
+	if (tests > MRLG_TESTS_MAX)
+		return case_fail(cause, c, "measurement.file", "%d tests, at most %d", tests,
+		    MRLG_TESTS_MAX);
+	for (i = 0; i < tests; i++) {
+		mrlg_case_item(c->meas_file, i, item, sizeof item);
+		if (item[0] == '\0')
+			return case_fail(cause, c, "measurement.file", "test %d has no file name",
+			    i + 1);
+	}
+	for (i = 0; i < (int)(sizeof lists / sizeof lists[0]); i++) {
+		const struct mrlg_list *l = (const void *)((const char *)c + lists[i].offset);
+
+		if (l->n != 1 && l->n != tests)
+			return case_fail(cause, c, lists[i].key, "%d values for %d tests: give one "
+			    "for all or one for each", l->n, tests);
+		if (check_meas_list(l, lists[i].lo, lists[i].lo_open) != 0)
+			return case_fail(cause, c, lists[i].key, "each value must be -1 (not "
+			    "given) or %s 0", lists[i].lo_open ? "greater than" : "at least");
+	}
+	for (i = 0; i < tests; i++) {
+		tau = mrlg_case_list_at(&c->meas_tau_y, i);
+		cur = mrlg_case_list_at(&c->meas_current, i);
+		if ((tau < 0) == (cur < 0))
+			return case_fail(cause, c, "measurement.tau_y", "test %d: give its field as "
+			    "measurement.tau_y or measurement.current, %s", i + 1,
+			    tau < 0 ? "neither is given" : "not both");
+		if (tau > c->tau_y_max)
+			return case_fail(cause, c, "measurement.tau_y", "test %d: %g kPa exceeds "
+			    "fluid.tau_y_max = %g kPa", i + 1, tau * 1e-3, c->tau_y_max * 1e-3);
+	}
+	n = mrlg_case_item(c->meas_offset, 0, NULL, 0);
+	if (n != 1 && n != tests)
+		return case_fail(cause, c, "measurement.time_offset", "%d values for %d tests: "
+		    "give one for all or one for each", n, tests);
+	for (i = 0; i < n; i++) {
+		char *why = NULL;
+
+		mrlg_case_item(c->meas_offset, i, item, sizeof item);
+		if (strcmp(item, "auto") == 0)
+			continue;
+		if (mrlg_units_to_si(item, "s", &v, &why) != 0) {
+			case_fail(cause, c, "measurement.time_offset", "'%s': %s (auto or a time)",
+			    item, why);
+			free(why);
+			return -1;
+		}
+	}
+	n = mrlg_case_item(c->meas_fit, 0, NULL, 0);
+	for (i = 0; i < n; i++) {
+		mrlg_case_item(c->meas_fit, i, item, sizeof item);
+		if (mrlg_fit_key_find(item) == NULL)
+			return case_fail(cause, c, "measurement.fit", "'%s' cannot be fitted (%s)",
+			    item, mrlg_fit_keys_text());
+		for (j = 0; j < i; j++) {
+			mrlg_case_item(c->meas_fit, j, other, sizeof other);
+			if (strcasecmp(item, other) == 0)
+				return case_fail(cause, c, "measurement.fit", "'%s' is given twice",
+				    item);
+		}
+	}
+	return 0;
+}
+
+int
 mrlg_case_check(const struct mrlg_case *c, char **cause)
 {
 	struct mrlg_materials mat;
@@ -504,7 +639,8 @@ mrlg_case_check(const struct mrlg_case *c, char **cause)
 	if ((c->Q_max > 0) != (c->dP_target > 0))
 		return case_fail(cause, c, c->Q_max > 0 ? "sizing.dP_target" : "sizing.Q_max",
 		    "sizing.Q_max and sizing.dP_target are given together or not at all");
-	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0)
+	if (check_valve(c, cause) != 0 || check_lists(c, cause) != 0 ||
+	    check_measurement(c, cause) != 0)
 		return -1;
 	if (mrlg_materials_load(&mat, c, cause) != 0)
 		return -1;

@@ -12,6 +12,7 @@
 
 #define MRLG_LIST_MAX 8		/* most values a list key holds */
 #define MRLG_TEXT_MAX 256	/* longest text value, bytes with the NUL */
+#define MRLG_TESTS_MAX 8	/* most measured drop tests of a case ([measurement]) */
 
 struct mrlg_list {
 	int n;
@@ -36,6 +37,7 @@ struct mrlg_case {
 	double a2o;		/* outer area of the inner cylinder, m² */
 	double m;		/* polytropic gas exponent */
 	double stroke;		/* mechanical stroke limit, m; 0: volumes only */
+	double friction;	/* seal friction force, N; 0: none */
 	/* [impact] the worst-case drop test, Table 1 */
 	double mp;		/* drop mass, kg */
 	double mw;		/* wheel and tyre mass, kg */
@@ -78,13 +80,23 @@ struct mrlg_case {
 	/* [soft], [vsoft] and [control]: §4.4 */
 	struct mrlg_case_impact soft, vsoft;
 	struct mrlg_list tau_levels;	/* constant yield stresses tried, Pa */
+	/* [measurement] measured drop tests, validate.h */
+	char meas_file[MRLG_TEXT_MAX];	/* CSV files, comma-separated, or "none" */
+	struct mrlg_list meas_mp;	/* drop mass per test (-1: impact.mp), kg */
+	struct mrlg_list meas_Vsink;	/* sink velocity per test (-1: impact.Vsink), m/s */
+	struct mrlg_list meas_L;	/* lift per test (-1: impact.L), N */
+	struct mrlg_list meas_tau_y;	/* yield stress per test (-1: from current), Pa */
+	struct mrlg_list meas_current;	/* coil current per test (-1: none), A */
+	char meas_offset[MRLG_TEXT_MAX];	/* "auto" or the touchdown times */
+	double tau_scale;		/* yield-stress scale of the tests */
+	char meas_fit[MRLG_TEXT_MAX];	/* keys to fit, comma-separated, or "none" */
 	/* [solver] */
 	double rtol;		/* relative tolerance of the impact integration */
 	double t_end;		/* longest simulated time, s */
 
 	/* Where each key's value came from: its line in the file, or 0 for the
 	 * schema default; indexed like the schema table. */
-	int line[64];
+	int line[128];
 	char file[MRLG_TEXT_MAX];	/* the case file, or "(built-in)" */
 	char dir[MRLG_TEXT_MAX];	/* directory that relative data files are read from */
 };
@@ -137,6 +149,13 @@ void mrlg_case_format(const struct mrlg_case *c, const struct mrlg_key *k, char 
 
 /* Write c as a complete case file that reads back to the same values. */
 int mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause);
+
+/* Item i (from 0) of a comma-separated text value such as measurement.file,
+ * trimmed, into buf; returns the number of items, or 0 for "none". */
+int mrlg_case_item(const char *list, int i, char *buf, size_t size);
+
+/* Value i of a list key that holds one value for all or one per item. */
+double mrlg_case_list_at(const struct mrlg_list *l, int i);
 
 /* Check ranges and the relations between keys. */
 int mrlg_case_check(const struct mrlg_case *c, char **cause);

@@ -176,6 +176,28 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	return 0;
 }
 
+/* [measurement]: the case's valve against the measured tests, and the fit. */
+static int
+flow_measured(struct mrlg_flow *f, const struct mrlg_flow_opts *opts, char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+
+	if (mrlg_case_item(c->meas_file, 0, NULL, 0) == 0)
+		return 0;
+	if ((f->val = calloc(1, sizeof *f->val)) == NULL)
+		return mrlg_error(cause, "out of memory");
+	if (mrlg_validate_run(f->val, c, &f->valve.geo, &f->mat, cause) != 0)
+		return -1;
+	if (opts == NULL || !opts->fit || mrlg_case_item(c->meas_fit, 0, NULL, 0) == 0)
+		return 0;
+	if ((f->fitval = calloc(1, sizeof *f->fitval)) == NULL ||
+	    (f->fit = calloc(1, sizeof *f->fit)) == NULL)
+		return mrlg_error(cause, "out of memory");
+	if (mrlg_validate_run(f->fitval, c, &f->valve.geo, &f->mat, cause) != 0)
+		return -1;
+	return mrlg_fit_run(f->fit, f->fitval, c, cause);
+}
+
 /* Apply fn to every impact result the flow holds. */
 static void
 flow_each_result(struct mrlg_flow *f, void (*fn)(struct mrlg_impact_result *))
@@ -224,6 +246,9 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	flow_progress(&p, 0.9, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
 		goto done;
+	step = "measured drop tests";
+	if (flow_measured(f, opts, cause) != 0)
+		goto done;
 	step = "results";
 	if (flow_finite(f, cause) != 0)
 		goto done;
@@ -248,6 +273,15 @@ mrlg_flow_free(struct mrlg_flow *f)
 	mrlg_materials_free(&f->mat);
 	mrlg_sweep_free(&f->sweep);
 	flow_each_result(f, mrlg_impact_result_free);
+	if (f->val != NULL)
+		mrlg_validate_free(f->val);
+	if (f->fitval != NULL)
+		mrlg_validate_free(f->fitval);
+	free(f->val);
+	free(f->fitval);
+	free(f->fit);
+	f->val = f->fitval = NULL;
+	f->fit = NULL;
 }
 
 size_t
@@ -336,5 +370,9 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 			out[n] = all[i];
 		n++;
 	}
+	if (f->val != NULL)
+		n += mrlg_validate_quantities(f->val, n < max ? out + n : NULL, n < max ? max - n : 0);
+	if (f->fit != NULL)
+		n += mrlg_fit_quantities(f->fit, n < max ? out + n : NULL, n < max ? max - n : 0);
 	return n;
 }

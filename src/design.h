@@ -15,6 +15,7 @@
 #include <stddef.h>
 
 #include "case.h"
+#include "fit.h"
 #include "gaptune.h"
 #include "impact.h"
 #include "material.h"
@@ -38,6 +39,9 @@ struct mrlg_flow_opts {
 	/* Take the preliminary gap (steps A-E) from this earlier flow instead of
 	 * tuning it again, as an interactive edit does; NULL tunes it. */
 	const struct mrlg_flow *reuse;
+	/* Non-zero: fit measurement.fit to the measured tests when the case
+	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
+	int fit;
 };
 
 struct mrlg_flow {
@@ -65,6 +69,10 @@ struct mrlg_flow {
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
 	int failsafe_bottoms;		/* 1: the fail-safe run bottoms the strut */
 	char failsafe_cause[256];	/* then why */
+	/* [measurement]: NULL when the case has none (validate.h, fit.h) */
+	struct mrlg_validation *val;	/* the case's valve against the tests */
+	struct mrlg_validation *fitval;	/* the same with the fitted values (--fit) */
+	struct mrlg_fit *fit;		/* the fit, NULL unless it ran */
 };
 
 /* Run the flow on case c (opts may be NULL: no series, no progress).  Returns

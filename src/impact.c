@@ -226,10 +226,10 @@ rhs(double t, const double y[], double f[], void *arg)
 	}
 	f[Y_W] = sr.wdot;
 	f[Y_X] = sr.Q;
-	f[Y_D] = sr.Q * sr.dP;
 	/* P2 (a2i ds/dt - Q): P2 v2 dP2/dt / β by continuity, -P2 dVc/dt
 	 * while cavitating. */
 	sdot = ws->mode == FREE ? y[Y_VP] - y[Y_VW] : 0.0;
+	f[Y_D] = sr.Q * sr.dP + sr.Ff * sdot;	/* valve and seal friction */
 	f[Y_EF] = sr.P2 * (ws->prep.a2i * sdot - sr.Q);
 	f[Y_VC] = sr.Vcdot;
 	f[Y_P1] = sr.P1dot;

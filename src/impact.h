@@ -96,7 +96,7 @@ struct mrlg_impact_result {
 	double eta;		/* strut efficiency ∫Fs ds / (Fs,max s_max), compression stroke */
 	double E_impact;	/* kinetic energy at first contact ½ (mp + mw) Vsink², J */
 	double E_absorbed;	/* ∫Fs ds over the compression stroke, J */
-	double E_dissipated;	/* valve dissipation ∫ Q dP dt over the run, J */
+	double E_dissipated;	/* valve (and seal-friction) dissipation ∫ (Q dP + Ff ds/dt) dt, J */
 	double E_strut;		/* work of Fs on the strut over the run, J */
 	double E_gas;		/* work stored in the gas at the end, J */
 	double E_fluid;		/* fluid work ∫ P2 (a2i ds/dt - Q) dt over the run, J (compression) */

@@ -18,16 +18,22 @@ src_libmrlg_a_SOURCES = \
 	src/strut.c src/strut.h \
 	src/impact.c src/impact.h \
 	src/gaptune.c src/gaptune.h \
-	src/impact-sweep.c src/impact-sweep.h
+	src/impact-sweep.c src/impact-sweep.h \
+	src/measure.c src/measure.h \
+	src/compare.c src/compare.h \
+	src/validate.c src/validate.h \
+	src/fit.c src/fit.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
-	src/figures.h src/review.h
+	src/figures.h src/review.h src/measure.h src/compare.h src/validate.h src/fit.h
 
 # The default case and its data, built into the library.
 MRLG_BUILTIN_FILES = templates/i23-nose.ini templates/1018-steel.bh templates/mr-fluid.bht
 dist_pkgdata_DATA += $(MRLG_BUILTIN_FILES)
+# A synthetic drop test in the rig-data format of [measurement] (README, mrlg-case(5)).
+dist_pkgdata_DATA += templates/i23-drop.csv
 EXTRA_DIST += src/embed.sh
 BUILT_SOURCES += src/builtin-data.c
 CLEANFILES += src/builtin-data.c

@@ -44,6 +44,9 @@ mrlg_strut_check(const struct mrlg_strut *st, char **cause)
 	if (!positive(st->beta))
 		return mrlg_error(cause, "strut: bulk modulus must be positive and finite (got %g Pa)",
 		    st->beta);
+	if (!isfinite(st->friction) || st->friction < 0.0)
+		return mrlg_error(cause, "strut: friction must be 0 or positive (got %g N)",
+		    st->friction);
 	if (!isfinite(st->stroke) || st->stroke < 0.0)
 		return mrlg_error(cause, "strut: stroke must be 0 or positive (got %g m)", st->stroke);
 	if (!positive(v->b) || !positive(v->h) || !positive(v->mu) ||
@@ -109,6 +112,7 @@ mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_
 	p->ka = 12.0 * v->mu * v->la / bh3;
 	p->ki = 12.0 * v->mu * v->li / bh3;
 	p->y = mrlg_valve_yield_dp(v, fabs(tau_y));
+	p->ff = st->friction;
 }
 
 /* Over the active length, with u = |w| - y the excess over the yield
@@ -136,6 +140,11 @@ mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double 
 	r->dP = w + p->ki * Q;
 	r->P2 = r->P1 + r->dP;
 	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
+	r->Ff = 0.0;
+	if (p->ff != 0.0) {	/* seal friction; without it Fs is untouched */
+		r->Ff = p->ff * tanh(sdot * (1.0 / MRLG_STRUT_FRICTION_V));
+		r->Fs += r->Ff;
+	}
 	r->P1dot = p->m * P1 * (p->aann * sdot + Q) * iva;		/* polytropic */
 	if (cav) {
 		r->P2dot = 0.0;						/* at the vapour pressure */
@@ -172,6 +181,8 @@ mrlg_strut_eval(const struct mrlg_strut *st, double s, double sdot, double P2,
 	e->dP = P2 - e->P1;
 	e->Q = mrlg_valve_q(&st->valve, e->dP, tau_y);
 	e->Fs = P2 * st->a2i + e->P1 * (st->a2o - st->a2i);
+	if (st->friction != 0.0)
+		e->Fs += st->friction * tanh(sdot * (1.0 / MRLG_STRUT_FRICTION_V));
 	e->dP2 = st->beta / v2 * (st->a2i * sdot - e->Q);
 	return 0;
 }

@@ -8,7 +8,13 @@
  *	dP2/dt = β / v2 (a2i ds/dt - Q),	v2 = v20 - a2i s	(continuity)
  *	Q = mrlg_valve_q(valve, P2 - P1, τy),	dX/dt = Q
  *	va = va0 - (a2o - a2i) s - X,	P1 = Pa = Pa0 (va0 / va)^m	(polytropic)
- *	Fs = P2 a2i + P1 (a2o - a2i)		(pressure/area balance, no friction)
+ *	Fs = P2 a2i + P1 (a2o - a2i) + Ff tanh(ds/dt / MRLG_STRUT_FRICTION_V)
+ *
+ * The last term is the seal friction (not in the paper, Ff = 0 by default):
+ * a Coulomb force that opposes the stroke rate, smoothed through zero so
+ * that the equations stay smooth.  It acts only while the masses move on the
+ * strut (the locked strut has ds/dt = 0).  Its work is dissipated like the
+ * valve's and is counted with it in the energy books.
  *
  * Chamber 1's own compressibility is negligible against the gas, so v10 is
  * carried for the case file but does not enter the dynamics.  SI units.
@@ -29,6 +35,13 @@
  * oils' is below 1 kPa, nothing against the strut's MPa, so 0 absolute. */
 #define MRLG_STRUT_PV	0.0
 
+/* The stroke rate over which the seal friction builds up to its Coulomb
+ * value, m/s: 10 mm/s, 0.3 % of the I-23's sink velocity, so the friction
+ * is at full strength through the stroke and turns over within a few
+ * steps at the maximum stroke (the slope Ff / v against the wheel's mass
+ * keeps the time constant mw v / Ff above 1 ms for Ff below 100 N/kg). */
+#define MRLG_STRUT_FRICTION_V	0.01
+
 struct mrlg_strut {
 	double Pa0;	/* initial gas pressure, Pa */
 	double va0;	/* initial gas volume, m³ */
@@ -39,6 +52,7 @@ struct mrlg_strut {
 	double m;	/* polytropic gas exponent, - */
 	double beta;	/* bulk modulus of the fluid β, Pa (finite) */
 	double stroke;	/* available stroke, m; 0: until gas or chamber 2 runs out */
+	double friction;	/* seal friction Ff, N; 0: none */
 	struct mrlg_valve valve;	/* the MR valve between chambers 2 and 1 */
 };
 
@@ -66,6 +80,7 @@ struct mrlg_strut_prep {
 	double ka;	/* active-length slot resistance 12 μ la / (b h³), Pa s/m³ */
 	double ki;	/* inactive-length slot resistance 12 μ li / (b h³), Pa s/m³ */
 	double y;	/* yield pressure 2 τy la / h, Pa */
+	double ff;	/* seal friction Ff, N */
 };
 
 /* The strut at one instant in the integrator's variables, with the rates
@@ -78,6 +93,7 @@ struct mrlg_strut_rates {
 	double dP;	/* valve drop P2 - P1, Pa */
 	double Q;	/* valve flow, m³/s */
 	double Fs;	/* strut force, N */
+	double Ff;	/* its seal-friction part, N (0 without friction) */
 	double P1dot;	/* dP1/dt, Pa/s */
 	double P2dot;	/* dP2/dt (continuity; 0 while cavitating), Pa/s */
 	double wdot;	/* dw/dt, Pa/s */

@@ -71,3 +71,12 @@ EXTRA_DIST += tests/test-adversarial.sh
 # The README's worked example stays true.
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
+
+# Measured drop tests: the reader and the metrics; the fit on synthetic rig data.
+check_PROGRAMS += tests/test-measure tests/test-fit
+tests_test_measure_SOURCES = tests/test-measure.c tests/check.h
+tests_test_measure_LDADD = $(MRLG_LIBS)
+tests_test_fit_SOURCES = tests/test-fit.c tests/check.h tests/synth.h
+tests_test_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_test_fit_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-measure tests/test-fit

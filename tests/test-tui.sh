@@ -93,8 +93,13 @@ tui_pid() {
 	return 1
 }
 
-# The valve.h row is the 28th key of the schema: 27 rows below case.name.
-to_gap() { keys "$1" j j j j j j j j j j j j j j j j j j j j j j j j j j j; }
+# The valve.h row: as many rows below case.name as mrlg-report --keys lists
+# keys before it (the schema's order, which the editor follows).
+to_gap() {
+	local n
+	n=$("$report" --keys | awk -F'\t' 'NR > 1 && $1 == "valve.h" { print NR - 2 }')
+	while [ "$n" -gt 0 ]; do keys "$1" j; n=$((n - 1)); done
+}
 
 summary() { "$report" "$@" --summary; }
 value_of() { awk -F'\t' -v k="$1" '$1 == k { print $2 }'; }
