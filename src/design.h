@@ -8,7 +8,10 @@
  * case with it (the final valve, Figure 10).  Beside the flow's choice, the
  * case's own [valve] is evaluated (Table 2) and impacted: the worst case, the
  * less severe cases at each yield-stress level with the best constant yield
- * stress (Figure 11), and the fail-safe worst case at zero field. */
+ * stress (Figure 11), and the fail-safe worst case at zero field.  With a
+ * certification basis, the drop cases of the rules are run with the case's
+ * valve (certification.h); last, every requirement is judged
+ * (requirements.h). */
 #ifndef MRLG_DESIGN_H
 #define MRLG_DESIGN_H
 
@@ -16,9 +19,11 @@
 
 #include "case.h"
 #include "fit.h"
+#include "certification.h"
 #include "gaptune.h"
 #include "impact.h"
 #include "material.h"
+#include "requirements.h"
 #include "sizing.h"
 
 /* A less severe impact of §4.4 with the case's valve. */
@@ -73,6 +78,9 @@ struct mrlg_flow {
 	struct mrlg_validation *val;	/* the case's valve against the tests */
 	struct mrlg_validation *fitval;	/* the same with the fitted values (--fit) */
 	struct mrlg_fit *fit;		/* the fit, NULL unless it ran */
+	struct mrlg_cert cert;		/* the drop cases of [certification] */
+	size_t n_req;			/* the review's verdicts */
+	struct mrlg_requirement req[MRLG_REQUIREMENTS_MAX];
 };
 
 /* Run the flow on case c (opts may be NULL: no series, no progress).  Returns

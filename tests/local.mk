@@ -19,7 +19,8 @@ tests_test_canvas_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS)
 TESTS += tests/test-canvas
 
 # The plotting library: unit tests in C, and a sample program whose PDF and
-# PNG output a script reads back with poppler-utils.
+# PNG output a script reads back with poppler-utils (with the report only).
+if MRLG_REPORT
 check_PROGRAMS += tests/test-plot tests/test-plot-sample
 tests_test_plot_SOURCES = tests/test-plot.c tests/check.h
 tests_test_plot_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
@@ -29,17 +30,28 @@ tests_test_plot_sample_SOURCES = tests/plot-sample.c
 tests_test_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_test_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_test_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
-TESTS += tests/test-plot tests/test-plot-output.sh
+TESTS += tests/test-plot
+endif
+TESTS += tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
 
 # mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).
 TESTS += tests/test-report.sh
 EXTRA_DIST += tests/test-report.sh tests/report-read.py
 
+# The faults of hostile testing (issue 14), run as they were found.
+TESTS += tests/test-reliability.sh
+EXTRA_DIST += tests/test-reliability.sh
+
 check_PROGRAMS += tests/test-impact
 tests_test_impact_SOURCES = tests/test-impact.c tests/check.h
 tests_test_impact_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact
+
+check_PROGRAMS += tests/test-impact-control
+tests_test_impact_control_SOURCES = tests/test-impact-control.c tests/check.h
+tests_test_impact_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-control
 
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
@@ -80,3 +92,17 @@ tests_test_fit_SOURCES = tests/test-fit.c tests/check.h tests/synth.h
 tests_test_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
 tests_test_fit_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-measure tests/test-fit
+# The survey's generator, distributions, statistics and plan.
+check_PROGRAMS += tests/test-survey
+tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
+tests_test_survey_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-survey tests/test-survey.sh
+EXTRA_DIST += tests/test-survey.sh
+
+# The drop cases of [certification] and the verdicts of requirements.c.
+check_PROGRAMS += tests/test-cert
+tests_test_cert_SOURCES = tests/test-cert.c tests/check.h
+tests_test_cert_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-cert
+TESTS += tests/test-cert.sh
+EXTRA_DIST += tests/test-cert.sh
