@@ -92,6 +92,11 @@ tests_test_fit_SOURCES = tests/test-fit.c tests/check.h tests/synth.h
 tests_test_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
 tests_test_fit_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-measure tests/test-fit
+check_PROGRAMS += tests/test-control
+tests_test_control_SOURCES = tests/test-control.c tests/check.h
+tests_test_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-control
+
 # The survey's generator, distributions, statistics and plan.
 check_PROGRAMS += tests/test-survey
 tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
