@@ -115,6 +115,17 @@ mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_
 	p->y_per_tau = 2.0 * v->la / v->h;
 }
 
+/* The seal friction's part of Fs; without friction Fs is untouched. */
+static void
+strut_friction(const struct mrlg_strut_prep *p, double sdot, struct mrlg_strut_rates *r)
+{
+	r->Ff = 0.0;
+	if (p->ff != 0.0) {
+		r->Ff = p->ff * tanh(sdot * (1.0 / MRLG_STRUT_FRICTION_V));
+		r->Fs += r->Ff;
+	}
+}
+
 /* Over the active length, with u = |w| - y the excess over the yield
  * pressure, Buckingham's equation is ka Q = u² (u + 3y/2) / (u + y)² (see
  * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³. */
@@ -140,11 +151,7 @@ mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double 
 	r->dP = w + p->ki * Q;
 	r->P2 = r->P1 + r->dP;
 	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
-	r->Ff = 0.0;
-	if (p->ff != 0.0) {	/* seal friction; without it Fs is untouched */
-		r->Ff = p->ff * tanh(sdot * (1.0 / MRLG_STRUT_FRICTION_V));
-		r->Fs += r->Ff;
-	}
+	strut_friction(p, sdot, r);
 	r->P1dot = p->m * P1 * (p->aann * sdot + Q) * iva;		/* polytropic */
 	if (cav) {
 		r->P2dot = 0.0;						/* at the vapour pressure */
@@ -195,6 +202,7 @@ strut_balance(const struct mrlg_strut_prep *p, double sdot, double P1, double iv
 	r->P1 = P1;
 	r->P2 = r->P1 + r->dP;
 	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
+	strut_friction(p, sdot, r);
 	r->P1dot = p->m * P1 * (p->aann * sdot + r->Q) * iva;		/* polytropic */
 	if (cav) {
 		r->P2dot = 0.0;						/* at the vapour pressure */

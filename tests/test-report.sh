@@ -34,8 +34,8 @@ expect() {
 # ---- the PDF ----
 check "the review PDF is written" "$report" -q -o "$W/r.pdf"
 pages=$(pdfinfo "$W/r.pdf" | awk '/^Pages:/ { print $2 }')
-# cover, Table 1 (4 pages), Table 2, Figures 7-11, fail-safe, requirements
-check "the PDF has 13 pages (got $pages)" [ "$pages" = 13 ]
+# cover, Table 1 (5 pages), Table 2, Figures 7-11, fail-safe, requirements
+check "the PDF has 14 pages (got $pages)" [ "$pages" = 14 ]
 check "the PDF is A4" sh -c "pdfinfo '$W/r.pdf' | grep -q 'Page size: *595.* x 842'"
 pdftotext -layout "$W/r.pdf" "$W/r.txt"
 for want in "Table 1:" "Table 2:" "Figure 7:" "Figure 8:" "Figure 9:" "Figure 10:" \
