@@ -22,7 +22,7 @@
 #define FIT_H_PARAM	1e-2	/* forward-difference step in x (a relative step) */
 #define FIT_H_OFFSET	1e-6	/* ... in an offset, s */
 #define FIT_FAIL_RES	1e3	/* residual of a row where the impact failed */
-#define FIT_MAX_X	(MRLG_FIT_MAX + MRLG_TESTS_MAX)
+#define FIT_OF		"fit to the measured drop tests"
 
 /* The keys that change a simulated drop, with their bounds: the schema's
  * (strut.m, impact.r), or positive. */
@@ -394,18 +394,18 @@ mrlg_fit_quantities(const struct mrlg_fit *fit, struct mrlg_quantity *out, size_
 
 	for (k = 0; k < fit->np; k++) {
 		q[n++] = (struct mrlg_quantity){ fit->key[k][0], fit->p[k].value,
-		    fit->p[k].schema->unit, "fitted value" };
+		    fit->p[k].schema->unit, "fitted value", FIT_OF, NULL };
 		q[n++] = (struct mrlg_quantity){ fit->key[k][1], fit->p[k].stderr_,
-		    fit->p[k].schema->unit, "standard error of the fitted value" };
+		    fit->p[k].schema->unit, "standard error of the fitted value", FIT_OF, NULL };
 	}
 	q[n++] = (struct mrlg_quantity){ "fit.residual_before", fit->residual_before, "1",
-	    "RMS residual at the case's values, in noise deviations" };
+	    "RMS residual at the case's values, in noise deviations", FIT_OF, NULL };
 	q[n++] = (struct mrlg_quantity){ "fit.residual_after", fit->residual_after, "1",
-	    "RMS residual at the fitted values, in noise deviations" };
+	    "RMS residual at the fitted values, in noise deviations", FIT_OF, NULL };
 	q[n++] = (struct mrlg_quantity){ "fit.iterations", fit->iterations, "1",
-	    "trust-region iterations of the fit" };
+	    "trust-region iterations of the fit", FIT_OF, NULL };
 	q[n++] = (struct mrlg_quantity){ "fit.impacts", (double)fit->impacts, "1",
-	    "impacts the fit ran" };
+	    "impacts the fit ran", FIT_OF, NULL };
 	for (i = 0; i < n && out != NULL && i < max; i++)
 		out[i] = q[i];
 	return n;

@@ -382,7 +382,7 @@ mrlg_validate_quantities(const struct mrlg_validation *v, struct mrlg_quantity *
 				continue;
 			if (out != NULL && n < max)
 				out[n] = (struct mrlg_quantity){ v->key[i][k], val_value(t, k),
-				    val_keys[k].unit, val_keys[k].label };
+				    val_keys[k].unit, val_keys[k].label, t->m.file, NULL };
 			n++;
 		}
 	}
