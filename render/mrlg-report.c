@@ -307,6 +307,10 @@ write_lane(const struct report_opts *o, const struct output *outs, const struct 
 	return status;
 }
 
+/* 1 in the forked writer of the tables lane: it returns through one_case,
+ * freeing the run, and ends there instead of going on to the next case. */
+static int lane_child;
+
 static int
 write_outputs(const struct report_opts *o, const struct output *outs, const struct report_run *r)
 {
@@ -323,9 +327,8 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
 	if (pid == 0) {
 		progress_off();
-		status = write_lane(o, outs, r, LANE_TABLES);
-		fflush(NULL);
-		_exit(status);
+		lane_child = 1;
+		return write_lane(o, outs, r, LANE_TABLES);
 	}
 	status = write_lane(o, outs, r, LANE_DRAW);
 	while (waitpid(pid, &child_status, 0) < 0) {
@@ -492,13 +495,18 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	if (o->summary || o->table || o->n_outputs == 0)
 		print_text(o, r, count > 1);
 	status = worse(status, write_outputs(o, outs, r));
-	if (o->check)
+	if (o->check && !lane_child)
 		status = worse(status, check_verdicts(r));
 	run_free(r);
 out:
 	free(cause);
 	free(c);
 	free(r);
+	if (lane_child) {
+		/* The tables' writer ends here: its parent reports the rest. */
+		fflush(NULL);
+		_exit(status);
+	}
 	return status;
 }
 
