@@ -18,7 +18,11 @@ MRLG_PLOT_LIBS = render/libmrlgplot.a $(CAIRO_LIBS)
 
 # mrlg-report: the review program; its files each do one job (see each file's top).
 bin_PROGRAMS += render/mrlg-report
-render_mrlg_report_SOURCES = render/mrlg-report.c \
+# Everything of mrlg-report but its main, as a library, so that tests can
+# build the report's figures and pages as the program does.
+noinst_LIBRARIES += render/libmrlgreport.a
+render_libmrlgreport_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
+render_libmrlgreport_a_SOURCES = \
 	render/options.c render/options.h \
 	render/progress.c render/progress.h \
 	render/meta.c render/meta.h \
@@ -33,8 +37,12 @@ render_mrlg_report_SOURCES = render/mrlg-report.c \
 	render/param-sweep.c render/param-sweep.h \
 	render/text-out.c render/text-out.h \
 	render/key-list.c render/key-list.h
+render_mrlg_report_SOURCES = render/mrlg-report.c
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
-render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
+render_mrlg_report_LDADD = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
+
+# What a test building the report's parts links.
+MRLG_REPORT_LIBS = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
 endif
 
 # mrlg-survey: the landing survey, engine only (no cairo, pango or

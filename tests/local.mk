@@ -39,11 +39,10 @@ TESTS += tests/test-plot
 
 # The report's figures rendered and checked by geometry: legends off the data.
 check_PROGRAMS += tests/test-figures
-tests_test_figures_SOURCES = tests/test-figures.c tests/check.h \
-	render/run.c render/meta.c render/report-figures.c
+tests_test_figures_SOURCES = tests/test-figures.c tests/check.h
 tests_test_figures_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_test_figures_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
-tests_test_figures_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
+tests_test_figures_LDADD = $(MRLG_REPORT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-figures
 endif
 TESTS += tests/test-plot-output.sh
