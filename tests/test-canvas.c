@@ -215,6 +215,19 @@ test_diagonal(void)
 	canvas_free(c);
 }
 
+/* Cells of rows [y0, y1) holding braille dots. */
+static int
+braille_cells(const struct canvas *c, int y0, int y1)
+{
+	int x, y, n = 0;
+
+	for (y = y0; y < y1; y++) {
+		for (x = 0; x < canvas_width(c); x++)
+			n += braille_mask(c, x, y) > 0;
+	}
+	return n;
+}
+
 /* The step a text plot asks for: at most maxn ticks over [lo, hi]; 0 for
  * an empty or non-finite range. */
 static double
@@ -275,6 +288,46 @@ test_ticks(void)
 	check_true(strcmp(buf, "1.5") == 0, "label 1.5 at step 0.5");
 	mrlg_axis_format(0.0025, 0.0005, 0, MRLG_AXIS_ASCII, buf, sizeof buf);
 	check_true(strcmp(buf, "0.0025") == 0, "label 0.0025 at step 0.0005");
+}
+
+/* The TUI's axes, as the issue found them: an x axis label that pushed
+ * Figure 8's last tick labels (15, 16) off, and a 5-row ASCII Fs(t) with
+ * a "0" tick only. */
+static void
+test_axis_labels(void)
+{
+	struct canvas *c = canvas_new(78, 40, CANVAS_BRAILLE, NULL);
+	struct canvas_rect all = { 0, 0, 78, 40 };
+	double x[13], y[13], t[3] = { 0, 150, 300 }, f[3] = { 1, 14.6, 0.5 };
+	struct textplot_series s = { .x = x, .y = y, .n = 13 };
+	struct textplot p = { .title = "Fig 8", .xlabel = "wraps", .ylabel = "Bs T",
+	    .series = &s, .nseries = 1 };
+	struct textplot_series fs = { .x = t, .y = f, .n = 3 };
+	struct textplot q = { .title = "Fs(t)", .xlabel = "t ms", .ylabel = "Fs kN",
+	    .series = &fs, .nseries = 1, .yzero = 1 };
+	struct textplot_layout l;
+	const char *row;
+	int i, ticks = 0, r;
+
+	for (i = 0; i < 13; i++) {
+		x[i] = 4 + i;
+		y[i] = 0.85 + 0.05 * i;
+	}
+	textplot_draw(c, &all, &p, &l);
+	row = row_text(c, l.area.y + l.area.h + 1);
+	check_true(strstr(row, "16") != NULL && strstr(row, "14") != NULL &&
+	    strstr(row, "wraps") != NULL,
+	    "wraps 4..16: the last tick labels 14 and 16 and the axis label all shown");
+
+	canvas_resize(c, 46, 8, NULL);
+	canvas_set_mode(c, CANVAS_ASCII);
+	all = (struct canvas_rect){ 0, 0, 46, 8 };
+	textplot_draw(c, &all, &q, &l);
+	for (r = l.area.y; r < l.area.y + l.area.h; r++)
+		ticks += strchr(row_text(c, r), '+') != NULL;
+	check_true(l.area.h == 5 && ticks >= 2,
+	    "a 5-row ASCII Fs(t) of 0..14.6 kN has two or more labelled y ticks");
+	canvas_free(c);
 }
 
 /* Fitted axes widen to whole ticks, and the labels show in the dump. */
@@ -685,6 +738,7 @@ test_speed(void)
 	struct textplot pd = { .title = "Force-stroke", .xlabel = "s mm", .ylabel = "Fs kN",
 	    .series = ds, .nseries = 1, .has_mark = 1, .mark_x = 100, .mark_y = 100 };
 	double start, per;
+	char *dump;
 	int i, reps = 500;
 
 	for (i = 0; i < 2000; i++) {
@@ -699,7 +753,13 @@ test_speed(void)
 		textplot_draw(c, &bottom, &pd, NULL);
 	}
 	per = (now() - start) / reps;
-	check_true(1, "two 2000-point plots into 80 x 24 braille (time only reported)");
+	dump = canvas_dump(c, NULL);
+	check_true(dump != NULL && strstr(dump, "Strut force") != NULL &&
+	    strstr(dump, "Force-stroke") != NULL && strstr(dump, "limit") != NULL &&
+	    braille_cells(c, 0, 12) > 40 && braille_cells(c, 12, 24) > 40,
+	    "two 2000-point plots into 80 x 24 braille: both titles, the limit, "
+	    "over 40 cells of data each (the time only reported)");
+	free(dump);
 	printf("# %.1f us per frame (%d frames)\n", per * 1e6, reps);
 	canvas_free(c);
 }
@@ -712,6 +772,7 @@ main(void)
 	test_diagonal();
 	test_ticks();
 	test_fitted_axes();
+	test_axis_labels();
 	test_limit_line();
 	test_nan_gap();
 	test_clipping();

@@ -412,11 +412,40 @@ test_figure_blank(void)
 	    "figure: the used panel is drawn, the unused one left blank");
 }
 
+/* The font a layout is set in, as Pango resolved it, is TEXT_FAMILY; a
+ * machine without it is a SKIP (its output differs from other machines). */
+static void
+test_font(void)
+{
+	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 10, 10);
+	cairo_t *cr = cairo_create(s);
+	PangoLayout *l = text_layout(cr, "Ag", TEXT_BODY, 0, 0, TEXT_LEFT, NULL);
+	PangoLayoutLine *line = l != NULL ? pango_layout_get_line_readonly(l, 0) : NULL;
+	PangoFontDescription *d = NULL;
+	const char *family = "";
+	char *cause = NULL;
+
+	if (line != NULL && line->runs != NULL) {
+		d = pango_font_describe(((PangoGlyphItem *)line->runs->data)->item->analysis.font);
+		family = pango_font_description_get_family(d);
+	}
+	if (text_font_check(&cause) != 0)
+		printf("ok %d - font " TEXT_FAMILY " # SKIP %s\n", ++check_count, cause);
+	else
+		check_true(family != NULL && strcmp(family, TEXT_FAMILY) == 0,
+		    "text is set in " TEXT_FAMILY " (as Pango resolved the layout's font)");
+	free(cause);
+	if (d != NULL)
+		pango_font_description_free(d);
+	if (l != NULL)
+		g_object_unref(l);
+	cairo_destroy(cr);
+	cairo_surface_destroy(s);
+}
+
 int
 main(void)
 {
-	char *cause = NULL;
-
 	if (mkdtemp(dir) == NULL) {
 		printf("Bail out! mkdtemp: %s\n", strerror(errno));
 		return 1;
@@ -426,11 +455,7 @@ main(void)
 	test_png_dpi();
 	test_errors();
 	test_figure_blank();
-	if (text_font_check(&cause) == 0)
-		check_true(1, "font " TEXT_FAMILY " is installed and used");
-	else
-		printf("# %s (output will differ from other machines)\n", cause);
-	free(cause);
+	test_font();
 	rmdir(dir);
 	text_cleanup();
 	return check_done();
