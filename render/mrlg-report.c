@@ -11,6 +11,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include <glib.h>
+
 #include "atomic.h"
 #include "error.h"
 #include "csv.h"
@@ -62,23 +64,38 @@ plan_outputs(const struct report_opts *o, struct output *outs)
 	struct stat st;
 	size_t len;
 	unsigned all = 0;
-	int i, n_cases = o->n_cases ? o->n_cases : 1;
+	int i, n_cases = o->n_cases ? o->n_cases : 1, exists, device, dirs_or_devices = 0;
 
 	for (i = 0; i < o->n_outputs; i++) {
 		outs[i].path = o->outputs[i];
 		len = strlen(o->outputs[i]);
-		outs[i].is_dir = o->outputs[i][len - 1] == '/' ||
-		    (stat(o->outputs[i], &st) == 0 && S_ISDIR(st.st_mode));
+		exists = stat(o->outputs[i], &st) == 0;
+		outs[i].is_dir = o->outputs[i][len - 1] == '/' || (exists && S_ISDIR(st.st_mode));
+		device = !outs[i].is_dir && mrlg_atomic_is_stream(o->outputs[i]);
 		if (outs[i].is_dir) {
 			outs[i].kinds = o->formats ? o->formats : o->have_sweep ? OUT_CSV : OUT_PDF;
 		} else {
 			outs[i].kinds = options_kind_of(o->outputs[i]);
+			if (outs[i].kinds != 0 && o->formats && !(o->formats & outs[i].kinds)) {
+				fprintf(stderr, "mrlg-report: -o %s: the name says %s, --format "
+				    "says otherwise\n", o->outputs[i], options_kind_ext(outs[i].kinds));
+				return -1;
+			}
 			if (outs[i].kinds == 0 && o->formats && (o->formats & (o->formats - 1)) == 0)
 				outs[i].kinds = o->formats;
 			if (outs[i].kinds == 0) {
 				fprintf(stderr, "mrlg-report: -o %s: unknown extension: expected .pdf, "
 				    ".png, .xlsx, .csv or a directory DIR/ (or --format for a device)\n",
 				    o->outputs[i]);
+				return -1;
+			}
+			/* Several files would get names made from the device's. */
+			if (device && !o->have_sweep && (((outs[i].kinds & OUT_CSV) &&
+			    o->data == CSV_ALL) || ((outs[i].kinds & OUT_PNG) && o->figure == FIG_ALL))) {
+				fprintf(stderr, "mrlg-report: -o %s: not a regular file, and %s makes "
+				    "several files: give %s, or a directory DIR/\n", o->outputs[i],
+				    outs[i].kinds & OUT_CSV ? "csv" : "png",
+				    outs[i].kinds & OUT_CSV ? "--data WHAT" : "--figure N");
 				return -1;
 			}
 			if (n_cases > 1 && !o->have_sweep) {
@@ -98,6 +115,7 @@ plan_outputs(const struct report_opts *o, struct output *outs)
 			return -1;
 		}
 		all |= outs[i].kinds;
+		dirs_or_devices |= outs[i].is_dir || device || !options_kind_of(o->outputs[i]);
 	}
 	/* An option for outputs that are not written is a mistake, not a no-op. */
 	if (o->figure != FIG_ALL && !(all & (OUT_PNG | OUT_PDF))) {
@@ -106,6 +124,15 @@ plan_outputs(const struct report_opts *o, struct output *outs)
 	}
 	if (o->data != CSV_ALL && !(all & OUT_CSV)) {
 		fprintf(stderr, "mrlg-report: --data needs a .csv output (-o)\n");
+		return -1;
+	}
+	if (o->dpi_given && !(all & OUT_PNG)) {
+		fprintf(stderr, "mrlg-report: --dpi needs a .png output (-o)\n");
+		return -1;
+	}
+	if (o->formats && !dirs_or_devices) {
+		fprintf(stderr, "mrlg-report: --format names the kinds written into a directory "
+		    "or a device: give -o DIR/ (or a device)\n");
 		return -1;
 	}
 	return 0;
@@ -139,11 +166,55 @@ write_with_stdio(const char *tmp, const struct job *j, char **cause)
 	return rc;
 }
 
+/* The files written for the case at hand, not yet in place. */
+static struct pending {
+	struct mrlg_atomic_out a;
+	char *path;
+} *pending;
+static size_t n_pending;
+
+/* Keep a (now owned here) for pending_finish. */
+static int
+pending_add(struct mrlg_atomic_out *a, const char *path)
+{
+	struct pending *more = realloc(pending, (n_pending + 1) * sizeof *pending);
+
+	if (more == NULL)
+		return -1;
+	pending = more;
+	if ((pending[n_pending].path = strdup(path)) == NULL)
+		return -1;
+	pending[n_pending].a = *a;
+	memset(a, 0, sizeof *a);
+	n_pending++;
+	return 0;
+}
+
+/* A writer's message about tmp, told about path: every mention of the
+ * temporary file becomes the file the user asked for, which the message then
+ * names.  Heap. */
+static char *
+as_asked(const char *cause, const char *tmp, const char *path)
+{
+	GString *m = g_string_new(NULL);
+	const char *p = cause, *hit;
+
+	while (tmp[0] != '\0' && (hit = strstr(p, tmp)) != NULL) {
+		g_string_append_len(m, p, hit - p);
+		g_string_append(m, path);
+		p = hit + strlen(tmp);
+	}
+	g_string_append(m, p);
+	if (strstr(m->str, path) != m->str)
+		g_string_prepend(g_string_prepend(m, ": "), path);
+	return g_string_free(m, FALSE);
+}
+
 static int
 write_file(const char *path, const struct job *j)
 {
 	struct mrlg_atomic_out a;
-	char *cause = NULL, *msg = NULL;
+	char *cause = NULL, *msg, *tmp;
 	int rc;
 
 	if (progress_interrupted)
@@ -151,6 +222,11 @@ write_file(const char *path, const struct job *j)
 	if (mrlg_atomic_begin(&a, path, &cause) != 0) {
 		complain(cause);
 		free(cause);
+		return EXIT_OUTPUT;
+	}
+	if ((tmp = strdup(a.tmp)) == NULL) {
+		mrlg_atomic_abort(&a);
+		complain("out of memory");
 		return EXIT_OUTPUT;
 	}
 	progress_step(NULL, path, 0, 0);
@@ -172,26 +248,53 @@ write_file(const char *path, const struct job *j)
 	}
 	if (rc == 0 && progress_interrupted)
 		rc = mrlg_error(&cause, "interrupted");
-	if (rc == 0) {
-		rc = mrlg_atomic_commit(&a, &cause);
-	} else {
-		mrlg_atomic_abort(&a);
-	}
+	if (rc == 0 && pending_add(&a, path) != 0)
+		rc = mrlg_error(&cause, "out of memory");
 	if (rc != 0) {
+		mrlg_atomic_abort(&a);
 		/* Writers name their temporary file; say what the user asked for. */
-		if (asprintf(&msg, "%s: %s", path, cause ? cause : "failed") < 0)
-			msg = NULL;
-		if (cause && strstr(cause, path) != NULL && strstr(cause, "/.") == NULL) {
-			complain(cause);
-		} else {
-			complain(msg ? msg : cause);
-		}
+		msg = as_asked(cause ? cause : "failed", tmp, path);
+		complain(msg);
 		free(msg);
-		free(cause);
-		return EXIT_OUTPUT;
+	}
+	free(tmp);
+	free(cause);
+	return rc != 0 ? EXIT_OUTPUT : 0;
+}
+
+/* Put every pending file in place when ok (the outputs of a case appear
+ * together or not at all: a full disk halfway through leaves none of them),
+ * else remove them.  Returns the exit status of the outputs. */
+static int
+pending_finish(int ok)
+{
+	char *cause = NULL, *msg;
+	size_t i;
+	int status = ok ? 0 : EXIT_OUTPUT;
+
+	if (!ok && n_pending > 0) {
+		progress_clear();
+		fprintf(stderr, "mrlg-report: %zu other file%s of this case not written either\n",
+		    n_pending, n_pending == 1 ? "" : "s");
+	}
+	for (i = 0; i < n_pending; i++) {
+		if (ok && status == 0 && !progress_interrupted) {
+			if (mrlg_atomic_commit(&pending[i].a, &cause) != 0) {
+				msg = as_asked(cause ? cause : "failed", "", pending[i].path);
+				complain(msg);
+				free(msg);
+				status = EXIT_OUTPUT;
+			}
+		} else {
+			mrlg_atomic_abort(&pending[i].a);
+		}
+		free(pending[i].path);
 	}
 	free(cause);
-	return 0;
+	free(pending);
+	pending = NULL;
+	n_pending = 0;
+	return status;
 }
 
 /* "dir/" + stem + suffix + "." + ext, or the file name with "-suffix" before
@@ -358,7 +461,7 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	struct sweep_table t;
 	char *cause = NULL;
 	const char *path = o->n_cases ? o->cases[index] : NULL;
-	int status = 0, i;
+	int status = 0, out_status = 0, i;
 
 	c = malloc(sizeof *c);
 	r = malloc(sizeof *r);
@@ -393,7 +496,8 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 			csv_write_sweep(stdout, &t, NULL);
 		}
 		for (i = 0; i < o->n_outputs; i++)
-			status = worse(status, write_sweep(o, &outs[i], &t, r->meta.stem));
+			out_status = worse(out_status, write_sweep(o, &outs[i], &t, r->meta.stem));
+		status = worse(status, pending_finish(out_status == 0));
 		if (t.n_failed > 0 && !quiet) {
 			progress_clear();
 			fprintf(stderr, "mrlg-report: %s: %d of %zu sweep points failed (see the "
@@ -411,7 +515,8 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	if (o->summary || o->table || o->n_outputs == 0)
 		print_text(o, r, count > 1);
 	for (i = 0; i < o->n_outputs; i++)
-		status = worse(status, write_review(o, &outs[i], r));
+		out_status = worse(out_status, write_review(o, &outs[i], r));
+	status = worse(status, pending_finish(out_status == 0));
 	if (o->check && !findings_all_met(r)) {
 		if (!quiet) {
 			progress_clear();

@@ -226,6 +226,7 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			if (end == optarg || *end != '\0' || v < 36 || v > 1200)
 				return bad("dpi", optarg, "expected a whole number from 36 to 1200");
 			o->dpi = (int)v;
+			o->dpi_given = 1;
 			break;
 		case O_DATA:
 			for (found = 0, i = 0; i < sizeof datas / sizeof datas[0]; i++)
@@ -299,6 +300,12 @@ options_parse(struct report_opts *o, int argc, char **argv)
 	}
 	if (o->summary && o->table) {
 		fprintf(stderr, "mrlg-report: --summary or --table, not both\n");
+		return -1;
+	}
+	/* An option that would be ignored is a mistake, not a no-op. */
+	if (o->have_sweep && (o->summary || o->table || o->check)) {
+		fprintf(stderr, "mrlg-report: --%s does not go with --sweep, which writes one "
+		    "table row per point\n", o->summary ? "summary" : o->table ? "table" : "check");
 		return -1;
 	}
 	return 0;

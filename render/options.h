@@ -42,6 +42,7 @@ struct report_opts {
 	int check;			/* --check */
 	int quiet;			/* --quiet */
 	int dpi;			/* --dpi, default 150 */
+	int dpi_given;			/* 1: --dpi was given */
 	enum figure_id figure;		/* --figure */
 	enum csv_data data;		/* --data */
 	unsigned formats;		/* --format: enum out_kind bits, 0 if not given */

@@ -769,10 +769,15 @@ page_doc_close(struct page_doc *d, char **cause)
 	}
 	cairo_surface_destroy(d->surface);
 	d->surface = NULL;
-	if (status == 0 && st != CAIRO_STATUS_SUCCESS)
+	/* cairo can finish a PDF "successfully" after a write of it failed: the
+	 * write callback's error is what counts. */
+	if (status == 0 && (st != CAIRO_STATUS_SUCCESS || d->write_errno != 0))
 		status = mrlg_error(cause, "cannot write %s: %s", d->path,
 		    d->write_errno != 0 ? strerror(d->write_errno) :
 		    cairo_status_to_string(st));
+	if (status == 0 && (fflush(d->fp) != 0 || ferror(d->fp)))
+		status = mrlg_error(cause, "cannot write %s: %s", d->path,
+		    strerror(errno != 0 ? errno : EIO));
 	if (fclose(d->fp) != 0 && status == 0)
 		status = mrlg_error(cause, "cannot write %s: %s", d->path,
 		    strerror(errno));

@@ -13,12 +13,14 @@
 #include "atomic.h"
 #include "error.h"
 
-#define ATOMIC_MAX 64		/* temporary files open at once */
+#define ATOMIC_MAX 256		/* temporary files open at once */
 
 /* The open temporary files, for mrlg_atomic_abort_all_unsafe. */
 static char *volatile open_tmp[ATOMIC_MAX];
 
-static void
+/* Add or remove tmp; -1 when the table is full (the file could not be
+ * removed on a signal, so it is not made). */
+static int
 track(char *tmp, int add)
 {
 	int i;
@@ -26,31 +28,50 @@ track(char *tmp, int add)
 	for (i = 0; i < ATOMIC_MAX; i++) {
 		if (add && open_tmp[i] == NULL) {
 			open_tmp[i] = tmp;
-			return;
+			return 0;
 		}
 		if (!add && open_tmp[i] == tmp) {
 			open_tmp[i] = NULL;
-			return;
+			return 0;
 		}
 	}
+	return -1;
+}
+
+int
+mrlg_atomic_is_stream(const char *path)
+{
+	struct stat st;
+
+	if (strncmp(path, "/dev/", 5) == 0 || strncmp(path, "/proc/", 6) == 0)
+		return 1;
+	return stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
 }
 
 int
 mrlg_atomic_begin(struct mrlg_atomic_out *a, const char *path, char **cause)
 {
-	struct stat st;
-	char *copy = NULL, *copy2 = NULL;
+	struct stat st, lst;
+	char *copy = NULL, *copy2 = NULL, *real = NULL;
 	const char *tmpdir;
 	mode_t mask;
-	int fd;
+	int fd, exists;
 
 	memset(a, 0, sizeof *a);
-	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+	if ((exists = stat(path, &st) == 0) && S_ISDIR(st.st_mode))
 		return mrlg_error(cause, "%s: is a directory", path);
-	a->copy = stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+	a->copy = mrlg_atomic_is_stream(path);
+	/* A symbolic link stays one: the file it names is what is replaced. */
+	if (!a->copy && lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode) && exists) {
+		if ((real = realpath(path, NULL)) == NULL)
+			return mrlg_error(cause, "%s: %s", path, strerror(errno));
+		path = real;
+	}
 	if ((a->path = strdup(path)) == NULL || (copy = strdup(path)) == NULL ||
 	    (copy2 = strdup(path)) == NULL)
 		goto nomem;
+	free(real);
+	real = NULL;
 	if (a->copy) {
 		if ((tmpdir = getenv("TMPDIR")) == NULL || *tmpdir == '\0')
 			tmpdir = "/tmp";
@@ -74,14 +95,27 @@ mrlg_atomic_begin(struct mrlg_atomic_out *a, const char *path, char **cause)
 		memset(a, 0, sizeof *a);
 		return -1;
 	}
-	/* The permissions a plain fopen would give. */
-	mask = umask(0);
-	umask(mask);
-	(void)fchmod(fd, 0666 & ~mask);
+	/* A file replaced keeps its mode (a private 0600 stays private) and, as
+	 * far as we may, its owner; a new one gets what a plain fopen gives. */
+	if (exists && !a->copy) {
+		(void)fchown(fd, st.st_uid, st.st_gid);
+		(void)fchmod(fd, st.st_mode & 0777);
+	} else {
+		mask = umask(0);
+		umask(mask);
+		(void)fchmod(fd, 0666 & ~mask);
+	}
 	close(fd);
-	track(a->tmp, 1);
+	if (track(a->tmp, 1) != 0) {
+		unlink(a->tmp);
+		free(a->tmp);
+		free(a->path);
+		memset(a, 0, sizeof *a);
+		return mrlg_error(cause, "%s: more than %d files written at once", path, ATOMIC_MAX);
+	}
 	return 0;
 nomem:
+	free(real);
 	free(copy);
 	free(copy2);
 	free(a->tmp);

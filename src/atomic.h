@@ -3,9 +3,11 @@
  * An output is written to a temporary file and only put in place when it is
  * complete.  For a new or regular target the temporary file lives beside it
  * (".NAME.XXXXXX") and is renamed over it; for a target that exists but is not
- * a regular file (/dev/stdout, /dev/full, a FIFO) it lives in $TMPDIR and its
- * bytes are copied to the target at commit, so a device node is never
- * replaced.  A failure or an interrupted run removes the temporary file and
+ * a regular file (/dev/stdout, /dev/full, a FIFO), or that lies under /dev or
+ * /proc (/dev/stdout redirected to a file), it lives in $TMPDIR and its bytes
+ * are copied to the target at commit, so a device node is never replaced.  A
+ * symbolic link stays in place: the file it names is replaced.  A file
+ * replaced keeps its permissions.  A failure or an interrupted run removes the temporary file and
  * leaves the target as it was. */
 #ifndef MRLG_ATOMIC_H
 #define MRLG_ATOMIC_H
@@ -15,6 +17,10 @@ struct mrlg_atomic_out {
 	char *tmp;		/* what the writer writes to */
 	int copy;		/* 1: copy tmp into path at commit (not a regular file) */
 };
+
+/* 1 if path is written by copying into it (a device, a FIFO, anything under
+ * /dev or /proc), 0 if it is a file that is replaced whole. */
+int mrlg_atomic_is_stream(const char *path);
 
 /* Create the temporary file for path.  The writer then writes to a->tmp by
  * name (it may replace the file).  Returns 0, or -1 with *cause naming the

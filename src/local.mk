@@ -5,6 +5,7 @@ src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
 	src/atomic.c src/atomic.h \
 	src/valve.c src/valve.h \
+	src/number.c src/number.h \
 	src/units.c src/units.h \
 	src/case.c src/case-schema.c src/case.h \
 	src/material.c src/material.h \
@@ -22,7 +23,7 @@ src_libmrlg_a_SOURCES = \
 	src/gaptune.c src/gaptune.h \
 	src/impact-sweep.c src/impact-sweep.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
-pkginclude_HEADERS += src/error.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
+pkginclude_HEADERS += src/error.h src/atomic.h src/valve.h src/number.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
 	src/figures.h src/review.h

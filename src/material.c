@@ -22,6 +22,7 @@
 #include "case.h"
 #include "error.h"
 #include "material.h"
+#include "number.h"
 
 #define MATERIAL_MAX_POINTS 4096
 #define MATERIAL_MAX_COLS 3
@@ -99,15 +100,18 @@ static int
 table_parse(struct table *t, const char *text, size_t len, size_t ncol, const char *file,
     char **cause)
 {
-	const char *p = text, *end = text + len, *eol;
-	char row[512], *q, *next;
-	int lineno = 0;
+	const char *p = text, *end = text + len, *eol, *next;
+	char row[512], *q;
+	int lineno = 0, rc;
 	size_t i;
 
 	memset(t, 0, sizeof *t);
 	for (i = 0; i < ncol; i++)
 		if ((t->col[i] = malloc(MATERIAL_MAX_POINTS * sizeof(double))) == NULL)
 			return mrlg_error(cause, "%s: out of memory", file);
+	/* A UTF-8 byte-order mark reads as in a case file: as nothing. */
+	if (len >= 3 && memcmp(p, "\xef\xbb\xbf", 3) == 0)
+		p += 3;
 	while (p < end) {
 		lineno++;
 		eol = memchr(p, '\n', (size_t)(end - p));
@@ -130,12 +134,14 @@ table_parse(struct table *t, const char *text, size_t len, size_t ncol, const ch
 			return mrlg_error(cause, "%s:%d: more than %d points", file, lineno,
 			    MATERIAL_MAX_POINTS);
 		for (i = 0; i < ncol; i++) {
-			errno = 0;
-			t->col[i][t->n] = strtod(q, &next);
-			if (next == q || errno == ERANGE || !isfinite(t->col[i][t->n]) ||
-			    (*next != '\0' && !isspace((unsigned char)*next)))
+			rc = mrlg_number_scan(q, &t->col[i][t->n], &next);
+			if (rc == MRLG_NUMBER_OVERFLOW)
+				return mrlg_error(cause, "%s:%d: column %zu: '%.*s' is out of range",
+				    file, lineno, i + 1, (int)strcspn(q, " \t\r\v\f"), q);
+			if (rc != MRLG_NUMBER_OK || (*next != '\0' && !isspace((unsigned char)*next)))
 				return mrlg_error(cause, "%s:%d: expected %zu numbers", file, lineno, ncol);
-			q = next;
+			for (q = row + (next - row); isspace((unsigned char)*q); q++)
+				;
 		}
 		while (isspace((unsigned char)*q))
 			q++;

@@ -3,7 +3,6 @@
 #include <config.h>
 
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -12,6 +11,7 @@
 #include <udunits2.h>
 
 #include "error.h"
+#include "number.h"
 #include "units.h"
 
 static ut_system *units_system;
@@ -43,6 +43,71 @@ units_parse(ut_system *sys, const char *text)
 	return ut_parse(sys, text, UT_UTF8);
 }
 
+/* The length of the name at s: ASCII letters, '_', '%' and any non-ASCII
+ * character (µ, Ω, °, ² ...); 0 if none. */
+static size_t
+units_name_len(const char *s)
+{
+	size_t n = 0;
+
+	while (isalpha((unsigned char)s[n]) || s[n] == '_' || s[n] == '%' ||
+	    (unsigned char)s[n] >= 0x80)
+		n++;
+	return n;
+}
+
+/* Whether text is a plain unit expression: names, each with an optional
+ * integer power ("m3", "m^-3", "s-1"), joined by blanks, '*', '.', '/' or
+ * '·'.  A number of its own ("1/mm", "mm 2"), an offset ("bar @ 1",
+ * "mm since 2000"), a logarithm ("lg(re mm)") or anything else udunits2
+ * would also read is not a unit a case file should carry: whitelisted
+ * rather than blacklisted. */
+static int
+units_plain(const char *text)
+{
+	const char *p = text;
+	size_t n;
+
+	for (;;) {
+		if ((n = units_name_len(p)) == 0)
+			return 0;
+		p += n;
+		if (*p == '^')
+			p++;
+		else if (p[0] == '*' && p[1] == '*')
+			p += 2;
+		if (*p == '-' || *p == '+')
+			p++;
+		if (p[-1] == '^' || p[-1] == '*' || p[-1] == '-' || p[-1] == '+') {
+			if (!isdigit((unsigned char)*p))
+				return 0;
+		}
+		while (isdigit((unsigned char)*p))
+			p++;
+		while (*p == ' ')
+			p++;
+		if (*p == '\0')
+			return 1;
+		if (*p == '*' || *p == '.' || *p == '/')
+			p++;
+		else if ((unsigned char)p[0] == 0xc2 && (unsigned char)p[1] == 0xb7)
+			p += 2;
+		while (*p == ' ')
+			p++;
+	}
+}
+
+/* Whether cv scales by a positive factor: not a reciprocal (udunits2 finds
+ * s/m convertible to m/s), an offset or a logarithm. */
+static int
+units_proportional(const cv_converter *cv)
+{
+	double one = cv_convert_double(cv, 1.0), two = cv_convert_double(cv, 2.0);
+
+	return isfinite(one) && one > 0 && cv_convert_double(cv, 0.0) == 0.0 &&
+	    fabs(two - 2.0 * one) <= 1e-12 * one;
+}
+
 static int
 units_convert(ut_system *sys, double value, const char *from, const char *to, double *out,
     char **cause)
@@ -59,11 +124,13 @@ units_convert(ut_system *sys, double value, const char *from, const char *to, do
 		ut_free(u_from);
 		return mrlg_error(cause, "unknown unit '%s'", to);
 	}
-	if (!ut_are_convertible(u_from, u_to)) {
+	if (!ut_are_convertible(u_from, u_to) || (cv = ut_get_converter(u_from, u_to)) == NULL) {
 		mrlg_error(cause, "unit '%s' cannot be converted to %s", from,
 		    strcmp(to, "1") == 0 ? "a pure number" : to);
-	} else if ((cv = ut_get_converter(u_from, u_to)) == NULL) {
-		mrlg_error(cause, "cannot convert '%s' to '%s'", from, to);
+	} else if (!units_proportional(cv)) {
+		cv_free(cv);
+		mrlg_error(cause, "unit '%s' cannot be converted to %s", from,
+		    strcmp(to, "1") == 0 ? "a pure number" : to);
 	} else {
 		*out = cv_convert_double(cv, value);
 		cv_free(cv);
@@ -78,8 +145,8 @@ int
 mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **cause)
 {
 	ut_system *sys = units_get(cause);
-	const char *p = text, *unit, *end;
-	char *num_end, *copy;
+	const char *p = text, *unit, *end, *num_end;
+	char *copy;
 	double v;
 	int rc;
 
@@ -89,18 +156,16 @@ mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **ca
 		p++;
 	if (*p == '\0')
 		return mrlg_error(cause, "missing value");
-	/* strtod would accept "nan", "inf" and hexadecimal; an engineer's
-	 * number starts with a digit, a sign or a decimal point. */
-	if (!isdigit((unsigned char)*p) && *p != '.' && *p != '-' && *p != '+')
-		return mrlg_error(cause, "'%s' is not a number", text);
-	errno = 0;
-	v = strtod(p, &num_end);
-	if (num_end == p || (p[0] != '\0' && (p[1] == 'x' || p[1] == 'X')))
-		return mrlg_error(cause, "'%s' is not a number", text);
-	/* Overflow is an error; underflow (a subnormal or 0, which the key's
-	 * range then judges) is not: the writer can give "1e-309 GPa". */
-	if ((errno == ERANGE && fabs(v) > 1.0) || !isfinite(v))
+	/* The grammar of number.h: no "nan", "inf" or hexadecimal; underflow is
+	 * no error (the writer can give "1e-309 GPa"), overflow is. */
+	switch (mrlg_number_scan(p, &v, &num_end)) {
+	case MRLG_NUMBER_OK:
+		break;
+	case MRLG_NUMBER_OVERFLOW:
 		return mrlg_error(cause, "'%s' is out of range", text);
+	default:
+		return mrlg_error(cause, "'%s' is not a number", text);
+	}
 	unit = num_end;
 	while (isspace((unsigned char)*unit))
 		unit++;
@@ -116,6 +181,12 @@ mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **ca
 	copy = strndup(unit, (size_t)(end - unit));
 	if (copy == NULL)
 		return mrlg_error(cause, "out of memory");
+	if (!units_plain(copy)) {
+		mrlg_error(cause, "'%s' is not a plain unit (such as mm, kg/m3 or Pa s: names "
+		    "and powers, no numbers, offsets or logarithms)", copy);
+		free(copy);
+		return -1;
+	}
 	rc = units_convert(sys, v, copy, si_unit, value, cause);
 	free(copy);
 	if (rc == 0 && !isfinite(*value))

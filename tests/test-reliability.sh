@@ -33,6 +33,7 @@ mkdir cases
 cp "$template" cases/a.ini
 cp "$template" cases/b.ini
 cp "$template" cases/c.ini
+run --summary > builtin.sum
 
 # --- 1. A sweep whose points are refused ----------------------------------
 # The point h = 0 is refused by the case reader, before the flow runs; with
@@ -52,9 +53,88 @@ MALLOC_PERTURB_=165 run -q --sweep valve.wraps=40:45:5 cases/a.ini >wraps.csv 2>
 check "sweep of wraps with no geometry at all: exit 0 (got $rc), two refused rows" \
     [ "$rc" = 0 ] && [ "$(grep -c 'Eq. 6a has no positive root' wraps.csv)" = 2 ]
 
+# --- 2. A full disk: the temporary file and rename path on a real filesystem --
+# A 200 kB tmpfs holds the old file and not a new review.  Only root can
+# mount one; the mount point is private to this run and always unmounted.
+full=$(mktemp -d "${TMPDIR:-/tmp}/mrlg-full.XXXXXX")
+trap 'umount "$full" 2>/dev/null; rmdir "$full" 2>/dev/null; rm -rf "$work"' EXIT
+if [ "$(id -u)" = 0 ] && mount -t tmpfs -o size=200k mrlg-test "$full" 2>/dev/null; then
+	for kind in pdf xlsx png csv; do
+		echo "the old $kind" > "$full/keep.$kind"
+		fig=; [ "$kind" = png ] && fig="--figure 8"
+		run -q -o "$full/keep.$kind" $fig >/dev/null 2>"full-$kind.err"; rc=$?
+		check "full disk, -o keep.$kind: exit 2 (got $rc)" [ "$rc" = 2 ]
+		check "full disk, -o keep.$kind: the old file is kept" \
+		    [ "$(cat "$full/keep.$kind")" = "the old $kind" ]
+		check "full disk, -o keep.$kind: the message names keep.$kind, not a temporary file" \
+		    grep -q "^mrlg-report: $full/keep[-.a-z0-9]*: .*No space left on device\|^mrlg-report: $full/keep[-.a-z0-9]*: .*[Ee]rror" "full-$kind.err"
+		check "full disk, -o keep.$kind: no hidden temporary file, no other table left" \
+		    [ "$(ls -A "$full" | tr '\n' ' ')" = "keep.$kind " ]
+		rm -f "$full/keep.$kind"
+	done
+	umount "$full"
+else
+	ok "# SKIP full disk: cannot mount a tmpfs here (needs root)"
+fi
+
+# --- 17. A file replaced keeps its mode -------------------------------------
+echo private > priv.pdf
+chmod 600 priv.pdf
+run -q -o priv.pdf
+check "-o over a 0600 file leaves it 0600 (got $(stat -c %a priv.pdf))" \
+    [ "$(stat -c %a priv.pdf)" = 600 ]
+umask 022
+run -q -o new.pdf
+check "-o to a new file gives the umask's 0644 (got $(stat -c %a new.pdf))" \
+    [ "$(stat -c %a new.pdf)" = 644 ]
+
+# --- 4. Units of the wrong kind, and unit expressions that are not units ----
+refuse "a reciprocal unit (s/m for m/s)" "impact.Vsink: unit 's/m' cannot be converted to m/s" \
+    --summary --set "impact.Vsink=2.43 s/m"
+refuse "a reciprocal unit (Hz for s)" "solver.t_end: unit 'Hz' cannot be converted to s" \
+    --summary --set "solver.t_end=2 Hz"
+plain="is not a plain unit (such as mm, kg/m3 or Pa s: names and powers, no numbers, offsets or logarithms)"
+for u in '1/mm' '9mm' 'mm 2' 'mm since 2000' 'lg(re mm)' 'mm^' 'mm/'; do
+	refuse "not a plain unit: '$u'" "valve.h: '$u' $plain" --summary --set "valve.h=0.59 $u"
+done
+refuse "an offset unit (bar @ 1)" "strut.Pa0: 'bar @ 1' $plain" --summary --set "strut.Pa0=9.5 bar @ 1"
+# The spellings people write are all read, to the same value.
+run --summary > units-ref.sum
+for a in 'fluid.rho=3290 kg/m3' 'fluid.rho=3290 kg m-3' 'fluid.rho=3290 kg*m^-3' \
+    'fluid.rho=3.29 g/cm3' 'fluid.mu=0.1 Pa s' 'fluid.mu=0.1 Pa.s' 'fluid.mu=100 mPa*s' \
+    'impact.g=9.81 m/s2' 'impact.g=9.81 m s-2' 'impact.g=9.81 m/s^2' 'valve.h=590 um' \
+    'valve.h=590 µm' 'valve.h=0.59mm' 'strut.va0=170 cm³' 'valve.resistivity=1.7241e-8 ohm m'; do
+	run --summary --set "$a" > units.sum 2>units.err
+	check "unit spelling '$a' reads as the template's value ($(cat units.err))" \
+	    cmp -s units-ref.sum units.sum
+done
+
+# --- 19. One number grammar for case files and data files -------------------
+cp "$top_srcdir/templates/1018-steel.bh" "$top_srcdir/templates/mr-fluid.bht" .
+L_first=$(grep -n '^0[[:space:]]' 1018-steel.bh | head -n1 | cut -d: -f1)
+sed -e "${L_first}s/^0/0x0/" 1018-steel.bh > hex.bh
+sed -e 's/^steel = .*/steel = hex.bh/' "$template" > hex.ini
+refuse "hexadecimal in a data file, as in a case file" "./hex.bh:$L_first: expected 2 numbers" \
+    --summary hex.ini
+refuse "hexadecimal in a case value" "valve.h: '0x1p-10' is not a number" \
+    --summary --set valve.h=0x1p-10
+{ printf '\357\273\277'; cat 1018-steel.bh; } > bom.bh
+sed -e 's/^steel = .*/steel = bom.bh/' "$template" > bom.ini
+run --summary bom.ini > bom.sum 2>bom.err
+check "a data file with a byte-order mark reads as without ($(cat bom.err))" \
+    cmp -s bom.sum builtin.sum
+sed -e "${L_first}s/^0/1e-320/" 1018-steel.bh > sub.bh
+sed -e 's/^steel = .*/steel = sub.bh/' "$template" > sub.ini
+run --summary sub.ini > sub.sum 2>sub.err
+check "a subnormal in a data file is a number, as in a case file ($(cat sub.err))" \
+    [ -s sub.sum ] && [ ! -s sub.err ]
+awk '/^[0-9]/ && !done { print "1e999", $2; done = 1; next } { print }' 1018-steel.bh > big.bh
+sed -e 's/^steel = .*/steel = big.bh/' "$template" > big.ini
+refuse "an overflowing number in a data file" "./big.bh:$L_first: column 1: '1e999' is out of range" \
+    --summary big.ini
+
 # --- 5. The built-in case reads built-in data only -------------------------
 mkdir cwd
-run --summary > builtin.sum
 # A steel curve with H scaled by 1.2 would need a larger current.
 awk '/^[0-9]/ { print $1 * 1.2, $2; next } { print }' "$top_srcdir/templates/1018-steel.bh" \
     > cwd/1018-steel.bh
@@ -76,6 +156,66 @@ refuse "case file: a FIFO for its fluid curve" "cwd/mr-fluid.bht: not a regular 
     --summary cwd/own.ini
 rm cwd/mr-fluid.bht
 
+# --- 6. Several tables to one device -----------------------------------------
+mkdir dev6
+# Standard output is a pipe here, as in "mrlg-report ... | less".
+rc=$( { (cd dev6 && run -q --format csv -o /dev/stdout 2> ../dev6.err); echo $? > dev6.rc; } | cat > dev6.out; cat dev6.rc)
+check "--format csv -o /dev/stdout: refused, exit 1 (got $rc)" [ "$rc" = 1 ]
+check "--format csv -o /dev/stdout: the message says why" grep -q \
+    'mrlg-report: -o /dev/stdout: not a regular file, and csv makes several files: give --data WHAT, or a directory DIR/' dev6.err
+check "--format csv -o /dev/stdout: no /dev/stdout-summary files, nothing written" \
+    [ ! -s dev6.out ] && [ -z "$(ls /dev | grep '^stdout-')" ]
+refuse "--format png -o /dev/null" \
+    "-o /dev/null: not a regular file, and png makes several files: give --figure N, or a directory DIR/" \
+    -q --format png -o /dev/null
+run -q --format csv --data summary -o /dev/stdout | cat > dev6.csv
+check "--format csv --data summary -o /dev/stdout: the one table on the stream" \
+    [ "$(head -n1 dev6.csv)" = "key,quantity,value,unit" ]
+
+# /dev/stdout redirected to a file: written into, never renamed over (which
+# replaced the machine's /dev/stdout link with a regular file).  Tried in a
+# private /dev of a mount namespace, so that a regression cannot harm the
+# real one.
+if [ "$(id -u)" = 0 ] && unshare -m true 2>/dev/null; then
+	unshare -m sh -c 'mount -t tmpfs mrlg-test /dev && ln -s /proc/self/fd/1 /dev/stdout &&
+	    "$1" -q --format csv --data summary -o /dev/stdout > dev6-file.csv &&
+	    { "$1" -q --format csv -o /dev/stdout > dev6-file2.csv 2>/dev/null; true; } &&
+	    ls -A /dev > dev6-ls && [ -L /dev/stdout ]' sh "$report"; rc=$?
+	check "-o /dev/stdout to a file: /dev/stdout is still a link, nothing else in /dev ($(cat dev6-ls 2>/dev/null | tr '\n' ' '))" \
+	    [ "$rc" = 0 ] && [ "$(cat dev6-ls)" = stdout ]
+	check "-o /dev/stdout to a file: the table is in the file" \
+	    [ "$(head -n1 dev6-file.csv)" = "key,quantity,value,unit" ]
+else
+	ok "# SKIP /dev/stdout to a file: needs root and unshare -m for a private /dev"
+fi
+# A symbolic link stays one; the file it names is replaced.
+echo old > real.pdf
+ln -s real.pdf link.pdf
+run -q -o link.pdf
+check "-o link.pdf: still a link, to a new real.pdf" \
+    [ -L link.pdf ] && [ "$(head -c 4 real.pdf)" = "%PDF" ]
+
+# --- 18. Options that would be ignored ---------------------------------------
+for opt in --check --summary '--table 2' '--table 1'; do
+	refuse "$opt with --sweep" \
+	    "${opt% *} does not go with --sweep, which writes one table row per point" \
+	    $opt --sweep valve.h=1e-3:2e-3:1e-3
+done
+refuse "--check with --sweep and -o" "--check does not go with --sweep, which writes one table row per point" \
+    -q --check --sweep valve.h=1e-3:2e-3:1e-3 -o sw.csv
+check "--check with --sweep: no table written" [ ! -e sw.csv ]
+refuse "-o x.pdf --format xlsx" "-o x.pdf: the name says pdf, --format says otherwise" \
+    -q -o x.pdf --format xlsx
+check "-o x.pdf --format xlsx: no PDF written" [ ! -e x.pdf ]
+refuse "--format without a directory or device" \
+    "--format names the kinds written into a directory or a device: give -o DIR/ (or a device)" \
+    -q --format xlsx
+refuse "--dpi without a PNG output" "--dpi needs a .png output (-o)" -q --dpi 300 -o d.pdf
+check "--dpi without a PNG output: no PDF written" [ ! -e d.pdf ]
+run -q --dpi 72 --figure 8 -o d72.png
+check "--dpi with a PNG output is honoured (483 pt wide at 72 dpi: $(file -b d72.png | cut -d, -f2))" \
+    sh -c "file -b d72.png | grep -q ' 483 x '"
+
 # --- 7. Control characters in text values ----------------------------------
 esc=$(printf '\033') bel=$(printf '\007') vt=$(printf '\013') tab=$(printf '\t')
 L_name=$(grep -n '^name =' "$template" | cut -d: -f1)
@@ -93,7 +233,9 @@ refuse "a tab in case.name through --set" \
     --summary --set "case.name=a${tab}b"
 # A message quoting what the user gave shows control characters escaped.
 refuse "an escape sequence in a unit is quoted escaped" \
-    "valve.h: unknown unit '\\x1b[31mred'" --summary --set "valve.h=3 $esc[31mred"
+    "valve.h: '\\x1b[31mred' $plain" --summary --set "valve.h=3 $esc[31mred"
+refuse "an escape sequence in a key is quoted escaped" \
+    "valve.h\\x1b[31m: unknown key" --summary --set "valve.h$esc[31m=1"
 
 # --- 10. -o DIR/ with the built-in case -------------------------------------
 mkdir out10
