@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <glib.h>
 
@@ -261,6 +263,88 @@ write_file(const char *path, const struct job *j)
 	return rc != 0 ? EXIT_OUTPUT : 0;
 }
 
+/* Remove the pending files, quietly. */
+static void
+pending_drop(void)
+{
+	size_t i;
+
+	for (i = 0; i < n_pending; i++) {
+		mrlg_atomic_abort(&pending[i].a);
+		free(pending[i].path);
+	}
+	free(pending);
+	pending = NULL;
+	n_pending = 0;
+}
+
+/* Hand the pending files to another process over fd, as NUL-terminated
+ * fields: copy flag, temporary file, target; they are no longer ours. */
+static int
+pending_send(int fd)
+{
+	GString *m = g_string_new(NULL);
+	size_t i, off;
+	ssize_t w;
+	int rc = 0;
+
+	for (i = 0; i < n_pending; i++) {
+		g_string_append_printf(m, "%d", pending[i].a.copy);
+		g_string_append_len(m, "", 1);
+		g_string_append_len(m, pending[i].a.tmp, (gssize)strlen(pending[i].a.tmp) + 1);
+		g_string_append_len(m, pending[i].path, (gssize)strlen(pending[i].path) + 1);
+	}
+	for (off = 0; off < m->len && rc == 0; off += (size_t)w)
+		if ((w = write(fd, m->str + off, m->len - off)) < 0) {
+			if (errno != EINTR)
+				rc = -1;
+			w = 0;
+		}
+	g_string_free(m, TRUE);
+	if (rc == 0) {
+		/* Forget them without removing them. */
+		for (i = 0; i < n_pending; i++) {
+			mrlg_atomic_forget(&pending[i].a);
+			free(pending[i].path);
+		}
+		free(pending);
+		pending = NULL;
+		n_pending = 0;
+	}
+	return rc;
+}
+
+/* Take over the files that pending_send wrote to fd, until its end. */
+static int
+pending_receive(int fd)
+{
+	GString *m = g_string_new(NULL);
+	struct mrlg_atomic_out a;
+	char buf[4096];
+	const char *p, *tmp, *path, *end;
+	ssize_t n;
+	int rc = 0;
+
+	while ((n = read(fd, buf, sizeof buf)) != 0) {
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0)
+			break;
+		g_string_append_len(m, buf, n);
+	}
+	for (p = m->str, end = m->str + m->len; p < end; p = path + strlen(path) + 1) {
+		tmp = p + strlen(p) + 1;
+		if (tmp >= end || (path = tmp + strlen(tmp) + 1) >= end)
+			break;
+		if (mrlg_atomic_adopt(&a, path, tmp, p[0] == '1') != 0 || pending_add(&a, path) != 0) {
+			mrlg_atomic_abort(&a);
+			rc = -1;
+		}
+	}
+	g_string_free(m, TRUE);
+	return rc;
+}
+
 /* Put every pending file in place when ok (the outputs of a case appear
  * together or not at all: a full disk halfway through leaves none of them),
  * else remove them.  Returns the exit status of the outputs. */
@@ -337,9 +421,10 @@ emit(const struct output *out, const char *stem, const char *suffix, struct job 
 	return rc;
 }
 
-/* Every file that output out asks for, for run r. */
+/* Every file of the kinds in lane that output out asks for, for run r. */
 static int
-write_review(const struct report_opts *o, const struct output *out, const struct report_run *r)
+write_review(const struct report_opts *o, const struct output *out, const struct report_run *r,
+    unsigned lane)
 {
 	const struct figure_def *defs;
 	enum csv_data tables[16];
@@ -350,7 +435,7 @@ write_review(const struct report_opts *o, const struct output *out, const struct
 	char suffix[32];
 
 	for (kind = OUT_PDF; kind <= OUT_CSV; kind <<= 1) {
-		if (!(out->kinds & kind))
+		if (!(out->kinds & kind & lane))
 			continue;
 		j.kind = kind;
 		j.figure = o->figure;
@@ -383,6 +468,79 @@ write_review(const struct report_opts *o, const struct output *out, const struct
 		}
 	}
 	return status;
+}
+
+/* The review's files in two lanes: the drawings (cairo: PDF, PNG) and the
+ * tables (XLSX, CSV).  They only read the run, so with both asked for and a
+ * second processor, the tables are written by a forked child while this
+ * process draws: a full review then costs about the longer lane, not the
+ * sum.  A process, not a thread: udunits2 and the drawing stack need not be
+ * thread-safe, and the child's memory is the run as it is, copied on write. */
+#define LANE_DRAW (OUT_PDF | OUT_PNG)
+#define LANE_TABLES (OUT_XLSX | OUT_CSV)
+
+static int
+write_lane(const struct report_opts *o, const struct output *outs, const struct report_run *r,
+    unsigned lane)
+{
+	int status = 0, i;
+
+	for (i = 0; i < o->n_outputs; i++)
+		status = worse(status, write_review(o, &outs[i], r, lane));
+	return status;
+}
+
+static int
+write_outputs(const struct report_opts *o, const struct output *outs, const struct report_run *r)
+{
+	unsigned kinds = 0;
+	int status, child_status, i, fds[2];
+	pid_t pid;
+
+	for (i = 0; i < o->n_outputs; i++)
+		kinds |= outs[i].kinds;
+	if (!(kinds & LANE_DRAW) || !(kinds & LANE_TABLES) || sysconf(_SC_NPROCESSORS_ONLN) < 2)
+		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
+	fflush(NULL);	/* nothing buffered may be written twice */
+	if (pipe(fds) != 0)
+		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
+	if ((pid = fork()) < 0) {
+		close(fds[0]);
+		close(fds[1]);
+		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
+	}
+	if (pid == 0) {
+		/* The tables' files are handed to the parent, which puts them in
+		 * place with its own, or removes them, as one. */
+		close(fds[0]);
+		progress_off();
+		status = write_lane(o, outs, r, LANE_TABLES);
+		if (status == 0 && pending_send(fds[1]) != 0)
+			status = EXIT_OUTPUT;
+		if (status != 0)
+			pending_drop();
+		close(fds[1]);
+		fflush(NULL);
+		_exit(status);
+	}
+	close(fds[1]);
+	status = write_lane(o, outs, r, LANE_DRAW);
+	if (pending_receive(fds[0]) != 0) {
+		complain("out of memory");
+		status = EXIT_OUTPUT;
+	}
+	close(fds[0]);
+	while (waitpid(pid, &child_status, 0) < 0) {
+		if (errno != EINTR) {
+			complain("the table writer was lost");
+			return EXIT_OUTPUT;
+		}
+	}
+	if (!WIFEXITED(child_status)) {
+		complain("the table writer (XLSX, CSV) died");
+		return EXIT_OUTPUT;
+	}
+	return worse(status, WEXITSTATUS(child_status));
 }
 
 static int
@@ -536,8 +694,7 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	}
 	if (o->summary || o->table || o->n_outputs == 0)
 		print_text(o, r, count > 1);
-	for (i = 0; i < o->n_outputs; i++)
-		out_status = worse(out_status, write_review(o, &outs[i], r));
+	out_status = write_outputs(o, outs, r);
 	status = worse(status, pending_finish(out_status == 0));
 	if (o->check)
 		status = worse(status, check_verdicts(r));

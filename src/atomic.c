@@ -124,6 +124,34 @@ nomem:
 	return mrlg_error(cause, "out of memory");
 }
 
+int
+mrlg_atomic_adopt(struct mrlg_atomic_out *a, const char *path, const char *tmp, int copy)
+{
+	memset(a, 0, sizeof *a);
+	a->copy = copy;
+	if ((a->path = strdup(path)) == NULL || (a->tmp = strdup(tmp)) == NULL ||
+	    track(a->tmp, 1) != 0) {
+		if (a->tmp != NULL)
+			unlink(a->tmp);
+		free(a->tmp);
+		free(a->path);
+		memset(a, 0, sizeof *a);
+		unlink(tmp);
+		return -1;
+	}
+	return 0;
+}
+
+void
+mrlg_atomic_forget(struct mrlg_atomic_out *a)
+{
+	if (a->tmp != NULL)
+		track(a->tmp, 0);
+	free(a->tmp);
+	free(a->path);
+	memset(a, 0, sizeof *a);
+}
+
 /* Copy the bytes of from into the existing non-regular file to. */
 static int
 copy_into(const char *from, const char *to, char **cause)

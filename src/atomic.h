@@ -31,6 +31,14 @@ int mrlg_atomic_begin(struct mrlg_atomic_out *a, const char *path, char **cause)
  * either way the temporary file is gone. */
 int mrlg_atomic_commit(struct mrlg_atomic_out *a, char **cause);
 
+/* Free a without removing its temporary file, for another process to take
+ * over with mrlg_atomic_adopt. */
+void mrlg_atomic_forget(struct mrlg_atomic_out *a);
+
+/* Take over the temporary file tmp of path (copy as in the struct) that
+ * another process began.  Returns 0, or -1 (out of memory: tmp removed). */
+int mrlg_atomic_adopt(struct mrlg_atomic_out *a, const char *path, const char *tmp, int copy);
+
 /* Remove the temporary file and free a (a zeroed struct is fine). */
 void mrlg_atomic_abort(struct mrlg_atomic_out *a);
 
