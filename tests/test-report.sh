@@ -155,10 +155,13 @@ check "the time-series sheet says its values are rounded to 7 digits" \
 check "PDF + XLSX together: the same workbook as XLSX alone" cmp -s "$W/r.xlsx" "$W/lanes.xlsx"
 check "PDF + XLSX together: the PDF has its $pages pages" \
 	sh -c "pdfinfo '$W/lanes.pdf' | grep -q '^Pages: *$pages\$'"
+# A case's files appear together or not at all (issue 14): a failing lane
+# leaves no file of the other lane either.
 expect 2 "no/such/dir" -q -o "$W/lanes2.pdf" -o "$W/no/such/dir/x.xlsx"
-check "a failing XLSX lane leaves the PDF lane's file written" test -s "$W/lanes2.pdf"
+check "a failing XLSX lane: the PDF lane's file is not put in place either" test ! -e "$W/lanes2.pdf"
 expect 2 "no/such/dir" -q -o "$W/no/such/dir/x.pdf" -o "$W/lanes3.xlsx"
-check "a failing PDF lane leaves the XLSX lane's file written" cmp -s "$W/r.xlsx" "$W/lanes3.xlsx"
+check "a failing PDF lane: the XLSX lane's file is not put in place either" test ! -e "$W/lanes3.xlsx"
+check "failing lanes: no temporary file left" sh -c "! ls -A '$W' | grep -q '^\\.lanes'"
 SOURCE_DATE_EPOCH= "$report" -q -o "$W/again.xlsx"
 check "the same case gives the same XLSX, byte for byte" cmp -s "$W/r.xlsx" "$W/again.xlsx"
 
