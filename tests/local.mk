@@ -84,12 +84,21 @@ EXTRA_DIST += tests/test-adversarial.sh
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
 
+check_PROGRAMS += tests/test-control
+tests_test_control_SOURCES = tests/test-control.c tests/check.h
+tests_test_control_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-control
+
 # The survey's generator, distributions, statistics and plan.
 check_PROGRAMS += tests/test-survey
 tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
 tests_test_survey_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-survey tests/test-survey.sh
 EXTRA_DIST += tests/test-survey.sh
+# The same survey as a Slurm job array on a private one-node cluster, and
+# through GNU parallel.
+TESTS += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
+EXTRA_DIST += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
 
 # The drop cases of [certification] and the verdicts of requirements.c.
 check_PROGRAMS += tests/test-cert
