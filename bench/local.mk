@@ -8,12 +8,28 @@ bench_mrlg_bench_LDADD = $(MRLG_LIBS)
 # The full design review of the I-23 case (PDF + XLSX, every impact), with
 # the report only.
 EXTRA_DIST += bench/bench-report.sh
-BENCH_MORE =
+BENCH_MORE = bench-fit
 if MRLG_REPORT
 BENCH_MORE += bench-report
 endif
+# mrlg-survey: start, first sample, 10^6 landings, cost, bytes on 1 and 2 threads.
+EXTRA_DIST += bench/bench-survey.sh
+BENCH_MORE += bench-survey
+bench-survey: render/mrlg-survey$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/bench-survey.sh render/mrlg-survey$(EXEEXT)
+.PHONY: bench-survey
 bench: bench/mrlg-bench$(EXEEXT) $(BENCH_MORE)
 	./bench/mrlg-bench$(EXEEXT)
 bench-report: render/mrlg-report$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/bench-report.sh render/mrlg-report$(EXEEXT)
 .PHONY: bench bench-report
+
+# --fit: a three-parameter fit to one synthetic drop (target 1 s) and to three (3 s).
+check_PROGRAMS += bench/mrlg-bench-fit
+bench_mrlg_bench_fit_SOURCES = bench/bench-fit.c tests/synth.h
+bench_mrlg_bench_fit_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
+bench_mrlg_bench_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+bench_mrlg_bench_fit_LDADD = $(MRLG_LIBS)
+bench-fit: bench/mrlg-bench-fit$(EXEEXT)
+	./bench/mrlg-bench-fit$(EXEEXT)
+.PHONY: bench-fit

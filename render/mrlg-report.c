@@ -492,6 +492,10 @@ write_lane(const struct report_opts *o, const struct output *outs, const struct 
 	return status;
 }
 
+/* 1 in the forked writer of the tables lane: it returns through one_case,
+ * freeing the run, and ends there instead of going on to the next case. */
+static int lane_child;
+
 static int
 write_outputs(const struct report_opts *o, const struct output *outs, const struct report_run *r)
 {
@@ -516,14 +520,14 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 		 * place with its own, or removes them, as one. */
 		close(fds[0]);
 		progress_off();
+		lane_child = 1;
 		status = write_lane(o, outs, r, LANE_TABLES);
 		if (status == 0 && pending_send(fds[1]) != 0)
 			status = EXIT_OUTPUT;
 		if (status != 0)
 			pending_drop();
 		close(fds[1]);
-		fflush(NULL);
-		_exit(status);
+		return status;
 	}
 	close(fds[1]);
 	status = write_lane(o, outs, r, LANE_DRAW);
@@ -697,14 +701,20 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	if (o->summary || o->table || o->n_outputs == 0)
 		print_text(o, r, count > 1);
 	out_status = write_outputs(o, outs, r);
-	status = worse(status, pending_finish(out_status == 0));
-	if (o->check)
+	/* The parent puts the files of both lanes in place (or none). */
+	status = worse(status, lane_child ? out_status : pending_finish(out_status == 0));
+	if (o->check && !lane_child)
 		status = worse(status, check_verdicts(r));
 	run_free(r);
 out:
 	free(cause);
 	free(c);
 	free(r);
+	if (lane_child) {
+		/* The tables' writer ends here: its parent reports the rest. */
+		fflush(NULL);
+		_exit(status);
+	}
 	return status;
 }
 

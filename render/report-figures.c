@@ -12,6 +12,8 @@
 #include "case-model.h"
 #include "report-cert.h"
 #include "report-figures.h"
+#include "report-validation.h"
+#include "tables.h"
 
 #define PQ_POINTS 101
 
@@ -32,54 +34,33 @@ stage_style(int stages, int gap_index)
 	return s;
 }
 
-/* The six indicators of Figure 8, from one design. */
-enum fig8_panel { P_BS, P_LAMBDA, P_CURRENT, P_TAU, P_RE, P_DP, N_PANELS };
-
+/* Indicator q of design d in its shown unit, NAN without a geometry. */
 static double
-indicator(const struct mrlg_design *d, enum fig8_panel p)
+indicator(const struct mrlg_qty *q, const struct mrlg_design *d)
 {
-	if (!d->feasible)
-		return NAN;
-	switch (p) {
-	case P_BS:
-		return d->mag.Bs;
-	case P_LAMBDA:
-		return d->control_ratio;
-	case P_CURRENT:
-		return d->mag.current;
-	case P_TAU:
-		return d->mag.tau * 1e3;
-	case P_RE:
-		return d->reynolds;
-	case P_DP:
-		return d->dp_max * 1e-6;
-	default:
-		return NAN;
-	}
+	return mrlg_qty_shown(q, mrlg_qty_indicator(q, d));
 }
 
 static int
 build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 {
-	static const char *titles[N_PANELS] = {
-		"(a) Magnetic flux density in the steel", "(b) Control ratio", "(c) Current",
-		"(d) Time constant", "(e) Reynolds number", "(f) Maximum pressure drop",
-	};
-	static const char *ylabels[N_PANELS] = {
-		"<i>B</i><sub>s</sub> / T", "λ", "<i>I</i> / A", "τ / ms", "<i>Re</i>",
-		"Δ<i>P</i><sub>max</sub> / MPa",
-	};
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_sweep *s = &f->sweep;
 	const struct mrlg_case *c = &r->c;
 	const struct mrlg_design *d;
+	const struct mrlg_qty *q;
+	struct mrlg_limit_line lines[2];
+	struct mrlg_limits lim;
 	struct plot_figure *fig;
 	struct plot_panel *p;
 	struct plot_style st;
-	char label[128], caption[768];
-	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w, k;
-	double *x = NULL, *y = NULL;
+	const char *words;
+	char label[128], caption[768], title[96], unit[64];
+	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w;
+	size_t k, l, nl;
+	double *x = NULL, *y = NULL, top;
 
+	mrlg_flow_limits(f, &lim);
 	if ((fig = plot_figure_new(3, 2, cause)) == NULL)
 		return -1;
 	if ((x = calloc((size_t)nw, sizeof *x)) == NULL ||
@@ -89,20 +70,28 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	}
 	for (w = 0; w < nw; w++)
 		x[w] = s->wraps_min + w;
-	for (k = 0; k < N_PANELS; k++) {
-		p = plot_figure_panel(fig, k / 2, k % 2);
-		if (plot_panel_set_title(p, titles[k], cause) != 0 ||
+	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
+		q = mrlg_qty_fig8(k, &words);
+		p = plot_figure_panel(fig, (int)k / 2, (int)k % 2);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
+		unit_markup(q->shown, unit, sizeof unit);
+		if (strcmp(q->shown, "1") == 0)
+			snprintf(label, sizeof label, "%s", q->symbol);
+		else
+			snprintf(label, sizeof label, "%s / %s", q->symbol, unit);
+		if (plot_panel_set_title(p, title, cause) != 0 ||
 		    plot_panel_set_xlabel(p, "Wrap number", cause) != 0 ||
-		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
+		    plot_panel_set_ylabel(p, label, cause) != 0)
 			goto fail;
 		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
 		/* One legend, above the Reynolds numbers (whose axis goes to twice the critical value). */
-		plot_panel_set_legend(p, k == P_RE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		plot_panel_set_legend(p, q->limit == MRLG_LIMIT_RE ? PLOT_LEGEND_TOP_LEFT :
+		    PLOT_LEGEND_NONE);
 		for (n = s->stages_min; n <= s->stages_max; n++) {
 			for (gi = 0; gi < s->n_gaps; gi++) {
 				for (w = 0; w < nw; w++) {
 					d = mrlg_sweep_at(s, gi, n, s->wraps_min + w);
-					y[w] = indicator(d, (enum fig8_panel)k);
+					y[w] = indicator(q, d);
 				}
 				st = stage_style(n, gi);
 				/* The legend names the stage counts; the caption the gaps. */
@@ -112,38 +101,19 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 					goto fail;
 			}
 		}
-		switch (k) {
-		case P_BS:
-			snprintf(label, sizeof label, "saturation limit %.3g T", c->Bs_max);
-			if (plot_panel_add_hline(p, c->Bs_max, NULL, label, cause) != 0)
+		nl = mrlg_qty_limit_lines(q, &lim, lines);
+		for (l = 0; l < nl; l++)
+			if (plot_panel_add_hline(p, mrlg_qty_shown(q, lines[l].si), NULL,
+			    lines[l].label, cause) != 0)
 				goto fail;
-			break;
-		case P_CURRENT:
-			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
-			/* Currents far beyond the allowance (many stages, few wraps)
-			 * leave the frame, as in the seed's Figure 8(c). */
-			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 3 * c->I_short, cause) != 0)
-				goto fail;
-			break;
-		case P_RE:
-			snprintf(label, sizeof label, "critical <i>Re</i> %.4g", c->Re_max);
-			if (plot_panel_add_hline(p, c->Re_max, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 2 * c->Re_max, cause) != 0)
-				goto fail;
-			break;
-		case P_DP:
-			snprintf(label, sizeof label, "desired %.3g MPa", f->dP_target * 1e-6);
-			if (plot_panel_add_hline(p, f->dP_target * 1e-6, NULL, label, cause) != 0)
-				goto fail;
-			break;
-		default:
-			break;
-		}
+		/* Values far beyond a limit leave the frame, as in the seed's Figure 8(c). */
+		top = mrlg_qty_axis_max(q, &lim);
+		if (isfinite(top) && plot_panel_set_yrange(p, 0, mrlg_qty_shown(q, top), cause) != 0)
+			goto fail;
 		/* The chosen design, at its tuned gap. */
 		if (f->selected.feasible &&
-		    plot_panel_add_point(p, f->sel_wraps, indicator(&f->selected,
-		    (enum fig8_panel)k), NULL, NULL, cause) != 0)
+		    plot_panel_add_point(p, f->sel_wraps, indicator(q, &f->selected), NULL, NULL,
+		    cause) != 0)
 			goto fail;
 	}
 	snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results against "
@@ -182,7 +152,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_case *c = &r->c;
-	const struct mrlg_valve *valves[2] = { &r->pre, &r->fin };
+	const struct mrlg_valve *valves[2] = { &f->prelim_valve, &f->case_valve };
 	const double taus[2] = { 0, c->tau_y_max };
 	double q[PQ_POINTS], dp[PQ_POINTS];
 	struct plot_figure *fig;
@@ -202,7 +172,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	plot_panel_set_legend(p, PLOT_LEGEND_TOP_LEFT);
 	for (vi = 0; vi < 2; vi++) {
 		for (ti = 1; ti >= 0; ti--) {
-			mrlg_pq_curve(valves[vi], taus[ti], 1.25 * f->Q_max, PQ_POINTS, q, dp);
+			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), PQ_POINTS, q, dp);
 			for (i = 0; i < PQ_POINTS; i++) {
 				q[i] *= 1e3;
 				dp[i] *= 1e-6;
@@ -222,10 +192,10 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "of the preliminary valve (1 stage, <i>d</i> = %.3g mm, α = %.3g, <i>h</i> = %.3g mm) "
 	    "and the final valve (%d stages, %d wraps, <i>h</i> = %.3g mm, α = %.3g) at "
 	    "τ<sub>y</sub> = 0 (dashed) and τ<sub>y,max</sub> = %.3g kPa (solid).",
-	    c->d_pre * 1e3, c->alpha_pre, r->pre.h * 1e3,
+	    c->d_pre * 1e3, c->alpha_pre, f->prelim_valve.h * 1e3,
 	    f->valve.feasible ? f->valve.geo.stages : f->selected.geo.stages,
 	    f->valve.feasible ? f->valve.geo.wraps : f->selected.geo.wraps,
-	    r->fin.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
+	    f->case_valve.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
 	    c->tau_y_max * 1e-3);
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -335,6 +305,18 @@ fail:
 	return -1;
 }
 
+/* The first measured drop test over both panels of a one-row impact figure. */
+static int
+add_measured_overlay(const struct report_run *r, struct plot_figure *fig, char **cause)
+{
+	if (validation_add_measured(plot_figure_panel(fig, 0, 0), r, 0, cause) != 0 ||
+	    validation_add_measured(plot_figure_panel(fig, 0, 1), r, 1, cause) != 0) {
+		plot_figure_free(fig);
+		return -1;
+	}
+	return 0;
+}
+
 static int
 need_impacts(const struct report_run *r, char **cause)
 {
@@ -348,7 +330,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
-	char names[MRLG_REVIEW_N_GAPS][64], caption[512];
+	char names[MRLG_REVIEW_N_GAPS][64], caption[768];
 	const char *rt[1] = { "" };
 	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
 
@@ -359,15 +341,16 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    rv->runs[first + i].valve.h * 1e3);
 		labels[first + i] = names[i];
 	}
-	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
+	    add_measured_overlay(r, *out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the "
 		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
 		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
 		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
-		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.", r->c.mp,
-		    r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
-		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3);
+		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.%s",
+		    r->c.mp, r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
+		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -377,7 +360,7 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
 	const char *rt[1] = { "" };
-	char pre[96], fin[96], caption[512];
+	char pre[96], fin[96], caption[768];
 	size_t first = rv->worst_pre, count = 2, best = rv->worst_final;
 
 	if (need_impacts(r, cause) != 0)
@@ -386,16 +369,17 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	snprintf(fin, sizeof fin, "final");
 	labels[rv->worst_pre] = pre;
 	labels[rv->worst_final] = fin;
-	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
+	    add_measured_overlay(r, *out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
 	    "final valve (thick; %d stages, %d wraps, <i>h</i> = %.3g mm) and the preliminary "
 	    "valve (<i>h</i> = %.3g mm), τ<sub>y</sub> = %.3g kPa: peak strut force %.4g kN "
-	    "against %.4g kN.", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
+	    "against %.4g kN.%s", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
 	    r->f.valve.feasible ? r->f.valve.geo.wraps : r->f.selected.geo.wraps,
 	    rv->runs[rv->worst_final].valve.h * 1e3, rv->runs[rv->worst_pre].valve.h * 1e3,
 	    r->c.tau_y_max * 1e-3, rv->runs[rv->worst_final].res->Fs_max * 1e-3,
-	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3);
+	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 

@@ -4,6 +4,11 @@ tests_test_valve_SOURCES = tests/test-valve.c tests/check.h
 tests_test_valve_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-valve
 
+check_PROGRAMS += tests/test-quantity
+tests_test_quantity_SOURCES = tests/test-quantity.c tests/check.h
+tests_test_quantity_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-quantity
+
 check_PROGRAMS += tests/test-sizing tests/test-case
 tests_test_sizing_SOURCES = tests/test-sizing.c tests/check.h
 tests_test_sizing_LDADD = $(MRLG_LIBS)
@@ -84,6 +89,14 @@ EXTRA_DIST += tests/test-adversarial.sh
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
 
+# Measured drop tests: the reader and the metrics; the fit on synthetic rig data.
+check_PROGRAMS += tests/test-measure tests/test-fit
+tests_test_measure_SOURCES = tests/test-measure.c tests/check.h
+tests_test_measure_LDADD = $(MRLG_LIBS)
+tests_test_fit_SOURCES = tests/test-fit.c tests/check.h tests/synth.h
+tests_test_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_test_fit_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-measure tests/test-fit
 check_PROGRAMS += tests/test-control
 tests_test_control_SOURCES = tests/test-control.c tests/check.h
 tests_test_control_LDADD = $(MRLG_LIBS)
