@@ -31,4 +31,9 @@ shown 'mrlg-report: templates.far23-example.ini: conditional: valve' 'cert.reser
 check "README: the certification example" cmp -s "$work/cert" "$work/cert.readme"
 "$report" --check --set certification.n_limit=3.8 --summary "$top_srcdir/templates/far23-example.ini" >/dev/null 2>&1
 check "README: with n_limit 3.8 --check exits 3" [ $? = 3 ]
+(cd "$top_srcdir" && "$report" --set measurement.file=templates/i23-drop.csv \
+    --set measurement.tau_y=55kPa --fit fluid.beta,fluid.mu,strut.friction --summary) |
+    grep -E '^(measured\.(peak_force_error_pct|nrmse_force|stroke_error|time_offset|rows_used|rows_skipped)|fit\.)' > "$work/meas"
+shown 'measured.peak_force_error_pct' 'fit.impacts' > "$work/meas.readme"
+check "README: the validation example" cmp -s "$work/meas" "$work/meas.readme"
 done_testing

@@ -285,4 +285,16 @@ check "vt100: Figure 8 drawn" wait_for g "Fig 8"
 keys g q
 check "vt100: q quits" wait_file "$work/g.exit"
 
+# 11. A case with a measured drop test: the impact view draws it and shows the
+# engine's comparison, the numbers mrlg-report --summary gives.
+cp "$template" "$work/meas.ini"
+cp "$top_srcdir/templates/i23-drop.csv" "$work/"
+printf '\n[measurement]\nfile = i23-drop.csv\ntau_y = 55 kPa\n' >> "$work/meas.ini"
+nrmse=$(summary "$work/meas.ini" | value_of measured.nrmse_force)
+start h 100x32 C.UTF-8 "$work/meas.ini"
+check "measurement: the impact view compares with it (NRMSE $(printf '%.3f' "$nrmse"))" \
+    wait_for h "vs i23-drop.csv: Fs,max .* NRMSE $(printf '%.3f' "$nrmse")"
+keys h q
+check "measurement: q quits" wait_file "$work/h.exit"
+
 done_testing

@@ -1,6 +1,8 @@
 /* view-impact.c - the landing impact: strut force against time and against
  * stroke, the previous run faintly behind, and the key metrics (peak force,
- * stroke, efficiency, Qmax, dP at Qmax).  Up and Down choose the worst case
+ * stroke, efficiency, Qmax, dP at Qmax).  With a [measurement], the first
+ * measured drop test is drawn faintly under the worst case (':') and the
+ * engine's comparison with it is the last line.  Up and Down choose the worst case
  * (at tau_y,max) or the soft or very soft impacts (at each tau level). */
 #include <config.h>
 
@@ -53,6 +55,53 @@ fill(struct arrays *a, const struct mrlg_impact_result *res)
 		a->s[i] = mrlg_qty_shown(qs, mrlg_qty_si(qs, &res->series[i]));
 	}
 	return 0;
+}
+
+/* The first measured test's Fs against time from touchdown and against
+ * stroke, in the units the engine shows them; 0 without a measurement. */
+static int
+fill_measured(struct arrays *a, const struct mrlg_flow *f)
+{
+	const struct mrlg_qty *tab, *qf, *qs;
+	const struct mrlg_test *t;
+	size_t i, n, k;
+
+	if (f->val == NULL || f->val->n == 0 || f->val->test[0].m.v[MRLG_MQ_FS] == NULL)
+		return 0;
+	t = &f->val->test[0];
+	tab = mrlg_qty_sample(&n);
+	qf = mrlg_qty_find(tab, n, "Fs");
+	qs = mrlg_qty_find(tab, n, "stroke");
+	a->n = t->i1 - t->i0;
+	a->t = malloc((a->n + 1) * sizeof *a->t);
+	a->f = malloc((a->n + 1) * sizeof *a->f);
+	a->s = malloc((a->n + 1) * sizeof *a->s);
+	if (a->t == NULL || a->f == NULL || a->s == NULL)
+		return -1;
+	for (i = 0; i < a->n; i++) {
+		k = t->i0 + i;
+		a->t[i] = t->m.t[k] - t->offset;
+		a->f[i] = mrlg_qty_shown(qf, t->m.v[MRLG_MQ_FS][k]);
+		a->s[i] = t->m.v[MRLG_MQ_STROKE] ? mrlg_qty_shown(qs, t->m.v[MRLG_MQ_STROKE][k]) :
+		    NAN;
+	}
+	return 1;
+}
+
+/* The engine's comparison of the case with the first measured test. */
+static void
+measured_line(char *buf, size_t size, const struct mrlg_flow *f)
+{
+	const struct mrlg_test *t = &f->val->test[0];
+	const struct mrlg_compare *c = &t->cmp[MRLG_MQ_FS];
+	const char *name = strrchr(t->m.file, '/');
+	size_t used;
+
+	used = (size_t)snprintf(buf, size, "vs %s: Fs,max %+.2g %%  NRMSE %.3f  r %.3f",
+	    name ? name + 1 : t->m.file, c->peak_error_pct, c->nrmse, c->corr);
+	if (t->m.v[MRLG_MQ_STROKE] != NULL && used < size)
+		snprintf(buf + used, size - used, "  smax %+.2g mm",
+		    (t->s_max_sim - t->s_max_meas) * 1e3);
 }
 
 /* "Fs,max 14.52 kN": metric key of run x as its symbol, value and unit. */
@@ -108,7 +157,7 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	struct canvas_rect top, bottom;
 	const struct mrlg_review_run *x, *worst = NULL, *before = NULL;
 	int group = t->impact_group, n = 0, i, nlines, row;
-	int nm = 0, wide = group == 0;
+	int nm = 0, wide = group == 0, meas = 0;
 	size_t k, used;
 
 	if (cur == NULL || cur->rv.n == 0) {
@@ -119,6 +168,18 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	worst = &cur->rv.runs[cur->rv.worst_final];
 	if (prev != NULL && prev->rv.n > 0 && prev->rv.runs[prev->rv.worst_final].ok)
 		before = &prev->rv.runs[prev->rv.worst_final];
+	/* The measured drop test faintly under everything, with the worst case. */
+	if (wide && (meas = fill_measured(&arr[n], &cur->f)) < 0)
+		goto done;
+	if (meas) {
+		ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
+		    .style = CANVAS_STYLE_FAINT, .glyph = ':' };
+		fs[n] = ft[n];
+		fs[n].x = arr[n].s;
+		if (cur->f.val->test[0].m.v[MRLG_MQ_STROKE] == NULL)
+			fs[n].n = 0;
+		n++;
+	}
 	/* The previous run first, so that the current one draws over it. */
 	for (i = 0; i < 2; i++) {
 		if (runs[i] == NULL)
@@ -147,9 +208,9 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 			n++;
 		}
 	}
-	nlines = wide ? 3 : nm;
-	if (nlines > 3)
-		nlines = 3;
+	nlines = wide ? 3 + meas : nm;
+	if (nlines > 3 + meas)
+		nlines = 3 + meas;
 	top = bottom = *r;
 	top.h = (r->h - nlines) / 2;
 	bottom.y = r->y + top.h;
@@ -186,6 +247,10 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 		}
 		views_text(cv, r, row + 2, line, !worst->ok ? CANVAS_STYLE_LIMIT :
 		    CANVAS_STYLE_FAINT);
+		if (meas) {
+			measured_line(line, sizeof line, &cur->f);
+			views_text(cv, r, row + 3, line, CANVAS_STYLE_TITLE);
+		}
 	} else {
 		for (k = 0, i = 0; k < cur->rv.n && i < nlines; k++) {
 			x = &cur->rv.runs[k];
