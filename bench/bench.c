@@ -75,7 +75,7 @@ time_impact(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 static void
 bench_impact(struct mrlg_impact_ws *ws)
 {
-	static const char *methods[] = { "rkck", "rkf45", "rk8pd" };
+	static const char *methods[] = { "rkck", "gsl-rkck", "rkf45", "rk8pd" };
 	static const struct { enum mrlg_impact_end end; const char *what; } ends[] = {
 		{ MRLG_IMPACT_END_STROKE, "to the end of the compression stroke (design flow)" },
 		{ MRLG_IMPACT_END_REBOUND, "to the end of the first rebound (default)" },

@@ -140,17 +140,56 @@ mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_st
 	return strut_eval(ws, y, sr, Ft);
 }
 
+/* The right-hand side at y with the strut and tyre there in *sr, *Ft. */
+static int
+model_rhs(struct mrlg_impact_ws *ws, const double y[], double f[], struct mrlg_strut_rates *sr,
+    double *Ft)
+{
+	const struct mrlg_impact_params *ip = ws->ip;
+	double a, sdot;
+
+	ws->nrhs++;
+	if (strut_eval(ws, y, sr, Ft) != 0)
+		return GSL_EDOM;
+	f[Y_ZP] = y[Y_VP];
+	f[Y_ZW] = y[Y_VW];
+	if (ws->mode == MRLG_IMPACT_FREE) {
+		f[Y_VP] = ip->g - (ip->lift + sr->Fs) * ws->imp;	/* Eq. 1 */
+		f[Y_VW] = ip->g + (sr->Fs - *Ft) * ws->imw;	/* Eq. 2 */
+	} else {
+		a = ip->g - (ip->lift + *Ft) * ws->iM;		/* Eq. 4 */
+		f[Y_VP] = a;
+		f[Y_VW] = a;
+	}
+	f[Y_W] = sr->wdot;
+	f[Y_X] = sr->Q;
+	f[Y_D] = sr->Q * sr->dP;
+	/* P2 (a2i ds/dt - Q): P2 v2 dP2/dt / β by continuity, -P2 dVc/dt
+	 * while cavitating. */
+	sdot = ws->mode == MRLG_IMPACT_FREE ? y[Y_VP] - y[Y_VW] : 0.0;
+	f[Y_EF] = sr->P2 * (ws->prep.a2i * sdot - sr->Q);
+	f[Y_VC] = sr->Vcdot;
+	f[Y_P1] = sr->P1dot;
+	return GSL_SUCCESS;
+}
+
+int
+mrlg_impact_rhs_stage(double t, const double y[], double f[], void *arg)
+{
+	struct mrlg_strut_rates sr;
+	double Ft;
+
+	(void)t;
+	return model_rhs(arg, y, f, &sr, &Ft);
+}
+
 int
 mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
 {
 	struct mrlg_impact_ws *ws = arg;
-	const struct mrlg_impact_params *ip = ws->ip;
-	struct mrlg_strut_rates sr;
-	double Ft, a, sdot;
 
 	(void)t;
-	ws->nrhs++;
-	if (strut_eval(ws, y, &sr, &Ft) != 0) {
+	if (model_rhs(ws, y, f, &ws->csr, &ws->cFt) != GSL_SUCCESS) {
 		ws->cvalid = 0;
 		return GSL_EDOM;
 	}
@@ -158,27 +197,6 @@ mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
 	ws->cmode = ws->mode;
 	ws->ccav = ws->cav;
 	memcpy(ws->cy, y, ws->ny * sizeof *y);
-	ws->csr = sr;
-	ws->cFt = Ft;
-	f[Y_ZP] = y[Y_VP];
-	f[Y_ZW] = y[Y_VW];
-	if (ws->mode == MRLG_IMPACT_FREE) {
-		f[Y_VP] = ip->g - (ip->lift + sr.Fs) * ws->imp;	/* Eq. 1 */
-		f[Y_VW] = ip->g + (sr.Fs - Ft) * ws->imw;	/* Eq. 2 */
-	} else {
-		a = ip->g - (ip->lift + Ft) * ws->iM;		/* Eq. 4 */
-		f[Y_VP] = a;
-		f[Y_VW] = a;
-	}
-	f[Y_W] = sr.wdot;
-	f[Y_X] = sr.Q;
-	f[Y_D] = sr.Q * sr.dP;
-	/* P2 (a2i ds/dt - Q): P2 v2 dP2/dt / β by continuity, -P2 dVc/dt
-	 * while cavitating. */
-	sdot = ws->mode == MRLG_IMPACT_FREE ? y[Y_VP] - y[Y_VW] : 0.0;
-	f[Y_EF] = sr.P2 * (ws->prep.a2i * sdot - sr.Q);
-	f[Y_VC] = sr.Vcdot;
-	f[Y_P1] = sr.P1dot;
 	return GSL_SUCCESS;
 }
 

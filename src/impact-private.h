@@ -63,11 +63,14 @@ struct mrlg_impact_point {
 };
 
 struct mrlg_impact_ws {
-	/* The stepper (impact-step.c). */
+	/* The stepper (impact-step.c): the engine's own (type NULL) or GSL's. */
 	const gsl_odeiv2_step_type *type;
+	const gsl_odeiv2_step_type *gsl_type;	/* the type step was allocated as */
 	gsl_odeiv2_step *step;
 	size_t step_ny;		/* the dimension step was allocated for */
 	gsl_odeiv2_system sys;
+	double k[5][MRLG_IMPACT_NY_MAX];	/* the own stepper's inner stages */
+	double ytmp[MRLG_IMPACT_NY_MAX];
 	double yerr[MRLG_IMPACT_NY_MAX];
 
 	/* The solvers of the events (impact-events.c). */
@@ -128,8 +131,14 @@ void mrlg_impact_model_tolerances(const struct mrlg_impact_ws *ws, double rtol, 
 
 /* The right-hand side f = dy/dt at (t, y) in the current mode; ws is the
  * struct mrlg_impact_ws.  GSL_SUCCESS, or GSL_EDOM when the strut has no
- * gas or fluid left at y. */
+ * gas or fluid left at y.  The strut and tyre at y are kept for
+ * mrlg_impact_strut_at. */
 int mrlg_impact_rhs(double t, const double y[], double f[], void *ws);
+
+/* The same for an inner stage of a step: the strut there is not kept for
+ * mrlg_impact_strut_at (which still holds the last point mrlg_impact_rhs
+ * saw). */
+int mrlg_impact_rhs_stage(double t, const double y[], double f[], void *ws);
 
 /* The strut and the tyre force at state y in the current mode (from the
  * last RHS when it was at y).  0, or -1 when the strut is used up. */
@@ -153,7 +162,8 @@ double mrlg_impact_mech_energy(const struct mrlg_impact_params *ip, const double
 
 /* impact-step.c */
 
-/* Use the odeiv2 stepper called name (NULL: rkck) for ws->ny states.
+/* Use the stepper called name (NULL or rkck: the engine's own Cash-Karp;
+ * or one of GSL odeiv2's: gsl-rkck, rk8pd, rkf45, rk4, rk2) for ws->ny states.
  * 0, or -1 with *cause for an unknown name or no memory. */
 int mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause);
 

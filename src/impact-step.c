@@ -1,6 +1,31 @@
 /* impact-step.c - the stepper of the impact integrator: one embedded
- * Runge-Kutta step with its error estimate, GSL odeiv2's (rkck by default,
- * see impact.c for why), on ws->ny states. */
+ * Runge-Kutta step with its error estimate on ws->ny states.
+ *
+ * "rkck", the default, is the engine's own Cash-Karp 5(4) pair (Cash &
+ * Karp, ACM TOMS 16, 1990, Table II): six stages, the 5th-order solution
+ * carried, the error the difference of the 5th- and 4th-order weights, and
+ * the derivative at the new point evaluated at once (the next step's first
+ * stage), so a step costs six right-hand sides.  It is the same method as
+ * GSL's gsl_odeiv2_step_rkck with the same arithmetic, so the two agree to
+ * the last bit (tests/test-impact-step.c runs both); what differs is the
+ * cost around the stages: GSL copies y and dydt_in, calls the RHS through
+ * a pointer and works on heap vectors of run-time length, about 1300
+ * instructions a step here against about 400.
+ *
+ * Why Cash-Karp.  In the middle of the worst case's stroke the step is set
+ * by stability more than by accuracy (the valve drop w relaxes with a time
+ * constant of ~55 us and the steps are ~250 us at rtol 1e-6, ~300-500 us at
+ * rtol 1e-4), so the pair with the longest real stability interval per RHS
+ * wins: Cash-Karp 3.73 for 6 RHS, Dormand-Prince 5(4) 3.31 and Tsitouras
+ * 5(4) 3.51 for 6 RHS (both first-same-as-last).  Measured on the worst
+ * case to the end of the rebound at rtol 1e-6 with this driver: Cash-Karp
+ * 597 steps, 3894 RHS, peak force 4.1e-7 off an rtol 1e-10 run;
+ * Dormand-Prince 711 steps, 4572 RHS, 3.3e-7; Tsitouras 627 steps, 4068
+ * RHS, 5.9e-7.
+ *
+ * The other names are GSL odeiv2's steppers ("gsl-rkck", "rkf45", "rk8pd",
+ * "rk4", "rk2"), kept to check the engine's own against and to compare in
+ * make bench. */
 #include <config.h>
 
 #include <string.h>
@@ -10,10 +35,86 @@
 #include "error.h"
 #include "impact-private.h"
 
-static const gsl_odeiv2_step_type *
-method_type(const char *name)
+/* The Cash-Karp tableau. */
+#define C2	(1.0 / 5.0)
+#define C3	0.3
+#define C4	(3.0 / 5.0)
+#define C6	(7.0 / 8.0)
+#define A21	(1.0 / 5.0)
+#define A31	(3.0 / 40.0)
+#define A32	(9.0 / 40.0)
+#define A41	0.3
+#define A42	(-0.9)
+#define A43	1.2
+#define A51	(-11.0 / 54.0)
+#define A52	2.5
+#define A53	(-70.0 / 27.0)
+#define A54	(35.0 / 27.0)
+#define A61	(1631.0 / 55296.0)
+#define A62	(175.0 / 512.0)
+#define A63	(575.0 / 13824.0)
+#define A64	(44275.0 / 110592.0)
+#define A65	(253.0 / 4096.0)
+#define B1	(37.0 / 378.0)		/* 5th order; b2 = b5 = 0 */
+#define B3	(250.0 / 621.0)
+#define B4	(125.0 / 594.0)
+#define B6	(512.0 / 1771.0)
+#define E1	(B1 - 2825.0 / 27648.0)	/* b - b^, b^ the 4th-order weights; e2 = 0 */
+#define E3	(B3 - 18575.0 / 48384.0)
+#define E4	(B4 - 13525.0 / 55296.0)
+#define E5	(-277.0 / 14336.0)
+#define E6	(B6 - 0.25)
+
+/* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
+ * the new y (left as it was if the step fails). */
+/* Each loop runs over the core states with a constant count (which the
+ * compiler can vectorise at -O2) and then over any states a model adds. */
+#define EACH(i, stmt) do { \
+	for (i = 0; i < MRLG_IMPACT_NY_CORE; i++) \
+		stmt; \
+	for (; i < n; i++) \
+		stmt; \
+} while (0)
+
+/* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
+ * the new y (left as it was if the step fails). */
+static int
+rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
+    const double *restrict k1, double *restrict kout)
 {
-	if (name == NULL || strcmp(name, "rkck") == 0)
+	double *restrict k2 = ws->k[0], *restrict k3 = ws->k[1], *restrict k4 = ws->k[2];
+	double *restrict k5 = ws->k[3], *restrict k6 = ws->k[4];
+	double *restrict yt = ws->ytmp, *restrict err = ws->yerr;
+	int i, n = ws->ny;
+
+	EACH(i, yt[i] = y[i] + A21 * h * k1[i]);
+	if (mrlg_impact_rhs_stage(t + C2 * h, yt, k2, ws) != GSL_SUCCESS)
+		return -1;
+	EACH(i, yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]));
+	if (mrlg_impact_rhs_stage(t + C3 * h, yt, k3, ws) != GSL_SUCCESS)
+		return -1;
+	EACH(i, yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
+	if (mrlg_impact_rhs_stage(t + C4 * h, yt, k4, ws) != GSL_SUCCESS)
+		return -1;
+	EACH(i, yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]));
+	if (mrlg_impact_rhs_stage(t + h, yt, k5, ws) != GSL_SUCCESS)
+		return -1;
+	EACH(i, yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] +
+	    A65 * k5[i]));
+	if (mrlg_impact_rhs_stage(t + C6 * h, yt, k6, ws) != GSL_SUCCESS)
+		return -1;
+	EACH(i, yt[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B6 * k6[i]));
+	if (mrlg_impact_rhs(t + h, yt, kout, ws) != GSL_SUCCESS)
+		return -1;
+	EACH(i, y[i] = yt[i]);
+	EACH(i, err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i]));
+	return 0;
+}
+
+static const gsl_odeiv2_step_type *
+gsl_type(const char *name)
+{
+	if (strcmp(name, "gsl-rkck") == 0)
 		return gsl_odeiv2_step_rkck;
 	if (strcmp(name, "rk8pd") == 0)
 		return gsl_odeiv2_step_rk8pd;
@@ -29,12 +130,17 @@ method_type(const char *name)
 int
 mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause)
 {
-	const gsl_odeiv2_step_type *type = method_type(name);
+	const gsl_odeiv2_step_type *type;
 	size_t ny = (size_t)ws->ny;
 
+	if (name == NULL || strcmp(name, "rkck") == 0) {
+		ws->type = NULL;
+		return 0;
+	}
+	type = gsl_type(name);
 	if (type == NULL)
 		return mrlg_error(cause, "impact: unknown integration method \"%s\"", name);
-	if (type != ws->type || ny != ws->step_ny || ws->step == NULL) {
+	if (type != ws->gsl_type || ny != ws->step_ny || ws->step == NULL) {
 		gsl_odeiv2_step *s = gsl_odeiv2_step_alloc(type, ny);
 
 		if (s == NULL)
@@ -42,9 +148,10 @@ mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause)
 		if (ws->step != NULL)
 			gsl_odeiv2_step_free(ws->step);
 		ws->step = s;
-		ws->type = type;
+		ws->gsl_type = type;
 		ws->step_ny = ny;
 	}
+	ws->type = type;
 	ws->sys.function = mrlg_impact_rhs;
 	ws->sys.jacobian = NULL;
 	ws->sys.dimension = ny;
@@ -56,13 +163,16 @@ mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause)
 void
 mrlg_impact_step_reset(struct mrlg_impact_ws *ws)
 {
-	gsl_odeiv2_step_reset(ws->step);
+	if (ws->type != NULL)
+		gsl_odeiv2_step_reset(ws->step);
 }
 
 int
 mrlg_impact_step_apply(struct mrlg_impact_ws *ws, double t, double h, double y[],
     const double f_in[], double f_out[])
 {
+	if (ws->type == NULL)
+		return rkck_apply(ws, t, h, y, f_in, f_out);
 	return gsl_odeiv2_step_apply(ws->step, t, h, y, ws->yerr, f_in, f_out, &ws->sys) ==
 	    GSL_SUCCESS ? 0 : -1;
 }

@@ -10,18 +10,15 @@
  * stiff: the chamber-2 pressure relaxes through the valve with time constant
  * v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs near full stroke, beside the
  * wheel ringing on the fluid spring at 270-560 Hz, in an impact of ~0.2 s.
- * Explicit steps are limited by stability more than accuracy (the error
- * that rejects a step is w's), so the stepper with the most stability per
- * stage wins.  Measured (make bench, worst case, rtol 1e-6, to the end of
- * the compression stroke): rkck 323 steps, 2025 RHS,
- * 0.11 ms; rkf45 2349 RHS, 0.13 ms; rk8pd 225 steps but 3342 RHS, 0.17 ms;
- * all within 1e-6 of the peak force at rtol 1e-12.  An implicit BDF needs a
- * Jacobian and was ~10x slower on a similar problem.  Hence rkck at 1e-6:
- * below 1e-5 the step count hardly depends on the tolerance, so the accuracy
- * is nearly free (halving it moves the peak force by ~1e-7).  The tolerance
+ * In the middle of the stroke the steps are near the stability limit of
+ * that relaxation (the error that rejects a step is w's), so the pair with
+ * the most stability per stage wins: Cash-Karp (impact-step.c says why and
+ * gives the figures).  rk8pd takes fewer steps but more RHS; an implicit BDF
+ * needs a Jacobian and was ~10x slower on a similar problem.  The tolerance
  * is scaled per component (see impact-model.c) so 1e-6 means the same for
- * metres, pascals and cubic metres.  The step control is the engine's own,
- * a proportional-integral one (impact-control.c).
+ * metres, pascals and cubic metres; what each tolerance costs and buys is
+ * the table of make bench.  The step control is the engine's own, a
+ * proportional-integral one (impact-control.c).
  *
  * The driver.  Each pass tries a step (impact-step.c), judges its error
  * (impact-control.c), looks for the earliest event inside an accepted step

@@ -14,8 +14,9 @@
  * time limit, whichever comes first.  Runs that bottom the strut, run out
  * of steps or fail to integrate end with -1 and a cause naming the time.
  *
- * Integration is GSL odeiv2 (rkck by default, chosen by measurement, see
- * impact.c and mrlg-model(7)) with the engine's own step control; events are located on the steps by cubic
+ * Integration is the engine's own Cash-Karp 5(4) stepper (the same method
+ * and arithmetic as GSL's rkck, chosen by measurement, see impact-step.c
+ * and mrlg-model(7)) with its own step control; events are located on the steps by cubic
  * Hermite interpolation and a bracketing root solve.  SI units throughout. */
 #ifndef MRLG_IMPACT_H
 #define MRLG_IMPACT_H
@@ -48,7 +49,8 @@ struct mrlg_impact_opts {
 	unsigned long max_steps;	/* step limit; 100000 */
 	enum mrlg_impact_end end;	/* MRLG_IMPACT_END_REBOUND */
 	int series;		/* non-zero: keep the time series (one row per step) */
-	const char *method;	/* odeiv2 stepper: "rkck" (NULL), "rk8pd", "rkf45", "rk4", "rk2" */
+	const char *method;	/* stepper: "rkck" (NULL, the engine's own), or GSL odeiv2's
+				 * "gsl-rkck", "rk8pd", "rkf45", "rk4", "rk2" */
 };
 
 /* One row of the time series; z positive downward. */

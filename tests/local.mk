@@ -49,6 +49,11 @@ tests_test_impact_control_SOURCES = tests/test-impact-control.c tests/check.h
 tests_test_impact_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact-control
 
+check_PROGRAMS += tests/test-impact-step
+tests_test_impact_step_SOURCES = tests/test-impact-step.c tests/check.h
+tests_test_impact_step_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-step
+
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
 tests_test_sweep_LDADD = $(MRLG_LIBS)
