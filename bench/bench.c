@@ -1,7 +1,9 @@
 /* bench.c - make bench: how fast and how accurate the impact engine is.
  *
- * Prints medians over repeated runs of one worst-case impact (per odeiv2
- * method, the measurement behind the default), the impact-based design flow
+ * Prints the table of cost and accuracy against the tolerance (the source
+ * of the README's and mrlg-model(7)'s figures), medians over repeated runs
+ * of one worst-case impact (per stepper, the measurement behind the
+ * default), the impact-based design flow
  * (gap tuning, soft and very soft best yield stress), and a sweep of 10,000
  * impacts on all processors against the same sweep on one, with step and RHS
  * counts and the error against a tight-tolerance run.  Wall-clock times. */
@@ -70,6 +72,62 @@ time_impact(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		t[i] = now() - t0;
 	}
 	return median(t, i);
+}
+
+/* The table behind every speed and accuracy sentence of the README and the
+ * man pages: the worst case to the end of the first rebound at rtol 1e-4
+ * ... 1e-9, with steps, rejected steps, RHS, the median time and the peak
+ * force's error against a run at rtol 1e-10.  The rows are timed in turn,
+ * round after round, so a change of the machine's load falls on all of
+ * them alike. */
+static void
+bench_table(struct mrlg_impact_ws *ws)
+{
+	static const double rtols[] = { 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9 };
+	enum { NR = sizeof rtols / sizeof rtols[0], ROUNDS = 301 };
+	static double t[NR][ROUNDS];
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_impact_opts opts;
+	struct mrlg_impact_result res[NR], ref;
+	char *cause = NULL;
+	double load[3] = { 0 }, t0;
+	int i, k;
+
+	i23_load(&st, &ip, 0.57e-3, NULL);
+	mrlg_impact_result_init(&ref);
+	mrlg_impact_opts_default(&opts);
+	opts.rtol = 1e-10;
+	opts.max_steps = 10000000;
+	if (mrlg_impact_run(ws, &st, &ip, &opts, &ref, &cause) != 0)
+		die("reference impact", cause);
+	for (i = 0; i < NR; i++)
+		mrlg_impact_result_init(&res[i]);
+	for (k = 0; k < ROUNDS; k++)
+		for (i = 0; i < NR; i++) {
+			mrlg_impact_opts_default(&opts);
+			opts.rtol = rtols[i];
+			t0 = now();
+			if (mrlg_impact_run(ws, &st, &ip, &opts, &res[i], &cause) != 0)
+				die("impact", cause);
+			t[i][k] = now() - t0;
+		}
+	if (getloadavg(load, 3) < 0)
+		load[0] = -1.0;
+	printf("Worst case (Table 1, h 0.57 mm, tau_y 55 kPa) to the end of the first rebound,\n"
+	    "the engine's Cash-Karp stepper; median of %d runs (load average %.1f);\n"
+	    "peak-force error against rtol 1e-10 (%lu steps, Fs,max %.3f N):\n"
+	    "    rtol   steps  rejected    RHS      us   Fs,max err\n", ROUNDS, load[0],
+	    ref.nsteps, ref.Fs_max);
+	for (i = 0; i < NR; i++)
+		printf("  %6.0e  %6lu  %8lu  %5lu  %6.1f   %.1e%s\n", rtols[i], res[i].nsteps,
+		    res[i].nrejected, res[i].nrhs, 1e6 * median(t[i], ROUNDS),
+		    fabs(res[i].Fs_max - ref.Fs_max) / ref.Fs_max,
+		    rtols[i] == 1e-6 ? "  (default)" : "");
+	for (i = 0; i < NR; i++)
+		mrlg_impact_result_free(&res[i]);
+	mrlg_impact_result_free(&ref);
+	printf("\n");
 }
 
 static void
@@ -204,6 +262,7 @@ main(void)
 
 	if (ws == NULL)
 		die("workspace", NULL);
+	bench_table(ws);
 	bench_impact(ws);
 	bench_design();
 	bench_sweep(MRLG_IMPACT_END_STROKE, "to the end of the compression stroke (design map)");

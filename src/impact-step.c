@@ -9,8 +9,9 @@
  * GSL's gsl_odeiv2_step_rkck with the same arithmetic, so the two agree to
  * the last bit (tests/test-impact-step.c runs both); what differs is the
  * cost around the stages: GSL copies y and dydt_in, calls the RHS through
- * a pointer and works on heap vectors of run-time length, about 1300
- * instructions a step here against about 400.
+ * a pointer and loops over heap vectors of run-time length, about 1300
+ * instructions a step (callgrind) against about 800 here, where the loops
+ * over the core states have a constant count the compiler vectorises.
  *
  * Why Cash-Karp.  In the middle of the worst case's stroke the step is set
  * by stability more than by accuracy (the valve drop w relaxes with a time
