@@ -13,6 +13,7 @@
 #include "report-cert.h"
 #include "report-figures.h"
 #include "report-pdf.h"
+#include "report-validation.h"
 #include "tables.h"
 
 /* Markup-escaped copy of plain text (file names, case names). */
@@ -298,7 +299,7 @@ report_pdf_write(const char *path, const struct report_run *r, char **cause)
 		if (figure_page(d, r, &defs[i], cause) != 0)
 			goto fail;
 	}
-	if (requirements(d, r, cause) != 0)
+	if (validation_pages(d, r, cause) != 0 || requirements(d, r, cause) != 0)
 		goto fail;
 	return page_doc_close(d, cause);
 fail:
