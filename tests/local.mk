@@ -36,6 +36,14 @@ tests_test_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_test_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_test_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot
+
+# The report's figures rendered and checked by geometry: legends off the data.
+check_PROGRAMS += tests/test-figures
+tests_test_figures_SOURCES = tests/test-figures.c tests/check.h
+tests_test_figures_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
+tests_test_figures_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_figures_LDADD = $(MRLG_REPORT_LIBS) $(MRLG_LIBS)
+TESTS += tests/test-figures
 endif
 TESTS += tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
@@ -57,6 +65,11 @@ check_PROGRAMS += tests/test-impact-control
 tests_test_impact_control_SOURCES = tests/test-impact-control.c tests/check.h
 tests_test_impact_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact-control
+
+check_PROGRAMS += tests/test-impact-step
+tests_test_impact_step_SOURCES = tests/test-impact-step.c tests/check.h
+tests_test_impact_step_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-step
 
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
