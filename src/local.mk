@@ -6,6 +6,7 @@ src_libmrlg_a_SOURCES = \
 	src/axis.c src/axis.h \
 	src/atomic.c src/atomic.h \
 	src/valve.c src/valve.h \
+	src/number.c src/number.h \
 	src/units.c src/units.h \
 	src/case.c src/case-schema.c src/case.h \
 	src/material.c src/material.h \
@@ -36,7 +37,7 @@ src_libmrlg_a_SOURCES = \
 	src/validate.c src/validate.h \
 	src/fit.c src/fit.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
-pkginclude_HEADERS += src/error.h src/axis.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
+pkginclude_HEADERS += src/error.h src/axis.h src/atomic.h src/valve.h src/number.h src/units.h src/case.h src/material.h \
 	src/geometry.h src/magnet.h src/coil.h src/control.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
 	src/figures.h src/review.h src/quantity.h src/certification.h src/requirements.h \
