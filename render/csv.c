@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "csv.h"
 #include "error.h"
@@ -81,7 +82,7 @@ static void
 table1(FILE *fp, const struct report_run *r)
 {
 	const struct mrlg_key *keys;
-	char key[80], sym[64], value[512], unit[64], source[32];
+	char key[80], sym[64], value[512], unit[64], source[160];
 	size_t n, i;
 
 	keys = mrlg_case_keys(&n);
@@ -89,8 +90,8 @@ table1(FILE *fp, const struct report_run *r)
 	for (i = 0; i < n; i++) {
 		snprintf(key, sizeof key, "%s.%s", keys[i].section, keys[i].name);
 		markup_plain(keys[i].symbol, sym, sizeof sym);
-		table1_value(&r->c, &keys[i], value, sizeof value, unit, sizeof unit);
-		table1_source(&r->c, i, source, sizeof source);
+		table1_value(&r->f, &keys[i], value, sizeof value, unit, sizeof unit);
+		table1_source(&r->f, i, source, sizeof source);
 		field(fp, key, 0);
 		field(fp, keys[i].help, 0);
 		field(fp, sym, 0);
@@ -323,10 +324,37 @@ static const struct { enum csv_data what; const char *name; void (*write)(FILE *
 const char *
 csv_data_name(enum csv_data what)
 {
-	static const char *names[] = { "all", "summary", "table1", "table2", "fig8", "metrics",
-		"series", "worst", "requirements", "certification" };
+	size_t i;
 
-	return (size_t)what < sizeof names / sizeof names[0] ? names[what] : "?";
+	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++)
+		if (csv_table[i].what == what)
+			return csv_table[i].name;
+	return "all";
+}
+
+int
+csv_data_find(const char *name, enum csv_data *what)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
+		if (strcasecmp(csv_table[i].name, name) == 0) {
+			*what = csv_table[i].what;
+			return 0;
+		}
+	}
+	return -1;
+}
+
+void
+csv_data_names(char *buf, size_t size)
+{
+	size_t i, n = sizeof csv_table / sizeof csv_table[0], used = 0;
+
+	buf[0] = '\0';
+	for (i = 0; i < n && used < size; i++)
+		used += (size_t)snprintf(buf + used, size - used, "%s%s",
+		    i == 0 ? "" : i + 1 == n ? " or " : ", ", csv_table[i].name);
 }
 
 size_t

@@ -17,8 +17,15 @@ int csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **c
 /* Write sweep t to fp. */
 int csv_write_sweep(FILE *fp, const struct sweep_table *t, char **cause);
 
-/* The file-name part of a table: "summary", "table1", ... */
+/* The file-name part of a table, as --data names it: "summary", "table1", ...;
+ * "all" for CSV_ALL. */
 const char *csv_data_name(enum csv_data what);
+
+/* The table --data name names (any case) into *what; 0, or -1 if none. */
+int csv_data_find(const char *name, enum csv_data *what);
+
+/* Every table's name, "summary, table1, ... or worst", into buf. */
+void csv_data_names(char *buf, size_t size);
 
 /* The tables csv_write can write for r, CSV_SUMMARY first; returns the count. */
 size_t csv_tables(const struct report_run *r, enum csv_data *out, size_t max);

@@ -46,7 +46,8 @@ key_list(FILE *fp)
 			format_bound(&keys[i], keys[i].max, hi, sizeof hi);
 		}
 		fprintf(fp, "%s.%s\t%s\t%s\t%s\t%s\t%s\n", keys[i].section, keys[i].name,
-		    keys[i].shown[0] ? keys[i].shown : "-", keys[i].def ? keys[i].def : "(required)",
+		    keys[i].shown[0] ? keys[i].shown : keys[i].unit_text ? keys[i].unit_text : "-",
+		    keys[i].def ? keys[i].def : "(required)",
 		    lo, hi, keys[i].help);
 	}
 }

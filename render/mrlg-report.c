@@ -400,7 +400,7 @@ print_text(const struct report_opts *o, const struct report_run *r, int several)
 	if (several)
 		printf("# %s\n", r->meta.file);
 	if (o->table == 1)
-		text_table1(stdout, &r->c);
+		text_table1(stdout, &r->f);
 	else if (o->table == 2)
 		text_table2(stdout, &r->f);
 	else
@@ -452,13 +452,6 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 	progress_case(index + 1, count, path ? path : "(built-in)");
 	if (load_case(c, path, o) != 0) {
 		status = EXIT_INVALID;
-		goto out;
-	}
-	if (o->table == 1) {
-		/* Table 1 needs the inputs only. */
-		if (count > 1)
-			printf("# %s\n", c->file);
-		text_table1(stdout, c);
 		goto out;
 	}
 	if (o->have_sweep) {

@@ -2,11 +2,15 @@
 #include <config.h>
 
 #include <getopt.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
+#include "csv.h"
 #include "options.h"
+#include "page.h"
+#include "report-figures.h"
 
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
@@ -14,31 +18,39 @@ enum {
 	O_CHECK, O_KEYS, O_SERIES,
 };
 
-/* One option: getopt's view of it and what --help says. */
+/* The choices of an option, from the table of what it names. */
+static void figure_choices(char *buf, size_t size);
+static void data_choices(char *buf, size_t size);
+static void format_choices(char *buf, size_t size);
+static void dpi_choices(char *buf, size_t size);
+
+/* One option: getopt's view of it and what --help says, as tmux's
+ * cmd_entry: the parser, --help and the error messages read this. */
 struct opt_def {
 	const char *name;
 	int has_arg;
 	int id;
 	const char *arg;	/* metavariable, NULL if none */
 	const char *help;
+	void (*choices)(char *buf, size_t size);	/* what the argument may be, or NULL */
 };
 
 static const struct opt_def opt_table[] = {
-	{ "output", required_argument, O_OUTPUT, "PATH", "write to PATH: .pdf .png .xlsx .csv, or a directory DIR/ (repeatable)" },
-	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device: pdf,png,xlsx,csv (default pdf)" },
-	{ "figure", required_argument, O_FIGURE, "N", "one figure only: 7, 8, 9, 10, 11, failsafe or cert (with a certification basis)" },
-	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output, 36-1200 (default 150)" },
-	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)" },
-	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only: summary, table1, table2, fig8, metrics, series, worst, requirements, certification" },
-	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)" },
-	{ "sweep", required_argument, O_SWEEP, "KEY=FROM:TO:STEP", "run the case at each point; one table row per point" },
-	{ "summary", no_argument, O_SUMMARY, NULL, "print every result as key, value, SI unit" },
-	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)" },
-	{ "keys", no_argument, O_KEYS, NULL, "list every case-file key with its unit, default and range" },
-	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the design is not met; print those not met and the conditional ones" },
-	{ "quiet", no_argument, O_QUIET, NULL, "no progress or notes on standard error" },
-	{ "help", no_argument, O_HELP, NULL, "print this help" },
-	{ "version", no_argument, O_VERSION, NULL, "print the version" },
+	{ "output", required_argument, O_OUTPUT, "PATH", "write to PATH: .pdf .png .xlsx .csv, or a directory DIR/ (repeatable)", NULL },
+	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device (default pdf):", format_choices },
+	{ "figure", required_argument, O_FIGURE, "N", "one figure only:", figure_choices },
+	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output (default 150):", dpi_choices },
+	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)", NULL },
+	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only:", data_choices },
+	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)", NULL },
+	{ "sweep", required_argument, O_SWEEP, "KEY=FROM:TO:STEP", "run the case at each point; one table row per point", NULL },
+	{ "summary", no_argument, O_SUMMARY, NULL, "print every result as key, value, SI unit", NULL },
+	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)", NULL },
+	{ "keys", no_argument, O_KEYS, NULL, "list every case-file key with its unit, default and range", NULL },
+	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the design is not met; print those not met and the conditional ones", NULL },
+	{ "quiet", no_argument, O_QUIET, NULL, "no progress or notes on standard error", NULL },
+	{ "help", no_argument, O_HELP, NULL, "print this help", NULL },
+	{ "version", no_argument, O_VERSION, NULL, "print the version", NULL },
 };
 #define N_OPTS (sizeof opt_table / sizeof opt_table[0])
 
@@ -46,22 +58,41 @@ static const struct { const char *ext; unsigned kind; } kinds[] = {
 	{ "pdf", OUT_PDF }, { "png", OUT_PNG }, { "xlsx", OUT_XLSX }, { "csv", OUT_CSV },
 };
 
-static const struct { const char *name; enum figure_id id; } figures[] = {
-	{ "7", FIG_7 }, { "8", FIG_8 }, { "9", FIG_9 }, { "10", FIG_10 }, { "11", FIG_11 },
-	{ "failsafe", FIG_FAILSAFE }, { "cert", FIG_CERT },
-};
+#define N_KINDS (sizeof kinds / sizeof kinds[0])
 
-static const struct { const char *name; enum csv_data data; } datas[] = {
-	{ "summary", CSV_SUMMARY }, { "table1", CSV_TABLE1 }, { "table2", CSV_TABLE2 },
-	{ "fig8", CSV_FIG8 }, { "metrics", CSV_METRICS }, { "series", CSV_SERIES },
-	{ "worst", CSV_WORST }, { "requirements", CSV_REQUIREMENTS },
-	{ "certification", CSV_CERTIFICATION },
-};
+static void
+figure_choices(char *buf, size_t size)
+{
+	figures_names(buf, size);
+}
+
+static void
+data_choices(char *buf, size_t size)
+{
+	csv_data_names(buf, size);
+}
+
+static void
+format_choices(char *buf, size_t size)
+{
+	size_t i, used = 0;
+
+	buf[0] = '\0';
+	for (i = 0; i < N_KINDS && used < size; i++)
+		used += (size_t)snprintf(buf + used, size - used, "%s%s", i ? "," : "",
+		    kinds[i].ext);
+}
+
+static void
+dpi_choices(char *buf, size_t size)
+{
+	snprintf(buf, size, "%d-%d", PAGE_DPI_MIN, PAGE_DPI_MAX);
+}
 
 void
 options_usage(FILE *fp)
 {
-	char left[64];
+	char left[64], choices[128];
 	size_t i;
 
 	fprintf(fp, "usage: mrlg-report [OPTION]... [CASE]...\n"
@@ -76,7 +107,11 @@ options_usage(FILE *fp)
 		else
 			snprintf(left, sizeof left, "    --%s%s%s", opt_table[i].name,
 			    opt_table[i].arg ? " " : "", opt_table[i].arg ? opt_table[i].arg : "");
-		fprintf(fp, "  %-26s %s\n", left, opt_table[i].help);
+		choices[0] = '\0';
+		if (opt_table[i].choices != NULL)
+			opt_table[i].choices(choices, sizeof choices);
+		fprintf(fp, "  %-26s %s%s%s\n", left, opt_table[i].help, choices[0] ? " " : "",
+		    choices);
 	}
 	fprintf(fp, "\nExit status: 0 ok, 1 invalid case or arguments, 2 output failure,\n"
 	    "3 a requirement not met (with --check).  See mrlg-report(1) and mrlg-case(5).\n");
@@ -90,7 +125,7 @@ options_kind_of(const char *path)
 
 	if (dot == NULL || (slash != NULL && dot < slash))
 		return 0;
-	for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+	for (i = 0; i < N_KINDS; i++)
 		if (strcasecmp(dot + 1, kinds[i].ext) == 0)
 			return kinds[i].kind;
 	return 0;
@@ -101,7 +136,7 @@ options_kind_ext(unsigned kind)
 {
 	size_t i;
 
-	for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+	for (i = 0; i < N_KINDS; i++)
 		if (kinds[i].kind == kind)
 			return kinds[i].ext;
 	return "?";
@@ -110,18 +145,21 @@ options_kind_ext(unsigned kind)
 const char *
 options_figure_name(enum figure_id id)
 {
-	size_t i;
+	const struct figure_def *d = figures_find(id);
 
-	for (i = 0; i < sizeof figures / sizeof figures[0]; i++)
-		if (figures[i].id == id)
-			return figures[i].name;
-	return "?";
+	return d != NULL ? d->name : "?";
 }
 
-static int
-bad(const char *opt, const char *arg, const char *why)
+static int __attribute__((format(printf, 3, 4)))
+bad(const char *opt, const char *arg, const char *fmt, ...)
 {
-	fprintf(stderr, "mrlg-report: --%s %s: %s\n", opt, arg, why);
+	va_list ap;
+
+	fprintf(stderr, "mrlg-report: --%s %s: ", opt, arg);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
 	return -1;
 }
 
@@ -137,11 +175,15 @@ parse_formats(const char *arg, unsigned *out)
 	strcpy(buf, arg);
 	*out = 0;
 	for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
-		for (k = 0, i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+		for (k = 0, i = 0; i < N_KINDS; i++)
 			if (strcasecmp(tok, kinds[i].ext) == 0)
 				k = kinds[i].kind;
-		if (k == 0)
-			return bad("format", arg, "expected pdf, png, xlsx or csv, comma-separated");
+		if (k == 0) {
+			char why[128];
+
+			format_choices(why, sizeof why);
+			return bad("format", arg, "expected one or more of %s, comma-separated", why);
+		}
 		*out |= k;
 	}
 	return *out ? 0 : bad("format", arg, "no format given");
@@ -187,10 +229,11 @@ int
 options_parse(struct report_opts *o, int argc, char **argv)
 {
 	struct option longopts[N_OPTS + 1];
-	char *end;
+	const struct figure_def *fig;
+	char *end, choices[128];
 	long v;
 	size_t i;
-	int ch, found;
+	int ch;
 
 	memset(o, 0, sizeof *o);
 	o->dpi = 150;
@@ -214,30 +257,24 @@ options_parse(struct report_opts *o, int argc, char **argv)
 				return -1;
 			break;
 		case O_FIGURE:
-			for (found = 0, i = 0; i < sizeof figures / sizeof figures[0]; i++)
-				if (strcasecmp(optarg, figures[i].name) == 0) {
-					o->figure = figures[i].id;
-					found = 1;
-				}
-			if (!found)
-				return bad("figure", optarg, "expected 7, 8, 9, 10, 11, failsafe or cert");
+			if ((fig = figures_find_name(optarg)) == NULL) {
+				figure_choices(choices, sizeof choices);
+				return bad("figure", optarg, "expected %s", choices);
+			}
+			o->figure = fig->id;
 			break;
 		case O_DPI:
 			v = strtol(optarg, &end, 10);
-			if (end == optarg || *end != '\0' || v < 36 || v > 1200)
-				return bad("dpi", optarg, "expected a whole number from 36 to 1200");
+			if (end == optarg || *end != '\0' || v < PAGE_DPI_MIN || v > PAGE_DPI_MAX)
+				return bad("dpi", optarg, "expected a whole number from %d to %d",
+				    PAGE_DPI_MIN, PAGE_DPI_MAX);
 			o->dpi = (int)v;
 			break;
 		case O_DATA:
-			for (found = 0, i = 0; i < sizeof datas / sizeof datas[0]; i++)
-				if (strcasecmp(optarg, datas[i].name) == 0) {
-					o->data = datas[i].data;
-					found = 1;
-				}
-			if (!found)
-				return bad("data", optarg,
-				    "expected summary, table1, table2, fig8, metrics, series, worst, "
-				    "requirements or certification");
+			if (csv_data_find(optarg, &o->data) != 0) {
+				data_choices(choices, sizeof choices);
+				return bad("data", optarg, "expected %s", choices);
+			}
 			break;
 		case O_SERIES:
 			if (*optarg == '\0')

@@ -141,8 +141,9 @@ page_doc_new_png(const char *path, double w, double h, double dpi,
 	struct page_doc *d;
 	double px, py;
 
-	if (!(dpi >= 10 && dpi <= 2400)) {
-		mrlg_error(cause, "%s: %g dpi is out of range (10 to 2400)", path, dpi);
+	if (!(dpi >= PAGE_DPI_MIN && dpi <= PAGE_DPI_MAX)) {
+		mrlg_error(cause, "%s: %g dpi is out of range (%d to %d)", path, dpi, PAGE_DPI_MIN,
+		    PAGE_DPI_MAX);
 		return NULL;
 	}
 	px = round(w * dpi / 72);

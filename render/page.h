@@ -30,8 +30,13 @@ struct page_doc;
 struct page_doc *page_doc_new_pdf(const char *path, double w, double h,
     const char *title, char **cause);
 
-/* A one-page PNG of w × h pt at dpi dots per inch: the image is
- * round(w dpi / 72) × round(h dpi / 72) pixels on a white background. */
+/* The resolutions a PNG can have, dots per inch (mrlg-report --dpi). */
+#define PAGE_DPI_MIN 36
+#define PAGE_DPI_MAX 1200
+
+/* A one-page PNG of w × h pt at dpi dots per inch (PAGE_DPI_MIN to
+ * PAGE_DPI_MAX): the image is round(w dpi / 72) × round(h dpi / 72) pixels
+ * on a white background. */
 struct page_doc *page_doc_new_png(const char *path, double w, double h,
     double dpi, char **cause);
 

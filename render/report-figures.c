@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "error.h"
 #include "figures.h"
@@ -54,7 +55,7 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	struct plot_panel *p;
 	struct plot_style st;
 	const char *words;
-	char label[128], caption[768], title[96], unit[64];
+	char label[128], caption[1024], title[96], unit[64];
 	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w;
 	size_t k, l, nl;
 	double *x = NULL, *y = NULL, top;
@@ -119,19 +120,22 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "wrap number for %d to %d stages (colour, marker) and each swept gap (solid: "
 	    "%.3g mm%s). <i>Q</i> = %.3g × 10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = "
 	    "%.3g kPa. Ring: the chosen design, %d stages and %d wraps with <i>h</i> tuned to "
-	    "%.4g mm. Missing points: no geometry (Eq. 6).", s->stages_min, s->stages_max,
+	    "%.4g mm (the evaluated valve of Table 2 and Figures 9–11 is the case's, <i>h</i> = "
+	    "%.4g mm). Missing points: no geometry (Eq. 6).", s->stages_min, s->stages_max,
 	    c->gaps.v[0] * 1e3, s->n_gaps > 1 ? ", dashed: the second gap" : "",
-	    f->Q_max * 1e3, c->tau_y_max * 1e-3, f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
+	    f->Q_max * 1e3, c->tau_y_max * 1e-3, f->sel_stages, f->sel_wraps, f->sel_h * 1e3,
+	    f->valve.geo.h * 1e3);
 	if (s->n_gaps == 2) {
 		snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results "
 		    "against wrap number for %d to %d stages (colour, marker) at <i>h</i> = "
 		    "%.3g mm (solid, filled) and %.3g mm (dashed, open). <i>Q</i> = %.3g × "
 		    "10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = %.3g kPa. Ring: the chosen "
-		    "design, %d stages and %d wraps with <i>h</i> tuned to %.4g mm. Missing "
+		    "design, %d stages and %d wraps with <i>h</i> tuned to %.4g mm (the evaluated "
+		    "valve of Table 2 and Figures 9–11 is the case's, <i>h</i> = %.4g mm). Missing "
 		    "points: no geometry (Eq. 6); (c) is cut at three times the short-time current.",
 		    s->stages_min, s->stages_max,
 		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
-		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
+		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3, f->valve.geo.h * 1e3);
 	}
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -255,8 +259,16 @@ impact_axes(struct plot_panel *p, enum impact_x xk, const char *title, char **ca
 static void
 run_label(char *buf, size_t size, const char *what, const struct mrlg_review_run *run)
 {
+	const struct mrlg_qty *q, *t;
+	char v[32];
+	size_t n;
+
+	t = mrlg_qty_impact(&n);
+
+	q = mrlg_qty_find(t, n, "peak_force");
+	mrlg_qty_format(q, run->res->Fs_max, v, sizeof v);
 	if (run->ok)
-		snprintf(buf, size, "%s: peak %.3g kN", what, run->res->Fs_max * 1e-3);
+		snprintf(buf, size, "%s: peak %s %s", what, v, q->shown);
 	else
 		snprintf(buf, size, "%s (failed)", what);
 }
@@ -395,7 +407,7 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "inputs and constant yield stress (open loop), final valve. Soft: <i>m</i><sub>p</sub> "
 	    "= %.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s; very soft: <i>m</i><sub>p</sub> = "
 	    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s. Thick line: the τ<sub>y</sub> of lowest "
-	    "peak force — %.3g kPa (soft, %.3g kN) and %.3g kPa (very soft, %.3g kN).",
+	    "peak force — %.3g kPa (soft, %.4g kN) and %.3g kPa (very soft, %.4g kN).",
 	    r->c.soft.mp, r->c.soft.Vsink, r->c.vsoft.mp, r->c.vsoft.Vsink,
 	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res->Fs_max * 1e-3,
 	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res->Fs_max * 1e-3);
@@ -457,7 +469,7 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 	if (fs->ok)
 		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
 		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0): peak "
-		    "strut force %.3g kN (%.3g kN powered), stroke %.4g mm of %.4g mm, peak "
+		    "strut force %.4g kN (%.4g kN powered), stroke %.4g mm of %.4g mm, peak "
 		    "deceleration %.3g <i>g</i>.", fs->res->Fs_max * 1e-3, fin->res->Fs_max * 1e-3,
 		    fs->res->s_max * 1e3, smax * 1e3, fs->res->decel_max);
 	else
@@ -524,18 +536,18 @@ landings_failsafe(const struct report_run *r, struct figure_landing *out)
 }
 
 static const struct figure_def figure_table[] = {
-	{ .id = FIG_7, .heading = "Figure 7: preliminary gap tuning", .height = 330,
+	{ .id = FIG_7, .name = "7", .heading = "Figure 7: preliminary gap tuning", .height = 330,
 	  .build = build_fig7, .landings = landings_fig7 },
-	{ .id = FIG_8, .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
-	{ .id = FIG_9, .heading = "Figure 9: pressure/flow characteristics", .height = 420,
+	{ .id = FIG_8, .name = "8", .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
+	{ .id = FIG_9, .name = "9", .heading = "Figure 9: pressure/flow characteristics", .height = 420,
 	  .build = build_fig9 },
-	{ .id = FIG_10, .heading = "Figure 10: worst-case impact, final valve", .height = 330,
+	{ .id = FIG_10, .name = "10", .heading = "Figure 10: worst-case impact, final valve", .height = 330,
 	  .build = build_fig10, .landings = landings_fig10 },
-	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 520,
+	{ .id = FIG_11, .name = "11", .heading = "Figure 11: less severe impacts", .height = 520,
 	  .build = build_fig11, .landings = landings_fig11 },
-	{ .id = FIG_FAILSAFE, .heading = "Fail-safe: worst case without power", .height = 330,
+	{ .id = FIG_FAILSAFE, .name = "failsafe", .heading = "Fail-safe: worst case without power", .height = 330,
 	  .build = build_failsafe, .landings = landings_failsafe },
-	{ .id = FIG_CERT, .heading = "Certification: load against stroke of the drop cases",
+	{ .id = FIG_CERT, .name = "cert", .heading = "Certification: load against stroke of the drop cases",
 	  .height = 400, .build = cert_build_figure, .landings = cert_landings,
 	  .applies = cert_applies },
 };
@@ -551,6 +563,28 @@ figures_table(size_t *n)
 {
 	*n = sizeof figure_table / sizeof figure_table[0];
 	return figure_table;
+}
+
+void
+figures_names(char *buf, size_t size)
+{
+	size_t i, n = sizeof figure_table / sizeof figure_table[0], used = 0;
+
+	buf[0] = '\0';
+	for (i = 0; i < n && used < size; i++)
+		used += (size_t)snprintf(buf + used, size - used, "%s%s",
+		    i == 0 ? "" : i + 1 == n ? " or " : ", ", figure_table[i].name);
+}
+
+const struct figure_def *
+figures_find_name(const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof figure_table / sizeof figure_table[0]; i++)
+		if (strcasecmp(figure_table[i].name, name) == 0)
+			return &figure_table[i];
+	return NULL;
 }
 
 const struct figure_def *

@@ -1,5 +1,5 @@
 /* report-figures.h - the report's figures as plot_figure objects, from a run.  One
- * table entry per figure: its id, file name, the height it wants on an A4
+ * table entry per figure: its id, its name (--figure, file names), the height it wants on an A4
  * page and the function that builds it. */
 #ifndef MRLG_FIGURES_RENDER_H
 #define MRLG_FIGURES_RENDER_H
@@ -21,6 +21,7 @@ struct figure_landing {
 
 struct figure_def {
 	enum figure_id id;
+	const char *name;	/* as --figure and file names spell it: "7", "failsafe" */
 	const char *heading;	/* page heading, markup */
 	double height;		/* pt on an A4 page; the PNG is the text column wide */
 	int (*build)(const struct report_run *r, struct plot_figure **out, char **cause);
@@ -42,5 +43,11 @@ const struct figure_def *figures_table(size_t *n);
 
 /* The entry of id, or NULL. */
 const struct figure_def *figures_find(enum figure_id id);
+
+/* Every figure's name, "7, 8, ... or failsafe", into buf. */
+void figures_names(char *buf, size_t size);
+
+/* The entry named name (any case), or NULL. */
+const struct figure_def *figures_find_name(const char *name);
 
 #endif

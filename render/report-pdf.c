@@ -96,7 +96,7 @@ table1(struct page_doc *d, const struct report_run *r, char **cause)
 {
 	const struct mrlg_key *keys;
 	struct page_table *t;
-	char value[512], unit[64], umark[128], source[32], param[512], val[600], help[400];
+	char value[512], unit[64], umark[128], source[160], param[512], val[600], help[400];
 	size_t n, i;
 	int rc = -1;
 
@@ -116,13 +116,13 @@ table1(struct page_doc *d, const struct report_run *r, char **cause)
 		escape(keys[i].help, help, sizeof help);
 		snprintf(param, sizeof param, "%s\n<span size=\"small\" foreground=\"#555555\">"
 		    "<tt>%s.%s</tt></span>", help, keys[i].section, keys[i].name);
-		table1_value(&r->c, &keys[i], value, sizeof value, unit, sizeof unit);
+		table1_value(&r->f, &keys[i], value, sizeof value, unit, sizeof unit);
 		escape(value, val, sizeof val);
 		if (keys[i].kind == MRLG_KEY_TEXT)
 			umark[0] = '\0';
 		else
 			unit_markup(unit, umark, sizeof umark);
-		table1_source(&r->c, i, source, sizeof source);
+		table1_source(&r->f, i, source, sizeof source);
 		if (page_table_add(t, cause, param, keys[i].symbol, val, umark, source) != 0)
 			goto out;
 	}
@@ -138,7 +138,9 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	struct table2_row rows[TABLE2_MAX];
 	struct page_table *t;
 	size_t n = table2_rows(&r->f, rows), i;
-	char unit[64], status[64], para[512], limit[192];
+	const struct mrlg_qty *gap;
+	char unit[64], status[64], para[1024], limit[192], h_case[32], h_sel[32];
+	size_t nq, used;
 	int rc = -1;
 
 	if ((t = page_table_new(6, cause)) == NULL)
@@ -162,10 +164,18 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 		    unit, limit, status) != 0)
 			goto out;
 	}
-	snprintf(para, sizeof para, "The indicators are taken at <i>Q</i><sub>max</sub> = "
-	    "%.4g m<sup>3</sup>/s and τ<sub>y,max</sub> = %.4g kPa; the target of steps F–I "
-	    "is Δ<i>P</i><sub>max</sub> = %.4g MPa.", r->f.Q_max, r->c.tau_y_max * 1e-3,
-	    r->f.dP_target * 1e-6);
+	gap = mrlg_qty_find(mrlg_qty_design(&nq), nq, "gap");
+	mrlg_qty_format(gap, r->f.valve.geo.h, h_case, sizeof h_case);
+	mrlg_qty_format(gap, r->f.sel_h, h_sel, sizeof h_sel);
+	used = (size_t)snprintf(para, sizeof para, "The indicators are taken at "
+	    "<i>Q</i><sub>max</sub> = %.4g m<sup>3</sup>/s and τ<sub>y,max</sub> = %.4g kPa; "
+	    "the target of steps F–I is Δ<i>P</i><sub>max</sub> = %.4g MPa. This is the "
+	    "evaluated valve, the case's own (<i>h</i> = %s mm): Figures 9–11 and the fail-safe "
+	    "case impact it.", r->f.Q_max, r->c.tau_y_max * 1e-3, r->f.dP_target * 1e-6, h_case);
+	if (r->f.sel_ok && used < sizeof para)
+		snprintf(para + used, sizeof para - used, " The sweep's choice of Figure 8, "
+		    "%d stages and %d wraps, has its gap tuned to the target, <i>h</i> = %s mm; "
+		    "the requirements compare the two.", r->f.sel_stages, r->f.sel_wraps, h_sel);
 	return table_page(d, "The valve", t, para, cause);
 out:
 	page_table_free(t);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "tables.h"
+#include "units.h"
 
 size_t
 table2_rows(const struct mrlg_flow *f, struct table2_row *rows)
@@ -106,17 +107,41 @@ unit_markup(const char *unit, char *out, size_t size)
 	}
 }
 
+/* A real value in the unit people read key k in, to 6 digits ("8e+06",
+ * "3120 N"); the tyre constant's unit depends on its exponent (N/m^r). */
+static void
+table1_real(const struct mrlg_key *k, double si, char *buf, size_t size)
+{
+	double v = si;
+
+	if (k->shown[0] != '\0' && mrlg_units_from_si(si, k->unit, k->shown, &v, NULL) == 0)
+		snprintf(buf, size, "%.6g %s", v, k->shown);
+	else
+		snprintf(buf, size, "%.6g", si);
+}
+
 void
-table1_value(const struct mrlg_case *c, const struct mrlg_key *k, char *value, size_t vsize,
+table1_value(const struct mrlg_flow *f, const struct mrlg_key *k, char *value, size_t vsize,
     char *unit, size_t usize)
 {
+	const struct mrlg_case *c = &f->c;
 	char buf[512], *sp;
+	const char *from;
+	double si;
 
-	mrlg_case_format(c, k, buf, sizeof buf);
+	if (k->kind == MRLG_KEY_REAL) {
+		if (!mrlg_flow_input_used(f, k, &si, &from))
+			si = *(const double *)((const char *)c + k->offset);
+		table1_real(k, si, buf, sizeof buf);
+	} else {
+		mrlg_case_format(c, k, buf, sizeof buf);
+	}
 	unit[0] = '\0';
 	if (k->kind == MRLG_KEY_REAL && (sp = strchr(buf, ' ')) != NULL) {
 		*sp = '\0';
 		snprintf(unit, usize, "%s", sp + 1);
+	} else if (k->kind == MRLG_KEY_REAL && k->unit_text != NULL) {
+		snprintf(unit, usize, "%s", k->unit_text);
 	} else if (k->kind == MRLG_KEY_LIST && k->shown[0] != '\0') {
 		/* "0.57 mm, 0.59 mm" -> "0.57, 0.59" and "mm" */
 		char *o = buf, *in = buf, *hit;
@@ -138,10 +163,22 @@ table1_value(const struct mrlg_case *c, const struct mrlg_key *k, char *value, s
 }
 
 void
-table1_source(const struct mrlg_case *c, size_t i, char *buf, size_t size)
+table1_source(const struct mrlg_flow *f, size_t i, char *buf, size_t size)
 {
+	const struct mrlg_case *c = &f->c;
+	const struct mrlg_key *k = &mrlg_case_keys(&(size_t){ 0 })[i];
+	char where[32], placeholder[64];
+	const char *from;
+	double si;
+
 	if (c->line[i] > 0)
-		snprintf(buf, size, "line %d", c->line[i]);
+		snprintf(where, sizeof where, "line %d", c->line[i]);
 	else
-		snprintf(buf, size, "%s", c->line[i] < 0 ? "--set" : "default");
+		snprintf(where, sizeof where, "%s", c->line[i] < 0 ? "--set" : "default");
+	if (k->kind == MRLG_KEY_REAL && mrlg_flow_input_used(f, k, &si, &from)) {
+		mrlg_case_format(c, k, placeholder, sizeof placeholder);
+		snprintf(buf, size, "from %s (%s: %s)", from, where, placeholder);
+	} else {
+		snprintf(buf, size, "%s", where);
+	}
 }

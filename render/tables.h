@@ -39,11 +39,14 @@ void unit_plain(const char *unit, char *out, size_t size);
 /* A unit as Pango markup: "cm3" -> "cm<sup>3</sup>", "ohm" -> "Ω", "1" -> "-". */
 void unit_markup(const char *unit, char *out, size_t size);
 
-/* Table 1's value of key k in c split into a number (or text) and its unit. */
-void table1_value(const struct mrlg_case *c, const struct mrlg_key *k, char *value,
+/* Table 1's value of key k as flow f used it (a placeholder such as soft.L
+ * -1 gives the value the flow took instead), split into a number (or text,
+ * reals to 6 digits) and its unit. */
+void table1_value(const struct mrlg_flow *f, const struct mrlg_key *k, char *value,
     size_t vsize, char *unit, size_t usize);
 
-/* Where key i's value came from: "line 12", "default" or "--set". */
-void table1_source(const struct mrlg_case *c, size_t i, char *buf, size_t size);
+/* Where key i's value came from: "line 12", "default" or "--set"; for a
+ * placeholder, "from impact.L (line 91: -1 N)". */
+void table1_source(const struct mrlg_flow *f, size_t i, char *buf, size_t size);
 
 #endif

@@ -38,24 +38,22 @@ strip_markup(const char *in, char *out, size_t size)
 }
 
 void
-text_table1(FILE *fp, const struct mrlg_case *c)
+text_table1(FILE *fp, const struct mrlg_flow *f)
 {
 	const struct mrlg_key *keys;
-	char dotted[64], value[512], symbol[64], source[32];
+	char dotted[64], value[512], unit[64], shown[600], symbol[64], source[160];
 	size_t n, i;
 
 	keys = mrlg_case_keys(&n);
-	fprintf(fp, "Table 1: inputs as used (%s)\n\n", c->file);
+	fprintf(fp, "Table 1: inputs as used (%s)\n\n", f->c.file);
 	fprintf(fp, "%-22s %-10s %-26s %s\n", "key", "symbol", "value", "source");
 	for (i = 0; i < n; i++) {
 		snprintf(dotted, sizeof dotted, "%s.%s", keys[i].section, keys[i].name);
 		strip_markup(keys[i].symbol, symbol, sizeof symbol);
-		mrlg_case_format(c, &keys[i], value, sizeof value);
-		if (c->line[i] > 0)
-			snprintf(source, sizeof source, "line %d", c->line[i]);
-		else
-			snprintf(source, sizeof source, "%s", c->line[i] < 0 ? "--set" : "default");
-		fprintf(fp, "%-22s %-10s %-26s %s\n", dotted, symbol, value, source);
+		table1_value(f, &keys[i], value, sizeof value, unit, sizeof unit);
+		snprintf(shown, sizeof shown, "%s%s%s", value, unit[0] ? " " : "", unit);
+		table1_source(f, i, source, sizeof source);
+		fprintf(fp, "%-22s %-10s %-26s %s\n", dotted, symbol, shown, source);
 	}
 }
 

@@ -9,8 +9,9 @@
 /* One line per result: key<TAB>value<TAB>SI unit. */
 void text_summary(FILE *fp, const struct mrlg_flow *f);
 
-/* Table 1: every input as used, with symbol, value, unit and its source. */
-void text_table1(FILE *fp, const struct mrlg_case *c);
+/* Table 1: every input as flow f used it, with symbol, value, unit and its
+ * source. */
+void text_table1(FILE *fp, const struct mrlg_flow *f);
 
 /* Table 2: the valve's geometry and indicators, each limit met or not. */
 void text_table2(FILE *fp, const struct mrlg_flow *f);

@@ -16,6 +16,7 @@
 
 #include "error.h"
 #include "report-cert.h"
+#include "figures.h"
 #include "tables.h"
 #include "xlsx.h"
 
@@ -133,13 +134,15 @@ static void
 sheet_table1(struct book *b, const struct report_run *r)
 {
 	static const char *cols[] = { "key", "parameter", "symbol", "value (SI)", "SI unit",
-		"value as read", "unit as read", "source" };
+		"value as used", "unit as used", "source" };
 	static const double widths[] = { 22, 50, 10, 14, 9, 18, 10, 10 };
 	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Table 1");
 	const struct mrlg_key *keys, *k;
 	size_t n, i;
-	char key[80], sym[64], value[512], unit[64], source[32], si_unit[32];
+	char key[80], sym[64], value[512], unit[64], source[160], si_unit[32];
+	const char *from;
 	const void *slot;
+	double si;
 	lxw_row_t row;
 
 	keys = mrlg_case_keys(&n);
@@ -150,15 +153,18 @@ sheet_table1(struct book *b, const struct report_run *r)
 		slot = (const char *)&r->c + k->offset;
 		snprintf(key, sizeof key, "%s.%s", k->section, k->name);
 		markup_plain(k->symbol, sym, sizeof sym);
-		table1_value(&r->c, k, value, sizeof value, unit, sizeof unit);
-		table1_source(&r->c, i, source, sizeof source);
+		table1_value(&r->f, k, value, sizeof value, unit, sizeof unit);
+		table1_source(&r->f, i, source, sizeof source);
 		unit_text(k->unit, si_unit, sizeof si_unit);
 		worksheet_write_string(ws, row, 0, key, NULL);
 		worksheet_write_string(ws, row, 1, k->help, NULL);
 		worksheet_write_string(ws, row, 2, sym, NULL);
 		switch (k->kind) {
 		case MRLG_KEY_REAL:
-			number(ws, row, 3, *(const double *)slot, si_format(b, *(const double *)slot));
+			/* The value used, also where the case left it to the flow. */
+			if (!mrlg_flow_input_used(&r->f, k, &si, &from))
+				si = *(const double *)slot;
+			number(ws, row, 3, si, si_format(b, si));
 			worksheet_write_string(ws, row, 4, si_unit, NULL);
 			break;
 		case MRLG_KEY_INT:
@@ -224,6 +230,8 @@ sheet_table2(struct book *b, const struct report_run *r)
  * indicators, each limit's verdict after its value, then admissible, chosen
  * and why a design has no geometry.  The control ratio is a formula over the
  * two pressure drops (Eq. 7). */
+#define LIMIT_ROWS 24
+
 static void
 sheet_fig8(struct book *b, const struct report_run *r)
 {
@@ -237,7 +245,14 @@ sheet_fig8(struct book *b, const struct report_run *r)
 	lxw_chart *ch;
 	lxw_chart_series *se;
 	lxw_chart_options copt = { .x_scale = 1.0, .y_scale = 1.0 };
-	size_t i, k, n;
+	struct mrlg_limit_line lines[2];
+	struct limit_row {
+		size_t panel;
+		char label[80];
+		double y, x;
+	} lrow[LIMIT_ROWS];
+	size_t i, j, k, n, nl, nlim;
+	double top;
 	int gi, st, nw = s->wraps_max - s->wraps_min + 1, judged;
 	lxw_row_t row, first;
 
@@ -276,6 +291,24 @@ sheet_fig8(struct book *b, const struct report_run *r)
 	worksheet_write_string(ws, 0, c, "admissible", b->head);
 	worksheet_write_string(ws, 0, c + 1, "chosen", b->head);
 	worksheet_write_string(ws, 0, c + 2, "why infeasible", b->head);
+	/* The limit lines of the charts, two points each, beside the grid. */
+	for (nlim = 0, k = 0; k < MRLG_FIG8_PANELS; k++) {
+		q = mrlg_qty_fig8(k, NULL);
+		nl = mrlg_qty_limit_lines(q, &lim, lines);
+		for (j = 0; j < nl && nlim + 2 <= LIMIT_ROWS; j++, nlim += 2) {
+			lrow[nlim] = lrow[nlim + 1] = (struct limit_row){ k, "",
+			    mrlg_qty_shown(q, lines[j].si), s->wraps_min };
+			lrow[nlim + 1].x = s->wraps_max;
+			snprintf(lrow[nlim].label, sizeof lrow[nlim].label, "(%c) %s", 'a' + (int)k,
+			    lines[j].label);
+			snprintf(lrow[nlim + 1].label, sizeof lrow[nlim + 1].label, "%s",
+			    lrow[nlim].label);
+		}
+	}
+	worksheet_write_string(ws, 0, c + 4, "limit line of the charts", b->head);
+	worksheet_write_string(ws, 0, c + 5, "wraps", b->head);
+	worksheet_write_string(ws, 0, c + 6, "value", b->head);
+	worksheet_set_column(ws, c + 4, c + 4, 28, NULL);
 	worksheet_set_column(ws, c, c + 1, 10, NULL);
 	worksheet_set_column(ws, c + 2, c + 2, 40, NULL);
 	worksheet_freeze_panes(ws, 1, 0);
@@ -289,6 +322,11 @@ sheet_fig8(struct book *b, const struct report_run *r)
 		worksheet_write_boolean(ws, row, c, d->admissible, NULL);
 		worksheet_write_boolean(ws, row, c + 1, d->geo.stages == r->f.sel_stages &&
 		    d->geo.wraps == r->f.sel_wraps, NULL);
+		if (i < nlim) {
+			worksheet_write_string(ws, row, c + 4, lrow[i].label, NULL);
+			worksheet_write_number(ws, row, c + 5, lrow[i].x, b->integer);
+			worksheet_write_number(ws, row, c + 6, lrow[i].y, b->num);
+		}
 		if (!d->feasible) {
 			worksheet_write_string(ws, row, c + 2, d->why, NULL);
 			continue;
@@ -320,7 +358,6 @@ sheet_fig8(struct book *b, const struct report_run *r)
 		const char *words;
 		char title[96];
 		lxw_col_t vc = 0;
-		size_t j;
 
 		q = mrlg_qty_fig8(k, &words);
 		for (j = 0; j < MRLG_GRID_COLUMNS; j++)
@@ -341,6 +378,25 @@ sheet_fig8(struct book *b, const struct report_run *r)
 				chart_series_set_name(se, name);
 			}
 		}
+		for (j = 0; j < nlim; j += 2) {
+			if (lrow[j].panel != k)
+				continue;
+			se = chart_add_series(ch, NULL, NULL);
+			chart_series_set_categories(se, "Figure 8", (lxw_row_t)(j + 1), c + 5,
+			    (lxw_row_t)(j + 2), c + 5);
+			chart_series_set_values(se, "Figure 8", (lxw_row_t)(j + 1), c + 6,
+			    (lxw_row_t)(j + 2), c + 6);
+			chart_series_set_name(se, lrow[j].label + 4);
+			chart_series_set_line(se, &(lxw_chart_line){ .color = LXW_COLOR_RED,
+			    .dash_type = LXW_CHART_LINE_DASH_DASH, .width = 1.25 });
+			chart_series_set_marker_type(se, LXW_CHART_MARKER_NONE);
+		}
+		/* Cut the axis where the PDF's figure cuts it. */
+		top = mrlg_qty_axis_max(q, &lim);
+		if (isfinite(top)) {
+			chart_axis_set_min(ch->y_axis, 0);
+			chart_axis_set_max(ch->y_axis, mrlg_qty_shown(q, top));
+		}
 		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
 		mrlg_qty_heading(q, head, sizeof head);
 		chart_title_set_name(ch, title);
@@ -350,7 +406,7 @@ sheet_fig8(struct book *b, const struct report_run *r)
 		chart_axis_set_max(ch->x_axis, s->wraps_max);
 		chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
 		worksheet_insert_chart_opt(ws, (lxw_row_t)(1 + 20 * (k / 2)),
-		    (lxw_col_t)(c + 4 + 8 * (k % 2)), ch, &copt);
+		    (lxw_col_t)(c + 8 + 8 * (k % 2)), ch, &copt);
 	}
 }
 
@@ -525,6 +581,11 @@ sheet_metrics(struct book *b, const struct report_run *r)
 		if (!x->ok)
 			worksheet_write_string(ws, row, c + 1, x->why, b->bad);
 	}
+	/* Why the absorbed energy can pass the impact's. */
+	worksheet_write_string(ws, (lxw_row_t)(rv->n + 2), 0, "Note: E absorbed, the work of Fs "
+	    "over the compression stroke, can exceed E impact, the kinetic energy at first "
+	    "contact: the weight less the lift, mp g - L, goes on doing work as the strut "
+	    "strokes.", NULL);
 }
 
 /* A simulated value to the digits it carries: the integration's relative
@@ -575,7 +636,9 @@ sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
 	}
 	worksheet_freeze_panes(ws, 1, 0);
 	worksheet_write_string(ws, 0, (lxw_col_t)n, "values rounded to 7 significant digits, "
-	    "all the integration's 1e-6 tolerance gives them", b->wrap);
+	    "all the integration's 1e-6 tolerance gives them; the acceleration is d2zp/dt2 with "
+	    "zp positive downward, so it is negative while the strut decelerates the aircraft "
+	    "(its largest magnitude, in g, is the metrics' decel max)", b->wrap);
 	for (k = 0; k < x->res->n; k++) {
 		row = (lxw_row_t)(k + 1);
 		for (j = 0; j < n; j++) {
@@ -587,41 +650,183 @@ sheet_series(struct book *b, const struct mrlg_review_run *x, size_t i)
 	}
 }
 
-/* Figure 7 as native scatter charts: Fs against t and against stroke per gap. */
+/* The column of sample quantity key on a time-series sheet. */
+static lxw_col_t
+series_col(const char *key)
+{
+	size_t n;
+	const struct mrlg_qty *t = mrlg_qty_sample(&n);
+
+	return (lxw_col_t)(mrlg_qty_find(t, n, key) - t);
+}
+
+/* A row of two native charts at row `at` of ws: Fs against t and against
+ * stroke of runs idx[0, n) of r's review, from their time-series sheets;
+ * run `best` is named the lowest peak when there are several. */
 static void
-sheet_fig7(struct book *b, const struct report_run *r)
+impact_charts(struct book *b, lxw_worksheet *ws, lxw_row_t at, const struct report_run *r,
+    const size_t *idx, size_t n, size_t best, const char *title)
 {
 	const struct mrlg_review *rv = &r->rv;
-	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 7");
+	const struct mrlg_qty *qt, *qs, *qf, *t;
 	lxw_chart_options copt = { .x_scale = 1.6, .y_scale = 1.6 };
+	lxw_col_t ct = series_col("t"), cs = series_col("stroke"), cf = series_col("Fs");
 	lxw_chart_series *se;
 	lxw_chart *ch;
-	char sheet[64], name[64];
-	size_t i;
+	char sheet[64], name[96], head[64];
+	size_t i, nq;
 	int xk;
 
-	worksheet_write_string(ws, 0, 0, "Figure 7: preliminary gap tuning, worst-case impact "
-	    "at tau_y,max; data on the TS sheets", b->head);
+	t = mrlg_qty_sample(&nq);
+	qt = &t[ct];
+	qs = &t[cs];
+	qf = &t[cf];
 	for (xk = 0; xk < 2; xk++) {
 		ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT);
-		for (i = rv->gap0; i < rv->gap0 + rv->n_gaps; i++) {
-			if (rv->runs[i].res->n == 0)
+		for (i = 0; i < n; i++) {
+			const struct mrlg_review_run *x = &rv->runs[idx[i]];
+
+			if (x->res->n == 0)
 				continue;
-			run_sheet_name(&rv->runs[i], i, sheet, sizeof sheet);
+			run_sheet_name(x, idx[i], sheet, sizeof sheet);
 			se = chart_add_series(ch, NULL, NULL);
-			chart_series_set_categories(se, sheet, 1, xk ? 3 : 0,
-			    (lxw_row_t)rv->runs[i].res->n, xk ? 3 : 0);
-			chart_series_set_values(se, sheet, 1, 5, (lxw_row_t)rv->runs[i].res->n, 5);
-			snprintf(name, sizeof name, "h = %.3g mm%s", rv->runs[i].valve.h * 1e3,
-			    i == rv->gap_best ? " (lowest peak)" : "");
+			chart_series_set_categories(se, sheet, 1, xk ? cs : ct, (lxw_row_t)x->res->n,
+			    xk ? cs : ct);
+			chart_series_set_values(se, sheet, 1, cf, (lxw_row_t)x->res->n, cf);
+			snprintf(name, sizeof name, "%s%s%s", x->name, x->ok ? "" : " (failed)",
+			    idx[i] == best && n > 1 ? " (lowest peak)" : "");
 			chart_series_set_name(se, name);
 		}
-		chart_title_set_name(ch, xk ? "(b) Force/stroke" : "(a) Force/time");
-		chart_axis_set_name(ch->x_axis, xk ? "stroke (mm)" : "t (s)");
-		chart_axis_set_name(ch->y_axis, "Fs (kN)");
+		snprintf(name, sizeof name, "%s: %s", title, xk ? "force/stroke" : "force/time");
+		chart_title_set_name(ch, name);
+		mrlg_qty_heading(xk ? qs : qt, head, sizeof head);
+		chart_axis_set_name(ch->x_axis, head);
+		mrlg_qty_heading(qf, head, sizeof head);
+		chart_axis_set_name(ch->y_axis, head);
+		chart_axis_set_min(ch->x_axis, 0);
+		chart_axis_set_min(ch->y_axis, 0);
 		chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
-		worksheet_insert_chart_opt(ws, 2, (lxw_col_t)(xk * 10), ch, &copt);
+		worksheet_insert_chart_opt(ws, at, (lxw_col_t)(xk * 10), ch, &copt);
 	}
+}
+
+/* Figures 7, 10 and 11 and the fail-safe case as native charts over the
+ * time-series sheets, one sheet each. */
+static void
+sheet_impact_figures(struct book *b, const struct report_run *r)
+{
+	const struct mrlg_review *rv = &r->rv;
+	size_t idx[2 * MRLG_LIST_MAX + MRLG_REVIEW_N_GAPS], i;
+	lxw_worksheet *ws;
+
+	ws = workbook_add_worksheet(b->wb, "Figure 7");
+	worksheet_write_string(ws, 0, 0, "Figure 7: preliminary gap tuning, worst-case impact "
+	    "at tau_y,max; data on the TS sheets", b->head);
+	for (i = 0; i < rv->n_gaps; i++)
+		idx[i] = rv->gap0 + i;
+	impact_charts(b, ws, 2, r, idx, rv->n_gaps, rv->gap_best, "(a), (b)");
+
+	ws = workbook_add_worksheet(b->wb, "Figure 10");
+	worksheet_write_string(ws, 0, 0, "Figure 10: worst-case impact, preliminary and final "
+	    "valve; data on the TS sheets", b->head);
+	idx[0] = rv->worst_pre;
+	idx[1] = rv->worst_final;
+	impact_charts(b, ws, 2, r, idx, 2, rv->worst_final, "(a), (b)");
+
+	ws = workbook_add_worksheet(b->wb, "Figure 11");
+	worksheet_write_string(ws, 0, 0, "Figure 11: soft (a, b) and very soft (c, d) impacts "
+	    "at each constant yield stress; data on the TS sheets", b->head);
+	for (i = 0; i < rv->n_tau; i++)
+		idx[i] = rv->soft0 + i;
+	impact_charts(b, ws, 2, r, idx, rv->n_tau, rv->soft_best, "Soft");
+	for (i = 0; i < rv->n_tau; i++)
+		idx[i] = rv->vsoft0 + i;
+	impact_charts(b, ws, 26, r, idx, rv->n_tau, rv->vsoft_best, "Very soft");
+
+	ws = workbook_add_worksheet(b->wb, "Fail-safe");
+	worksheet_write_string(ws, 0, 0, "Fail-safe: the worst case without power (tau_y = 0) "
+	    "and powered; data on the TS sheets", b->head);
+	idx[0] = rv->failsafe;
+	idx[1] = rv->worst_final;
+	impact_charts(b, ws, 2, r, idx, 2, rv->failsafe, "(a), (b)");
+}
+
+/* Figure 9: the P-Q characteristics of the preliminary and the final valve
+ * at zero field and tau_y,max, with the desired point; data and chart. */
+static void
+sheet_fig9(struct book *b, const struct report_run *r)
+{
+	enum { NPTS = 101 };
+	const struct mrlg_flow *f = &r->f;
+	const struct mrlg_valve *valves[2] = { &f->prelim_valve, &f->case_valve };
+	const double taus[2] = { 0, f->c.tau_y_max };
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 9");
+	lxw_chart_options copt = { .x_scale = 1.6, .y_scale = 1.6 };
+	const struct mrlg_qty *t, *qq, *qp;
+	double q[NPTS], dp[4][NPTS];
+	lxw_chart_series *se;
+	lxw_chart *ch;
+	char head[96], unit[64];
+	size_t nq;
+	int vi, ti, k, i;
+
+	t = mrlg_qty_sample(&nq);
+	qq = mrlg_qty_find(t, nq, "Q");
+	qp = mrlg_qty_find(t, nq, "dP");
+	mrlg_qty_heading(qq, head, sizeof head);
+	worksheet_write_string(ws, 0, 0, head, b->head);
+	worksheet_set_column(ws, 0, 6, 16, NULL);
+	for (k = 0, vi = 0; vi < 2; vi++) {
+		for (ti = 0; ti < 2; ti++, k++) {
+			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), NPTS, q, dp[k]);
+			snprintf(head, sizeof head, "%s, tau_y = %.3g kPa: dP (%s)",
+			    vi ? "final" : "preliminary", taus[ti] * 1e-3, mrlg_qty_unit_text(qp));
+			worksheet_write_string(ws, 0, (lxw_col_t)(1 + k), head, b->head);
+		}
+	}
+	mrlg_qty_heading(qq, head, sizeof head);
+	snprintf(unit, sizeof unit, "desired dPmax (%s)", mrlg_qty_unit_text(qp));
+	worksheet_write_string(ws, 0, 5, "desired Qmax", b->head);
+	worksheet_write_string(ws, 0, 6, unit, b->head);
+	worksheet_freeze_panes(ws, 1, 0);
+	for (i = 0; i < NPTS; i++) {
+		worksheet_write_number(ws, (lxw_row_t)(i + 1), 0, mrlg_qty_shown(qq, q[i]), b->num6);
+		for (k = 0; k < 4; k++)
+			number(ws, (lxw_row_t)(i + 1), (lxw_col_t)(1 + k), mrlg_qty_shown(qp, dp[k][i]),
+			    b->num);
+		if (i == 0) {
+			worksheet_write_number(ws, 1, 5, mrlg_qty_shown(qq, f->Q_max), b->num6);
+			worksheet_write_number(ws, 1, 6, mrlg_qty_shown(qp, f->dP_target), b->num);
+		}
+	}
+	ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT);
+	for (k = 0; k < 4; k++) {
+		se = chart_add_series(ch, NULL, NULL);
+		chart_series_set_categories(se, "Figure 9", 1, 0, NPTS, 0);
+		chart_series_set_values(se, "Figure 9", 1, (lxw_col_t)(1 + k), NPTS,
+		    (lxw_col_t)(1 + k));
+		snprintf(head, sizeof head, "%s, tau_y = %.3g kPa", k >= 2 ? "final" : "preliminary",
+		    taus[k % 2] * 1e-3);
+		chart_series_set_name(se, head);
+		if (k % 2 == 0)
+			chart_series_set_line(se, &(lxw_chart_line){ .dash_type =
+			    LXW_CHART_LINE_DASH_DASH, .width = 1.5 });
+	}
+	se = chart_add_series(ch, NULL, NULL);
+	chart_series_set_categories(se, "Figure 9", 1, 5, 1, 5);
+	chart_series_set_values(se, "Figure 9", 1, 6, 1, 6);
+	chart_series_set_name(se, "desired (dPmax, Qmax)");
+	chart_series_set_line(se, &(lxw_chart_line){ .none = 1 });
+	chart_series_set_marker_type(se, LXW_CHART_MARKER_DIAMOND);
+	chart_title_set_name(ch, "Figure 9: pressure/flow characteristics");
+	mrlg_qty_heading(qq, head, sizeof head);
+	chart_axis_set_name(ch->x_axis, head);
+	snprintf(head, sizeof head, "dP (%s)", mrlg_qty_unit_text(qp));
+	chart_axis_set_name(ch->y_axis, head);
+	chart_axis_set_min(ch->x_axis, 0);
+	chart_axis_set_min(ch->y_axis, 0);
+	chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
+	worksheet_insert_chart_opt(ws, 2, 8, ch, &copt);
 }
 
 int
@@ -638,10 +843,11 @@ xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 	sheet_table1(&b, r);
 	sheet_table2(&b, r);
 	sheet_fig8(&b, r);
+	sheet_fig9(&b, r);
 	if (r->impacts) {
 		size_t i;
 
-		sheet_fig7(&b, r);
+		sheet_impact_figures(&b, r);
 		sheet_metrics(&b, r);
 		for (i = 0; i < r->rv.n; i++)
 			sheet_series(&b, &r->rv.runs[i], i);

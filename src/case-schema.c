@@ -14,7 +14,9 @@
 #include "case.h"
 #include "impact.h"
 
-#define AT(field) offsetof(struct mrlg_case, field)
+#define AT(field) offsetof(struct mrlg_case, field), NULL
+/* A key whose unit udunits cannot spell, with its unit in words. */
+#define ATU(field, words) offsetof(struct mrlg_case, field), (words)
 #define BIG DBL_MAX
 
 static const struct mrlg_key case_keys[] = {
@@ -33,7 +35,7 @@ static const struct mrlg_key case_keys[] = {
 	{ "impact", "mw", MRLG_KEY_REAL, "kg", "kg", 0, BIG, 1, NULL, "<i>m</i><sub>w</sub>", "wheel and tyre mass (Table 1)", AT(mw) },
 	{ "impact", "L", MRLG_KEY_REAL, "N", "N", 0, BIG, 0, NULL, "<i>L</i>", "lift force (Table 1)", AT(L) },
 	{ "impact", "Vsink", MRLG_KEY_REAL, "m/s", "m/s", 0, BIG, 1, NULL, "<i>V</i><sub>sink</sub>", "sink velocity (Table 1)", AT(Vsink) },
-	{ "impact", "c", MRLG_KEY_REAL, "1", "", 0, BIG, 1, NULL, "<i>c</i>", "tyre constant of Ft = c zw^r, SI (N per m^r) (Table 1)", AT(c) },
+	{ "impact", "c", MRLG_KEY_REAL, "1", "", 0, BIG, 1, NULL, "<i>c</i>", "tyre constant of Ft = c zw^r, SI (N per m^r) (Table 1)", ATU(c, "N/m^r") },
 	{ "impact", "r", MRLG_KEY_REAL, "1", "", 1, 5, 0, NULL, "<i>r</i>", "tyre exponent (Table 1)", AT(r) },
 	{ "impact", "g", MRLG_KEY_REAL, "m/s2", "m/s2", 0, BIG, 1, "9.81 m/s2", "<i>g</i>", "acceleration due to gravity (notation table)", AT(g) },
 

@@ -525,19 +525,31 @@ case_fail(char **cause, const struct mrlg_case *c, const char *dotted, const cha
 	return -1;
 }
 
-/* The valve of c must have a geometry (Eq. 6a root, room for a coil). */
+/* The valve of c must have a geometry (Eq. 6a root, room for a coil).  The
+ * fault is put on the first key of the geometry set by hand (--set or an
+ * edit in the TUI), which is what the user just changed; otherwise on the
+ * wraps of the file. */
 static int
 check_valve(const struct mrlg_case *c, char **cause)
 {
+	static const char *const keys[] = {
+		"valve.h", "valve.wraps", "valve.stages", "valve.D", "valve.l", "valve.wire_d",
+	};
 	struct mrlg_geometry g = {
 		.D = c->D, .l = c->l, .h = c->h, .wire_d = c->wire_d,
 		.stages = c->stages, .wraps = c->wraps,
 	};
+	const struct mrlg_key *k;
+	const char *blame = "valve.wraps";
 	char *why = NULL;
+	size_t i;
 	int rc = 0;
 
+	for (i = sizeof keys / sizeof keys[0]; i-- > 0;)
+		if ((k = mrlg_case_key_find(keys[i])) != NULL && c->line[key_index(k)] < 0)
+			blame = keys[i];
 	if (mrlg_geometry_solve(&g, &why) != 0)
-		rc = case_fail(cause, c, "valve.wraps", "%d wraps, %d stages: %s", c->wraps,
+		rc = case_fail(cause, c, blame, "%d wraps, %d stages: %s", c->wraps,
 		    c->stages, why);
 	free(why);
 	return rc;
@@ -880,4 +892,159 @@ mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause)
 	if (ferror(fp))
 		return mrlg_error(cause, "write error");
 	return 0;
+}
+
+/* 1 if text has a header [sec]. */
+static int
+section_in_text(const char *text, size_t len, const char *sec)
+{
+	const char *p = text, *end = text + len, *nl;
+	size_t sl = strlen(sec);
+
+	for (; p < end; p = nl + 1) {
+		while (p < end && (*p == ' ' || *p == '\t'))
+			p++;
+		if (p + sl + 2 <= end && *p == '[' && strncmp(p + 1, sec, sl) == 0 &&
+		    p[sl + 1] == ']')
+			return 1;
+		if ((nl = memchr(p, '\n', (size_t)(end - p))) == NULL)
+			break;
+	}
+	return 0;
+}
+
+/* The start of the comment of a key line after its value, or NULL: a '#' or
+ * ';' after a blank, as the reader takes it. */
+static const char *
+line_comment(const char *value, const char *end)
+{
+	const char *p;
+
+	for (p = value; p < end; p++)
+		if ((*p == '#' || *p == ';') && p > value && isspace((unsigned char)p[-1]))
+			return p;
+	return NULL;
+}
+
+/* Line [line, end) of a key, with value v in place of the one it had. */
+static void
+write_key_line(FILE *fp, const char *line, const char *end, const char *v)
+{
+	const char *eq = memchr(line, '=', (size_t)(end - line)), *vs, *ve, *com;
+	int cr = end > line && end[-1] == '\r', pad;
+
+	if (cr)
+		end--;
+	if (eq == NULL) {
+		fwrite(line, 1, (size_t)(end - line), fp);
+		fputs(cr ? "\r\n" : "\n", fp);
+		return;
+	}
+	for (vs = eq + 1; vs < end && (*vs == ' ' || *vs == '\t'); vs++)
+		;
+	com = line_comment(vs, end);
+	for (ve = com ? com : end; ve > vs && isspace((unsigned char)ve[-1]); ve--)
+		;
+	fwrite(line, 1, (size_t)(vs - line), fp);
+	fputs(v, fp);
+	if (com != NULL) {
+		/* Keep the comment's column when the new value leaves room. */
+		pad = (int)(com - vs) - (int)strlen(v);
+		fprintf(fp, "%*s", pad > 1 ? pad : 1, "");
+		fwrite(com, 1, (size_t)(end - com), fp);
+	}
+	fputs(cr ? "\r\n" : "\n", fp);
+}
+
+/* The keys of section sec that c changed and o (the text as read) does not
+ * set on a line of its own, as "name = value" lines. */
+static void
+write_added_keys(FILE *fp, const struct mrlg_case *c, const struct mrlg_case *o,
+    const char *sec, const char *changed)
+{
+	const struct mrlg_key *keys;
+	char value[512];
+	size_t n, i;
+
+	keys = mrlg_case_keys(&n);
+	for (i = 0; i < n; i++) {
+		if (!changed[i] || o->line[i] > 0 || strcmp(keys[i].section, sec) != 0)
+			continue;
+		mrlg_case_format(c, &keys[i], value, sizeof value);
+		fprintf(fp, "%s = %s\n", keys[i].name, value);
+	}
+}
+
+int
+mrlg_case_write_over(const struct mrlg_case *c, const char *text, size_t len, FILE *fp,
+    char **cause)
+{
+	const struct mrlg_key *keys;
+	const char *p = text, *end = text + len, *nl, *q;
+	struct mrlg_case *o;
+	char *changed = NULL, value[512], old[512], sec[64] = "", *why = NULL;
+	size_t n, i, lineno = 0, k;
+	int rc = 0, printed;
+
+	keys = mrlg_case_keys(&n);
+	if ((o = malloc(sizeof *o)) == NULL || (changed = calloc(n, 1)) == NULL) {
+		free(o);
+		return mrlg_error(cause, "out of memory");
+	}
+	if (mrlg_case_read_text(o, text, len, c->file, c->dir, &why) != 0) {
+		free(why);
+		free(o);
+		free(changed);
+		return mrlg_case_write(c, fp, cause);
+	}
+	for (i = 0; i < n; i++) {
+		mrlg_case_format(c, &keys[i], value, sizeof value);
+		mrlg_case_format(o, &keys[i], old, sizeof old);
+		changed[i] = strcmp(value, old) != 0;
+	}
+	while (p < end) {
+		nl = memchr(p, '\n', (size_t)(end - p));
+		q = nl ? nl : end;
+		lineno++;
+		for (k = 0; k < n && !(changed[k] && o->line[k] == (int)lineno); k++)
+			;
+		for (nl = p; nl < q && isspace((unsigned char)*nl); nl++)
+			;
+		if (nl < q && *nl == '[') {
+			/* A section ends: the keys it lacks go before the next one. */
+			if (sec[0] != '\0')
+				write_added_keys(fp, c, o, sec, changed);
+			i = strcspn(nl + 1, "]\n");
+			snprintf(sec, sizeof sec, "%.*s", (int)(i < sizeof sec ? i : sizeof sec - 1),
+			    nl + 1);
+		}
+		if (k < n) {
+			mrlg_case_format(c, &keys[k], value, sizeof value);
+			write_key_line(fp, p, q, value);
+		} else {
+			fwrite(p, 1, (size_t)(q - p), fp);
+			if (q < end)
+				fputc('\n', fp);
+		}
+		p = q < end ? q + 1 : end;
+	}
+	if (sec[0] != '\0')
+		write_added_keys(fp, c, o, sec, changed);
+	/* Sections the text has no header for. */
+	for (i = 0; i < n; i++) {
+		if (!changed[i] || o->line[i] > 0 || (sec[0] && strcmp(keys[i].section, sec) == 0))
+			continue;
+		for (printed = 0, k = 0; k < i; k++)
+			printed |= changed[k] && o->line[k] <= 0 &&
+			    strcmp(keys[k].section, keys[i].section) == 0;
+		if (!printed && !section_in_text(text, len, keys[i].section)) {
+			fprintf(fp, "\n[%s]\n", keys[i].section);
+			write_added_keys(fp, c, o, keys[i].section, changed);
+		}
+	}
+	if (ferror(fp))
+		rc = mrlg_error(cause, "write error");
+	free(o);
+	free(changed);
+	return rc;
 }

@@ -149,6 +149,7 @@ struct mrlg_key {
 	const char *symbol;	/* Pango markup symbol, e.g. "P<sub>a0</sub>" */
 	const char *help;	/* one line: what it is and where it comes from */
 	size_t offset;		/* where it lives in struct mrlg_case */
+	const char *unit_text;	/* the unit in words where udunits has none ("N/m^r"), or NULL */
 };
 
 /* The schema table and its length. */
@@ -186,6 +187,16 @@ void mrlg_case_format(const struct mrlg_case *c, const struct mrlg_key *k, char 
 
 /* Write c as a complete case file that reads back to the same values. */
 int mrlg_case_write(const struct mrlg_case *c, FILE *fp, char **cause);
+
+/* Write c over text (len bytes), the case file it was read from: every
+ * line is kept as it is, comments and layout included, except the values
+ * that c changed, which are edited in place (a comment after a value keeps
+ * its column where it can); keys c changed that text does not set are added
+ * at the end of their section, or in a new section at the end.  When text
+ * does not read as a case, c is written whole, as mrlg_case_write does.
+ * Returns 0, or -1 with *cause on a write error. */
+int mrlg_case_write_over(const struct mrlg_case *c, const char *text, size_t len, FILE *fp,
+    char **cause);
 
 /* Check ranges and the relations between keys. */
 int mrlg_case_check(const struct mrlg_case *c, char **cause);

@@ -533,3 +533,70 @@ mrlg_flow_limits(const struct mrlg_flow *f, struct mrlg_limits *lim)
 	lim->Re_max = f->c.Re_max;
 	lim->dP_target = f->dP_target;
 }
+
+/* Placeholders of the case that the flow fills in. */
+static int
+input_stroke_left(const struct mrlg_flow *f)
+{
+	return f->c.stroke == 0;
+}
+
+static double
+input_stroke(const struct mrlg_flow *f)
+{
+	struct mrlg_strut st;
+
+	mrlg_case_strut(&f->c, &f->case_valve, &st);
+	return mrlg_strut_stroke_limit(&st);
+}
+
+static int
+input_target_left(const struct mrlg_flow *f)
+{
+	return !f->target_given;
+}
+
+static int
+input_soft_left(const struct mrlg_flow *f)
+{
+	return f->c.soft.L < 0;
+}
+
+static int
+input_vsoft_left(const struct mrlg_flow *f)
+{
+	return f->c.vsoft.L < 0;
+}
+
+F(input_lift, f->c.L)
+
+static const struct {
+	const char *key, *from;
+	int (*left)(const struct mrlg_flow *);
+	double (*used)(const struct mrlg_flow *);
+} flow_inputs[] = {
+	{ "strut.stroke", "the gas and chamber-2 volumes", input_stroke_left, input_stroke },
+	{ "sizing.Q_max", "the preliminary impact", input_target_left, flow_target_Q },
+	{ "sizing.dP_target", "the preliminary impact", input_target_left, flow_target_dP },
+	{ "soft.L", "impact.L", input_soft_left, flow_input_lift },
+	{ "vsoft.L", "impact.L", input_vsoft_left, flow_input_lift },
+};
+
+int
+mrlg_flow_input_used(const struct mrlg_flow *f, const struct mrlg_key *k, double *si,
+    const char **from)
+{
+	char dotted[64];
+	size_t i;
+
+	snprintf(dotted, sizeof dotted, "%s.%s", k->section, k->name);
+	for (i = 0; i < sizeof flow_inputs / sizeof flow_inputs[0]; i++) {
+		if (strcmp(flow_inputs[i].key, dotted) != 0 || !(f->done & MRLG_FLOW_PRELIM) ||
+		    !flow_inputs[i].left(f))
+			continue;
+		*si = flow_inputs[i].used(f);
+		*from = flow_inputs[i].from;
+		return 1;
+	}
+	return 0;
+}

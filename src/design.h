@@ -110,6 +110,13 @@ struct mrlg_quantity {
 /* Fill out[] with at most max results of f; returns how many there are. */
 size_t mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_t max);
 
+/* When case key k holds a placeholder that leaves the value to the flow
+ * (strut.stroke 0, sizing.Q_max and dP_target 0, soft.L and vsoft.L -1):
+ * 1, with the value used in *si (SI) and where it came from in *from ("the
+ * preliminary impact", "impact.L"); 0 when the case's own value was used. */
+int mrlg_flow_input_used(const struct mrlg_flow *f, const struct mrlg_key *k, double *si,
+    const char **from);
+
 /* The limits f's designs are judged against (quantity.h). */
 void mrlg_flow_limits(const struct mrlg_flow *f, struct mrlg_limits *lim);
 

@@ -196,8 +196,10 @@ account_step(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *a,
 		res->Ft_max = sb->Ft;
 	if (decel > res->decel_max)
 		res->decel_max = decel;
+	/* Chamber 2 holds at the vapour pressure when it cavitates; P1 + dP
+	 * then misses it by rounding (-1.4e-9 Pa), which is not a pressure. */
 	if (sb->P2 < res->P2_min)
-		res->P2_min = sb->P2;
+		res->P2_min = fmax(sb->P2, MRLG_STRUT_PV);
 	if (sb->s > res->s_max)
 		res->s_max = sb->s;
 	if (r->opts->series && series_push(res, sb) != 0)

@@ -306,6 +306,17 @@ mrlg_qty_format(const struct mrlg_qty *q, double si, char *buf, size_t size)
 		memmove(buf, buf + 1, strlen(buf));
 }
 
+void
+mrlg_format_change(double frac, char *buf, size_t size)
+{
+	double pct = round(frac * 1000) / 10;
+
+	if (pct == 0 || !isfinite(pct))
+		snprintf(buf, size, isfinite(pct) ? "0.0 %%" : "");
+	else
+		snprintf(buf, size, "%s%.1f %%", pct < 0 ? "−" : "+", fabs(pct));
+}
+
 const char *
 mrlg_qty_unit_text(const struct mrlg_qty *q)
 {

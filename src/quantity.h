@@ -98,6 +98,11 @@ double mrlg_qty_shown(const struct mrlg_qty *q, double si);
  * unit: "2.593", "12"; "-0" is written "0", a value that is not finite "". */
 void mrlg_qty_format(const struct mrlg_qty *q, double si, char *buf, size_t size);
 
+/* A relative change frac as a percentage to one decimal with its sign:
+ * "+4.9 %", "−0.3 %" (a true minus, as the captions write it), "0.0 %"
+ * when it rounds to zero (never "-0.0 %"). */
+void mrlg_format_change(double frac, char *buf, size_t size);
+
 /* The shown unit as text, "-" for a pure number. */
 const char *mrlg_qty_unit_text(const struct mrlg_qty *q);
 

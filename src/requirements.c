@@ -77,6 +77,7 @@ judge_valve(struct judge *j, const struct mrlg_flow *f)
 	const struct mrlg_design *v = &f->valve;
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_requirement *r;
+	char c1[32];
 	double err;
 
 	r = add(j, "valve.envelope", MRLG_REQ_DESIGN, "The valve fits its envelope "
@@ -124,8 +125,9 @@ judge_valve(struct judge *j, const struct mrlg_flow *f)
 	r->sense = "= ± 5 %";
 	r->margin = MRLG_REVIEW_TOLERANCE * f->dP_target - fabs(v->dp_max - f->dP_target);
 	r->verdict = r->margin >= 0 ? MRLG_MET : MRLG_NOT_MET;
-	detail(r, "ΔPmax = %.4g MPa against %.4g MPa at %.4g m³/s (%+.1f %%)", v->dp_max * 1e-6,
-	    f->dP_target * 1e-6, f->Q_max, err * 100);
+	mrlg_format_change(err, c1, sizeof c1);
+	detail(r, "ΔPmax = %.4g MPa against %.4g MPa at %.4g m³/s (%s)", v->dp_max * 1e-6,
+	    f->dP_target * 1e-6, f->Q_max, c1);
 	return 0;
 }
 
@@ -301,6 +303,7 @@ judge_checks(struct judge *j, const struct mrlg_flow *f)
 	const struct mrlg_design *v = &f->valve, *s = &f->selected;
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_requirement *r;
+	char c1[32], c2[32];
 	double eq, ep, ratio, dh;
 
 	/* A minimum on an end of the bracket is the bracket's, not the valve's. */
@@ -320,10 +323,12 @@ judge_checks(struct judge *j, const struct mrlg_flow *f)
 	else
 		r->verdict = fabs(eq) <= MRLG_REVIEW_TOLERANCE && fabs(ep) <= MRLG_REVIEW_TOLERANCE ?
 		    MRLG_MET : MRLG_NOT_MET;
+	mrlg_format_change(-ep / (1 + ep), c1, sizeof c1);
+	mrlg_format_change(-eq / (1 + eq), c2, sizeof c2);
 	detail(r, "%sthe tuned impact asks for %.4g MPa at %.4g m³/s; the sizing used %.4g MPa "
-	    "(%+.1f %%) at %.4g m³/s (%+.1f %%)", f->target_given ? "the case gives the "
+	    "(%s) at %.4g m³/s (%s)", f->target_given ? "the case gives the "
 	    "target; " : "", tune->dP_Qmax * 1e-6, tune->Q_max, f->dP_target * 1e-6,
-	    -ep * 100 / (1 + ep), f->Q_max, -eq * 100 / (1 + eq));
+	    c1, f->Q_max, c2);
 
 	r = add(j, "check.final_peak", MRLG_REQ_CHECK, "Steps F–I keep the preliminary design's "
 	    "worst-case peak force (within %g %%, Figure 10)", MRLG_REVIEW_TOLERANCE * 100);
@@ -334,8 +339,9 @@ judge_checks(struct judge *j, const struct mrlg_flow *f)
 	}
 	ratio = f->final_run.Fs_max / f->prelim_run.Fs_max;
 	r->verdict = ratio <= 1 + MRLG_REVIEW_TOLERANCE ? MRLG_MET : MRLG_NOT_MET;
-	detail(r, "final valve: peak strut force %.4g kN against %.4g kN (%+.1f %%)",
-	    f->final_run.Fs_max * 1e-3, f->prelim_run.Fs_max * 1e-3, (ratio - 1) * 100);
+	mrlg_format_change(ratio - 1, c1, sizeof c1);
+	detail(r, "final valve: peak strut force %.4g kN against %.4g kN (%s)",
+	    f->final_run.Fs_max * 1e-3, f->prelim_run.Fs_max * 1e-3, c1);
 
 	/* The whole valve: stages, wraps and the gap, which sets ΔP. */
 	dh = (v->geo.h - s->geo.h) / s->geo.h;
@@ -344,10 +350,11 @@ judge_checks(struct judge *j, const struct mrlg_flow *f)
 	    MRLG_REVIEW_TOLERANCE * 100);
 	r->verdict = v->geo.stages == s->geo.stages && v->geo.wraps == s->geo.wraps &&
 	    fabs(dh) <= MRLG_REVIEW_TOLERANCE ? MRLG_MET : MRLG_ADVISORY;
+	mrlg_format_change(dh, c1, sizeof c1);
 	detail(r, "the sweep chooses %d stages, %d wraps (λ = %.3g, I = %.3g A) with the gap "
-	    "tuned to %.4g mm; the case has %d stages, %d wraps, h = %.4g mm (%+.1f %%, "
+	    "tuned to %.4g mm; the case has %d stages, %d wraps, h = %.4g mm (%s, "
 	    "λ = %.3g)", s->geo.stages, s->geo.wraps, s->control_ratio, s->mag.current,
-	    s->geo.h * 1e3, v->geo.stages, v->geo.wraps, v->geo.h * 1e3, dh * 100,
+	    s->geo.h * 1e3, v->geo.stages, v->geo.wraps, v->geo.h * 1e3, c1,
 	    v->control_ratio);
 }
 

@@ -97,6 +97,12 @@ test_format(void)
 	check_true(strcmp(buf, "0") == 0, "-0.2 as a whole number: \"0\", never \"-0\"");
 	mrlg_qty_format(dp, NAN, buf, sizeof buf);
 	check_true(buf[0] == '\0', "a value that is not finite is written as nothing");
+	mrlg_format_change(0.049, buf, sizeof buf);
+	check_true(strcmp(buf, "+4.9 %") == 0, "a change of 0.049: \"+4.9 %\"");
+	mrlg_format_change(-0.0003, buf, sizeof buf);
+	check_true(strcmp(buf, "0.0 %") == 0, "-0.0003: \"0.0 %\", never \"-0.0 %\"");
+	mrlg_format_change(-0.012, buf, sizeof buf);
+	check_true(strcmp(buf, "−1.2 %") == 0, "-0.012: \"−1.2 %\" with a true minus");
 	mrlg_qty_heading(gap, buf, sizeof buf);
 	check_true(strcmp(buf, "gap h (mm)") == 0, "heading of the gap: \"gap h (mm)\"");
 	mrlg_qty_heading(stages, buf, sizeof buf);

@@ -30,6 +30,19 @@ expect() {
 
 "$report" --summary > "$W/summary.txt"
 "$report" --table 1 > "$W/table1.txt"
+# Table 1 shows the values used where the case leaves them to the flow.
+check "Table 1: soft.L as used, 3120 N from impact.L" grep -Eq '^soft\.L +3120 N +from impact\.L' "$W/table1.txt"
+check "Table 1: sizing.Q_max as used, from the preliminary impact" \
+    grep -Eq '^sizing\.Q_max +Qmax +0\.002006[0-9]* m3/s +from the preliminary impact' "$W/table1.txt"
+check "Table 1: sizing.dP_target as used, 12.44 MPa" \
+    grep -Eq '^sizing\.dP_target +ΔPmax +12\.44[0-9]* MPa +from the preliminary impact' "$W/table1.txt"
+check "Table 1: strut.stroke as used, 122.7 mm from the volumes" \
+    grep -Eq '^strut\.stroke +smax +122\.[67][0-9]* mm +from the gas and chamber-2 volumes' "$W/table1.txt"
+check "Table 1: the tyre constant in N/m^r, 8e+06" grep -Eq '^impact\.c +c +8e\+06 N/m\^r' "$W/table1.txt"
+# The option table: --help lists the names of the figure and CSV tables.
+check "--help: the figures by name, from the figure table" sh -c \
+    "'$report' --help | grep -q -- '--figure N .*one figure only: 7, 8, 9, 10, 11, failsafe or cert'"
+check "--help: the PNG resolution range, 36-1200" sh -c "'$report' --help | grep -q -- '--dpi N .*36-1200'"
 
 # ---- the PDF ----
 check "the review PDF is written" "$report" -q -o "$W/r.pdf"
@@ -130,7 +143,7 @@ check "Table 2 sheet values equal --summary ($(wc -l < "$W/xt2.txt") rows${bad:+
 fig8_rows=$(cat "$X/rows:Figure 8")
 check "the Figure 8 sheet has gaps x stages x wraps = 2 x 4 x 13 rows (got $fig8_rows)" [ "$fig8_rows" = 104 ]
 charts=$(unzip -l "$W/r.xlsx" | grep -c 'xl/charts/chart[0-9]*\.xml')
-check "native charts: 6 for Figure 8, 2 for Figure 7 (got $charts)" [ "$charts" = 8 ]
+check "native charts: 6 for Figure 8, 1 for Figure 9, 2 each for Figures 7 and 10 and the fail-safe case, 4 for Figure 11 (got $charts)" [ "$charts" = 17 ]
 set -- $(cat "$X/cell:Figure 8!N2")
 check "Figure 8 control ratio is a formula ($1) with its cached value ($2)" \
 	sh -c "[ '$1' = '=L2/M2' ] && awk 'BEGIN { exit !($2 > 1) }'"
@@ -181,6 +194,8 @@ check "CSV Table 1: one row per case key ($nkeys)" [ "$(($(wc -l < "$W/t-table1.
 check "CSV Figure 8: header with units and 104 rows" \
 	sh -c "head -n1 '$W/t-fig8.csv' | grep -q '^gap h (mm),stages n,wraps,feasible,Bs (T),' && [ \$((\$(wc -l < '$W/t-fig8.csv') - 1)) = 104 ]"
 check "CSV metrics: one row per impact (14)" [ "$(($(wc -l < "$W/t-metrics.csv") - 1))" = 14 ]
+check "CSV: the shortest text that reads back (gap 0.57, not 0.56999999999999995)" \
+    [ "$(sed -n 2p "$W/t-fig8.csv" | cut -d, -f1)" = 0.57 ]
 check "CSV series: header with units" sh -c "head -n1 '$W/t-series.csv' | grep -q '^case,t (s),zp (m),'"
 
 # ---- sweeps ----
@@ -219,6 +234,8 @@ check "--series: one run only, the worst case" sh -c "[ \$(tail -n +2 '$W/worst.
 peak=$("$report" --summary | awk -F'\t' '$1 == "worst.peak_force" { print $2 }')
 check "--series: its largest Fs is the summary's worst.peak_force ($peak N) to 0.5 %" awk -F, -v p="$peak" \
     'NR > 2 { f = $(NF - 6); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000005 && m > 0.995 * p) }' "$W/worst.csv"
+expect 1 "valve.h: 12 wraps, 3 stages: Eq. 6a has no positive root" --summary --set valve.h=20mm
+expect 1 "--dpi 2000: expected a whole number from 36 to 1200" -o "$W/x.png" --dpi 2000
 expect 1 "unknown extension" -o "$W/r.doc"
 expect 1 "--figure needs a .png or .pdf output" --figure 8 -o "$W/r.xlsx"
 expect 1 "--data needs a .csv output" --data fig8 -o "$W/r.xlsx"

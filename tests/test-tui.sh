@@ -171,6 +171,11 @@ keys a Enter C-u "12 kg" Enter
 check "a wrong unit is refused with the reason" wait_for a "refused: valve.h"
 keys a Escape
 check "Esc leaves the field; the value stays 0.62 mm" wait_for a "h +0.62 mm"
+# A gap too wide for the valve is refused on the key just edited, not on
+# the wraps of a line the user never touched.
+keys a Enter C-u "20 mm" Enter
+check "h = 20 mm is refused on valve.h" wait_for a "refused: .*valve\.h: 12 wraps, 3 stages"
+keys a Escape
 
 # 3. Resize: larger, too small, and back.
 T resize-window -t a -x 120 -y 40
@@ -193,6 +198,11 @@ check "back at 80x24: the workbench again" wait_for a "Fs,max [0-9.]+ kN"
 # 4. Save as, then quit: nothing unsaved, so no question; the terminal is restored.
 keys a S C-u "$work/saved.ini" Enter
 check "saved" wait_for a "saved $work/saved.ini"
+# The save edits the template's text in place: its comments and layout stay,
+# only the gap's line differs, its comment where it was.
+check "the save keeps the built-in case's comments and layout: one line differs" sh -c \
+    "[ \$(diff '$template' '$work/saved.ini' | grep -c '^[<>]') = 2 ]"
+check "the edited line keeps its comment" grep -Eq '^h = 0\.62 mm +#' "$work/saved.ini"
 check "the saved case reads back with the edited gap" sh -c \
     "'$report' --table 1 '$work/saved.ini' | grep -Eq '^valve.h +h +0.62 mm'"
 check "the saved case gives mrlg-report's results for the same edit" sh -c \
@@ -279,5 +289,18 @@ keys g 2
 check "vt100: Figure 8 drawn" wait_for g "Fig 8"
 keys g q
 check "vt100: q quits" wait_file "$work/g.exit"
+
+# 11. Monochrome in UTF-8 (braille): the soft impacts at 0, 6 and 55 kPa are
+# told apart by attributes, as mrlg-tui(1) promises; their metric lines,
+# the legend, carry each one's attribute.
+pterm=vt100
+start h 80x24 C.UTF-8
+pterm=screen
+check "vt100, UTF-8: starts" wait_for h "built-in case"
+keys h Tab Down
+check "vt100, UTF-8: the soft impacts' lines" wait_for h "55 kPa: Fs,max"
+n=$(T capture-pane -e -p -t h | grep 'kPa: Fs,max' | sed 's/.*│//; s/─.*//' | sort -u | wc -l)
+check "monochrome: the three soft impacts have three attributes ($n)" [ "$n" = 3 ]
+keys h q
 
 done_testing

@@ -1,19 +1,55 @@
 /* casefile.c - saving a case through the engine's atomic output, so that a
- * crash or a full disk never leaves half a case file. */
+ * crash or a full disk never leaves half a case file, editing the values in
+ * place in the text the case was read from. */
 #include <config.h>
 
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "atomic.h"
 #include "error.h"
+#include "material.h"
 #include "tui.h"
+
+#define CASE_TEXT_MAX (1 << 20)	/* a case file is small; more is not one */
+
+/* The text the case was read from: the file it came from, or the built-in
+ * case's; NULL (heap otherwise) when there is none to edit. */
+static char *
+case_text(const struct mrlg_case *c, size_t *len)
+{
+	const char *b;
+	char *text = NULL;
+	FILE *fp;
+	long n;
+
+	if (strcmp(c->file, MRLG_CASE_BUILTIN_FILE) == 0) {
+		if ((b = mrlg_builtin_file("i23-nose.ini", len)) == NULL ||
+		    (text = malloc(*len + 1)) == NULL)
+			return NULL;
+		memcpy(text, b, *len);
+		text[*len] = '\0';
+		return text;
+	}
+	if ((fp = fopen(c->file, "rb")) == NULL)
+		return NULL;
+	if (fseek(fp, 0, SEEK_END) == 0 && (n = ftell(fp)) >= 0 && n <= CASE_TEXT_MAX &&
+	    fseek(fp, 0, SEEK_SET) == 0 && (text = malloc((size_t)n + 1)) != NULL) {
+		*len = fread(text, 1, (size_t)n, fp);
+		text[*len] = '\0';
+	}
+	fclose(fp);
+	return text;
+}
 
 int
 tui_case_save(const struct mrlg_case *c, const char *path, const char *header, char **cause)
 {
 	struct mrlg_atomic_out a;
+	char *text;
+	size_t len = 0;
 	FILE *fp;
 	int rc;
 
@@ -26,7 +62,14 @@ tui_case_save(const struct mrlg_case *c, const char *path, const char *header, c
 	}
 	if (header != NULL)
 		fputs(header, fp);
-	rc = mrlg_case_write(c, fp, NULL);
+	/* A save keeps the file's comments and layout; a recovery file (with
+	 * its header) is written whole. */
+	if (header == NULL && (text = case_text(c, &len)) != NULL) {
+		rc = mrlg_case_write_over(c, text, len, fp, NULL);
+		free(text);
+	} else {
+		rc = mrlg_case_write(c, fp, NULL);
+	}
 	if (fflush(fp) != 0 || ferror(fp))
 		rc = -1;
 	if (fclose(fp) != 0)

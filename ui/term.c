@@ -63,6 +63,11 @@ setup_roles(void)
 	};
 	int i;
 
+	static const attr_t mono_series[] = {
+		A_BOLD, A_NORMAL, A_UNDERLINE, A_REVERSE, A_BOLD | A_UNDERLINE,
+		A_BOLD | A_REVERSE,
+	};
+
 	/* Monochrome: attributes alone tell the roles apart. */
 	role_attr[TERM_NORMAL] = A_NORMAL;
 	role_attr[TERM_BAR] = A_REVERSE;
@@ -73,8 +78,11 @@ setup_roles(void)
 	role_attr[TERM_WARN] = A_UNDERLINE;
 	role_attr[TERM_FAINT] = A_DIM;
 	role_attr[TERM_KEY] = A_BOLD;
+	/* Series told apart without colour, as mrlg-tui(1) promises: each
+	 * its own attribute (the legend and the metric lines carry it too). */
 	for (i = TERM_SERIES; i < TERM_ROLE_MAX; i++)
-		role_attr[i] = i == TERM_SERIES ? A_BOLD : A_NORMAL;
+		role_attr[i] = mono_series[(i - TERM_SERIES) % (sizeof mono_series /
+		    sizeof mono_series[0])];
 	if (!colour)
 		return;
 	for (i = 1; i < TERM_ROLE_MAX; i++) {

@@ -138,8 +138,10 @@ int field_key(struct tui_field *f, int key);
 void tui_format_value(const struct mrlg_case *c, const struct mrlg_key *k, char *buf,
     size_t size);
 
-/* casefile.c: write c to path through a temporary file and a rename, with
- * comment lines header (may be NULL) first.  0, or -1 with *cause. */
+/* casefile.c: write c to path through a temporary file and a rename: over
+ * the text c was read from (its comments and layout kept, the changed values
+ * edited in place) or, with comment lines header first (a recovery file),
+ * whole.  0, or -1 with *cause. */
 int tui_case_save(const struct mrlg_case *c, const char *path, const char *header,
     char **cause);
 

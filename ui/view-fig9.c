@@ -91,10 +91,13 @@ view_fig9_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	p.mark_x = cur->f.Q_max * 1e3;
 	p.mark_y = cur->f.dP_target * 1e-6;
 	p.mark_name = "target";
-	plot.h -= 1;
+	/* The caption in two lines that fit 45 columns (80x24). */
+	plot.h -= 2;
 	textplot_draw(cv, &plot, &p, NULL);
-	snprintf(foot, sizeof foot, "upper: tau_y %.3g kPa, lower: 0; valve n=%d w=%d h=%.3g mm; "
-	    "prelim d=%.3g mm alpha=%.2g h=%.3g mm", tmax * 1e-3, c->stages, c->wraps, c->h * 1e3,
-	    c->d_pre * 1e3, c->alpha_pre, pre.h * 1e3);
+	snprintf(foot, sizeof foot, "valve n=%d w=%d h=%.4g mm; prelim h=%.4g mm", c->stages,
+	    c->wraps, c->h * 1e3, pre.h * 1e3);
+	views_text(cv, r, r->h - 2, foot, CANVAS_STYLE_LABEL);
+	snprintf(foot, sizeof foot, "upper tau_y %.3g kPa, lower 0; prelim d=%.3g mm",
+	    tmax * 1e-3, c->d_pre * 1e3);
 	views_text(cv, r, r->h - 1, foot, CANVAS_STYLE_LABEL);
 }

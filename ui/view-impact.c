@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "term.h"
 #include "textplot.h"
 #include "views.h"
 
@@ -191,7 +192,9 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 			x = &cur->rv.runs[k];
 			if (x->kind != groups[group].kind)
 				continue;
-			used = (size_t)snprintf(line, sizeof line, "tau %.3g kPa: ", tau_kpa(x));
+			/* The line is the legend too: the series' mark, in its style. */
+			used = (size_t)snprintf(line, sizeof line, "%s %.3g kPa: ", t->ascii ?
+			    (char[2]){ (char)('a' + i), '\0' } : term_glyphs()->hline, tau_kpa(x));
 			if (!x->ok)
 				snprintf(line + used, sizeof line - used, "%s", x->why);
 			else
