@@ -57,6 +57,28 @@ num(FILE *fp, double v, int last)
 	fputc(last ? '\n' : ',', fp);
 }
 
+/* The shortest text that reads back as v (a swept value: "0.56", as typed). */
+static void
+num_short(FILE *fp, double v)
+{
+	char buf[32], best[32] = "";
+	int digits;
+
+	/* The fewest digits, without an exponent if some form without one reads back. */
+	for (digits = 1; digits <= 17; digits++) {
+		snprintf(buf, sizeof buf, "%.*g", digits, v);
+		if (strtod(buf, NULL) != v)
+			continue;
+		if (best[0] == '\0')
+			strcpy(best, buf);
+		if (strchr(buf, 'e') == NULL) {
+			strcpy(best, buf);
+			break;
+		}
+	}
+	fprintf(fp, "%s,", best);
+}
+
 static const char *
 si(const char *u)
 {
@@ -308,6 +330,62 @@ certification(FILE *fp, const struct report_run *r)
 	}
 }
 
+/* A number after a comma; the comma alone when not finite. */
+static void
+then_num(FILE *fp, double v)
+{
+	fputc(',', fp);
+	if (isfinite(v))
+		fprintf(fp, "%.17g", v);
+}
+
+/* The measured tests as compared: the rows within the simulated run, each
+ * quantity measured beside the simulation (and the fit's, after --fit). */
+static void
+measured(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_validation *v = r->f.val, *fv = r->f.fitval;
+	int used[MRLG_MQ_N] = { 0 }, i, q;
+	size_t k;
+
+	for (i = 0; i < v->n; i++)
+		for (q = 0; q < MRLG_MQ_N; q++)
+			used[q] |= v->test[i].m.v[q] != NULL;
+	fputs("test,file,t (s),t from touchdown (s)", fp);
+	for (q = 0; q < MRLG_MQ_N; q++) {
+		if (!used[q])
+			continue;
+		fprintf(fp, ",%s measured (%s),%s simulated (%s)", mrlg_mq_name(q),
+		    mrlg_mq_unit(q), mrlg_mq_name(q), mrlg_mq_unit(q));
+		if (fv != NULL)
+			fprintf(fp, ",%s fitted (%s)", mrlg_mq_name(q), mrlg_mq_unit(q));
+	}
+	fputc('\n', fp);
+	for (i = 0; i < v->n; i++) {
+		const struct mrlg_test *t = &v->test[i];
+
+		for (k = t->i0; k < t->i1; k++) {
+			fprintf(fp, "%d,", i + 1);
+			field(fp, t->m.file, 0);
+			fprintf(fp, "%.17g", t->m.t[k]);
+			then_num(fp, t->m.t[k] - t->offset);
+			for (q = 0; q < MRLG_MQ_N; q++) {
+				if (!used[q])
+					continue;
+				if (t->m.v[q] == NULL) {
+					fputs(fv != NULL ? ",,," : ",,", fp);
+					continue;
+				}
+				then_num(fp, t->m.v[q][k]);
+				then_num(fp, t->sim[q][k]);
+				if (fv != NULL)
+					then_num(fp, fv->test[i].sim[q][k]);
+			}
+			fputc('\n', fp);
+		}
+	}
+}
+
 static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
     const struct report_run *); } csv_table[] = {
 	{ CSV_SUMMARY, "summary", summary },
@@ -319,6 +397,7 @@ static const struct { enum csv_data what; const char *name; void (*write)(FILE *
 	{ CSV_WORST, "worst", worst },
 	{ CSV_REQUIREMENTS, "requirements", requirements },
 	{ CSV_CERTIFICATION, "certification", certification },
+	{ CSV_MEASURED, "measured", measured },
 };
 
 const char *
@@ -366,7 +445,8 @@ csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 		/* The worst case is in the series already. */
 		if (csv_table[i].what != CSV_WORST && (r->impacts ||
 		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)) &&
-		    (csv_table[i].what != CSV_CERTIFICATION || r->f.cert.basis != MRLG_CERT_NONE))
+		    (csv_table[i].what != CSV_CERTIFICATION || r->f.cert.basis != MRLG_CERT_NONE) &&
+		    (csv_table[i].what != CSV_MEASURED || r->f.val != NULL))
 			out[n++] = csv_table[i].what;
 	return n;
 }
@@ -381,6 +461,9 @@ csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause
 	if (what == CSV_CERTIFICATION && r->f.cert.basis == MRLG_CERT_NONE)
 		return mrlg_error(cause, "--data certification: the case has no certification "
 		    "basis (certification.basis = none)");
+	if (what == CSV_MEASURED && r->f.val == NULL)
+		return mrlg_error(cause, "--data measured: the case has no [measurement] "
+		    "(measurement.file)");
 	for (i = 0; i < sizeof csv_table / sizeof csv_table[0]; i++) {
 		if (csv_table[i].what == what) {
 			csv_table[i].write(fp, r);
@@ -400,7 +483,7 @@ csv_write_sweep(FILE *fp, const struct sweep_table *t, char **cause)
 		fprintf(fp, ",%s (%s)", t->col_key[j], si(t->col_unit[j]));
 	fputs(",status\n", fp);
 	for (i = 0; i < t->npoints; i++) {
-		num(fp, t->x[i], 0);
+		num_short(fp, t->x[i]);
 		for (j = 0; j < t->ncols; j++)
 			num(fp, t->v[i * t->ncols + j], 0);
 		field(fp, t->status[i], 1);

@@ -15,7 +15,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_SUMMARY = 256, O_TABLE, O_SET, O_SWEEP, O_FORMAT, O_FIGURE, O_DPI, O_DATA,
-	O_CHECK, O_KEYS, O_SERIES,
+	O_CHECK, O_KEYS, O_SERIES, O_FIT,
 };
 
 /* The choices of an option, from the table of what it names. */
@@ -43,6 +43,7 @@ static const struct opt_def opt_table[] = {
 	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)", NULL },
 	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only:", data_choices },
 	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)", NULL },
+	{ "fit", required_argument, O_FIT, "KEY[,KEY...]", "identify these case keys from the measured tests (as measurement.fit)", NULL },
 	{ "sweep", required_argument, O_SWEEP, "KEY=FROM:TO:STEP", "run the case at each point; one table row per point", NULL },
 	{ "summary", no_argument, O_SUMMARY, NULL, "print every result as key, value, SI unit", NULL },
 	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)", NULL },
@@ -285,6 +286,15 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			break;
 		case O_SET:
 			if (push(o->sets, &o->n_sets, optarg, "--set options") != 0)
+				return -1;
+			break;
+		case O_FIT:
+			if (o->fit[0] != '\0')
+				return bad("fit", optarg, "give the keys to fit in one --fit");
+			if (*optarg == '\0' || strlen(optarg) + 17 > sizeof o->fit)
+				return bad("fit", optarg, "expected KEY[,KEY...]");
+			snprintf(o->fit, sizeof o->fit, "measurement.fit=%s", optarg);
+			if (push(o->sets, &o->n_sets, o->fit, "--set options") != 0)
 				return -1;
 			break;
 		case O_SWEEP:

@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "case.h"
+#include "fit.h"
 #include "certification.h"
 #include "gaptune.h"
 #include "impact.h"
@@ -44,6 +45,9 @@ struct mrlg_flow_opts {
 	/* Take the preliminary gap (steps A-E) from this earlier flow instead of
 	 * tuning it again, as an interactive edit does; NULL tunes it. */
 	const struct mrlg_flow *reuse;
+	/* Non-zero: fit measurement.fit to the measured tests when the case
+	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
+	int fit;
 };
 
 /* The steps of the flow, as bits of mrlg_flow.done once each has finished. */
@@ -83,6 +87,10 @@ struct mrlg_flow {
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
 	int failsafe_bottoms;		/* 1: the fail-safe run bottoms the strut */
 	char failsafe_cause[256];	/* then why */
+	/* [measurement]: NULL when the case has none (validate.h, fit.h) */
+	struct mrlg_validation *val;	/* the case's valve against the tests */
+	struct mrlg_validation *fitval;	/* the same with the fitted values (--fit) */
+	struct mrlg_fit *fit;		/* the fit, NULL unless it ran */
 	struct mrlg_cert cert;		/* the drop cases of [certification] */
 	size_t n_req;			/* the review's verdicts */
 	struct mrlg_requirement req[MRLG_REQUIREMENTS_MAX];
