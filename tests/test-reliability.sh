@@ -115,7 +115,7 @@ run --keys | tail -n +2 | while IFS="$tab" read -r key unit def lo hi help; do
 		case $v in -|'>'*) continue ;; esac
 		u=" $unit"; [ "$unit" = - ] && u=
 		run --summary --set "$key=$v$u" 2>&1 >/dev/null |
-		    grep -Ev 'must be at least sizing|valve.wraps: [0-9]+ wraps, [0-9]+ stages' |
+		    grep -Ev 'must be at least sizing|valve\.[A-Za-z_]+: [0-9]+ wraps, [0-9]+ stages' |
 		    sed "s/^/$key=$v$u: /"
 	done
 done > ends.err
