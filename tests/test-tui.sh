@@ -251,4 +251,30 @@ check "vt100: Figure 8 drawn" wait_for g "Fig 8"
 keys g q
 check "vt100: q quits" wait_file "$work/g.exit"
 
+# 11. The requirements view (5), live as the case is edited, and a drop case
+# of [certification] chosen in the impact view.
+cp "$top_srcdir/templates/far23-example.ini" "$work/far23.ini"
+start h 110x40 C.UTF-8 "$work/far23.ini"
+check "the far23 example loads" wait_for h "far23.ini"
+check "the key bar lists the requirements key" wait_for h "5reqs"
+keys h 5
+check "5: the requirements view" wait_for h "Requirements of the design"
+check "Reqs: the 2.593 A coil current is conditional" wait_for h "conditional +valve.current: 2.593 A ≤ 2.5 A"
+check "Reqs: the reserve drop's load factor is conditional" wait_for h "conditional +cert.reserve.load_factor"
+check "Reqs: the limit drop's load factor is met" wait_for h "met +cert.limit.load_factor: [0-9.]+ ≤ 4.4"
+check "Reqs: the checks of the computation apart" wait_for h "Checks of the computation"
+# certification.n_limit is key number NR - 1 of --keys: that many j from case.name.
+n=$("$report" --keys | awk -F'\t' '$1 == "certification.n_limit" { print NR - 2 }')
+i=0; while [ "$i" -lt "$n" ]; do keys h j; i=$((i + 1)); done
+check "certification.n_limit selected" wait_for h "certification.n_limit: design limit"
+keys h Enter C-u "3" Enter
+check "n_limit = 3: the limit drop's load factor is not met, live" wait_for h "not met +cert.limit.load_factor: [0-9.]+ ≤ 3"
+keys h 1 Tab Down Down Down
+check "the impact view shows the far23 limit drop" wait_for h "far23 limit drop: Fs"
+check "... with its load factor and verdict" wait_for h "n [0-9.]+ = n_gr [0-9.]+ \+ L +\(limit 3\) +not met"
+keys h Down
+check "Down: the reserve energy drop" wait_for h "far23 reserve energy drop: Fs"
+keys h C-c
+check "^C ends the program" wait_file "$work/h.exit"
+
 done_testing

@@ -20,7 +20,7 @@ ui_mrlg_tui_SOURCES = \
 	ui/history.c ui/history.h \
 	ui/workbench.c ui/workbench.h \
 	ui/views.c ui/views.h \
-	ui/view-fig8.c ui/view-fig9.c ui/view-table2.c ui/view-impact.c \
+	ui/view-fig8.c ui/view-fig9.c ui/view-table2.c ui/view-impact.c ui/view-reqs.c \
 	ui/casefile.c ui/recovery.c ui/export.c
 ui_mrlg_tui_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS) $(NCURSES_LIBS)
 endif

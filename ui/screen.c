@@ -18,10 +18,12 @@
 static const char *const help_lines[] = {
 	"mrlg-tui keys",
 	"",
-	"Up Down j k    select a key (editor) or an indicator (Fig 8)",
+	"Up Down j k    select a key (editor); an indicator (Fig 8), an impact or",
+	"               drop case (Impact), scroll (Table 2, Reqs) in the view pane",
 	"PgUp PgDn g G  page, first, last key",
 	"Left Right h l previous, next view (view pane)",
 	"1 2 3 4        Impact, Fig 8, Fig 9, Table 2",
+	"5              Reqs: the requirements met, conditional, not met, live",
 	"Tab            editor <-> view pane",
 	"Enter          edit the value; Esc cancels, Enter accepts",
 	"+ -            step the value by its last digit",
@@ -132,7 +134,8 @@ draw_keys(int y)
 {
 	static const char *const keys[][2] = {
 		{ "?", "help" }, { "Enter", "edit" }, { "+-", "step" }, { "u", "undo" },
-		{ "Tab", "pane" }, { "1-4", "view" }, { "r", "rerun" }, { "s", "save" },
+		{ "Tab", "pane" }, { "1-4", "view" }, { "5", "reqs" }, { "r", "rerun" },
+		{ "s", "save" },
 		{ "e", "PDF" }, { "q", "quit" },
 	};
 	size_t i;
@@ -141,7 +144,7 @@ draw_keys(int y)
 	attrset(A_NORMAL);
 	mvhline(y, 0, ' ', COLS);
 	for (i = 0; i < sizeof keys / sizeof keys[0]; i++) {
-		need = (int)(strlen(keys[i][0]) + strlen(keys[i][1])) + 2;
+		need = (int)(strlen(keys[i][0]) + strlen(keys[i][1])) + 1;
 		if (x + need > COLS)
 			break;
 		attrset(term_attr(TERM_KEY));

@@ -24,7 +24,11 @@ enum {
 
 enum tui_pane { TUI_PANE_EDITOR, TUI_PANE_VIEW };
 
-enum tui_view { TUI_VIEW_IMPACT, TUI_VIEW_FIG8, TUI_VIEW_FIG9, TUI_VIEW_TABLE2, TUI_VIEW_COUNT };
+enum tui_view {
+	TUI_VIEW_IMPACT, TUI_VIEW_FIG8, TUI_VIEW_FIG9, TUI_VIEW_TABLE2,
+	TUI_VIEW_REQS,		/* the verdicts of requirements.h, key 5 */
+	TUI_VIEW_COUNT
+};
 
 /* Modal states: what the next key goes to. */
 enum tui_mode {
@@ -71,8 +75,9 @@ struct tui {
 	enum tui_pane focus;
 	enum tui_view view;
 	int fig8_ind;			/* indicator (a)-(f) of Figure 8 shown */
-	int impact_group;		/* worst, soft or very soft impacts shown */
+	int impact_group;		/* worst, soft, very soft or a drop case shown */
 	int table_top;			/* first line of Table 2 shown */
+	int req_top;			/* first line of the requirements shown */
 
 	int ascii;			/* no characters beyond 7 bits */
 	int colour;			/* the terminal has colours */

@@ -1,7 +1,8 @@
 /* view-impact.c - the landing impact: strut force against time and against
  * stroke, the previous run faintly behind, and the key metrics (peak force,
  * stroke, efficiency, Qmax, dP at Qmax).  Up and Down choose the worst case
- * (at tau_y,max) or the soft or very soft impacts (at each tau level). */
+ * (at tau_y,max), the soft or very soft impacts (at each tau level) or, with
+ * a certification basis, one of its drop cases (with n, We and its verdict). */
 #include <config.h>
 
 #include <math.h>
@@ -42,10 +43,54 @@ fill(struct arrays *a, const struct mrlg_impact_result *res)
 	return 0;
 }
 
+int
+views_impact_groups(const struct tui *t)
+{
+	const struct workbench_run *cur = workbench_cur(&t->wb);
+
+	return VIEWS_IMPACT_GROUPS + (cur != NULL && cur->rc == 0 ? (int)cur->f.cert.n : 0);
+}
+
+/* Groups past the paper's three are the drop cases, one each. */
 static int
 in_group(const struct workbench_impact *im, int group)
 {
+	if (group >= VIEWS_IMPACT_GROUPS)
+		return im->kind == WORKBENCH_CERT && im->cert == group - VIEWS_IMPACT_GROUPS;
 	return (int)im->kind == group;
+}
+
+/* The first impact of group in run, or NULL. */
+static const struct workbench_impact *
+group_first(const struct workbench_run *run, int group)
+{
+	int k;
+
+	for (k = 0; run != NULL && k < run->nimp; k++)
+		if (in_group(&run->imp[k], group))
+			return &run->imp[k];
+	return NULL;
+}
+
+/* The three lines under a drop case's plots. */
+static void
+cert_lines(struct canvas *cv, const struct canvas_rect *r, int row,
+    const struct workbench_run *cur, const struct workbench_impact *im)
+{
+	const struct mrlg_cert_case *k = &cur->f.cert.cases[im->cert];
+	enum mrlg_verdict v = mrlg_requirements_case_verdict(cur->f.req, cur->f.n_req,
+	    im->cert);
+	char line[192];
+
+	snprintf(line, sizeof line, "Fs,max %.4g kN  stroke %.4g mm (%.3g%% left)  eta %.1f%%",
+	    k->res.Fs_max * 1e-3, k->res.s_max * 1e3, k->margin * 100, k->res.eta * 100);
+	views_text(cv, r, row, line, k->bottoms ? CANVAS_STYLE_LIMIT : CANVAS_STYLE_TITLE);
+	snprintf(line, sizeof line, "h %.4g mm  Vsink %.3g m/s  L %.3g  We %.4g kg",
+	    k->h * 1e3, k->vsink, k->L, k->We);
+	views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
+	snprintf(line, sizeof line, "n %.3g = n_gr %.3g + L  (limit %.3g)  %s%s", k->n, k->n_gr,
+	    cur->f.c.cert.n_limit, mrlg_verdict_name(v), k->bottoms ? ", bottoms" : "");
+	views_text(cv, r, row + 2, line, v == MRLG_MET ? CANVAS_STYLE_FAINT : CANVAS_STYLE_LIMIT);
 }
 
 /* The metrics of one impact on one line. */
@@ -68,14 +113,18 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	char names[SERIES_MAX][24], line[192], title[64];
 	struct textplot p = { 0 };
 	struct canvas_rect top, bottom;
-	int group = t->impact_group, n = 0, i, k, nlines, row, failed = 0;
-	int nm = 0, wide = group == WORKBENCH_WORST;
+	int group, n = 0, i, k, nlines, row, failed = 0, nm = 0, wide;
 
 	if (cur == NULL || cur->nimp == 0 || cur->imp[0].rc == -2) {
 		views_text(cv, r, 0, "Impact: not computed", CANVAS_STYLE_TITLE);
 		views_text(cv, r, 1, cur ? cur->imp[0].cause : "", CANVAS_STYLE_LIMIT);
 		return;
 	}
+	/* A basis taken away leaves no drop case to show. */
+	if (t->impact_group >= views_impact_groups(t))
+		t->impact_group = 0;
+	group = t->impact_group;
+	wide = group == WORKBENCH_WORST || group >= VIEWS_IMPACT_GROUPS;
 	/* The previous run first, so that the current one draws over it. */
 	for (i = 0; i < 2; i++) {
 		if (runs[i] == NULL)
@@ -113,7 +162,14 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	bottom.y = r->y + top.h;
 	bottom.h = r->h - nlines - top.h;
 
-	snprintf(title, sizeof title, "Impact, %s: Fs(t)", group_name[group]);
+	if (group >= VIEWS_IMPACT_GROUPS) {
+		const struct mrlg_cert_case *ck = &cur->f.cert.cases[group - VIEWS_IMPACT_GROUPS];
+
+		snprintf(title, sizeof title, "%.8s %s%s: Fs(t)", cur->f.c.cert.basis, ck->name,
+		    ck->failsafe ? ", tau_y 0" : "");
+	} else {
+		snprintf(title, sizeof title, "Impact, %s: Fs(t)", group_name[group]);
+	}
 	p.title = title;
 	p.xlabel = "t ms";
 	p.ylabel = "Fs kN";
@@ -129,7 +185,12 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	textplot_draw(cv, &bottom, &p, NULL);
 
 	row = r->h - nlines;
-	if (wide) {
+	if (group >= VIEWS_IMPACT_GROUPS) {
+		const struct workbench_impact *im = group_first(cur, group);
+
+		if (im != NULL)
+			cert_lines(cv, r, row, cur, im);
+	} else if (wide) {
 		const struct workbench_impact *im = &cur->imp[0];
 		const struct mrlg_impact_result *m = im->res;
 
@@ -146,7 +207,8 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 			    prev->imp[0].res->Fs_max * 1e-3, prev->imp[0].res->s_max * 1e3,
 			    prev->imp[0].res->eta * 100);
 		else
-			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts");
+			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts%s",
+			    cur->f.cert.n > 0 ? ", drop cases" : "");
 		views_text(cv, r, row + 2, line, im->rc != 0 ? CANVAS_STYLE_LIMIT :
 		    CANVAS_STYLE_FAINT);
 	} else {

@@ -18,6 +18,7 @@ views_title(enum tui_view v)
 	static const char *titles[TUI_VIEW_COUNT] = {
 		[TUI_VIEW_IMPACT] = "Impact", [TUI_VIEW_FIG8] = "Fig 8",
 		[TUI_VIEW_FIG9] = "Fig 9", [TUI_VIEW_TABLE2] = "Table 2",
+		[TUI_VIEW_REQS] = "Reqs",
 	};
 
 	return v < TUI_VIEW_COUNT ? titles[v] : "";
@@ -130,6 +131,10 @@ views_draw(struct tui *t, int y, int x, int h, int w)
 		view_table2_draw(t, y, x, h, w);
 		return;
 	}
+	if (t->view == TUI_VIEW_REQS) {
+		view_reqs_draw(t, y, x, h, w);
+		return;
+	}
 	if ((cv = views_canvas(t, w, h)) == NULL) {
 		mvaddstr(y, x, "out of memory");
 		return;
@@ -168,19 +173,23 @@ views_key(struct tui *t, int key)
 		if (t->view == TUI_VIEW_FIG8)
 			t->fig8_ind = (t->fig8_ind + VIEWS_FIG8_COUNT - 1) % VIEWS_FIG8_COUNT;
 		else if (t->view == TUI_VIEW_IMPACT)
-			t->impact_group = (t->impact_group + VIEWS_IMPACT_GROUPS - 1) %
-			    VIEWS_IMPACT_GROUPS;
+			t->impact_group = (t->impact_group + views_impact_groups(t) - 1) %
+			    views_impact_groups(t);
 		else if (t->view == TUI_VIEW_TABLE2 && t->table_top > 0)
 			t->table_top--;
+		else if (t->view == TUI_VIEW_REQS && t->req_top > 0)
+			t->req_top--;
 		return TUI_REDRAW;
 	case KEY_DOWN:
 	case 'j':
 		if (t->view == TUI_VIEW_FIG8)
 			t->fig8_ind = (t->fig8_ind + 1) % VIEWS_FIG8_COUNT;
 		else if (t->view == TUI_VIEW_IMPACT)
-			t->impact_group = (t->impact_group + 1) % VIEWS_IMPACT_GROUPS;
+			t->impact_group = (t->impact_group + 1) % views_impact_groups(t);
 		else if (t->view == TUI_VIEW_TABLE2)
 			t->table_top++;
+		else if (t->view == TUI_VIEW_REQS)
+			t->req_top++;
 		return TUI_REDRAW;
 	}
 	return 0;

@@ -12,7 +12,8 @@
 
 /* The indicators of Figure 8, (a)-(f). */
 #define VIEWS_FIG8_COUNT 6
-/* The impact cases: worst, soft, very soft (enum workbench_impact_kind). */
+/* The impact groups of the paper: worst, soft, very soft (enum
+ * workbench_impact_kind); each drop case of [certification] is one more. */
 #define VIEWS_IMPACT_GROUPS 3
 
 /* The tab titles, and a view's name for the key bar. */
@@ -20,6 +21,9 @@ const char *views_title(enum tui_view v);
 
 /* Draw view t->view into the rectangle at (y, x) of h rows by w columns. */
 void views_draw(struct tui *t, int y, int x, int h, int w);
+
+/* How many impact groups the impact view cycles through for t's current run. */
+int views_impact_groups(const struct tui *t);
 
 /* Keys while the view pane has the focus; TUI_* bits. */
 int views_key(struct tui *t, int key);
@@ -37,8 +41,9 @@ void views_blit(const struct canvas *cv, int y, int x);
 void view_fig8_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
 void view_fig9_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
 void view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
-/* Table 2 is text: it draws on the screen directly. */
+/* Table 2 and the requirements are text: they draw on the screen directly. */
 void view_table2_draw(struct tui *t, int y, int x, int h, int w);
+void view_reqs_draw(struct tui *t, int y, int x, int h, int w);
 
 /* Text into canvas row y of r, clipped to r. */
 void views_text(struct canvas *cv, const struct canvas_rect *r, int y, const char *s,

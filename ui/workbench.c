@@ -55,14 +55,17 @@ lay_out_impacts(struct workbench_run *r, const struct mrlg_case *c)
 	int i, k, nl = c->tau_levels.n, ok = r->rc == 0;
 
 	r->nimp = 1 + 2 * nl;
-	r->imp[0] = (struct workbench_impact){ WORKBENCH_WORST, c->tau_y_max, 0, "",
+	r->imp[0] = (struct workbench_impact){ WORKBENCH_WORST, 0, c->tau_y_max, 0, "",
 	    &r->f.worst_run };
 	for (i = 0; i < nl; i++) {
-		r->imp[1 + i] = (struct workbench_impact){ WORKBENCH_SOFT, c->tau_levels.v[i], 0,
+		r->imp[1 + i] = (struct workbench_impact){ WORKBENCH_SOFT, 0, c->tau_levels.v[i], 0,
 		    "", &r->f.soft.level[i] };
-		r->imp[1 + nl + i] = (struct workbench_impact){ WORKBENCH_VSOFT, c->tau_levels.v[i],
-		    0, "", &r->f.vsoft.level[i] };
+		r->imp[1 + nl + i] = (struct workbench_impact){ WORKBENCH_VSOFT, 0,
+		    c->tau_levels.v[i], 0, "", &r->f.vsoft.level[i] };
 	}
+	for (i = 0; ok && i < (int)r->f.cert.n; i++)
+		r->imp[r->nimp++] = (struct workbench_impact){ WORKBENCH_CERT, i,
+		    r->f.cert.cases[i].ip.tau_y, 0, "", &r->f.cert.cases[i].res };
 	for (k = 0; k < r->nimp && !ok; k++) {
 		r->imp[k].rc = -2;
 		snprintf(r->imp[k].cause, sizeof r->imp[k].cause, "%s", r->cause);

@@ -13,13 +13,14 @@
 #include "impact.h"
 
 /* The impacts of one run: the worst case, then soft and very soft at each
- * of the case's tau levels. */
-#define WORKBENCH_IMPACTS (1 + 2 * MRLG_LIST_MAX)
+ * of the case's tau levels, then the drop cases of [certification]. */
+#define WORKBENCH_IMPACTS (1 + 2 * MRLG_LIST_MAX + MRLG_CERT_CASES_MAX)
 
-enum workbench_impact_kind { WORKBENCH_WORST, WORKBENCH_SOFT, WORKBENCH_VSOFT };
+enum workbench_impact_kind { WORKBENCH_WORST, WORKBENCH_SOFT, WORKBENCH_VSOFT, WORKBENCH_CERT };
 
 struct workbench_impact {
 	enum workbench_impact_kind kind;
+	int cert;			/* WORKBENCH_CERT: the index in f.cert.cases */
 	double tau_y;			/* yield stress held through the run, Pa */
 	int rc;				/* 0 ran; -2: not run (see cause) */
 	char cause[192];
@@ -35,7 +36,7 @@ struct workbench_run {
 	int have_sweep;		/* f.sweep holds the Figure 8 grid */
 	int have_sel;		/* f.selected is the chosen, tuned design */
 	struct workbench_impact imp[WORKBENCH_IMPACTS];
-	int nimp;		/* impacts: 1 + 2 x tau levels */
+	int nimp;		/* impacts: 1 + 2 x tau levels + drop cases */
 	double ms_flow;		/* how long the flow took */
 };
 
