@@ -12,8 +12,8 @@
 
 /* The indicators of Figure 8, (a)-(f). */
 #define VIEWS_FIG8_COUNT 6
-/* The impact groups of the paper: worst, soft, very soft (enum
- * workbench_impact_kind); each drop case of [certification] is one more. */
+/* The impact groups of the impact view: worst, soft, very soft; each drop
+ * case of [certification] is one more. */
 #define VIEWS_IMPACT_GROUPS 3
 
 /* The tab titles, and a view's name for the key bar. */
@@ -41,8 +41,9 @@ void views_blit(const struct canvas *cv, int y, int x);
 void view_fig8_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
 void view_fig9_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
 void view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
-/* Table 2 and the requirements are text: they draw on the screen directly. */
+/* Table 2 is text: it draws on the screen directly. */
 void view_table2_draw(struct tui *t, int y, int x, int h, int w);
+/* The requirements are text too. */
 void view_reqs_draw(struct tui *t, int y, int x, int h, int w);
 
 /* Text into canvas row y of r, clipped to r. */
