@@ -320,4 +320,30 @@ n=$(T capture-pane -e -p -t i | grep 'kPa: Fs,max' | sed 's/.*│//; s/─.*//' 
 check "monochrome: the three soft impacts have three attributes ($n)" [ "$n" = 3 ]
 keys i q
 
+# 13. The requirements view (5), live as the case is edited, and a drop case
+# of [certification] chosen in the impact view.
+cp "$top_srcdir/templates/far23-example.ini" "$work/far23.ini"
+start r 110x40 C.UTF-8 "$work/far23.ini"
+check "the far23 example loads" wait_for r "far23.ini"
+check "the key bar lists the requirements key" wait_for r "5reqs"
+keys r 5
+check "5: the requirements view" wait_for r "Requirements of the design"
+check "Reqs: the 2.593 A coil current is conditional" wait_for r "conditional +valve.current: 2.593 A ≤ 2.5 A"
+check "Reqs: the reserve drop's load factor is conditional" wait_for r "conditional +cert.reserve.load_factor"
+check "Reqs: the limit drop's load factor is met" wait_for r "met +cert.limit.load_factor: [0-9.]+ ≤ 4.4"
+check "Reqs: the checks of the computation apart" wait_for r "Checks of the computation"
+# certification.n_limit is key number NR - 1 of --keys: that many j from case.name.
+n=$("$report" --keys | awk -F'\t' '$1 == "certification.n_limit" { print NR - 2 }')
+i=0; while [ "$i" -lt "$n" ]; do keys r j; i=$((i + 1)); done
+check "certification.n_limit selected" wait_for r "certification.n_limit: design limit"
+keys r Enter C-u "3" Enter
+check "n_limit = 3: the limit drop's load factor is not met, live" wait_for r "not met +cert.limit.load_factor: [0-9.]+ ≤ 3"
+keys r 1 Tab Down Down Down
+check "the impact view shows the far23 limit drop" wait_for r "far23 limit drop: Fs"
+check "... with its load factor and verdict" wait_for r "n [0-9.]+ = n_gr [0-9.]+ \+ L +\(limit 3\) +not met"
+keys r Down
+check "Down: the reserve energy drop" wait_for r "far23 reserve energy drop: Fs"
+keys r C-c
+check "^C ends the program" wait_file "$work/r.exit"
+
 done_testing

@@ -1,9 +1,10 @@
 /* view-impact.c - the landing impact: strut force against time and against
  * stroke, the previous run faintly behind, and the key metrics (peak force,
- * stroke, efficiency, Qmax, dP at Qmax).  With a [measurement], the first
- * measured drop test is drawn faintly under the worst case (':') and the
- * engine's comparison with it is the last line.  Up and Down choose the worst case
- * (at tau_y,max) or the soft or very soft impacts (at each tau level). */
+ * stroke, efficiency, Qmax, dP at Qmax).  Up and Down choose the worst case
+ * (at tau_y,max), the soft or very soft impacts (at each tau level) or, with
+ * a certification basis, one of its drop cases (with n, We and its verdict).
+ * With a [measurement], the first measured drop test is drawn faintly under
+ * the worst case (':') and the engine's comparison with it is the last line. */
 #include <config.h>
 
 #include <math.h>
@@ -136,6 +137,44 @@ metrics(char *buf, size_t size, const struct mrlg_review_run *x, const char *con
 	}
 }
 
+int
+views_impact_groups(const struct tui *t)
+{
+	const struct workbench_run *cur = workbench_cur(&t->wb);
+
+	return VIEWS_IMPACT_GROUPS + (cur != NULL && cur->rc == 0 ? (int)cur->f.cert.n : 0);
+}
+
+/* The drop case of group (past the paper's three) in run, or NULL. */
+static const struct mrlg_cert_case *
+cert_case(const struct workbench_run *run, int group)
+{
+	if (run == NULL || run->rc != 0 || group < VIEWS_IMPACT_GROUPS ||
+	    group - VIEWS_IMPACT_GROUPS >= (int)run->f.cert.n)
+		return NULL;
+	return &run->f.cert.cases[group - VIEWS_IMPACT_GROUPS];
+}
+
+/* The three lines under a drop case's plots. */
+static void
+cert_lines(struct canvas *cv, const struct canvas_rect *r, int row,
+    const struct workbench_run *cur, const struct mrlg_cert_case *k)
+{
+	enum mrlg_verdict v = mrlg_requirements_case_verdict(cur->f.req, cur->f.n_req,
+	    (int)(k - cur->f.cert.cases));
+	char line[192];
+
+	snprintf(line, sizeof line, "Fs,max %.4g kN  stroke %.4g mm (%.3g%% left)  eta %.1f%%",
+	    k->res.Fs_max * 1e-3, k->res.s_max * 1e3, k->margin * 100, k->res.eta * 100);
+	views_text(cv, r, row, line, k->bottoms ? CANVAS_STYLE_LIMIT : CANVAS_STYLE_TITLE);
+	snprintf(line, sizeof line, "h %.4g mm  Vsink %.3g m/s  L %.3g  We %.4g kg",
+	    k->h * 1e3, k->vsink, k->L, k->We);
+	views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
+	snprintf(line, sizeof line, "n %.3g = n_gr %.3g + L  (limit %.3g)  %s%s", k->n, k->n_gr,
+	    cur->f.c.cert.n_limit, mrlg_verdict_name(v), k->bottoms ? ", bottoms" : "");
+	views_text(cv, r, row + 2, line, v == MRLG_MET ? CANVAS_STYLE_FAINT : CANVAS_STYLE_LIMIT);
+}
+
 /* The yield stress of a run, kPa as the case file writes it. */
 static double
 tau_kpa(const struct mrlg_review_run *x)
@@ -157,8 +196,8 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	struct textplot p = { 0 };
 	struct canvas_rect top, bottom;
 	const struct mrlg_review_run *x, *worst = NULL, *before = NULL;
-	int group = t->impact_group, n = 0, i, nlines, row;
-	int nm = 0, wide = group == 0, meas = 0;
+	const struct mrlg_cert_case *ck;
+	int group, n = 0, i, nlines, row, nm = 0, wide, meas = 0;
 	size_t k, used;
 
 	if (cur == NULL || cur->rv.n == 0) {
@@ -166,11 +205,16 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 		views_text(cv, r, 1, cur ? cur->cause : "", CANVAS_STYLE_LIMIT);
 		return;
 	}
+	/* A basis taken away leaves no drop case to show. */
+	if (t->impact_group >= views_impact_groups(t))
+		t->impact_group = 0;
+	group = t->impact_group;
+	wide = group == 0 || group >= VIEWS_IMPACT_GROUPS;
 	worst = &cur->rv.runs[cur->rv.worst_final];
 	if (prev != NULL && prev->rv.n > 0 && prev->rv.runs[prev->rv.worst_final].ok)
 		before = &prev->rv.runs[prev->rv.worst_final];
 	/* The measured drop test faintly under everything, with the worst case. */
-	if (wide && (meas = fill_measured(&arr[n], &cur->f)) < 0)
+	if (group == 0 && (meas = fill_measured(&arr[n], &cur->f)) < 0)
 		goto done;
 	if (meas) {
 		ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
@@ -185,7 +229,19 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	for (i = 0; i < 2; i++) {
 		if (runs[i] == NULL)
 			continue;
-		for (k = 0; k < runs[i]->rv.n && n < SERIES_MAX; k++) {
+		if ((ck = cert_case(runs[i], group)) != NULL && ck->res.n > 0) {
+			if (fill(&arr[n], &ck->res) != 0)
+				goto done;
+			ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
+			    .style = i == 0 ? CANVAS_STYLE_FAINT : CANVAS_STYLE_SERIES,
+			    .glyph = i == 0 ? '.' : '*' };
+			fs[n] = ft[n];
+			fs[n].x = arr[n].s;
+			n++;
+			continue;
+		}
+		for (k = 0; group < VIEWS_IMPACT_GROUPS && k < runs[i]->rv.n && n < SERIES_MAX;
+		    k++) {
 			x = &runs[i]->rv.runs[k];
 			if (x->kind != groups[group].kind || x->res->n == 0)
 				continue;
@@ -217,7 +273,11 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	bottom.y = r->y + top.h;
 	bottom.h = r->h - nlines - top.h;
 
-	snprintf(title, sizeof title, "Impact, %s: Fs(t)", groups[group].name);
+	if ((ck = cert_case(cur, group)) != NULL)
+		snprintf(title, sizeof title, "%.8s %s%s: Fs(t)", cur->f.c.cert.basis, ck->name,
+		    ck->failsafe ? ", tau_y 0" : "");
+	else
+		snprintf(title, sizeof title, "Impact, %s: Fs(t)", groups[group].name);
 	p.title = title;
 	p.xlabel = "t s";
 	p.ylabel = "Fs kN";
@@ -233,7 +293,9 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	textplot_draw(cv, &bottom, &p, NULL);
 
 	row = r->h - nlines;
-	if (wide) {
+	if ((ck = cert_case(cur, group)) != NULL) {
+		cert_lines(cv, r, row, cur, ck);
+	} else if (wide) {
 		metrics(line, sizeof line, worst, line1, 3);
 		views_text(cv, r, row, line, worst->ok ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
 		metrics(line, sizeof line, worst, line2, 2);
@@ -244,7 +306,8 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 			used = (size_t)snprintf(line, sizeof line, "before: ");
 			metrics(line + used, sizeof line - used, before, line1, 2);
 		} else {
-			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts");
+			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts%s",
+			    cur->f.cert.n > 0 ? ", drop cases" : "");
 		}
 		views_text(cv, r, row + 2, line, !worst->ok ? CANVAS_STYLE_LIMIT :
 		    CANVAS_STYLE_FAINT);
