@@ -542,6 +542,13 @@ check_valve(const struct mrlg_case *c, char **cause)
 	if (mrlg_geometry_solve(&g, &why) != 0)
 		rc = case_fail(cause, c, "valve.wraps", "%d wraps, %d stages: %s", c->wraps,
 		    c->stages, why);
+	/* The zero-field slot resistance 12 mu l / (pi d h^3) must be a number:
+	 * a gap of 1e-100 mm would make every pressure drop infinite, and the
+	 * views of the TUI NaN.  (The reader, --set and the editor all check
+	 * here.) */
+	else if (!isfinite(12 * c->mu * c->l / (M_PI * g.d * c->h * c->h * c->h)))
+		rc = case_fail(cause, c, "valve.h", "%g mm is too small: the gap's viscous "
+		    "resistance 12 mu l / (pi d h^3) overflows", c->h * 1e3);
 	free(why);
 	return rc;
 }

@@ -264,6 +264,11 @@ done > ends.err
 check "every key at the ends of its range: no engine refusal ($(head -c 300 ends.err))" \
     [ ! -s ends.err ]
 
+# --- 8. A gap so small that the pressure drops overflow -----------------------
+refuse "valve.h = 1e-100 mm through --set, as the TUI's editor" \
+    "$MRLG_BUILTIN: valve.h: 1e-100 mm is too small: the gap's viscous resistance 12 mu l / (pi d h^3) overflows" \
+    --summary --set "valve.h=1e-100 mm"
+
 # --- 13. A case with no flow through the valve -----------------------------------
 refuse "lift above the weight: said so" "$MRLG_BUILTIN: preliminary design (steps A-E): the lift, 3120 N, exceeds the weight mp g = 490.5 N and the strut never breaks out, so no fluid flows through the valve: there is no flow to design for" \
     --summary --set impact.mp=50kg

@@ -174,6 +174,10 @@ check "peak force $want kN as mrlg-report --set valve.h=0.62mm (worst.peak_force
 # A value that is not a length is refused in place, with the reason.
 keys a Enter C-u "12 kg" Enter
 check "a wrong unit is refused with the reason" wait_for a "refused: valve.h"
+# A gap that would make the pressure drops infinite is refused as --set
+# refuses it, not shown as NaN (issue 14).
+keys a Enter C-u "1e-100 mm" Enter
+check "a gap of 1e-100 mm is refused as by --set" wait_for a "refused: .*valve.h: 1e-100 mm is too small"
 keys a Escape
 check "Esc leaves the field; the value stays 0.62 mm" wait_for a "h +0.62 mm"
 
@@ -268,10 +272,24 @@ check "q after the help quits" wait_file "$work/e.exit"
 cp "$template" "$work/gear.ini"
 start f 80x24 C.UTF-8 "$work/gear.ini"
 check "gear.ini loads" wait_for f "gear.ini"
+# A symbolic link planted where the export log used to be made (issue 14):
+# the export must not follow it and truncate its target.
+echo "precious" > "$work/victim"
+ln -s "$work/victim" "$work/mrlg-tui-export-$(tui_pid f).log"
 keys f e
 check "e exports the review" wait_for f "exported $work/gear.pdf" 60
 check "the review is a PDF" sh -c "head -c 5 '$work/gear.pdf' | grep -q '%PDF-'"
+check "the export log does not follow a planted link" [ "$(cat "$work/victim")" = precious ]
+check "the export leaves no log or hidden case behind" \
+    sh -c "! ls -A '$work' | grep -q '^mrlg-tui-export-[A-Za-z0-9]\{6\}\$\|^\.mrlg-tui-export'"
 keys f q
+
+# TERM=dumb cannot place the cursor: refused with a message, not a blank screen.
+pterm=dumb
+start d2 80x24 C
+pterm=screen
+check "TERM=dumb: refused with a message" wait_for d2 "terminal 'dumb' cannot move the cursor"
+check "TERM=dumb: exit status 1" sh -c "wait_file_() { :; }; i=0; while [ \$i -lt 200 ] && [ ! -s '$work/d2.exit' ]; do sleep 0.05; i=\$((i+1)); done; grep -q 'EXIT 1' '$work/d2.exit'"
 
 # 10. Monochrome: a terminal without colours (vt100) still shows the views.
 pterm=vt100

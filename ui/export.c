@@ -37,7 +37,7 @@ export_start(struct tui *t)
 {
 	const char *dir = t->c.dir[0] ? t->c.dir : ".";
 	char *cause = NULL;
-	int fd;
+	int fd, log_fd;
 	pid_t pid;
 
 	if (t->export_pid != 0) {
@@ -47,31 +47,40 @@ export_start(struct tui *t)
 	output_name(t, t->export_out, sizeof t->export_out);
 	snprintf(t->export_case, sizeof t->export_case, "%s/.mrlg-tui-export-%ld.ini", dir,
 	    (long)getpid());
-	snprintf(t->export_log, sizeof t->export_log, "%s/mrlg-tui-export-%ld.log",
-	    getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", (long)getpid());
+	/* A fresh file of our own (mkstemp: O_EXCL, mode 0600): a name planted
+	 * in a shared directory, such as a symbolic link, is never opened. */
+	snprintf(t->export_log, sizeof t->export_log, "%s/mrlg-tui-export-XXXXXX",
+	    getenv("TMPDIR") && getenv("TMPDIR")[0] == '/' ? getenv("TMPDIR") : "/tmp");
+	if ((log_fd = mkstemp(t->export_log)) < 0) {
+		tui_message(t, 1, "export: cannot create a log file: %s", strerror(errno));
+		return TUI_REDRAW;
+	}
 	if (tui_case_save(&t->c, t->export_case, NULL, &cause) != 0) {
 		tui_message(t, 1, "export: %s", cause ? cause : "cannot write the case");
 		free(cause);
+		close(log_fd);
+		unlink(t->export_log);
 		return TUI_REDRAW;
 	}
 	if ((pid = fork()) < 0) {
 		tui_message(t, 1, "export: %s", strerror(errno));
 		unlink(t->export_case);
+		close(log_fd);
+		unlink(t->export_log);
 		return TUI_REDRAW;
 	}
 	if (pid == 0) {
 		/* The child: no terminal, messages to the log. */
 		if ((fd = open("/dev/null", O_RDONLY)) >= 0)
 			dup2(fd, STDIN_FILENO);
-		if ((fd = open(t->export_log, O_WRONLY | O_CREAT | O_TRUNC, 0600)) >= 0) {
-			dup2(fd, STDOUT_FILENO);
-			dup2(fd, STDERR_FILENO);
-		}
+		dup2(log_fd, STDOUT_FILENO);
+		dup2(log_fd, STDERR_FILENO);
 		execlp(t->report_prog, t->report_prog, "--quiet", "-o", t->export_out,
 		    t->export_case, (char *)NULL);
 		fprintf(stderr, "%s: %s\n", t->report_prog, strerror(errno));
 		_exit(127);
 	}
+	close(log_fd);
 	t->export_pid = (int)pid;
 	tui_message(t, 0, "exporting %s ...", t->export_out);
 	return TUI_REDRAW;
@@ -82,11 +91,15 @@ static void
 last_line(const char *path, char *out, size_t size)
 {
 	char line[TUI_LINE_MAX];
-	FILE *fp = fopen(path, "r");
+	int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+	FILE *fp = fd >= 0 ? fdopen(fd, "r") : NULL;
 
 	out[0] = '\0';
-	if (fp == NULL)
+	if (fp == NULL) {
+		if (fd >= 0)
+			close(fd);
 		return;
+	}
 	while (fgets(line, sizeof line, fp) != NULL)
 		if (line[0] != '\n')
 			snprintf(out, size, "%s", line);

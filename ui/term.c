@@ -7,6 +7,7 @@
 #include <config.h>
 
 #include <curses.h>
+#include <term.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -87,6 +88,7 @@ setup_roles(void)
 int
 term_start(int ascii)
 {
+	const char *cup;
 	static const struct term_glyphs uni = { "─", "│", "▸", "…", "→" };
 	static const struct term_glyphs asc = { "-", "|", ">", "~", "->" };
 
@@ -102,6 +104,16 @@ term_start(int ascii)
 	}
 	if (newterm(NULL, stdout, stdin) == NULL) {
 		fprintf(stderr, "mrlg-tui: cannot use terminal '%s'\n",
+		    getenv("TERM") ? getenv("TERM") : "(TERM not set)");
+		return -1;
+	}
+	/* A terminal that cannot place the cursor (TERM=dumb) would show a blank
+	 * screen: refuse it. */
+	cup = tigetstr("cup");
+	if (cup == NULL || cup == (char *)-1 || cup[0] == '\0') {
+		endwin();
+		fprintf(stderr, "mrlg-tui: terminal '%s' cannot move the cursor; set TERM to "
+		    "the terminal's type (use mrlg-report without one)\n",
 		    getenv("TERM") ? getenv("TERM") : "(TERM not set)");
 		return -1;
 	}
