@@ -9,9 +9,11 @@
  * GSL's gsl_odeiv2_step_rkck with the same arithmetic, so the two agree to
  * the last bit (tests/test-impact-step.c runs both); what differs is the
  * cost around the stages: GSL copies y and dydt_in, calls the RHS through
- * a pointer and loops over heap vectors of run-time length, about 1300
- * instructions a step (callgrind) against about 800 here, where the loops
- * over the core states have a constant count the compiler vectorises.
+ * a pointer and loops over heap vectors, about 1300 instructions a step
+ * (callgrind) against about 1250 here, and ~8 % of the impact's time.
+ * (Loops of constant count that the compiler vectorises cut the count to
+ * ~800 but were 10 % slower in time: the vector loads of a stage read the
+ * RHS's scalar stores just made, which defeats store forwarding.)
  *
  * Why Cash-Karp.  In the middle of the worst case's stroke the step is set
  * by stability more than by accuracy (the valve drop w relaxes with a time
@@ -68,15 +70,6 @@
 
 /* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
  * the new y (left as it was if the step fails). */
-/* Each loop runs over the core states with a constant count (which the
- * compiler can vectorise at -O2) and then over any states a model adds. */
-#define EACH(i, stmt) do { \
-	for (i = 0; i < MRLG_IMPACT_NY_CORE; i++) \
-		stmt; \
-	for (; i < n; i++) \
-		stmt; \
-} while (0)
-
 /* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
  * the new y (left as it was if the step fails). */
 static int
@@ -88,27 +81,35 @@ rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
 	double *restrict yt = ws->ytmp, *restrict err = ws->yerr;
 	int i, n = ws->ny;
 
-	EACH(i, yt[i] = y[i] + A21 * h * k1[i]);
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + A21 * h * k1[i];
 	if (mrlg_impact_rhs_stage(t + C2 * h, yt, k2, ws) != GSL_SUCCESS)
 		return -1;
-	EACH(i, yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]));
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
 	if (mrlg_impact_rhs_stage(t + C3 * h, yt, k3, ws) != GSL_SUCCESS)
 		return -1;
-	EACH(i, yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]));
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
 	if (mrlg_impact_rhs_stage(t + C4 * h, yt, k4, ws) != GSL_SUCCESS)
 		return -1;
-	EACH(i, yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]));
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
 	if (mrlg_impact_rhs_stage(t + h, yt, k5, ws) != GSL_SUCCESS)
 		return -1;
-	EACH(i, yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] +
-	    A65 * k5[i]));
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] +
+		    A65 * k5[i]);
 	if (mrlg_impact_rhs_stage(t + C6 * h, yt, k6, ws) != GSL_SUCCESS)
 		return -1;
-	EACH(i, yt[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B6 * k6[i]));
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B6 * k6[i]);
 	if (mrlg_impact_rhs(t + h, yt, kout, ws) != GSL_SUCCESS)
 		return -1;
-	EACH(i, y[i] = yt[i]);
-	EACH(i, err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i]));
+	for (i = 0; i < n; i++) {
+		y[i] = yt[i];
+		err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i]);
+	}
 	return 0;
 }
 
