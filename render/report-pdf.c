@@ -139,7 +139,7 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	struct table2_row rows[TABLE2_MAX];
 	struct page_table *t;
 	size_t n = table2_rows(&r->f, rows), i;
-	const struct mrlg_qty *gap;
+	const struct mrlg_qty *gap, *design;
 	char unit[64], status[64], para[1024], limit[192], h_case[32], h_sel[32];
 	size_t nq, used;
 	int rc = -1;
@@ -165,7 +165,10 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 		    unit, limit, status) != 0)
 			goto out;
 	}
-	gap = mrlg_qty_find(mrlg_qty_design(&nq), nq, "gap");
+	/* Two statements: an argument's order of evaluation is unspecified, and
+	 * nq must be set before it is read. */
+	design = mrlg_qty_design(&nq);
+	gap = mrlg_qty_find(design, nq, "gap");
 	mrlg_qty_format(gap, r->f.valve.geo.h, h_case, sizeof h_case);
 	mrlg_qty_format(gap, r->f.sel_h, h_sel, sizeof h_sel);
 	used = (size_t)snprintf(para, sizeof para, "The indicators are taken at "
