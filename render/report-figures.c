@@ -381,15 +381,24 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
-	char names[MRLG_REVIEW_N_GAPS][64], caption[768];
+	char names[MRLG_REVIEW_N_GAPS][64], others[128] = "", caption[768];
 	const char *rt[1] = { "" };
-	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
+	size_t i, k = 0, first = rv->gap0, count = rv->n_gaps, best = rv->gap_tuned;
 
 	if (need_impacts(r, cause) != 0)
 		return -1;
+	/* The round gaps by their two digits ("0.50 mm"), the tuned one as the
+	 * caption gives it. */
 	for (i = 0; i < count && i < MRLG_REVIEW_N_GAPS; i++) {
-		snprintf(names[i], sizeof names[i], "<i>h</i> = %.3g mm",
-		    rv->runs[first + i].valve.h * 1e3);
+		double h = rv->runs[first + i].valve.h * 1e3;
+
+		if (first + i == best)
+			snprintf(names[i], sizeof names[i], "<i>h</i> = %.4g mm, tuned", h);
+		else {
+			snprintf(names[i], sizeof names[i], "<i>h</i> = %#.2g mm", h);
+			k += (size_t)snprintf(others + k, k < sizeof others ? sizeof others - k : 0,
+			    "%s%#.2g", k ? ", " : "", h);
+		}
 		labels[first + i] = names[i];
 	}
 	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
@@ -399,9 +408,10 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
 		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
 		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
-		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.%s",
+		    "<i>h</i> = %.4g mm (%.4g kN); the others, %s mm, are round gaps about it as "
+		    "in the paper (0.50, 0.57, 0.65 mm about its 0.57 mm).%s",
 		    r->c.mp, r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
-		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3, validation_caption(r));
+		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3, others, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 

@@ -724,7 +724,7 @@ sheet_impact_figures(struct book *b, const struct report_run *r)
 	    "at tau_y,max; data on the TS sheets", b->head);
 	for (i = 0; i < rv->n_gaps; i++)
 		idx[i] = rv->gap0 + i;
-	impact_charts(b, ws, 2, r, idx, rv->n_gaps, rv->gap_best, "(a), (b)");
+	impact_charts(b, ws, 2, r, idx, rv->n_gaps, rv->gap_tuned, "(a), (b)");
 
 	ws = workbook_add_worksheet(b->wb, "Figure 10");
 	worksheet_write_string(ws, 0, 0, "Figure 10: worst-case impact, preliminary and final "

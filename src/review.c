@@ -44,25 +44,32 @@ lowest_peak(const struct mrlg_review *rv, size_t first, size_t n)
 	return best;
 }
 
-/* Figure 7: the preliminary valve at gaps around its tuned one. */
+/* Figure 7: the preliminary valve at its tuned gap and the round gaps
+ * about it. */
 static int
 run_gaps(struct mrlg_review *rv, char **cause)
 {
-	static const double factors[MRLG_REVIEW_N_GAPS] = MRLG_REVIEW_GAP_FACTORS;
 	const struct mrlg_flow *f = rv->f;
 	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
 	struct mrlg_review_run *r;
 	struct mrlg_strut st;
 	struct mrlg_valve v;
+	double h[MRLG_FIG7_GAPS_MAX];
 	char name[64], *why = NULL;
-	int k;
+	size_t k, n, tuned;
 
 	if (ws == NULL)
 		return mrlg_error(cause, "out of memory");
-	for (k = 0; k < MRLG_REVIEW_N_GAPS; k++) {
+	n = mrlg_fig7_gaps(f->prelim_valve.h, h, &tuned);
+	rv->gap_tuned = rv->n + tuned;
+	for (k = 0; k < n; k++) {
 		v = f->prelim_valve;
-		v.h *= factors[k];
-		snprintf(name, sizeof name, "preliminary, h = %.3g mm", v.h * 1e3);
+		v.h = h[k];
+		/* The round gaps by their two digits, "0.50 mm". */
+		if (k == tuned)
+			snprintf(name, sizeof name, "preliminary, tuned h = %.4g mm", v.h * 1e3);
+		else
+			snprintf(name, sizeof name, "preliminary, h = %#.2g mm", v.h * 1e3);
 		r = add(rv, MRLG_REVIEW_GAP, MRLG_WORST, f->c.tau_y_max, &v, NULL, name);
 		mrlg_impact_result_init(&r->own);
 		mrlg_case_strut(&f->c, &v, &st);
@@ -90,10 +97,10 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_flow *f, int gaps, cha
 	rv->runs = calloc(MRLG_REVIEW_N_GAPS + 3 + 2 * (size_t)c->tau_levels.n, sizeof *rv->runs);
 	if (rv->runs == NULL)
 		return mrlg_error(cause, "out of memory");
-	rv->gap0 = rv->n;
-	rv->n_gaps = gaps ? MRLG_REVIEW_N_GAPS : 0;
+	rv->gap0 = rv->gap_tuned = rv->n;
 	if (gaps && run_gaps(rv, cause) != 0)
 		return -1;
+	rv->n_gaps = rv->n - rv->gap0;
 	rv->worst_pre = rv->n;
 	add(rv, MRLG_REVIEW_WORST_PRE, MRLG_WORST, c->tau_y_max, &f->prelim_valve, &f->prelim_run,
 	    "worst case, preliminary");
@@ -119,7 +126,6 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_flow *f, int gaps, cha
 		r->ok = 0;
 		snprintf(r->why, sizeof r->why, "%s", f->failsafe_cause);
 	}
-	rv->gap_best = lowest_peak(rv, rv->gap0, rv->n_gaps);
 	rv->soft_best = lowest_peak(rv, rv->soft0, rv->n_tau);
 	rv->vsoft_best = lowest_peak(rv, rv->vsoft0, rv->n_tau);
 	return 0;

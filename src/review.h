@@ -1,6 +1,6 @@
 /* review.h - the landing impacts a design review shows, laid out for the
- * figures: the preliminary valve at gaps around its tuned one (Figure 7, run
- * here), and, taken from the design flow (design.h), the worst case with the
+ * figures: the preliminary valve at its tuned gap and at round gaps about it
+ * (Figure 7, mrlg_fig7_gaps, run here), and, taken from the design flow (design.h), the worst case with the
  * preliminary and the final valve (Figure 10), the soft and very soft impacts
  * at each yield-stress level (Figure 11) and the fail-safe case.
  *
@@ -14,6 +14,7 @@
 
 #include "case.h"
 #include "design.h"
+#include "figures.h"
 #include "gaptune.h"
 #include "impact.h"
 #include "valve.h"
@@ -38,16 +39,15 @@ struct mrlg_review_run {
 	struct mrlg_impact_result own;	/* where res points for the runs made here */
 };
 
-/* Gaps of Figure 7 around the preliminary gap: its tuned gap times these. */
-#define MRLG_REVIEW_GAP_FACTORS { 0.88, 0.94, 1.0, 1.07, 1.14 }
-#define MRLG_REVIEW_N_GAPS 5
+/* The most Figure 7 runs of a review. */
+#define MRLG_REVIEW_N_GAPS MRLG_FIG7_GAPS_MAX
 
 struct mrlg_review {
 	const struct mrlg_flow *f;	/* the flow the runs come from */
 	size_t n;
 	struct mrlg_review_run *runs;	/* Figure 7, 10, 11 and the fail-safe, in that order */
-	size_t gap0, n_gaps;		/* the Figure 7 runs */
-	size_t gap_best;		/* of them, the lowest peak strut force (§4.2) */
+	size_t gap0, n_gaps;		/* the Figure 7 runs, in ascending gap */
+	size_t gap_tuned;		/* of them, the tuned gap's (§4.2, the thick line) */
 	size_t worst_pre, worst_final, failsafe;
 	size_t soft0, vsoft0, n_tau;	/* Figure 11: one run per τy level each */
 	size_t soft_best, vsoft_best;	/* lowest peak strut force of the levels */

@@ -56,6 +56,9 @@ for want in "Table 1:" "Table 2:" "Figure 7:" "Figure 8:" "Figure 9:" "Figure 10
 	check "the PDF shows '$want'" grep -q "$want" "$W/r.txt"
 done
 
+check "the PDF's Figure 7 names the round gaps 0.50, 0.57, 0.65 mm and the tuned one" sh -c \
+    "grep -q 'h = 0.50 mm: peak' '$W/r.txt' && grep -q 'h = 0.65 mm: peak' '$W/r.txt' && grep -q ', tuned: peak' '$W/r.txt'"
+
 # Table 2: the value on each row is --summary's, converted and to 4 digits.
 t2() { # t2 'LABEL' KEY SCALE
 	local label=$1 key=$2 scale=$3 want line
@@ -116,11 +119,13 @@ check "the workbook is written" "$report" -q -o "$W/r.xlsx"
 # The workbook is read once; each answer is a file of $X.
 X="$W/xlsx"; mkdir "$X"
 $read_back xlsx-read "$W/r.xlsx" "$X" sheets "header:Figure 8" "header:Impact metrics" \
-    "header:TS 7 Worst final" summary table2 "rows:Figure 8" "cell:Figure 8!N2" \
-    "cell:Table 2!C2" requirements "cell:TS 7 Worst final!F100" "header:TS 7 Worst final"
+    "header:TS 6 Worst final" summary table2 "rows:Figure 8" "cell:Figure 8!N2" \
+    "cell:Table 2!C2" requirements "cell:TS 6 Worst final!F100" \
+    "cell:Impact metrics!G2" "cell:Impact metrics!G3" "cell:Impact metrics!G4" \
+    "cell:Impact metrics!G5" "cell:Impact metrics!A3"
 sheets=$(tr '\n' '|' < "$X/sheets")
 for s in Review Summary "Table 1" "Table 2" "Figure 7" "Figure 8" "Impact metrics" Requirements \
-    "TS 7 Worst final" "TS 14 Failsafe"; do
+    "TS 6 Worst final" "TS 13 Failsafe"; do
 	case "|$sheets" in *"|$s|"*) ok "sheet '$s'" ;; *) not_ok "no sheet '$s' in $sheets" ;; esac
 done
 hdr=$(tr '\n' '|' < "$X/header:Figure 8")
@@ -129,7 +134,7 @@ for h in "gap h (mm)" "Bs (T)" "current I (A)" "time constant (ms)" "dPmax (MPa)
 done
 hdr=$(tr '\n' '|' < "$X/header:Impact metrics")
 case "$hdr" in *"Fs max (kN)"*"stroke max (mm)"*) ok "impact metrics headers carry units" ;; *) not_ok "impact metric headers: $hdr" ;; esac
-hdr=$(tr '\n' '|' < "$X/header:TS 7 Worst final")
+hdr=$(tr '\n' '|' < "$X/header:TS 6 Worst final")
 case "$hdr" in "t (s)|"*"Fs (kN)"*) ok "time-series headers carry units" ;; *) not_ok "time-series headers: $hdr" ;; esac
 cp "$X/summary" "$W/xsummary.txt"
 check "the Summary sheet equals --summary to its printed precision" cmp -s "$W/summary.txt" "$W/xsummary.txt" \
@@ -144,6 +149,15 @@ fig8_rows=$(cat "$X/rows:Figure 8")
 check "the Figure 8 sheet has gaps x stages x wraps = 2 x 4 x 13 rows (got $fig8_rows)" [ "$fig8_rows" = 104 ]
 charts=$(unzip -l "$W/r.xlsx" | grep -c 'xl/charts/chart[0-9]*\.xml')
 check "native charts: 6 for Figure 8, 1 for Figure 9, 2 each for Figures 7 and 10 and the fail-safe case, 4 for Figure 11 (got $charts)" [ "$charts" = 17 ]
+# Figure 7's runs (the Impact metrics sheet's gap column, mm): the round gaps
+# of the paper about the tuned one, 0.50, 0.57, 0.65 mm with the tuned gap
+# (--summary's prelim.gap) in its place between 0.50 and 0.57.
+tuned=$(awk -F'\t' '$1 == "prelim.gap" { printf "%.6g", $2 * 1000 }' "$W/summary.txt")
+gaps=$(for c in G2 G3 G4 G5; do cut -f1 "$X/cell:Impact metrics!$c"; done |
+	awk '{ printf "%s%.6g", (NR > 1 ? " " : ""), $1 }')
+check "Figure 7 gaps in the workbook: 0.5 $tuned 0.57 0.65 mm (got $gaps)" [ "$gaps" = "0.5 $tuned 0.57 0.65" ]
+check "Figure 7's tuned run is named so ($(cut -f1 "$X/cell:Impact metrics!A3"))" \
+    grep -q "^preliminary, tuned h = " "$X/cell:Impact metrics!A3"
 set -- $(cat "$X/cell:Figure 8!N2")
 check "Figure 8 control ratio is a formula ($1) with its cached value ($2)" \
 	sh -c "[ '$1' = '=L2/M2' ] && awk 'BEGIN { exit !($2 > 1) }'"
@@ -156,12 +170,12 @@ esac
 # Time series to the 7 significant digits the integration gives them: the
 # cell is the engine's value (--series, in N) rounded, and says so.
 "$report" -q --series "$W/ts.csv"
-set -- $(cat "$X/cell:TS 7 Worst final!F100")
+set -- $(cat "$X/cell:TS 6 Worst final!F100")
 fs=$(awk -F, 'NR == 100 { printf "%.7g", $(NF - 6) / 1000 }' "$W/ts.csv")	# Fs, counted from the end: the case name holds a comma
 check "a time-series cell (Fs $1 kN) is the engine's $fs kN to 7 digits" \
 	awk -v a="$1" -v b="$fs" 'BEGIN { exit !(a == b && length(a) <= 9) }'
 check "the time-series sheet says its values are rounded to 7 digits" \
-	grep -q "rounded to 7 significant digits" "$X/header:TS 7 Worst final"
+	grep -q "rounded to 7 significant digits" "$X/header:TS 6 Worst final"
 # PDF and XLSX at once: the tables are written by a second process while the
 # PDF is drawn; the workbook is the same, a failing lane fails the run.
 "$report" -q -o "$W/lanes.pdf" -o "$W/lanes.xlsx"
@@ -196,7 +210,7 @@ nkeys=$(($(wc -l < "$W/table1.txt") - 3))
 check "CSV Table 1: one row per case key ($nkeys)" [ "$(($(wc -l < "$W/t-table1.csv") - 1))" = "$nkeys" ]
 check "CSV Figure 8: header with units and 104 rows" \
 	sh -c "head -n1 '$W/t-fig8.csv' | grep -q '^gap h (mm),stages n,wraps,feasible,Bs (T),' && [ \$((\$(wc -l < '$W/t-fig8.csv') - 1)) = 104 ]"
-check "CSV metrics: one row per impact (14)" [ "$(($(wc -l < "$W/t-metrics.csv") - 1))" = 14 ]
+check "CSV metrics: one row per impact (13)" [ "$(($(wc -l < "$W/t-metrics.csv") - 1))" = 13 ]
 check "CSV: the shortest text that reads back (gap 0.57, not 0.56999999999999995)" \
     [ "$(sed -n 2p "$W/t-fig8.csv" | cut -d, -f1)" = 0.57 ]
 check "CSV series: header with units" sh -c "head -n1 '$W/t-series.csv' | grep -q '^case,t (s),zp (m),'"

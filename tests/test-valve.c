@@ -93,6 +93,46 @@ test_pq_curve(void)
 	    "P-Q at 0 kPa: no jump, 11 points from 0 to Q_max");
 }
 
+/* fig7_case: mrlg_fig7_gaps(tuned) gives the n gaps want (mm, exactly the
+ * nearest doubles of the decimals) with the tuned one at index at. */
+static void
+fig7_case(double tuned, size_t n, const double *want, size_t at, const char *what)
+{
+	double h[MRLG_FIG7_GAPS_MAX];
+	size_t i, got_at, got_n = mrlg_fig7_gaps(tuned, h, &got_at);
+	int same = got_n == n && got_at == at;
+
+	for (i = 0; same && i < n; i++)
+		same = h[i] == want[i] / 1e3;
+	check_true(same, what);
+	if (!same)
+		for (i = 0; i < got_n; i++)
+			printf("#   gap %zu: %.17g m%s\n", i, h[i], i == got_at ? " (tuned)" : "");
+}
+
+/* Figure 7's gaps, worked by hand: about a tuned 0.5653 mm the middle round
+ * gap is 0.57 mm, the outer 0.57 x 0.88 = 0.5016 -> 0.50 and 0.57 x 1.14 =
+ * 0.6498 -> 0.65 mm (the paper's three); about 1.234 mm: 1.2, 1.056 -> 1.1,
+ * 1.368 -> 1.4 mm. */
+static void
+test_fig7_gaps(void)
+{
+	static const double seed[] = { 0.50, 0.5653, 0.57, 0.65 };
+	static const double exact[] = { 0.50, 0.57, 0.65 };
+	static const double other[] = { 1.1, 1.2, 1.234, 1.4 };
+	double h[MRLG_FIG7_GAPS_MAX];
+	size_t at;
+
+	fig7_case(0.5653e-3, 4, seed, 1, "Figure 7 gaps about 0.5653 mm: 0.50, 0.5653 (tuned), "
+	    "0.57, 0.65 mm");
+	fig7_case(0.57e-3, 3, exact, 1, "Figure 7 gaps about a round 0.57 mm: not repeated, "
+	    "0.50, 0.57 (tuned), 0.65 mm");
+	fig7_case(1.234e-3, 4, other, 2, "Figure 7 gaps about 1.234 mm: 1.1, 1.2, 1.234 (tuned), "
+	    "1.4 mm");
+	check_true(mrlg_fig7_gaps(0, h, &at) == 1 && at == 0 && h[0] == 0,
+	    "Figure 7 gaps about no gap: the tuned one alone");
+}
+
 int
 main(void)
 {
@@ -101,5 +141,6 @@ main(void)
 	test_yield();
 	test_preliminary();
 	test_pq_curve();
+	test_fig7_gaps();
 	return check_done();
 }
