@@ -4,7 +4,9 @@
  * of the README's and mrlg-model(7)'s figures), medians over repeated runs
  * of one worst-case impact (per stepper, the measurement behind the
  * default), the impact-based design flow
- * (gap tuning, soft and very soft best yield stress), and a sweep of 10,000
+ * (gap tuning, soft and very soft best yield stress) on the built-in case and
+ * on each case file named on the command line (make bench names the FAR 23
+ * example, whose certification drop cases add impacts), and a sweep of 10,000
  * impacts on all processors against the same sweep on one, with step and RHS
  * counts and the error against a tight-tolerance run.  Wall-clock times. */
 #include <config.h>
@@ -181,36 +183,53 @@ bench_impact(struct mrlg_impact_ws *ws)
 	mrlg_impact_result_free(&ref);
 }
 
-/* The whole design flow of Figure 3 on the built-in I-23 case. */
+/* The whole design flow of Figure 3 on case c (what names it), certification
+ * drop cases included when the case has a [certification] section. */
 static void
-bench_design(void)
+bench_design(const struct mrlg_case *c, const char *what)
 {
-	struct mrlg_case c;
 	struct mrlg_flow f;
 	char *cause = NULL;
 	double t[21], t0;
 	int i;
 
-	if (mrlg_case_builtin(&c, &cause) != 0)
-		die("built-in case", cause);
 	for (i = 0; i < 21; i++) {
 		t0 = now();
-		if (mrlg_flow_run(&f, &c, NULL, &cause) != 0)
+		if (mrlg_flow_run(&f, c, NULL, &cause) != 0)
 			die("design flow", cause);
 		t[i] = now() - t0;
 		if (i < 20)
 			mrlg_flow_free(&f);
 	}
-	printf("\nDesign flow of Figure 3 (mrlg_flow_run, built-in case), median of 21: %.1f ms "
+	printf("\nDesign flow of Figure 3 (mrlg_flow_run, %s), median of 21: %.1f ms "
 	    "(target 50 ms)\n"
 	    "  preliminary: %u impacts, h %.4f mm, Fs,max %.0f N, Qmax %.4g m3/s, dP %.2f MPa\n"
 	    "  sizing: %d stages, %d wraps, h %.4f mm; final Fs,max %.0f N\n"
-	    "  soft best tau_y %.0f Pa (%u impacts), very soft %.0f Pa (%u impacts)\n",
-	    1e3 * median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
+	    "  soft best tau_y %.0f Pa (%u impacts), very soft %.0f Pa (%u impacts)\n"
+	    "  certification drop cases: %zu\n",
+	    what, 1e3 * median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
 	    f.prelim.Q_max, 1e-6 * f.prelim.dP_Qmax, f.sel_stages, f.sel_wraps, 1e3 * f.sel_h,
 	    f.final_run.Fs_max, f.soft.best.tau_y, f.soft.best.evals, f.vsoft.best.tau_y,
-	    f.vsoft.best.evals);
+	    f.vsoft.best.evals, f.cert.n);
 	mrlg_flow_free(&f);
+}
+
+/* The flow on the built-in case, then on each case file named. */
+static void
+bench_designs(int ncase, char **paths)
+{
+	struct mrlg_case c;
+	char *cause = NULL;
+	int i;
+
+	if (mrlg_case_builtin(&c, &cause) != 0)
+		die("built-in case", cause);
+	bench_design(&c, "built-in case");
+	for (i = 0; i < ncase; i++) {
+		if (mrlg_case_read_file(&c, paths[i], &cause) != 0)
+			die(paths[i], cause);
+		bench_design(&c, strrchr(paths[i], '/') != NULL ? strrchr(paths[i], '/') + 1 : paths[i]);
+	}
 }
 
 static void
@@ -256,7 +275,7 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 }
 
 int
-main(void)
+main(int argc, char **argv)
 {
 	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
 
@@ -264,7 +283,7 @@ main(void)
 		die("workspace", NULL);
 	bench_table(ws);
 	bench_impact(ws);
-	bench_design();
+	bench_designs(argc - 1, argv + 1);
 	bench_sweep(MRLG_IMPACT_END_STROKE, "to the end of the compression stroke (design map)");
 	bench_sweep(MRLG_IMPACT_END_REBOUND, "to the end of the first rebound (default)");
 	mrlg_impact_ws_free(ws);

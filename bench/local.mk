@@ -19,7 +19,7 @@ bench-survey: render/mrlg-survey$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/bench-survey.sh render/mrlg-survey$(EXEEXT)
 .PHONY: bench-survey
 bench: bench/mrlg-bench$(EXEEXT) $(BENCH_MORE)
-	./bench/mrlg-bench$(EXEEXT)
+	./bench/mrlg-bench$(EXEEXT) $(srcdir)/templates/far23-example.ini
 bench-report: render/mrlg-report$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/bench-report.sh render/mrlg-report$(EXEEXT)
 .PHONY: bench bench-report
