@@ -226,57 +226,51 @@ sheet_table2(struct book *b, const struct report_run *r)
 	}
 }
 
-/* The Figure 8 grid: gap, stages, wraps, feasible, then the engine's grid
- * indicators, each limit's verdict after its value, then admissible, chosen
- * and why a design has no geometry.  The control ratio is a formula over the
- * two pressure drops (Eq. 7). */
+/* The Figure 8 sheet: the grid of every design of the sweep, the limit
+ * lines of the charts beside it, and one native chart per indicator. */
 #define LIMIT_ROWS 24
 
+/* Where the grid's columns are. */
+struct fig8_cols {
+	lxw_col_t col[MRLG_GRID_COLUMNS];	/* each grid indicator's value */
+	lxw_col_t c_dp, c_dp0;			/* the two pressure drops, for λ */
+	lxw_col_t c;				/* admissible; chosen, why infeasible after it */
+};
+
+/* One point of a limit line of a chart: two rows a line, written beside the
+ * grid from its column c + 4 (label, wraps, value). */
+struct limit_row {
+	size_t panel;		/* the Figure 8 panel the line is drawn in */
+	char label[80];		/* "(c) rating 2.5 A" */
+	double y, x;		/* shown value, wraps */
+};
+
+/* The header of the grid: gap, stages, wraps, feasible, then the engine's
+ * grid indicators, each limit's verdict after its value, then admissible,
+ * chosen, why a design has no geometry, and the limit lines' heading. */
 static void
-sheet_fig8(struct book *b, const struct report_run *r)
+fig8_header(struct book *b, lxw_worksheet *ws, struct fig8_cols *fc)
 {
-	const struct mrlg_sweep *s = &r->f.sweep;
-	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 8");
-	const struct mrlg_qty *t, *q, *gap;
-	const struct mrlg_design *d;
-	struct mrlg_limits lim;
-	lxw_col_t col[MRLG_GRID_COLUMNS], c, c_dp = 0, c_dp0 = 0, c_lambda = 0;
-	char head[64], formula[64], name[64];
-	lxw_chart *ch;
-	lxw_chart_series *se;
-	lxw_chart_options copt = { .x_scale = 1.0, .y_scale = 1.0 };
-	struct mrlg_limit_line lines[2];
-	struct limit_row {
-		size_t panel;
-		char label[80];
-		double y, x;
-	} lrow[LIMIT_ROWS];
-	size_t i, j, k, n, nl, nlim;
-	double top;
-	int gi, st, nw = s->wraps_max - s->wraps_min + 1, judged;
-	lxw_row_t row, first;
+	static const char *const keys[] = { "gap", "stages", "wraps" };
+	const struct mrlg_qty *t, *q;
+	char head[64];
+	lxw_col_t c = 0;
+	size_t k, n;
 
 	t = mrlg_qty_design(&n);
-	gap = mrlg_qty_find(t, n, "gap");
-	mrlg_flow_limits(&r->f, &lim);
-	c = 0;
-	mrlg_qty_heading(gap, head, sizeof head);
-	worksheet_write_string(ws, 0, c++, head, b->head);
-	mrlg_qty_heading(mrlg_qty_find(t, n, "stages"), head, sizeof head);
-	worksheet_write_string(ws, 0, c++, head, b->head);
-	mrlg_qty_heading(mrlg_qty_find(t, n, "wraps"), head, sizeof head);
-	worksheet_write_string(ws, 0, c++, head, b->head);
+	for (k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+		mrlg_qty_heading(mrlg_qty_find(t, n, keys[k]), head, sizeof head);
+		worksheet_write_string(ws, 0, c++, head, b->head);
+	}
 	worksheet_write_string(ws, 0, c++, "feasible", b->head);
 	worksheet_set_column(ws, 0, c - 1, 9, NULL);
 	for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
 		q = mrlg_qty_grid(k);
-		col[k] = c;
+		fc->col[k] = c;
 		if (strcmp(q->key, "dp_max") == 0)
-			c_dp = c;
+			fc->c_dp = c;
 		else if (strcmp(q->key, "dp0") == 0)
-			c_dp0 = c;
-		else if (strcmp(q->key, "control_ratio") == 0)
-			c_lambda = c;
+			fc->c_dp0 = c;
 		mrlg_qty_heading(q, head, sizeof head);
 		worksheet_write_string(ws, 0, c, head, b->head);
 		worksheet_set_column(ws, c, c, 11, NULL);
@@ -288,13 +282,32 @@ sheet_fig8(struct book *b, const struct report_run *r)
 			c++;
 		}
 	}
+	fc->c = c;
 	worksheet_write_string(ws, 0, c, "admissible", b->head);
 	worksheet_write_string(ws, 0, c + 1, "chosen", b->head);
 	worksheet_write_string(ws, 0, c + 2, "why infeasible", b->head);
-	/* The limit lines of the charts, two points each, beside the grid. */
-	for (nlim = 0, k = 0; k < MRLG_FIG8_PANELS; k++) {
+	worksheet_write_string(ws, 0, c + 4, "limit line of the charts", b->head);
+	worksheet_write_string(ws, 0, c + 5, "wraps", b->head);
+	worksheet_write_string(ws, 0, c + 6, "value", b->head);
+	worksheet_set_column(ws, c + 4, c + 4, 28, NULL);
+	worksheet_set_column(ws, c, c + 1, 10, NULL);
+	worksheet_set_column(ws, c + 2, c + 2, 40, NULL);
+	worksheet_freeze_panes(ws, 1, 0);
+}
+
+/* The limit lines of the Figure 8 panels (the engine's, quantity.h) as two
+ * points each, across the sweep's wraps, into lrow; returns how many rows. */
+static size_t
+fig8_limit_rows(const struct mrlg_sweep *s, const struct mrlg_limits *lim,
+    struct limit_row *lrow)
+{
+	struct mrlg_limit_line lines[2];
+	const struct mrlg_qty *q;
+	size_t j, k, nl, nlim = 0;
+
+	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
 		q = mrlg_qty_fig8(k, NULL);
-		nl = mrlg_qty_limit_lines(q, &lim, lines);
+		nl = mrlg_qty_limit_lines(q, lim, lines);
 		for (j = 0; j < nl && nlim + 2 <= LIMIT_ROWS; j++, nlim += 2) {
 			lrow[nlim] = lrow[nlim + 1] = (struct limit_row){ k, "",
 			    mrlg_qty_shown(q, lines[j].si), s->wraps_min };
@@ -305,13 +318,56 @@ sheet_fig8(struct book *b, const struct report_run *r)
 			    lrow[nlim].label);
 		}
 	}
-	worksheet_write_string(ws, 0, c + 4, "limit line of the charts", b->head);
-	worksheet_write_string(ws, 0, c + 5, "wraps", b->head);
-	worksheet_write_string(ws, 0, c + 6, "value", b->head);
-	worksheet_set_column(ws, c + 4, c + 4, 28, NULL);
-	worksheet_set_column(ws, c, c + 1, 10, NULL);
-	worksheet_set_column(ws, c + 2, c + 2, 40, NULL);
-	worksheet_freeze_panes(ws, 1, 0);
+	return nlim;
+}
+
+/* The indicators of feasible design d on grid row row, each judged limit's
+ * verdict after it; λ = ΔPmax / ΔP0 (Eq. 7) as a formula over the two
+ * pressure-drop cells, with its cached value. */
+static void
+fig8_indicators(struct book *b, lxw_worksheet *ws, lxw_row_t row, const struct mrlg_design *d,
+    const struct fig8_cols *fc, const struct mrlg_limits *lim)
+{
+	const struct mrlg_qty *q;
+	enum mrlg_verdict v;
+	char formula[64];
+	size_t k;
+
+	for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
+		q = mrlg_qty_grid(k);
+		if (strcmp(q->key, "control_ratio") == 0) {
+			snprintf(formula, sizeof formula, "=%c%u/%c%u", 'A' + fc->c_dp,
+			    (unsigned)row + 1, 'A' + fc->c_dp0, (unsigned)row + 1);
+			worksheet_write_formula_num(ws, row, fc->col[k], formula, b->num,
+			    mrlg_qty_shown(q, mrlg_qty_indicator(q, d)));
+		} else {
+			number(ws, row, fc->col[k], mrlg_qty_shown(q, mrlg_qty_indicator(q, d)),
+			    b->num);
+		}
+		if (q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP) {
+			v = mrlg_qty_judge(q, d, lim);
+			worksheet_write_string(ws, row, fc->col[k] + 1, mrlg_verdict_name(v),
+			    v == MRLG_NOT_MET ? b->bad : NULL);
+		}
+	}
+}
+
+/* The grid's rows, one per design of the sweep, and the limit rows beside
+ * the first of them. */
+static void
+fig8_rows(struct book *b, lxw_worksheet *ws, const struct report_run *r,
+    const struct fig8_cols *fc, const struct limit_row *lrow, size_t nlim,
+    const struct mrlg_limits *lim)
+{
+	const struct mrlg_sweep *s = &r->f.sweep;
+	const struct mrlg_qty *t, *gap;
+	const struct mrlg_design *d;
+	lxw_col_t c = fc->c;
+	lxw_row_t row;
+	size_t i, n;
+
+	t = mrlg_qty_design(&n);
+	gap = mrlg_qty_find(t, n, "gap");
 	for (i = 0; i < s->n; i++) {
 		d = &s->rows[i];
 		row = (lxw_row_t)(i + 1);
@@ -327,87 +383,101 @@ sheet_fig8(struct book *b, const struct report_run *r)
 			worksheet_write_number(ws, row, c + 5, lrow[i].x, b->integer);
 			worksheet_write_number(ws, row, c + 6, lrow[i].y, b->num);
 		}
-		if (!d->feasible) {
+		if (d->feasible)
+			fig8_indicators(b, ws, row, d, fc, lim);
+		else
 			worksheet_write_string(ws, row, c + 2, d->why, NULL);
-			continue;
-		}
-		for (k = 0; k < MRLG_GRID_COLUMNS; k++) {
-			q = mrlg_qty_grid(k);
-			judged = q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP;
-			if (col[k] == c_lambda) {
-				/* λ = ΔPmax / ΔP0 (Eq. 7), as a formula over the two cells. */
-				snprintf(formula, sizeof formula, "=%c%u/%c%u", 'A' + c_dp,
-				    (unsigned)row + 1, 'A' + c_dp0, (unsigned)row + 1);
-				worksheet_write_formula_num(ws, row, col[k], formula, b->num,
-				    mrlg_qty_shown(q, mrlg_qty_indicator(q, d)));
-			} else {
-				number(ws, row, col[k], mrlg_qty_shown(q, mrlg_qty_indicator(q, d)),
-				    b->num);
-			}
-			if (judged)
-				worksheet_write_string(ws, row, col[k] + 1,
-				    mrlg_verdict_name(mrlg_qty_judge(q, d, &lim)),
-				    mrlg_qty_judge(q, d, &lim) == MRLG_NOT_MET ? b->bad : NULL);
-		}
 	}
 	worksheet_autofilter(ws, 0, 0, (lxw_row_t)s->n, c + 2);
+}
 
-	/* Native scatter charts, one per indicator of Figure 8: one series per
-	 * (gap, stages), wraps along x. */
-	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
-		const char *words;
-		char title[96];
-		lxw_col_t vc = 0;
+/* The native scatter chart of Figure 8's panel k: one series per (gap,
+ * stages), wraps along x, the panel's limit lines dashed red, the axis cut
+ * where the PDF's figure cuts it. */
+static void
+fig8_chart(struct book *b, lxw_worksheet *ws, const struct report_run *r, size_t k,
+    const struct fig8_cols *fc, const struct limit_row *lrow, size_t nlim,
+    const struct mrlg_limits *lim)
+{
+	const struct mrlg_sweep *s = &r->f.sweep;
+	const struct mrlg_qty *t, *q, *gap;
+	const char *words;
+	lxw_chart_options copt = { .x_scale = 1.0, .y_scale = 1.0 };
+	lxw_chart_series *se;
+	lxw_chart *ch;
+	lxw_col_t vc = 0, c = fc->c;
+	lxw_row_t first;
+	char name[64], title[96], head[64];
+	size_t j, n;
+	double top;
+	int gi, st, nw = s->wraps_max - s->wraps_min + 1;
 
-		q = mrlg_qty_fig8(k, &words);
-		for (j = 0; j < MRLG_GRID_COLUMNS; j++)
-			if (mrlg_qty_grid(j) == q)
-				vc = col[j];
-		ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT_WITH_MARKERS);
-		for (gi = 0; gi < s->n_gaps; gi++) {
-			for (st = s->stages_min; st <= s->stages_max; st++) {
-				first = (lxw_row_t)(((size_t)gi * (size_t)(s->stages_max -
-				    s->stages_min + 1) + (size_t)(st - s->stages_min)) * (size_t)nw + 1);
-				se = chart_add_series(ch, NULL, NULL);
-				chart_series_set_categories(se, "Figure 8", first, 2,
-				    first + (lxw_row_t)nw - 1, 2);
-				chart_series_set_values(se, "Figure 8", first, vc,
-				    first + (lxw_row_t)nw - 1, vc);
-				snprintf(name, sizeof name, "n = %d, h = %.3g mm", st,
-				    mrlg_qty_shown(gap, r->c.gaps.v[gi]));
-				chart_series_set_name(se, name);
-			}
-		}
-		for (j = 0; j < nlim; j += 2) {
-			if (lrow[j].panel != k)
-				continue;
+	t = mrlg_qty_design(&n);
+	gap = mrlg_qty_find(t, n, "gap");
+	q = mrlg_qty_fig8(k, &words);
+	for (j = 0; j < MRLG_GRID_COLUMNS; j++)
+		if (mrlg_qty_grid(j) == q)
+			vc = fc->col[j];
+	ch = workbook_add_chart(b->wb, LXW_CHART_SCATTER_STRAIGHT_WITH_MARKERS);
+	for (gi = 0; gi < s->n_gaps; gi++) {
+		for (st = s->stages_min; st <= s->stages_max; st++) {
+			first = (lxw_row_t)(((size_t)gi * (size_t)(s->stages_max -
+			    s->stages_min + 1) + (size_t)(st - s->stages_min)) * (size_t)nw + 1);
 			se = chart_add_series(ch, NULL, NULL);
-			chart_series_set_categories(se, "Figure 8", (lxw_row_t)(j + 1), c + 5,
-			    (lxw_row_t)(j + 2), c + 5);
-			chart_series_set_values(se, "Figure 8", (lxw_row_t)(j + 1), c + 6,
-			    (lxw_row_t)(j + 2), c + 6);
-			chart_series_set_name(se, lrow[j].label + 4);
-			chart_series_set_line(se, &(lxw_chart_line){ .color = LXW_COLOR_RED,
-			    .dash_type = LXW_CHART_LINE_DASH_DASH, .width = 1.25 });
-			chart_series_set_marker_type(se, LXW_CHART_MARKER_NONE);
+			chart_series_set_categories(se, "Figure 8", first, 2,
+			    first + (lxw_row_t)nw - 1, 2);
+			chart_series_set_values(se, "Figure 8", first, vc,
+			    first + (lxw_row_t)nw - 1, vc);
+			snprintf(name, sizeof name, "n = %d, h = %.3g mm", st,
+			    mrlg_qty_shown(gap, r->c.gaps.v[gi]));
+			chart_series_set_name(se, name);
 		}
-		/* Cut the axis where the PDF's figure cuts it. */
-		top = mrlg_qty_axis_max(q, &lim);
-		if (isfinite(top)) {
-			chart_axis_set_min(ch->y_axis, 0);
-			chart_axis_set_max(ch->y_axis, mrlg_qty_shown(q, top));
-		}
-		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
-		mrlg_qty_heading(q, head, sizeof head);
-		chart_title_set_name(ch, title);
-		chart_axis_set_name(ch->x_axis, "wrap number");
-		chart_axis_set_name(ch->y_axis, head);
-		chart_axis_set_min(ch->x_axis, s->wraps_min);
-		chart_axis_set_max(ch->x_axis, s->wraps_max);
-		chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
-		worksheet_insert_chart_opt(ws, (lxw_row_t)(1 + 20 * (k / 2)),
-		    (lxw_col_t)(c + 8 + 8 * (k % 2)), ch, &copt);
 	}
+	for (j = 0; j < nlim; j += 2) {
+		if (lrow[j].panel != k)
+			continue;
+		se = chart_add_series(ch, NULL, NULL);
+		chart_series_set_categories(se, "Figure 8", (lxw_row_t)(j + 1), c + 5,
+		    (lxw_row_t)(j + 2), c + 5);
+		chart_series_set_values(se, "Figure 8", (lxw_row_t)(j + 1), c + 6,
+		    (lxw_row_t)(j + 2), c + 6);
+		chart_series_set_name(se, lrow[j].label + 4);
+		chart_series_set_line(se, &(lxw_chart_line){ .color = LXW_COLOR_RED,
+		    .dash_type = LXW_CHART_LINE_DASH_DASH, .width = 1.25 });
+		chart_series_set_marker_type(se, LXW_CHART_MARKER_NONE);
+	}
+	top = mrlg_qty_axis_max(q, lim);
+	if (isfinite(top)) {
+		chart_axis_set_min(ch->y_axis, 0);
+		chart_axis_set_max(ch->y_axis, mrlg_qty_shown(q, top));
+	}
+	snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
+	mrlg_qty_heading(q, head, sizeof head);
+	chart_title_set_name(ch, title);
+	chart_axis_set_name(ch->x_axis, "wrap number");
+	chart_axis_set_name(ch->y_axis, head);
+	chart_axis_set_min(ch->x_axis, s->wraps_min);
+	chart_axis_set_max(ch->x_axis, s->wraps_max);
+	chart_legend_set_position(ch, LXW_CHART_LEGEND_BOTTOM);
+	worksheet_insert_chart_opt(ws, (lxw_row_t)(1 + 20 * (k / 2)),
+	    (lxw_col_t)(c + 8 + 8 * (k % 2)), ch, &copt);
+}
+
+static void
+sheet_fig8(struct book *b, const struct report_run *r)
+{
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, "Figure 8");
+	struct limit_row lrow[LIMIT_ROWS];
+	struct mrlg_limits lim;
+	struct fig8_cols fc = { .c = 0 };
+	size_t k, nlim;
+
+	mrlg_flow_limits(&r->f, &lim);
+	fig8_header(b, ws, &fc);
+	nlim = fig8_limit_rows(&r->f.sweep, &lim, lrow);
+	fig8_rows(b, ws, r, &fc, lrow, nlim, &lim);
+	for (k = 0; k < MRLG_FIG8_PANELS; k++)
+		fig8_chart(b, ws, r, k, &fc, lrow, nlim, &lim);
 }
 
 /* The engine's verdicts (requirements.h), the same rows as the PDF's page. */

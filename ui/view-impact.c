@@ -182,23 +182,209 @@ tau_kpa(const struct mrlg_review_run *x)
 	return x->ip.tau_y * 1e-3;
 }
 
-void
-view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
+/* The series of the two plots, Fs(t) and Fs(stroke), and their arrays. */
+struct impact_plot {
+	struct textplot_series ft[SERIES_MAX], fs[SERIES_MAX];
+	struct arrays arr[SERIES_MAX];
+	char names[SERIES_MAX][24];
+	int n;		/* series */
+	int nm;		/* of them, the current run's */
+	int meas;	/* 1: the first is the measured test */
+};
+
+/* Add the series of res to both plots in style and glyph, named name (or
+ * NULL).  Returns 0, or -1 when out of memory. */
+static int
+series_add(struct impact_plot *ip, const struct mrlg_impact_result *res, int style, char glyph,
+    const char *name)
+{
+	int n = ip->n;
+
+	if (fill(&ip->arr[n], res) != 0)
+		return -1;
+	ip->ft[n] = (struct textplot_series){ .x = ip->arr[n].t, .y = ip->arr[n].f,
+	    .n = ip->arr[n].n, .style = style, .glyph = glyph, .name = name };
+	ip->fs[n] = ip->ft[n];
+	ip->fs[n].x = ip->arr[n].s;
+	ip->n++;
+	return 0;
+}
+
+/* The measured drop test of flow f faintly under everything (':'), when it
+ * has one.  Returns 0, or -1 when out of memory. */
+static int
+series_measured(struct impact_plot *ip, const struct mrlg_flow *f)
+{
+	int n = ip->n;
+
+	if ((ip->meas = fill_measured(&ip->arr[n], f)) <= 0)
+		return ip->meas;
+	ip->ft[n] = (struct textplot_series){ .x = ip->arr[n].t, .y = ip->arr[n].f,
+	    .n = ip->arr[n].n, .style = CANVAS_STYLE_FAINT, .glyph = ':' };
+	ip->fs[n] = ip->ft[n];
+	ip->fs[n].x = ip->arr[n].s;
+	if (f->val->test[0].m.v[MRLG_MQ_STROKE] == NULL)
+		ip->fs[n].n = 0;
+	ip->n++;
+	return 0;
+}
+
+/* The runs of group of the previous and the current run (runs[0], runs[1];
+ * either NULL), the previous first so that the current one draws over it:
+ * a drop case's impact, or the review's runs of the group's kind, one mark
+ * and colour each when not wide.  Returns 0, or -1 when out of memory. */
+static int
+series_gather(struct impact_plot *ip, const struct workbench_run *const *runs, int group,
+    int wide)
+{
+	const struct mrlg_review_run *x;
+	const struct mrlg_cert_case *ck;
+	const char *name;
+	size_t k;
+	int i;
+
+	for (i = 0; i < 2; i++) {
+		if (runs[i] == NULL)
+			continue;
+		if ((ck = cert_case(runs[i], group)) != NULL && ck->res.n > 0) {
+			if (series_add(ip, &ck->res, i == 0 ? CANVAS_STYLE_FAINT :
+			    CANVAS_STYLE_SERIES, i == 0 ? '.' : '*', NULL) != 0)
+				return -1;
+			continue;
+		}
+		for (k = 0; group < VIEWS_IMPACT_GROUPS && k < runs[i]->rv.n && ip->n < SERIES_MAX;
+		    k++) {
+			x = &runs[i]->rv.runs[k];
+			if (x->kind != groups[group].kind || x->res->n == 0)
+				continue;
+			if (i == 0) {
+				if (series_add(ip, x->res, CANVAS_STYLE_FAINT, '.', NULL) != 0)
+					return -1;
+				continue;
+			}
+			name = NULL;
+			if (!wide) {
+				snprintf(ip->names[ip->n], sizeof ip->names[ip->n], "%.3g kPa",
+				    tau_kpa(x));
+				name = ip->names[ip->n];
+			}
+			if (series_add(ip, x->res, CANVAS_STYLE_SERIES + (wide ? 0 : ip->nm),
+			    wide ? '*' : (char)('a' + ip->nm), name) != 0)
+				return -1;
+			ip->nm++;
+		}
+	}
+	return 0;
+}
+
+static void
+impact_plot_free(struct impact_plot *ip)
+{
+	int i;
+
+	for (i = 0; i < SERIES_MAX; i++) {
+		free(ip->arr[i].t);
+		free(ip->arr[i].f);
+		free(ip->arr[i].s);
+	}
+}
+
+/* Fs(t) in top (titled title, a legend when not wide) and Fs(stroke) in
+ * bottom. */
+static void
+plots_draw(struct canvas *cv, const struct canvas_rect *top, const struct canvas_rect *bottom,
+    struct impact_plot *ip, const char *title, int wide)
+{
+	struct textplot p = { 0 };
+
+	p.title = title;
+	p.xlabel = "t s";
+	p.ylabel = "Fs kN";
+	p.series = ip->ft;
+	p.nseries = (size_t)ip->n;
+	p.yzero = 1;
+	p.no_legend = wide;
+	textplot_draw(cv, top, &p, NULL);
+	p.title = "Fs(stroke)";
+	p.xlabel = "s mm";
+	p.series = ip->fs;
+	p.no_legend = 1;
+	textplot_draw(cv, bottom, &p, NULL);
+}
+
+/* The worst case's lines from row: its metrics, then why it failed, the
+ * previous run's metrics or a hint, and with a measurement the comparison. */
+static void
+worst_lines(struct canvas *cv, const struct canvas_rect *r, int row,
+    const struct workbench_run *cur, const struct workbench_run *prev, int meas)
 {
 	static const char *const line1[] = { "peak_force", "max_stroke", "efficiency" };
 	static const char *const line2[] = { "q_max", "dp_at_q_max" };
+	const struct mrlg_review_run *worst = &cur->rv.runs[cur->rv.worst_final], *before = NULL;
+	char line[320];
+	size_t used;
+
+	if (prev != NULL && prev->rv.n > 0 && prev->rv.runs[prev->rv.worst_final].ok)
+		before = &prev->rv.runs[prev->rv.worst_final];
+	metrics(line, sizeof line, worst, line1, 3);
+	views_text(cv, r, row, line, worst->ok ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
+	metrics(line, sizeof line, worst, line2, 2);
+	views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
+	if (!worst->ok) {
+		snprintf(line, sizeof line, "%s", worst->why);
+	} else if (before != NULL) {
+		used = (size_t)snprintf(line, sizeof line, "before: ");
+		metrics(line + used, sizeof line - used, before, line1, 2);
+	} else {
+		snprintf(line, sizeof line, "Up/Down: soft, very soft impacts%s",
+		    cur->f.cert.n > 0 ? ", drop cases" : "");
+	}
+	views_text(cv, r, row + 2, line, !worst->ok ? CANVAS_STYLE_LIMIT : CANVAS_STYLE_FAINT);
+	if (meas) {
+		measured_line(line, sizeof line, &cur->f);
+		views_text(cv, r, row + 3, line, CANVAS_STYLE_TITLE);
+	}
+}
+
+/* One line from row per run of group (soft or very soft) of cur, at most
+ * nlines: the series' mark in its style (so the line is the legend too),
+ * the yield stress and the metrics or why the run failed. */
+static void
+level_lines(const struct tui *t, struct canvas *cv, const struct canvas_rect *r, int row,
+    const struct workbench_run *cur, int group, int nlines)
+{
 	static const char *const soft_line[] = { "peak_force", "max_stroke" };
+	const struct mrlg_review_run *x;
+	char line[320];
+	size_t k, used;
+	int i;
+
+	for (k = 0, i = 0; k < cur->rv.n && i < nlines; k++) {
+		x = &cur->rv.runs[k];
+		if (x->kind != groups[group].kind)
+			continue;
+		used = (size_t)snprintf(line, sizeof line, "%s %.3g kPa: ", t->ascii ?
+		    (char[2]){ (char)('a' + i), '\0' } : term_glyphs()->hline, tau_kpa(x));
+		if (!x->ok)
+			snprintf(line + used, sizeof line - used, "%s", x->why);
+		else
+			metrics(line + used, sizeof line - used, x, soft_line, 2);
+		views_text(cv, r, row + i, line, !x->ok ? CANVAS_STYLE_LIMIT :
+		    CANVAS_STYLE_SERIES + i);
+		i++;
+	}
+}
+
+void
+view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
+{
 	const struct workbench_run *cur = workbench_cur(&t->wb), *prev = workbench_prev(&t->wb);
 	const struct workbench_run *runs[2] = { prev, cur };
-	struct textplot_series ft[SERIES_MAX], fs[SERIES_MAX];
-	struct arrays arr[SERIES_MAX] = { { 0 } };
-	char names[SERIES_MAX][24], line[320], title[96];
-	struct textplot p = { 0 };
+	struct impact_plot ip = { .n = 0 };
 	struct canvas_rect top, bottom;
-	const struct mrlg_review_run *x, *worst = NULL, *before = NULL;
 	const struct mrlg_cert_case *ck;
-	int group, n = 0, i, nlines, row, nm = 0, wide, meas = 0;
-	size_t k, used;
+	char title[96];
+	int group, nlines, row, wide;
 
 	if (cur == NULL || cur->rv.n == 0) {
 		views_text(cv, r, 0, "Impact: not computed", CANVAS_STYLE_TITLE);
@@ -210,132 +396,33 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 		t->impact_group = 0;
 	group = t->impact_group;
 	wide = group == 0 || group >= VIEWS_IMPACT_GROUPS;
-	worst = &cur->rv.runs[cur->rv.worst_final];
-	if (prev != NULL && prev->rv.n > 0 && prev->rv.runs[prev->rv.worst_final].ok)
-		before = &prev->rv.runs[prev->rv.worst_final];
-	/* The measured drop test faintly under everything, with the worst case. */
-	if (group == 0 && (meas = fill_measured(&arr[n], &cur->f)) < 0)
+	/* The measured drop test goes with the worst case. */
+	if ((group == 0 && series_measured(&ip, &cur->f) != 0) ||
+	    series_gather(&ip, runs, group, wide) != 0)
 		goto done;
-	if (meas) {
-		ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
-		    .style = CANVAS_STYLE_FAINT, .glyph = ':' };
-		fs[n] = ft[n];
-		fs[n].x = arr[n].s;
-		if (cur->f.val->test[0].m.v[MRLG_MQ_STROKE] == NULL)
-			fs[n].n = 0;
-		n++;
-	}
-	/* The previous run first, so that the current one draws over it. */
-	for (i = 0; i < 2; i++) {
-		if (runs[i] == NULL)
-			continue;
-		if ((ck = cert_case(runs[i], group)) != NULL && ck->res.n > 0) {
-			if (fill(&arr[n], &ck->res) != 0)
-				goto done;
-			ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
-			    .style = i == 0 ? CANVAS_STYLE_FAINT : CANVAS_STYLE_SERIES,
-			    .glyph = i == 0 ? '.' : '*' };
-			fs[n] = ft[n];
-			fs[n].x = arr[n].s;
-			n++;
-			continue;
-		}
-		for (k = 0; group < VIEWS_IMPACT_GROUPS && k < runs[i]->rv.n && n < SERIES_MAX;
-		    k++) {
-			x = &runs[i]->rv.runs[k];
-			if (x->kind != groups[group].kind || x->res->n == 0)
-				continue;
-			if (fill(&arr[n], x->res) != 0)
-				goto done;
-			ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n };
-			if (i == 0) {
-				ft[n].style = CANVAS_STYLE_FAINT;
-				ft[n].glyph = '.';
-			} else {
-				ft[n].style = CANVAS_STYLE_SERIES + (wide ? 0 : nm);
-				ft[n].glyph = wide ? '*' : (char)('a' + nm);
-				if (!wide) {
-					snprintf(names[n], sizeof names[n], "%.3g kPa", tau_kpa(x));
-					ft[n].name = names[n];
-				}
-				nm++;
-			}
-			fs[n] = ft[n];
-			fs[n].x = arr[n].s;
-			n++;
-		}
-	}
-	nlines = wide ? 3 + meas : nm;
-	if (nlines > 3 + meas)
-		nlines = 3 + meas;
+	nlines = wide ? 3 + ip.meas : ip.nm;
+	if (nlines > 3 + ip.meas)
+		nlines = 3 + ip.meas;
 	top = bottom = *r;
 	top.h = (r->h - nlines) / 2;
 	bottom.y = r->y + top.h;
 	bottom.h = r->h - nlines - top.h;
 
-	if ((ck = cert_case(cur, group)) != NULL)
+	ck = cert_case(cur, group);
+	if (ck != NULL)
 		snprintf(title, sizeof title, "%.8s %s%s: Fs(t)", cur->f.c.cert.basis, ck->name,
 		    ck->failsafe ? ", tau_y 0" : "");
 	else
 		snprintf(title, sizeof title, "Impact, %s: Fs(t)", groups[group].name);
-	p.title = title;
-	p.xlabel = "t s";
-	p.ylabel = "Fs kN";
-	p.series = ft;
-	p.nseries = (size_t)n;
-	p.yzero = 1;
-	p.no_legend = wide;
-	textplot_draw(cv, &top, &p, NULL);
-	p.title = "Fs(stroke)";
-	p.xlabel = "s mm";
-	p.series = fs;
-	p.no_legend = 1;
-	textplot_draw(cv, &bottom, &p, NULL);
+	plots_draw(cv, &top, &bottom, &ip, title, wide);
 
 	row = r->h - nlines;
-	if ((ck = cert_case(cur, group)) != NULL) {
+	if (ck != NULL)
 		cert_lines(cv, r, row, cur, ck);
-	} else if (wide) {
-		metrics(line, sizeof line, worst, line1, 3);
-		views_text(cv, r, row, line, worst->ok ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
-		metrics(line, sizeof line, worst, line2, 2);
-		views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
-		if (!worst->ok) {
-			snprintf(line, sizeof line, "%s", worst->why);
-		} else if (before != NULL) {
-			used = (size_t)snprintf(line, sizeof line, "before: ");
-			metrics(line + used, sizeof line - used, before, line1, 2);
-		} else {
-			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts%s",
-			    cur->f.cert.n > 0 ? ", drop cases" : "");
-		}
-		views_text(cv, r, row + 2, line, !worst->ok ? CANVAS_STYLE_LIMIT :
-		    CANVAS_STYLE_FAINT);
-		if (meas) {
-			measured_line(line, sizeof line, &cur->f);
-			views_text(cv, r, row + 3, line, CANVAS_STYLE_TITLE);
-		}
-	} else {
-		for (k = 0, i = 0; k < cur->rv.n && i < nlines; k++) {
-			x = &cur->rv.runs[k];
-			if (x->kind != groups[group].kind)
-				continue;
-			/* The line is the legend too: the series' mark, in its style. */
-			used = (size_t)snprintf(line, sizeof line, "%s %.3g kPa: ", t->ascii ?
-			    (char[2]){ (char)('a' + i), '\0' } : term_glyphs()->hline, tau_kpa(x));
-			if (!x->ok)
-				snprintf(line + used, sizeof line - used, "%s", x->why);
-			else
-				metrics(line + used, sizeof line - used, x, soft_line, 2);
-			views_text(cv, r, row + i, line, !x->ok ? CANVAS_STYLE_LIMIT :
-			    CANVAS_STYLE_SERIES + i);
-			i++;
-		}
-	}
+	else if (wide)
+		worst_lines(cv, r, row, cur, prev, ip.meas);
+	else
+		level_lines(t, cv, r, row, cur, group, nlines);
 done:
-	for (i = 0; i < SERIES_MAX; i++) {
-		free(arr[i].t);
-		free(arr[i].f);
-		free(arr[i].s);
-	}
+	impact_plot_free(&ip);
 }
