@@ -344,6 +344,7 @@ mrlg_impact_event_apply(struct mrlg_impact_run_state *r, int k, struct mrlg_impa
 		r->smax_found = 1;
 		res->t_s_max = p->t;
 		res->s_max = y[Y_ZP] - y[Y_ZW];
+		res->s_stop = res->s_max;
 		res->E_absorbed = r->E0 - mrlg_impact_mech_energy(ip, y) - res->E_topout;
 		r->Fs_comp = res->Fs_max;
 		if (r->opts->end == MRLG_IMPACT_END_STROKE) {

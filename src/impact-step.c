@@ -28,9 +28,12 @@
  *
  * The other names are GSL odeiv2's steppers ("gsl-rkck", "rkf45", "rk8pd",
  * "rk4", "rk2"), kept to check the engine's own against and to compare in
- * make bench. */
+ * make bench, and "bsimp", GSL's linearly implicit Bader-Deuflhard
+ * extrapolation with the Jacobian by differences, which the driver
+ * switches to when a run turns out stiff (impact.c, STIFF_STEPS). */
 #include <config.h>
 
+#include <math.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -113,6 +116,38 @@ rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
 	return 0;
 }
 
+/* The Jacobian df/dy (row-major) and df/dt at (t, y) by forward differences,
+ * for "bsimp": a step of 1.5e-8 (about the square root of the machine
+ * epsilon) times |y_j|, or times the state's absolute scale near 0. */
+static int
+fd_jacobian(double t, const double y[], double *dfdy, double dfdt[], void *arg)
+{
+	struct mrlg_impact_ws *ws = arg;
+	double f0[MRLG_IMPACT_NY_MAX], f1[MRLG_IMPACT_NY_MAX], yy[MRLG_IMPACT_NY_MAX];
+	double scale[MRLG_IMPACT_NY_MAX], d;
+	int n = ws->ny, i, j;
+
+	mrlg_impact_model_tolerances(ws, 1.0, scale);
+	if (mrlg_impact_rhs_stage(t, y, f0, ws) != GSL_SUCCESS)
+		return GSL_EBADFUNC;
+	memcpy(yy, y, n * sizeof *yy);
+	for (j = 0; j < n; j++) {
+		d = 1.5e-8 * fmax(fabs(y[j]), scale[j]);
+		yy[j] = y[j] + d;
+		if (mrlg_impact_rhs_stage(t, yy, f1, ws) != GSL_SUCCESS)
+			return GSL_EBADFUNC;
+		for (i = 0; i < n; i++)
+			dfdy[i * n + j] = (f1[i] - f0[i]) / d;
+		yy[j] = y[j];
+	}
+	d = 1.5e-8 * fmax(1e-3, fabs(t));
+	if (mrlg_impact_rhs_stage(t + d, y, f1, ws) != GSL_SUCCESS)
+		return GSL_EBADFUNC;
+	for (i = 0; i < n; i++)
+		dfdt[i] = (f1[i] - f0[i]) / d;
+	return GSL_SUCCESS;
+}
+
 static const gsl_odeiv2_step_type *
 gsl_type(const char *name)
 {
@@ -126,6 +161,8 @@ gsl_type(const char *name)
 		return gsl_odeiv2_step_rk4;
 	if (strcmp(name, "rk2") == 0)
 		return gsl_odeiv2_step_rk2;
+	if (strcmp(name, "bsimp") == 0)
+		return gsl_odeiv2_step_bsimp;
 	return NULL;
 }
 
@@ -155,7 +192,7 @@ mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause)
 	}
 	ws->type = type;
 	ws->sys.function = mrlg_impact_rhs;
-	ws->sys.jacobian = NULL;
+	ws->sys.jacobian = fd_jacobian;
 	ws->sys.dimension = ny;
 	ws->sys.params = ws;
 	gsl_odeiv2_step_reset(ws->step);

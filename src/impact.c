@@ -36,6 +36,21 @@
 
 #define MAX_EVENTS	1000	/* a run with more is chattering */
 #define H_FIRST		1e-4	/* first trial step, s */
+/* A run the explicit pair has not finished in STIFF_STEPS steps is stiff
+ * beyond its reach: with a wide gap the valve drop w relaxes with the time
+ * constant v2 (ka + ki) / β, which falls as h³ (0.25 ms at rest at the
+ * I-23's 0.59 mm, ~2 µs at 3 mm, 0.1 µs at 8 mm), and the pair's step is
+ * held near 3.7 times it by stability, not by accuracy (100 000 steps
+ * reached only 0.06 s of an 8 mm impact).  The run goes on from where it
+ * is with GSL's bsimp (Bader-Deuflhard, linearly implicit: stable at any
+ * step, with the Jacobian by differences, impact-step.c), its step capped
+ * at STIFF_H_MAX so that the peaks of the metrics are still found on the
+ * steps (the peak strut force of a 3 mm gap within 1e-6 of the explicit
+ * pair's, tests/test-impact-step.c).
+ * 20 000 steps is 33 times the worst case's 597: no run of a usable valve
+ * comes near it, so those stay bit for bit the explicit pair's. */
+#define STIFF_STEPS	20000
+#define STIFF_H_MAX	5e-5	/* the stiff stepper's longest step, s */
 
 struct mrlg_impact_ws *
 mrlg_impact_ws_new(void)
@@ -247,6 +262,8 @@ run_start(struct mrlg_impact_run_state *r, struct mrlg_impact_point *p, char **c
 	res->t_topout = -1.0;
 	res->t_liftoff = -1.0;
 	res->t_cav = -1.0;
+	res->t_stiff = -1.0;
+	res->s_stop = -1.0;
 	res->P2_min = ws->st->Pa0;
 	res->E_impact = 0.5 * ws->M * ws->ip->vsink * ws->ip->vsink;
 
@@ -348,6 +365,16 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			    opts->max_steps, cur->t);
 			break;
 		}
+		if (res->nsteps == STIFF_STEPS && ws->type == NULL) {
+			if (mrlg_impact_step_set(ws, "bsimp", cause) != 0) {
+				rc = -1;
+				break;
+			}
+			mrlg_impact_control_init(&ws->ctl, ws->ny, opts->rtol, tol);
+			res->t_stiff = cur->t;
+		}
+		if (res->t_stiff >= 0.0)
+			h = fmin(h, STIFF_H_MAX);
 		hmin = 1e-14 * fmax(1.0, cur->t);
 		if (cur->t + h > t_max)
 			h = t_max - cur->t;

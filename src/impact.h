@@ -16,7 +16,10 @@
  *
  * Integration is the engine's own Cash-Karp 5(4) stepper (the same method
  * and arithmetic as GSL's rkck, chosen by measurement, see impact-step.c
- * and mrlg-model(7)) with its own step control; events are located on the steps by cubic
+ * and mrlg-model(7)) with its own step control; a run it has not finished
+ * in 20 000 steps is stiff (a wide gap: the valve drop relaxes in
+ * microseconds) and goes on with GSL's linearly implicit bsimp (see
+ * impact.c, res->t_stiff).  Events are located on the steps by cubic
  * Hermite interpolation and a bracketing root solve.  SI units throughout. */
 #ifndef MRLG_IMPACT_H
 #define MRLG_IMPACT_H
@@ -58,8 +61,9 @@ struct mrlg_impact_opts {
 	unsigned long max_steps;	/* step limit; 100000 */
 	enum mrlg_impact_end end;	/* MRLG_IMPACT_END_REBOUND */
 	int series;		/* non-zero: keep the time series (one row per step) */
-	const char *method;	/* stepper: "rkck" (NULL, the engine's own), or GSL odeiv2's
-				 * "gsl-rkck", "rk8pd", "rkf45", "rk4", "rk2" */
+	const char *method;	/* stepper: "rkck" (NULL, the engine's own, going on with
+				 * "bsimp" when stiff), or GSL odeiv2's "gsl-rkck",
+				 * "rk8pd", "rkf45", "rk4", "rk2", "bsimp" */
 };
 
 /* One row of the time series; z positive downward. */
@@ -97,6 +101,7 @@ struct mrlg_impact_result {
 	double Ft_max;		/* peak tyre force (largest on the steps), N */
 	double s_max;		/* maximum stroke, m */
 	double t_s_max;		/* end of the compression stroke, s (-1 if not reached) */
+	double s_stop;		/* the stroke then, m (-1): below s_max when the stroke went on */
 	double decel_max;	/* peak deceleration of the drop mass, in g */
 	double Q_max;		/* peak valve flow, m³/s */
 	double dP_Qmax;		/* valve pressure drop at Q_max, Pa */
@@ -107,6 +112,7 @@ struct mrlg_impact_result {
 	double t_end;		/* end of the run, s */
 	double P2_min;		/* lowest chamber-2 pressure (MRLG_STRUT_PV when it cavitates), Pa */
 	double t_cav;		/* first time chamber 2 cavitates, s (-1: never) */
+	double t_stiff;		/* time the run went on with the stiff stepper, s (-1: never) */
 	double eta;		/* strut efficiency ∫Fs ds / (Fs,max s_max), compression stroke */
 	double E_impact;	/* kinetic energy at first contact ½ (mp + mw) Vsink², J */
 	double E_absorbed;	/* ∫Fs ds over the compression stroke, J */

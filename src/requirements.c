@@ -149,6 +149,41 @@ judge_stroke(struct judge *j, const char *id, const char *statement,
 	}
 }
 
+/* A stroke that stops and then compresses further by more than this
+ * fraction of the usable stroke (1.2 mm of the I-23's 123 mm) has not
+ * absorbed the landing in one stroke.  Not in the paper: its landings
+ * compress once; the fraction only keeps a stall of rounding size out. */
+#define RESTART_FRACTION 0.01
+
+/* A landing absorbed in one compression stroke.  With a valve too open to
+ * damp (a wide gap: ΔP ~ 1/h³) the wheel rings on its tyre against the
+ * gas spring, the stroke stops early and goes on later, and the energy
+ * comes back in the rebound instead of being dissipated: a finding about
+ * the design, not a failure of the computation. */
+static void
+judge_one_stroke(struct judge *j, const char *id, const char *statement,
+    const struct mrlg_impact_result *res, int bottoms, double smax)
+{
+	struct mrlg_requirement *r = add(j, id, MRLG_REQ_DESIGN, "%s", statement);
+	double stop = res->s_stop >= 0.0 ? res->s_stop : res->s_max;
+	double share = res->E_impact > 0.0 ? res->E_dissipated / res->E_impact : 0.0;
+
+	bound(r, res->s_max - stop, RESTART_FRACTION * smax, "m", "≤", 1);
+	if (bottoms) {
+		r->verdict = MRLG_NOT_MET;
+		detail(r, "the strut bottoms before the stroke ends");
+	} else if (r->verdict == MRLG_NOT_MET) {
+		detail(r, "the stroke stops at %.4g mm (t = %.3g s) and then goes on to %.4g mm: "
+		    "the gear oscillates on its tyre and gas spring; the valve dissipates %.3g J, "
+		    "%.3g %% of the %.4g J of the impact", stop * 1e3, res->t_s_max,
+		    res->s_max * 1e3, res->E_dissipated, 100.0 * share, res->E_impact);
+	} else {
+		detail(r, "one stroke to %.4g mm (t = %.3g s); the valve dissipates %.3g %% of "
+		    "the %.4g J of the impact", res->s_max * 1e3, res->t_s_max, 100.0 * share,
+		    res->E_impact);
+	}
+}
+
 /* The worst case of §4.2 and the fail-safe case with the case's valve. */
 static void
 judge_landings(struct judge *j, const struct mrlg_flow *f)
@@ -166,6 +201,11 @@ judge_landings(struct judge *j, const struct mrlg_flow *f)
 	judge_stroke(j, "failsafe.stroke", "Fail-safe: the worst-case landing without power "
 	    "(τy = 0) stays within the stroke", &f->failsafe_run, f->failsafe_bottoms,
 	    f->failsafe_cause, smax);
+	judge_one_stroke(j, "worst.one_stroke", "The worst-case landing is absorbed in one "
+	    "compression stroke", w, 0, smax);
+	judge_one_stroke(j, "failsafe.one_stroke", "Fail-safe: the worst-case landing without "
+	    "power is absorbed in one compression stroke", &f->failsafe_run, f->failsafe_bottoms,
+	    smax);
 
 	/* The seed's model has no cavitation; mrlg-model(7) holds chamber 2 at
 	 * the vapour pressure, so a cavity is worth a look but judges nothing. */

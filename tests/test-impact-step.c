@@ -96,6 +96,36 @@ main(void)
 	/* Q_max is refined on a step's cubic Hermite interpolant, good to ~1e-6. */
 	check_rel(own.Q_max, ref.Q_max, 1e-5, "own rkck 1e-9: peak flow against rk8pd 1e-11 (m3/s)");
 	check_abs(own.t_end - ref.t_end, 0.0, 1e-9, "own rkck 1e-9: lift-off time against rk8pd (s)");
+
+	/* A stiff run (issue 14, item 14): a 3 mm gap without field relaxes
+	 * the valve drop in ~2 us, and the explicit pair needs 156 000 steps
+	 * for the 0.21 s to lift-off, past the default step limit.  The
+	 * default goes on with bsimp after 20 000 steps and must give what
+	 * GSL's rkck gives with no step limit. */
+	i23_load(&st, &ip, 3e-3, NULL);
+	ip.tau_y = 0.0;
+	mrlg_impact_opts_default(&opts);
+	opts.method = "gsl-rkck";
+	opts.max_steps = 10000000;
+	r2 = mrlg_impact_run(ws, &st, &ip, &opts, &ref, NULL);
+	check_true(r2 == 0 && ref.nsteps > 100000, "h 3 mm, tau_y 0: GSL rkck needs more than "
+	    "100 000 steps");
+	mrlg_impact_opts_default(&opts);
+	r1 = mrlg_impact_run(ws, &st, &ip, &opts, &own, &c1);
+	printf("# h 3 mm, tau_y 0: rc %d%s%s, %lu steps (GSL rkck %lu), %lu RHS (%lu), stiff "
+	    "from t = %g s\n", r1, c1 ? ": " : "", c1 ? c1 : "", own.nsteps, ref.nsteps,
+	    own.nrhs, ref.nrhs, own.t_stiff);
+	free(c1);
+	c1 = NULL;
+	check_true(r1 == 0 && own.t_stiff > 0.0 && own.nsteps < 30000,
+	    "h 3 mm: the default run ends within the step limit, bsimp after 20 000 steps");
+	check_rel(own.Fs_max, ref.Fs_max, 1e-4, "h 3 mm: peak force against GSL rkck (N)");
+	check_rel(own.s_max, ref.s_max, 1e-4, "h 3 mm: max stroke against GSL rkck (m)");
+	check_rel(own.E_dissipated, ref.E_dissipated, 1e-4,
+	    "h 3 mm: valve dissipation against GSL rkck (J)");
+	check_abs(own.t_end - ref.t_end, 0.0, 1e-5, "h 3 mm: lift-off time against GSL rkck (s)");
+	check_true(own.stop == ref.stop, "h 3 mm: the run stops as GSL rkck's does");
+
 	mrlg_impact_result_free(&own);
 	mrlg_impact_result_free(&gsl);
 	mrlg_impact_result_free(&ref);

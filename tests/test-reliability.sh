@@ -275,4 +275,22 @@ refuse "lift above the weight: said so" "$MRLG_BUILTIN: preliminary design (step
 refuse "gas preload above the load: said so" "$MRLG_BUILTIN: preliminary design (steps A-E): the strut never breaks out: the weight less the lift, 1520 N, and the sink velocity do not overcome the gas preload of 1.385e+05 N, so no fluid flows through the valve: there is no flow to design for" \
     --summary --set strut.Pa0=1000bar
 
+# --- 14. A wide gap: a weakly damped what-if, not a refused review ------------
+# A 3 mm gap (4.5 mm, 8 mm) relaxes the valve drop in microseconds: the
+# explicit stepper stopped at its 100 000-step limit and the whole review
+# was refused.  Now the run goes on with the stiff stepper, and the review
+# judges what happens: the stroke stops early and goes on (the gear rings
+# on its tyre), a design requirement not met.
+for h in 3 4.5 8; do
+	run --check --set "valve.h=${h}mm" >wide.sum 2>wide.err; rc=$?
+	check "valve.h=${h}mm: the review runs, --check exits 3 (got $rc: $(head -c 200 wide.err))" \
+	    [ "$rc" = 3 ]
+	check "valve.h=${h}mm: no step limit, results in the summary" \
+	    sh -c '! grep -q "step limit" wide.err && grep -q "^failsafe.peak_force	[0-9]" wide.sum'
+	check "valve.h=${h}mm: the finding says the stroke stops and goes on, the gear oscillates" \
+	    grep -q "not met: worst.one_stroke: the stroke stops at .* mm (t = .* s) and then goes on to .* mm: the gear oscillates on its tyre" wide.err
+done
+check "the built-in case's worst-case landing is one stroke (met)" sh -c \
+    "$report --set valve.h=0.59mm -o one.csv --data requirements && grep -q '^worst.one_stroke,.*,met,one stroke to' one.csv && grep -q '^failsafe.one_stroke,.*,met,' one.csv"
+
 done_testing

@@ -341,7 +341,7 @@ keys i q
 # 13. The requirements view (5), live as the case is edited, and a drop case
 # of [certification] chosen in the impact view.
 cp "$top_srcdir/templates/far23-example.ini" "$work/far23.ini"
-start r 110x40 C.UTF-8 "$work/far23.ini"
+start r 110x50 C.UTF-8 "$work/far23.ini"
 check "the far23 example loads" wait_for r "far23.ini"
 check "the key bar lists the requirements key" wait_for r "5reqs"
 keys r 5
