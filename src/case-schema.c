@@ -7,7 +7,9 @@
 #include <config.h>
 
 #include <float.h>
+#include <pthread.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <strings.h>
 #include <string.h>
 
@@ -133,20 +135,69 @@ mrlg_case_keys(size_t *n)
 	return case_keys;
 }
 
+/* The keys by their "section.name", folded to lower case: an open-addressed
+ * hash of indices + 1 into case_keys, made once (a case file looks up every
+ * key it sets, and its check after each --set looks up more). */
+#define KEY_INDEX_SLOTS 512
+static unsigned short key_index_slot[KEY_INDEX_SLOTS];
+static pthread_once_t key_index_once = PTHREAD_ONCE_INIT;
+
+/* FNV-1a over the ASCII-folded bytes of the n bytes at s, from h on. */
+static uint32_t
+key_hash(uint32_t h, const char *s, size_t n)
+{
+	size_t i;
+	unsigned char ch;
+
+	for (i = 0; i < n; i++) {
+		ch = (unsigned char)s[i];
+		if (ch >= 'A' && ch <= 'Z')
+			ch = (unsigned char)(ch - 'A' + 'a');
+		h = (h ^ ch) * 16777619u;
+	}
+	return h;
+}
+
+static uint32_t
+key_hash_of(const char *section, size_t slen, const char *name)
+{
+	return key_hash(key_hash(key_hash(2166136261u, section, slen), ".", 1), name,
+	    strlen(name));
+}
+
+static void
+key_index_make(void)
+{
+	size_t i, j;
+
+	_Static_assert(sizeof case_keys / sizeof case_keys[0] < KEY_INDEX_SLOTS / 2,
+	    "KEY_INDEX_SLOTS: at most half full");
+	for (i = 0; i < sizeof case_keys / sizeof case_keys[0]; i++) {
+		j = key_hash_of(case_keys[i].section, strlen(case_keys[i].section),
+		    case_keys[i].name) % KEY_INDEX_SLOTS;
+		while (key_index_slot[j] != 0)
+			j = (j + 1) % KEY_INDEX_SLOTS;
+		key_index_slot[j] = (unsigned short)(i + 1);
+	}
+}
+
 const struct mrlg_key *
 mrlg_case_key_find(const char *dotted)
 {
 	const char *dot = strchr(dotted, '.');
-	size_t i, slen;
+	const struct mrlg_key *k;
+	size_t j, slen;
 
 	if (dot == NULL)
 		return NULL;
+	pthread_once(&key_index_once, key_index_make);
 	slen = (size_t)(dot - dotted);
-	for (i = 0; i < sizeof case_keys / sizeof case_keys[0]; i++) {
-		if (strlen(case_keys[i].section) == slen &&
-		    strncasecmp(case_keys[i].section, dotted, slen) == 0 &&
-		    strcasecmp(case_keys[i].name, dot + 1) == 0)
-			return &case_keys[i];
+	j = key_hash_of(dotted, slen, dot + 1) % KEY_INDEX_SLOTS;
+	for (; key_index_slot[j] != 0; j = (j + 1) % KEY_INDEX_SLOTS) {
+		k = &case_keys[key_index_slot[j] - 1];
+		if (strlen(k->section) == slen && strncasecmp(k->section, dotted, slen) == 0 &&
+		    strcasecmp(k->name, dot + 1) == 0)
+			return k;
 	}
 	return NULL;
 }

@@ -9,6 +9,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -438,17 +439,28 @@ case_read_line(char *buf, int size, void *arg)
 	return buf;
 }
 
+/* The schema's defaults, stored once a process (defaults_make). */
+static struct mrlg_case case_defaults;
+static pthread_once_t case_defaults_once = PTHREAD_ONCE_INIT;
+
 static void
-set_defaults(struct mrlg_case *c)
+defaults_make(void)
 {
 	const struct mrlg_key *keys;
 	size_t n, i;
 
-	memset(c, 0, sizeof *c);
+	memset(&case_defaults, 0, sizeof case_defaults);
 	keys = mrlg_case_keys(&n);
 	for (i = 0; i < n; i++)
 		if (keys[i].def != NULL)
-			store_value(c, &keys[i], keys[i].def, NULL);
+			store_value(&case_defaults, &keys[i], keys[i].def, NULL);
+}
+
+static void
+set_defaults(struct mrlg_case *c)
+{
+	pthread_once(&case_defaults_once, defaults_make);
+	*c = case_defaults;
 }
 
 int
@@ -840,15 +852,28 @@ mrlg_case_check(const struct mrlg_case *c, char **cause)
 	return 0;
 }
 
+/* The built-in case is read once a process (a refused --set and every
+ * program start want it) and copied out after that. */
 int
 mrlg_case_builtin(struct mrlg_case *c, char **cause)
 {
+	static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+	static struct mrlg_case builtin;
+	static int have;
 	size_t len;
 	const char *text = mrlg_builtin_file("i23-nose.ini", &len);
+	int rc = 0;
 
 	if (text == NULL)
 		return mrlg_error(cause, "the built-in case is missing");
-	return mrlg_case_read_text(c, text, len, MRLG_CASE_BUILTIN_FILE, "", cause);
+	pthread_mutex_lock(&lock);
+	if (!have)
+		have = (rc = mrlg_case_read_text(&builtin, text, len, MRLG_CASE_BUILTIN_FILE, "",
+		    cause)) == 0;
+	if (have)
+		*c = builtin;
+	pthread_mutex_unlock(&lock);
+	return rc;
 }
 
 /* The largest case file read: far beyond any real case. */

@@ -3,12 +3,18 @@
  * A file holds one row per point, '#' starts a comment; the steel file has
  * columns H (A/m) and B (T), the fluid file H (A/m), B (T) and tau_y (Pa).
  * Every column must increase strictly, so each curve can be inverted; GSL's
- * Steffen interpolation keeps the interpolant monotone between the points. */
+ * Steffen interpolation keeps the interpolant monotone between the points.
+ *
+ * The curves of the data built into mrlg are made once a process and shared
+ * by every mrlg_materials that reads them (a case is checked after each
+ * --set, and the flow loads its materials again): they are never freed, and
+ * no one writes to a curve once it is made. */
 #include <config.h>
 
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,23 +33,37 @@
 #define MATERIAL_MAX_POINTS 4096
 #define MATERIAL_MAX_COLS 3
 #define MATERIAL_MAX_BYTES (1 << 20)
+/* Built-in data files whose curves are kept (each once as a steel and once
+ * as a fluid at most). */
+#define MATERIAL_BUILTIN_SLOTS 8
 
 struct mrlg_curve {
 	gsl_interp *interp;
 	double *x, *y;
 	size_t n;
+	int shared;		/* a built-in file's: kept for the process */
 };
 
 struct table {
 	double *col[MATERIAL_MAX_COLS];
-	int line[MATERIAL_MAX_POINTS];
-	size_t n;
+	int *line;		/* the file's line of each point */
+	size_t n, size;		/* points, and room for them */
 };
+
+/* The curves of one built-in data file read with ncol columns. */
+struct builtin_curves {
+	const char *text;	/* the built-in text: its address names it */
+	size_t ncol;
+	struct mrlg_curve *curve[MATERIAL_MAX_COLS];
+};
+
+static pthread_mutex_t material_lock = PTHREAD_MUTEX_INITIALIZER;
+static struct builtin_curves material_builtin[MATERIAL_BUILTIN_SLOTS];
 
 static void
 curve_free(struct mrlg_curve *curve)
 {
-	if (curve == NULL)
+	if (curve == NULL || curve->shared)
 		return;
 	if (curve->interp != NULL)
 		gsl_interp_free(curve->interp);
@@ -95,6 +115,27 @@ mrlg_curve_x_max(const struct mrlg_curve *curve)
 	return curve->x[curve->n - 1];
 }
 
+/* Room for one more point in t's ncol columns; 0 or -1. */
+static int
+table_grow(struct table *t, size_t ncol)
+{
+	size_t size = t->size ? 2 * t->size : 64, i;
+	void *p;
+
+	if (t->n < t->size)
+		return 0;
+	for (i = 0; i < ncol; i++) {
+		if ((p = realloc(t->col[i], size * sizeof *t->col[i])) == NULL)
+			return -1;
+		t->col[i] = p;
+	}
+	if ((p = realloc(t->line, size * sizeof *t->line)) == NULL)
+		return -1;
+	t->line = p;
+	t->size = size;
+	return 0;
+}
+
 /* Parse the rows of a data file into t, ncol columns each. */
 static int
 table_parse(struct table *t, const char *text, size_t len, size_t ncol, const char *file,
@@ -106,9 +147,6 @@ table_parse(struct table *t, const char *text, size_t len, size_t ncol, const ch
 	size_t i;
 
 	memset(t, 0, sizeof *t);
-	for (i = 0; i < ncol; i++)
-		if ((t->col[i] = malloc(MATERIAL_MAX_POINTS * sizeof(double))) == NULL)
-			return mrlg_error(cause, "%s: out of memory", file);
 	/* A UTF-8 byte-order mark reads as in a case file: as nothing. */
 	if (len >= 3 && memcmp(p, "\xef\xbb\xbf", 3) == 0)
 		p += 3;
@@ -133,6 +171,8 @@ table_parse(struct table *t, const char *text, size_t len, size_t ncol, const ch
 		if (t->n == MATERIAL_MAX_POINTS)
 			return mrlg_error(cause, "%s:%d: more than %d points", file, lineno,
 			    MATERIAL_MAX_POINTS);
+		if (table_grow(t, ncol) != 0)
+			return mrlg_error(cause, "%s: out of memory", file);
 		for (i = 0; i < ncol; i++) {
 			rc = mrlg_number_scan(q, &t->col[i][t->n], &next);
 			if (rc == MRLG_NUMBER_OVERFLOW)
@@ -170,6 +210,7 @@ table_free(struct table *t)
 
 	for (i = 0; i < MATERIAL_MAX_COLS; i++)
 		free(t->col[i]);
+	free(t->line);
 }
 
 /* The bytes of a regular file of at most MATERIAL_MAX_BYTES, into *text
@@ -217,47 +258,139 @@ data_read_path(const char *path, char **text, size_t *len, char **cause)
 	return 0;
 }
 
+/* Where the data file that case c names is: its built-in text in *builtin
+ * (*len bytes), or *builtin NULL and the file at path.  shown receives the
+ * name for messages.  Returns 0, or -1 with *cause. */
+static int
+data_locate(const struct mrlg_case *c, const char *name, const char **builtin, size_t *len,
+    char *path, size_t path_size, char *shown, size_t shown_size, char **cause)
+{
+	struct stat st;
+	int bare = strchr(name, '/') == NULL;
+
+	*builtin = NULL;
+	if (name[0] == '/' || c->dir[0] == '\0')
+		snprintf(path, path_size, "%s", name);
+	else
+		snprintf(path, path_size, "%s/%s", c->dir, name);
+	snprintf(shown, shown_size, "%s", path);
+	/* A case without a directory (the built-in one) never looks in the
+	 * current directory for a bare name. */
+	if (bare && (c->dir[0] == '\0' || (lstat(path, &st) != 0 && errno == ENOENT))) {
+		if ((*builtin = mrlg_builtin_file(name, len)) == NULL)
+			return mrlg_error(cause, "%s: no such built-in data file (a case without "
+			    "a directory reads only those)", name);
+		snprintf(shown, shown_size, "%s (built-in)", name);
+	}
+	return 0;
+}
+
 int
 mrlg_data_file_read(const struct mrlg_case *c, const char *name, char **text, size_t *len,
     char *shown, size_t shown_size, char **cause)
 {
 	const char *builtin;
-	struct stat st;
 	char path[2 * MRLG_TEXT_MAX + 2];
-	int bare = strchr(name, '/') == NULL;
 
 	*text = NULL;
-	if (name[0] == '/' || c->dir[0] == '\0')
-		snprintf(path, sizeof path, "%s", name);
-	else
-		snprintf(path, sizeof path, "%s/%s", c->dir, name);
-	snprintf(shown, shown_size, "%s", path);
-	/* A case without a directory (the built-in one) never looks in the
-	 * current directory for a bare name. */
-	if (bare && (c->dir[0] == '\0' || (lstat(path, &st) != 0 && errno == ENOENT))) {
-		if ((builtin = mrlg_builtin_file(name, len)) == NULL)
-			return mrlg_error(cause, "%s: no such built-in data file (a case without "
-			    "a directory reads only those)", name);
-		snprintf(shown, shown_size, "%s (built-in)", name);
-		if ((*text = malloc(*len + 1)) == NULL)
-			return mrlg_error(cause, "%s: out of memory", shown);
-		memcpy(*text, builtin, *len + 1);
-		return 0;
-	}
-	return data_read_path(path, text, len, cause);
+	if (data_locate(c, name, &builtin, len, path, sizeof path, shown, shown_size, cause) != 0)
+		return -1;
+	if (builtin == NULL)
+		return data_read_path(path, text, len, cause);
+	if ((*text = malloc(*len + 1)) == NULL)
+		return mrlg_error(cause, "%s: out of memory", shown);
+	memcpy(*text, builtin, *len + 1);
+	return 0;
 }
 
+/* The curves of a table: the steel's H(B) (2 columns), or the fluid's B(H),
+ * tau_y(H) and H(tau_y) (3 columns). */
 static int
-load_table(const struct mrlg_case *c, const char *name, size_t ncol, struct table *t,
-    char *shown, size_t shown_size, char **cause)
+curves_make(const struct table *t, size_t ncol, struct mrlg_curve *curve[MATERIAL_MAX_COLS])
 {
-	char *text = NULL;
+	size_t i, made = ncol == 2 ? 1 : 3;
+
+	memset(curve, 0, MATERIAL_MAX_COLS * sizeof *curve);
+	if (ncol == 2) {
+		curve[0] = curve_new(t->col[1], t->col[0], t->n);
+	} else {
+		curve[0] = curve_new(t->col[0], t->col[1], t->n);
+		curve[1] = curve_new(t->col[0], t->col[2], t->n);
+		curve[2] = curve_new(t->col[2], t->col[0], t->n);
+	}
+	for (i = 0; i < made; i++)
+		if (curve[i] == NULL)
+			return -1;
+	return 0;
+}
+
+/* The curves of text (a data file of ncol columns, named file in messages). */
+static int
+curves_parse(const char *text, size_t len, size_t ncol, const char *file,
+    struct mrlg_curve *curve[MATERIAL_MAX_COLS], char **cause)
+{
+	struct table t;
+	size_t i;
+	int rc;
+
+	memset(curve, 0, MATERIAL_MAX_COLS * sizeof *curve);
+	if ((rc = table_parse(&t, text, len, ncol, file, cause)) == 0 &&
+	    (rc = curves_make(&t, ncol, curve)) != 0) {
+		mrlg_error(cause, "out of memory");
+		for (i = 0; i < MATERIAL_MAX_COLS; i++)
+			curve_free(curve[i]);
+	}
+	table_free(&t);
+	return rc;
+}
+
+/* The curves of a built-in text, made on its first use and kept. */
+static int
+curves_builtin(const char *text, size_t len, size_t ncol, const char *file,
+    struct mrlg_curve *curve[MATERIAL_MAX_COLS], char **cause)
+{
+	struct builtin_curves *b;
+	size_t i, k;
+	int rc = 0;
+
+	pthread_mutex_lock(&material_lock);
+	for (i = 0; i < MATERIAL_BUILTIN_SLOTS; i++) {
+		b = &material_builtin[i];
+		if (b->text == NULL || (b->text == text && b->ncol == ncol))
+			break;
+	}
+	if (i < MATERIAL_BUILTIN_SLOTS && b->text != NULL) {
+		memcpy(curve, b->curve, sizeof b->curve);
+	} else if ((rc = curves_parse(text, len, ncol, file, curve, cause)) == 0 &&
+	    i < MATERIAL_BUILTIN_SLOTS) {
+		for (k = 0; k < MATERIAL_MAX_COLS; k++)
+			if (curve[k] != NULL)
+				curve[k]->shared = 1;
+		memcpy(b->curve, curve, sizeof b->curve);
+		b->ncol = ncol;
+		b->text = text;
+	}
+	pthread_mutex_unlock(&material_lock);
+	return rc;
+}
+
+/* The curves of the data file that case c names. */
+static int
+curves_load(const struct mrlg_case *c, const char *name, size_t ncol,
+    struct mrlg_curve *curve[MATERIAL_MAX_COLS], char *shown, size_t shown_size, char **cause)
+{
+	const char *builtin;
+	char path[2 * MRLG_TEXT_MAX + 2], *text = NULL;
 	size_t len = 0;
 	int rc;
 
-	if (mrlg_data_file_read(c, name, &text, &len, shown, shown_size, cause) != 0)
+	if (data_locate(c, name, &builtin, &len, path, sizeof path, shown, shown_size, cause) != 0)
 		return -1;
-	rc = table_parse(t, text, len, ncol, shown, cause);
+	if (builtin != NULL)
+		return curves_builtin(builtin, len, ncol, shown, curve, cause);
+	if (data_read_path(path, &text, &len, cause) != 0)
+		return -1;
+	rc = curves_parse(text, len, ncol, shown, curve, cause);
 	free(text);
 	return rc;
 }
@@ -289,28 +422,23 @@ fluid_agrees(const struct mrlg_materials *m, const struct mrlg_case *c, const ch
 int
 mrlg_materials_load(struct mrlg_materials *m, const struct mrlg_case *c, char **cause)
 {
-	struct table steel = { 0 }, fluid = { 0 };
+	struct mrlg_curve *steel[MATERIAL_MAX_COLS], *fluid[MATERIAL_MAX_COLS];
 	char shown[2 * MRLG_TEXT_MAX + 16];
-	int rc = -1;
+	int rc;
 
 	memset(m, 0, sizeof *m);
 	gsl_set_error_handler_off();
-	if (load_table(c, c->steel_curve, 2, &steel, shown, sizeof shown, cause) == 0) {
-		m->steel_H_of_B = curve_new(steel.col[1], steel.col[0], steel.n);
-		if (load_table(c, c->fluid_curve, 3, &fluid, shown, sizeof shown, cause) == 0) {
-			m->fluid_B_of_H = curve_new(fluid.col[0], fluid.col[1], fluid.n);
-			m->fluid_tau_of_H = curve_new(fluid.col[0], fluid.col[2], fluid.n);
-			m->fluid_H_of_tau = curve_new(fluid.col[2], fluid.col[0], fluid.n);
-			if (!m->steel_H_of_B || !m->fluid_B_of_H || !m->fluid_tau_of_H ||
-			    !m->fluid_H_of_tau)
-				mrlg_error(cause, "out of memory");
-			else
-				rc = fluid_agrees(m, c, shown, cause);
-		}
-		table_free(&fluid);
+	if (curves_load(c, c->steel_curve, 2, steel, shown, sizeof shown, cause) != 0)
+		return -1;
+	m->steel_H_of_B = steel[0];
+	if (curves_load(c, c->fluid_curve, 3, fluid, shown, sizeof shown, cause) != 0) {
+		mrlg_materials_free(m);
+		return -1;
 	}
-	table_free(&steel);
-	if (rc != 0)
+	m->fluid_B_of_H = fluid[0];
+	m->fluid_tau_of_H = fluid[1];
+	m->fluid_H_of_tau = fluid[2];
+	if ((rc = fluid_agrees(m, c, shown, cause)) != 0)
 		mrlg_materials_free(m);
 	return rc;
 }

@@ -1,10 +1,19 @@
 /* units.c - the udunits2 wrapper: split the number off with strtod, parse only
- * the unit, check it against the key's SI unit, convert. */
+ * the unit, check it against the key's SI unit, convert.
+ *
+ * udunits2's parser is not reentrant and costs some microseconds a unit, so
+ * every call into udunits2 holds units_lock, and the converters of the unit
+ * pairs met so far are kept in a small table (units_cache): a case file of
+ * sixty values names a dozen pairs, and reading it again, or checking it
+ * after a --set, parses none.  A converter is the one udunits2 made, so a
+ * cached conversion is bit for bit the uncached one. */
 #include <config.h>
 
 #include <ctype.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,8 +23,27 @@
 #include "number.h"
 #include "units.h"
 
+/* Slots of the converter table (a power of two), how many a pair may take
+ * (looked for from the slot of its hash on), and the longest unit spelling
+ * kept: a longer one is converted without the table. */
+#define UNITS_CACHE_SLOTS 256
+#define UNITS_CACHE_WAYS 4
+#define UNITS_CACHE_NAME 48
+
+/* What converting a pair gave: a converter, or why there is none. */
+enum units_outcome { UNITS_FREE, UNITS_OK, UNITS_UNKNOWN_FROM, UNITS_UNKNOWN_TO,
+	UNITS_INCONVERTIBLE };
+
+struct units_pair {
+	char from[UNITS_CACHE_NAME], to[UNITS_CACHE_NAME];
+	enum units_outcome outcome;
+	cv_converter *cv;	/* with UNITS_OK */
+};
+
 static ut_system *units_system;
 static pthread_once_t units_once = PTHREAD_ONCE_INIT;
+static pthread_mutex_t units_lock = PTHREAD_MUTEX_INITIALIZER;
+static struct units_pair units_cache[UNITS_CACHE_SLOTS];
 
 static void
 units_load(void)
@@ -108,37 +136,115 @@ units_proportional(const cv_converter *cv)
 	    fabs(two - 2.0 * one) <= 1e-12 * one;
 }
 
+/* The first slot of the pair (from, to): FNV-1a over both names. */
+static size_t
+units_hash(const char *from, const char *to)
+{
+	uint32_t h = 2166136261u;
+	const char *p;
+
+	for (p = from; *p != '\0'; p++)
+		h = (h ^ (unsigned char)*p) * 16777619u;
+	h = (h ^ 0xff) * 16777619u;
+	for (p = to; *p != '\0'; p++)
+		h = (h ^ (unsigned char)*p) * 16777619u;
+	return (h ^ h >> 16) & (UNITS_CACHE_SLOTS - 1);
+}
+
+/* Convert the pair (from, to) with udunits2: a converter in *cv, or why
+ * there is none; units_lock held. */
+static enum units_outcome
+units_converter(ut_system *sys, const char *from, const char *to, cv_converter **cv)
+{
+	enum units_outcome outcome = UNITS_INCONVERTIBLE;
+	ut_unit *u_from, *u_to;
+
+	*cv = NULL;
+	if ((u_from = units_parse(sys, from)) == NULL)
+		return UNITS_UNKNOWN_FROM;
+	if ((u_to = units_parse(sys, to)) == NULL) {
+		ut_free(u_from);
+		return UNITS_UNKNOWN_TO;
+	}
+	if (ut_are_convertible(u_from, u_to))
+		*cv = ut_get_converter(u_from, u_to);
+	if (*cv != NULL && !units_proportional(*cv)) {
+		cv_free(*cv);
+		*cv = NULL;
+	}
+	if (*cv != NULL)
+		outcome = UNITS_OK;
+	ut_free(u_from);
+	ut_free(u_to);
+	return outcome;
+}
+
+/* The slot that holds the pair, or the one to keep it in (a free one, else
+ * the pair's first slot gives way), or NULL if it is not to be kept. */
+static struct units_pair *
+units_slot(const char *from, const char *to, int *found)
+{
+	size_t h, i;
+	struct units_pair *p, *spare = NULL;
+
+	*found = 0;
+	if (strlen(from) >= UNITS_CACHE_NAME || strlen(to) >= UNITS_CACHE_NAME)
+		return NULL;
+	h = units_hash(from, to);
+	for (i = 0; i < UNITS_CACHE_WAYS; i++) {
+		p = &units_cache[(h + i) & (UNITS_CACHE_SLOTS - 1)];
+		if (p->outcome == UNITS_FREE) {
+			if (spare == NULL)
+				spare = p;
+		} else if (strcmp(p->from, from) == 0 && strcmp(p->to, to) == 0) {
+			*found = 1;
+			return p;
+		}
+	}
+	return spare != NULL ? spare : &units_cache[h];
+}
+
 static int
 units_convert(ut_system *sys, double value, const char *from, const char *to, double *out,
     char **cause)
 {
-	ut_unit *u_from, *u_to;
+	enum units_outcome outcome;
+	struct units_pair *slot;
 	cv_converter *cv;
-	int rc = -1;
+	int found;
 
-	u_from = units_parse(sys, from);
-	if (u_from == NULL)
-		return mrlg_error(cause, "unknown unit '%s'", from);
-	u_to = units_parse(sys, to);
-	if (u_to == NULL) {
-		ut_free(u_from);
-		return mrlg_error(cause, "unknown unit '%s'", to);
-	}
-	if (!ut_are_convertible(u_from, u_to) || (cv = ut_get_converter(u_from, u_to)) == NULL) {
-		mrlg_error(cause, "unit '%s' cannot be converted to %s", from,
-		    strcmp(to, "1") == 0 ? "a pure number" : to);
-	} else if (!units_proportional(cv)) {
-		cv_free(cv);
-		mrlg_error(cause, "unit '%s' cannot be converted to %s", from,
-		    strcmp(to, "1") == 0 ? "a pure number" : to);
+	pthread_mutex_lock(&units_lock);
+	slot = units_slot(from, to, &found);
+	if (found) {
+		outcome = slot->outcome;
+		cv = slot->cv;
 	} else {
-		*out = cv_convert_double(cv, value);
-		cv_free(cv);
-		rc = 0;
+		outcome = units_converter(sys, from, to, &cv);
+		if (slot != NULL) {
+			if (slot->cv != NULL)
+				cv_free(slot->cv);
+			snprintf(slot->from, sizeof slot->from, "%s", from);
+			snprintf(slot->to, sizeof slot->to, "%s", to);
+			slot->outcome = outcome;
+			slot->cv = cv;
+		}
 	}
-	ut_free(u_from);
-	ut_free(u_to);
-	return rc;
+	if (outcome == UNITS_OK)
+		*out = cv_convert_double(cv, value);
+	if (slot == NULL && cv != NULL)
+		cv_free(cv);
+	pthread_mutex_unlock(&units_lock);
+	switch (outcome) {
+	case UNITS_OK:
+		return 0;
+	case UNITS_UNKNOWN_FROM:
+		return mrlg_error(cause, "unknown unit '%s'", from);
+	case UNITS_UNKNOWN_TO:
+		return mrlg_error(cause, "unknown unit '%s'", to);
+	default:
+		return mrlg_error(cause, "unit '%s' cannot be converted to %s", from,
+		    strcmp(to, "1") == 0 ? "a pure number" : to);
+	}
 }
 
 int

@@ -1,6 +1,8 @@
 /* units.h - engineering quantities ("0.59 mm", "9.5 bar") to SI, through udunits2.
  *
- * The only module that knows udunits2.  Thread-safe after the first call. */
+ * The only module that knows udunits2.  Thread-safe: every call into udunits2
+ * (whose parser is not reentrant) holds one lock, and the converters of the
+ * unit pairs met are kept, so a unit is parsed once a process. */
 #ifndef MRLG_UNITS_H
 #define MRLG_UNITS_H
 

@@ -13,6 +13,7 @@ check_PROGRAMS += tests/test-sizing tests/test-case
 tests_test_sizing_SOURCES = tests/test-sizing.c tests/check.h
 tests_test_sizing_LDADD = $(MRLG_LIBS)
 tests_test_case_SOURCES = tests/test-case.c tests/check.h
+tests_test_case_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
 tests_test_case_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-sizing tests/test-case tests/test-case-errors.sh
 EXTRA_DIST += tests/tap.sh tests/test-case-errors.sh

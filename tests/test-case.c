@@ -1,12 +1,17 @@
 /* test-case.c - case files: a written case reads back to the same values;
- * units convert; lists take their trailing unit. */
+ * units convert; lists take their trailing unit; what the reader keeps for
+ * the process (unit converters, the built-in curves and case) gives what a
+ * fresh reading gives, from several threads too. */
 #include <config.h>
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "case.h"
 #include "check.h"
+#include "material.h"
 #include "units.h"
 
 static void
@@ -28,6 +33,195 @@ test_units(void)
 		mrlg_units_to_si(cases[i].text, cases[i].unit, &v, NULL);
 		check_rel(v, cases[i].want, 1e-12, what);
 	}
+}
+
+/* Unit spellings and their size in SI, for conversions between any two of
+ * a kind: 11 x 11 + 11 x 11 + 7 x 7 = 291 pairs, more than the converter
+ * table's 256 slots, so pairs give way to others and come back. */
+static const struct unit_kind {
+	const char *si;
+	const char *name[11];
+	double size[11];
+} unit_kinds[] = {
+	{ "m", { "m", "mm", "cm", "km", "um", "nm", "dm", "Mm", "Gm", "pm", "fm" },
+	    { 1, 1e-3, 1e-2, 1e3, 1e-6, 1e-9, 1e-1, 1e6, 1e9, 1e-12, 1e-15 } },
+	{ "m2", { "m2", "mm2", "cm2", "km2", "um2", "nm2", "dm2", "Mm2", "Gm2", "pm2", "fm2" },
+	    { 1, 1e-6, 1e-4, 1e6, 1e-12, 1e-18, 1e-2, 1e12, 1e18, 1e-24, 1e-30 } },
+	{ "Pa", { "Pa", "kPa", "MPa", "GPa", "bar", "mbar", "hPa" },
+	    { 1, 1e3, 1e6, 1e9, 1e5, 1e2, 1e2 } },
+};
+
+/* Every pair of a kind, converted three times: the first and the later
+ * conversions (from the table, or made again after giving way) agree to
+ * the bit, and with the sizes above.  Returns the number of mismatches. */
+static int
+units_all_pairs(int quiet)
+{
+	char text[64];
+	double v, first;
+	size_t k, i, j;
+	int round, bad = 0;
+
+	for (k = 0; k < sizeof unit_kinds / sizeof unit_kinds[0]; k++) {
+		const struct unit_kind *u = &unit_kinds[k];
+
+		for (i = 0; i < 11 && u->name[i] != NULL; i++) {
+			for (j = 0; j < 11 && u->name[j] != NULL; j++) {
+				snprintf(text, sizeof text, "2.5 %s", u->name[i]);
+				first = NAN;
+				for (round = 0; round < 3; round++) {
+					v = NAN;
+					if (mrlg_units_from_si(2.5 * u->size[i], u->si, u->name[j], &v,
+					    NULL) != 0 || !(fabs(v - 2.5 * u->size[i] / u->size[j]) <=
+					    1e-14 * fabs(v)) || (round > 0 && v != first)) {
+						if (!quiet)
+							printf("# %s to %s: %.17g\n", u->name[i],
+							    u->name[j], v);
+						bad++;
+					}
+					if (round == 0)
+						first = v;
+				}
+				v = NAN;
+				mrlg_units_to_si(text, u->si, &v, NULL);
+				if (!(fabs(v - 2.5 * u->size[i]) <= 1e-14 * v))
+					bad++;
+			}
+		}
+	}
+	return bad;
+}
+
+/* A spelling too long for the converter table: udunits2 parses it each time. */
+#define UNITS_LONG "millimeter millimeter millimeter / millimeter / millimeter"
+
+static void *
+units_thread(void *arg)
+{
+	int *bad = arg, r, i;
+	double v;
+
+	for (r = 0; r < 20; r++) {
+		*bad += units_all_pairs(1);
+		for (i = 0; i < 100; i++) {
+			v = NAN;
+			mrlg_units_to_si("4 " UNITS_LONG, "m", &v, NULL);
+			*bad += !(fabs(v - 4e-3) <= 1e-15);
+		}
+	}
+	return NULL;
+}
+
+static void
+test_units_kept(void)
+{
+	pthread_t th[4];
+	int bad[4] = { 0 }, i, started = 0, total = 0;
+	char *c1 = NULL, *c2 = NULL;
+	double v;
+
+	check_true(units_all_pairs(0) == 0, "291 unit pairs (more than the converter table "
+	    "holds), each converted three times: the same bits each time, the sizes of the "
+	    "units' definitions");
+	mrlg_units_to_si("3 kg", "m", &v, &c1);
+	mrlg_units_to_si("3 kg", "m", &v, &c2);
+	check_true(c1 && c2 && strcmp(c1, c2) == 0 && strcmp(c1, "unit 'kg' cannot be converted "
+	    "to m") == 0, "a refused conversion says the same the second time (kept refusal)");
+	free(c1);
+	free(c2);
+	c1 = c2 = NULL;
+	mrlg_units_to_si("3 furlongz", "m", &v, &c1);
+	mrlg_units_to_si("3 furlongz", "m", &v, &c2);
+	check_true(c1 && c2 && strcmp(c1, c2) == 0 && strcmp(c1, "unknown unit 'furlongz'") == 0,
+	    "an unknown unit is unknown the second time too");
+	free(c1);
+	free(c2);
+	/* udunits2's parser is not reentrant: four threads at once, each
+	 * meeting pairs the others evict, must all convert right. */
+	for (i = 0; i < 4; i++)
+		started += pthread_create(&th[i], NULL, units_thread, &bad[i]) == 0;
+	for (i = 0; i < started; i++) {
+		pthread_join(th[i], NULL);
+		total += bad[i];
+	}
+	check_true(started == 4 && total == 0, "4 threads x 20 x (291 unit pairs + 100 parses "
+	    "of '" UNITS_LONG "') at once: every conversion right");
+}
+
+/* The built-in curves are made once and shared; a case's own curve file is
+ * read again at each load (it may have changed). */
+static void
+test_curves_kept(void)
+{
+	struct mrlg_case c;
+	struct mrlg_materials m1, m2;
+	char dir[] = "/tmp/mrlg-test-case.XXXXXX", path[sizeof dir + 16], *cause = NULL;
+	double h1, h2;
+	FILE *fp;
+	int ok;
+
+	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_materials_load(&m1, &c, &cause) != 0 ||
+	    mrlg_materials_load(&m2, &c, &cause) != 0) {
+		printf("Bail out! %s\n", cause);
+		exit(1);
+	}
+	check_true(m1.steel_H_of_B == m2.steel_H_of_B && m1.fluid_H_of_tau == m2.fluid_H_of_tau,
+	    "two loads of the built-in curves share them");
+	h1 = mrlg_curve_eval(m1.fluid_H_of_tau, 55e3, NULL);
+	mrlg_materials_free(&m1);
+	check_true(mrlg_curve_eval(m2.fluid_H_of_tau, 55e3, NULL) == h1 && h1 == 236e3,
+	    "freeing one leaves the other's curves whole: H(55 kPa) = 236 kA/m");
+	mrlg_materials_free(&m2);
+
+	if (mkdtemp(dir) == NULL)
+		return;
+	snprintf(path, sizeof path, "%s/own.bh", dir);
+	snprintf(c.dir, sizeof c.dir, "%s", dir);
+	snprintf(c.steel_curve, sizeof c.steel_curve, "own.bh");
+	ok = (fp = fopen(path, "w")) != NULL;
+	if (ok) {
+		fputs("0 0\n1000 1\n2000 1.5\n", fp);
+		fclose(fp);
+	}
+	ok = ok && mrlg_materials_load(&m1, &c, &cause) == 0;
+	h1 = ok ? mrlg_curve_eval(m1.steel_H_of_B, 1.0, NULL) : NAN;
+	if (ok)
+		mrlg_materials_free(&m1);
+	ok = ok && (fp = fopen(path, "w")) != NULL;
+	if (ok) {
+		fputs("0 0\n3000 1\n4000 1.5\n", fp);
+		fclose(fp);
+	}
+	ok = ok && mrlg_materials_load(&m1, &c, &cause) == 0;
+	h2 = ok ? mrlg_curve_eval(m1.steel_H_of_B, 1.0, NULL) : NAN;
+	if (ok)
+		mrlg_materials_free(&m1);
+	check_true(ok && h1 == 1000 && h2 == 3000, "a case's own curve file is read again "
+	    "at each load: H(1 T) = 1000 A/m, then 3000 A/m after the file changed");
+	if (cause != NULL)
+		printf("# %s\n", cause);
+	free(cause);
+	unlink(path);
+	rmdir(dir);
+}
+
+/* The built-in case is read once; each copy is the same. */
+static void
+test_builtin_kept(void)
+{
+	struct mrlg_case *a = malloc(sizeof *a), *b = malloc(sizeof *b);
+	char *cause = NULL;
+
+	if (a == NULL || b == NULL || mrlg_case_builtin(a, &cause) != 0) {
+		printf("Bail out! %s\n", cause ? cause : "out of memory");
+		exit(1);
+	}
+	a->Pa0 = 1;	/* a caller's change stays in the caller's copy */
+	mrlg_case_builtin(b, NULL);
+	check_true(b->Pa0 != 1 && strcmp(b->file, MRLG_CASE_BUILTIN_FILE) == 0,
+	    "the built-in case is handed out as a copy");
+	free(a);
+	free(b);
 }
 
 static void
@@ -79,6 +273,9 @@ int
 main(void)
 {
 	test_units();
+	test_units_kept();
+	test_curves_kept();
+	test_builtin_kept();
 	test_round_trip();
 	return check_done();
 }
