@@ -225,8 +225,8 @@ metrics(FILE *fp, const struct report_run *r)
 		num(fp, x->ip.mp, 0);
 		num(fp, x->ip.vsink, 0);
 		num(fp, x->ip.lift, 0);
-		num(fp, x->ip.tau_y * 1e-3, 0);
-		num(fp, x->valve.h * 1e3, 0);
+		num(fp, mrlg_show(MRLG_SHOW_STRESS, x->ip.tau_y), 0);
+		num(fp, mrlg_show(MRLG_SHOW_LENGTH, x->valve.h), 0);
 		for (k = 0; k < n; k++)
 			num(fp, mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], x->res)), 0);
 		field(fp, x->ok ? "" : x->why, 1);

@@ -56,8 +56,8 @@ add_case(struct plot_panel *p, const struct mrlg_cert_case *k, size_t i, char **
 		return mrlg_error(cause, "out of memory");
 	}
 	for (j = 0; j < res->n; j++) {
-		x[j] = res->series[j].s * 1e3;
-		y[j] = res->series[j].Fs * 1e-3;
+		x[j] = mrlg_show(MRLG_SHOW_LENGTH, res->series[j].s);
+		y[j] = mrlg_show(MRLG_SHOW_FORCE, res->series[j].Fs);
 	}
 	st.highlight = k->kind == MRLG_CERT_LIMIT;
 	case_name(k, 1, name, sizeof name);
@@ -103,16 +103,21 @@ cert_build_figure(const struct report_run *r, struct plot_figure **out, char **c
 			if (ct->cases[i].failsafe == col &&
 			    add_case(p, &ct->cases[i], i % (ct->n / 2), cause) != 0)
 				goto fail;
-		snprintf(label, sizeof label, "usable stroke %.4g mm", lim->stroke * 1e3);
-		if (plot_panel_add_vline(p, lim->stroke * 1e3, NULL, label, cause) != 0)
+		snprintf(label, sizeof label, "usable stroke %.4g mm",
+		    mrlg_show(MRLG_SHOW_LENGTH, lim->stroke));
+		if (plot_panel_add_vline(p, mrlg_show(MRLG_SHOW_LENGTH, lim->stroke), NULL, label,
+		    cause) != 0)
 			goto fail;
-		snprintf(label, sizeof label, "%.3g %% margin", x->stroke_margin * 100);
-		if (x->stroke_margin > 0 && plot_panel_add_vline(p, lim->stroke *
-		    (1 - x->stroke_margin) * 1e3, NULL, label, cause) != 0)
+		snprintf(label, sizeof label, "%.3g %% margin",
+		    mrlg_show(MRLG_SHOW_FRACTION, x->stroke_margin));
+		if (x->stroke_margin > 0 && plot_panel_add_vline(p,
+		    mrlg_show(MRLG_SHOW_LENGTH, lim->stroke * (1 - x->stroke_margin)), NULL, label,
+		    cause) != 0)
 			goto fail;
 		snprintf(label, sizeof label, "(<i>n</i><sub>limit</sub> − <i>L</i>) <i>W g</i> = "
-		    "%.4g kN", F_lim * 1e-3);
-		if (plot_panel_add_hline(p, F_lim * 1e-3, NULL, label, cause) != 0)
+		    "%.4g kN", mrlg_show(MRLG_SHOW_FORCE, F_lim));
+		if (plot_panel_add_hline(p, mrlg_show(MRLG_SHOW_FORCE, F_lim), NULL, label,
+		    cause) != 0)
 			goto fail;
 	}
 	snprintf(caption, sizeof caption, "<b>Certification (%s):</b> strut force against stroke "
@@ -148,21 +153,26 @@ cert_landings(const struct report_run *r, struct figure_landing *out)
 	return i;
 }
 
-static double g_tau(const struct mrlg_cert_case *k) { return k->ip.tau_y * 1e-3; }
-static double g_h(const struct mrlg_cert_case *k) { return k->h * 1e3; }
+static double g_tau(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_STRESS,
+    k->ip.tau_y); }
+static double g_h(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_LENGTH, k->h); }
 static double g_h_in(const struct mrlg_cert_case *k) { return k->h / IN; }
 static double g_v(const struct mrlg_cert_case *k) { return k->vsink; }
 static double g_v_fps(const struct mrlg_cert_case *k) { return k->vsink / FT; }
 static double g_L(const struct mrlg_cert_case *k) { return k->L; }
 static double g_W(const struct mrlg_cert_case *k) { return k->W; }
 static double g_We(const struct mrlg_cert_case *k) { return k->We; }
-static double g_d(const struct mrlg_cert_case *k) { return k->d * 1e3; }
-static double g_Fs(const struct mrlg_cert_case *k) { return k->res.Fs_max * 1e-3; }
-static double g_Ft(const struct mrlg_cert_case *k) { return k->res.Ft_max * 1e-3; }
+static double g_d(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_LENGTH, k->d); }
+static double g_Fs(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_FORCE,
+    k->res.Fs_max); }
+static double g_Ft(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_FORCE,
+    k->res.Ft_max); }
 static double g_ngr(const struct mrlg_cert_case *k) { return k->n_gr; }
 static double g_n(const struct mrlg_cert_case *k) { return k->n; }
-static double g_s(const struct mrlg_cert_case *k) { return k->res.s_max * 1e3; }
-static double g_margin(const struct mrlg_cert_case *k) { return k->margin * 100; }
+static double g_s(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_LENGTH,
+    k->res.s_max); }
+static double g_margin(const struct mrlg_cert_case *k) { return mrlg_show(MRLG_SHOW_FRACTION,
+    k->margin); }
 static double g_eta(const struct mrlg_cert_case *k) { return k->res.eta; }
 static double g_Eabs(const struct mrlg_cert_case *k) { return k->res.E_absorbed; }
 static double g_Ediss(const struct mrlg_cert_case *k) { return k->res.E_dissipated; }
@@ -287,7 +297,8 @@ cert_page(struct page_doc *d, const struct report_run *r, char **cause)
 	    "stroke margin %.3g %% and efficiency %.3g at the limit drop.", x->basis,
 	    ct->basis == MRLG_CERT_FAR23 ? " (14 CFR 23 before amendment 23-64, CS-23)" :
 	    " (14 CFR 25)", x->mass, x->wing_area, ct->wing_loading / r->c.g, ws_psf,
-	    x->unit_mass, x->n_limit, x->stroke_margin * 100, x->efficiency_min);
+	    x->unit_mass, x->n_limit, mrlg_show(MRLG_SHOW_FRACTION, x->stroke_margin),
+	    x->efficiency_min);
 	if (ct->basis == MRLG_CERT_FAR23)
 		snprintf(para + strlen(para), sizeof para - strlen(para), " 23.473(d)'s design "
 		    "sink speed 4.4 (<i>W</i>/<i>S</i>)<sup>¼</sup> = %.3g ft/s (%.3g m/s) for "

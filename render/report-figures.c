@@ -160,9 +160,11 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "%.3g kPa. Ring: the chosen design, %d stages and %d wraps with <i>h</i> tuned to "
 	    "%.4g mm (the evaluated valve of Table 2 and Figures 9–11 is the case's, <i>h</i> = "
 	    "%.4g mm). Missing points: no geometry (Eq. 6).", s->stages_min, s->stages_max,
-	    c->gaps.v[0] * 1e3, s->n_gaps > 1 ? ", dashed: the second gap" : "",
-	    f->Q_max * 1e3, c->tau_y_max * 1e-3, f->sel_stages, f->sel_wraps, f->sel_h * 1e3,
-	    f->valve.geo.h * 1e3);
+	    mrlg_show(MRLG_SHOW_LENGTH, c->gaps.v[0]),
+	    s->n_gaps > 1 ? ", dashed: the second gap" : "",
+	    mrlg_show(MRLG_SHOW_FLOW, f->Q_max), mrlg_show(MRLG_SHOW_STRESS, c->tau_y_max),
+	    f->sel_stages, f->sel_wraps, mrlg_show(MRLG_SHOW_LENGTH, f->sel_h),
+	    mrlg_show(MRLG_SHOW_LENGTH, f->valve.geo.h));
 	if (s->n_gaps == 2) {
 		snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results "
 		    "against wrap number for %d to %d stages (colour, marker) at <i>h</i> = "
@@ -173,8 +175,11 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "points: no geometry (Eq. 6); (c) is cut at %.3g A, three times the "
 		    "short-time current rounded up to a tick.",
 		    s->stages_min, s->stages_max,
-		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
-		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3, f->valve.geo.h * 1e3,
+		    mrlg_show(MRLG_SHOW_LENGTH, c->gaps.v[0]),
+		    mrlg_show(MRLG_SHOW_LENGTH, c->gaps.v[1]), mrlg_show(MRLG_SHOW_FLOW, f->Q_max),
+		    mrlg_show(MRLG_SHOW_STRESS, c->tau_y_max),
+		    f->sel_stages, f->sel_wraps, mrlg_show(MRLG_SHOW_LENGTH, f->sel_h),
+		    mrlg_show(MRLG_SHOW_LENGTH, f->valve.geo.h),
 		    top_on_tick(3 * lim.I_short));
 	}
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
@@ -223,23 +228,26 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 			st = plot_style_auto((size_t)vi);
 			st.dash = ti ? PLOT_SOLID : PLOT_DASHED;
 			snprintf(label, sizeof label, "%s, τ<sub>y</sub> = %.3g kPa",
-			    vi ? "final" : "preliminary", taus[ti] * 1e-3);
+			    vi ? "final" : "preliminary", mrlg_show(MRLG_SHOW_STRESS, taus[ti]));
 			if (plot_panel_add_series(p, q, dp, PQ_POINTS, &st, label, cause) != 0)
 				goto fail;
 		}
 	}
-	if (plot_panel_add_point(p, f->Q_max * 1e3, f->dP_target * 1e-6, NULL,
+	if (plot_panel_add_point(p, mrlg_show(MRLG_SHOW_FLOW, f->Q_max),
+	    mrlg_show(MRLG_SHOW_PRESSURE, f->dP_target), NULL,
 	    "desired (Δ<i>P</i><sub>max</sub>, <i>Q</i><sub>max</sub>)", cause) != 0)
 		goto fail;
 	snprintf(caption, sizeof caption, "<b>Figure 9:</b> Pressure/flow-rate characteristics "
 	    "of the preliminary valve (1 stage, <i>d</i> = %.3g mm, α = %.3g, <i>h</i> = %.3g mm) "
 	    "and the final valve (%d stages, %d wraps, <i>h</i> = %.3g mm, α = %.3g) at "
 	    "τ<sub>y</sub> = 0 (dashed) and τ<sub>y,max</sub> = %.3g kPa (solid).",
-	    c->d_pre * 1e3, c->alpha_pre, f->prelim_valve.h * 1e3,
+	    mrlg_show(MRLG_SHOW_LENGTH, c->d_pre), c->alpha_pre,
+	    mrlg_show(MRLG_SHOW_LENGTH, f->prelim_valve.h),
 	    f->valve.feasible ? f->valve.geo.stages : f->selected.geo.stages,
 	    f->valve.feasible ? f->valve.geo.wraps : f->selected.geo.wraps,
-	    f->case_valve.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
-	    c->tau_y_max * 1e-3);
+	    mrlg_show(MRLG_SHOW_LENGTH, f->case_valve.h),
+	    (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
+	    mrlg_show(MRLG_SHOW_STRESS, c->tau_y_max));
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
 	*out = fig;
@@ -273,8 +281,9 @@ add_run(struct plot_panel *p, const struct mrlg_review_run *run, enum impact_x x
 		return mrlg_error(cause, "out of memory");
 	}
 	for (i = 0; i < res->n; i++) {
-		x[i] = xk == X_TIME ? res->series[i].t : res->series[i].s * 1e3;
-		y[i] = res->series[i].Fs * 1e-3;
+		x[i] = xk == X_TIME ? res->series[i].t : mrlg_show(MRLG_SHOW_LENGTH,
+		    res->series[i].s);
+		y[i] = mrlg_show(MRLG_SHOW_FORCE, res->series[i].Fs);
 	}
 	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
 	free(x);
@@ -390,7 +399,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 	/* The round gaps by their two digits ("0.50 mm"), the tuned one as the
 	 * caption gives it. */
 	for (i = 0; i < count && i < MRLG_REVIEW_N_GAPS; i++) {
-		double h = rv->runs[first + i].valve.h * 1e3;
+		double h = mrlg_show(MRLG_SHOW_LENGTH, rv->runs[first + i].valve.h);
 
 		if (first + i == best)
 			snprintf(names[i], sizeof names[i], "<i>h</i> = %.4g mm, tuned", h);
@@ -410,8 +419,11 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
 		    "<i>h</i> = %.4g mm (%.4g kN); the others, %s mm, are round gaps about it as "
 		    "in the paper (0.50, 0.57, 0.65 mm about its 0.57 mm).%s",
-		    r->c.mp, r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
-		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3, others, validation_caption(r));
+		    r->c.mp, r->c.Vsink, mrlg_show(MRLG_SHOW_STRESS, r->c.tau_y_max),
+		    mrlg_show(MRLG_SHOW_LENGTH, r->c.h_min),
+		    mrlg_show(MRLG_SHOW_LENGTH, r->c.h_max),
+		    mrlg_show(MRLG_SHOW_LENGTH, r->f.prelim.h),
+		    mrlg_show(MRLG_SHOW_FORCE, r->f.prelim.Fs_max), others, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -438,9 +450,11 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "valve (<i>h</i> = %.3g mm), τ<sub>y</sub> = %.3g kPa: peak strut force %.4g kN "
 	    "against %.4g kN.%s", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
 	    r->f.valve.feasible ? r->f.valve.geo.wraps : r->f.selected.geo.wraps,
-	    rv->runs[rv->worst_final].valve.h * 1e3, rv->runs[rv->worst_pre].valve.h * 1e3,
-	    r->c.tau_y_max * 1e-3, rv->runs[rv->worst_final].res->Fs_max * 1e-3,
-	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3, validation_caption(r));
+	    mrlg_show(MRLG_SHOW_LENGTH, rv->runs[rv->worst_final].valve.h),
+	    mrlg_show(MRLG_SHOW_LENGTH, rv->runs[rv->worst_pre].valve.h),
+	    mrlg_show(MRLG_SHOW_STRESS, r->c.tau_y_max),
+	    mrlg_show(MRLG_SHOW_FORCE, rv->runs[rv->worst_final].res->Fs_max),
+	    mrlg_show(MRLG_SHOW_FORCE, rv->runs[rv->worst_pre].res->Fs_max), validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -453,9 +467,10 @@ force_at(const struct mrlg_impact_result *res, double t)
 	for (i = 1; i + 1 < res->n && res->series[i].t < t; i++)
 		;
 	if (res->n < 2 || res->series[i].t <= res->series[i - 1].t)
-		return res->series[i].Fs * 1e-3;
-	return (res->series[i - 1].Fs + (res->series[i].Fs - res->series[i - 1].Fs) *
-	    (t - res->series[i - 1].t) / (res->series[i].t - res->series[i - 1].t)) * 1e-3;
+		return mrlg_show(MRLG_SHOW_FORCE, res->series[i].Fs);
+	return mrlg_show(MRLG_SHOW_FORCE, res->series[i - 1].Fs + (res->series[i].Fs -
+	    res->series[i - 1].Fs) * (t - res->series[i - 1].t) / (res->series[i].t -
+	    res->series[i - 1].t));
 }
 
 /* A diamond in the run's colour on a force/time panel where the strut
@@ -496,7 +511,7 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 		return mrlg_error(cause, "control.tau_levels is empty");
 	for (i = 0; i < 2 * rv->n_tau && i < 2 * MRLG_LIST_MAX; i++) {
 		snprintf(names[i], sizeof names[i], "τ<sub>y</sub> = %.3g kPa",
-		    rv->runs[rv->soft0 + i].ip.tau_y * 1e-3);
+		    mrlg_show(MRLG_SHOW_STRESS, rv->runs[rv->soft0 + i].ip.tau_y));
 		labels[rv->soft0 + i] = names[i];
 	}
 	snprintf(rt0, sizeof rt0, "Soft impact");
@@ -521,14 +536,18 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s. Thick line: the τ<sub>y</sub> of lowest "
 	    "peak force — %.3g kPa (soft, %.4g kN) and %.3g kPa (very soft, %.4g kN).",
 	    r->c.soft.mp, r->c.soft.Vsink, r->c.vsoft.mp, r->c.vsoft.Vsink,
-	    rv->runs[rv->soft_best].ip.tau_y * 1e-3, rv->runs[rv->soft_best].res->Fs_max * 1e-3,
-	    rv->runs[rv->vsoft_best].ip.tau_y * 1e-3, rv->runs[rv->vsoft_best].res->Fs_max * 1e-3);
+	    mrlg_show(MRLG_SHOW_STRESS, rv->runs[rv->soft_best].ip.tau_y),
+	    mrlg_show(MRLG_SHOW_FORCE, rv->runs[rv->soft_best].res->Fs_max),
+	    mrlg_show(MRLG_SHOW_STRESS, rv->runs[rv->vsoft_best].ip.tau_y),
+	    mrlg_show(MRLG_SHOW_FORCE, rv->runs[rv->vsoft_best].res->Fs_max));
 	{
 		size_t used = strlen(caption);
 
 		snprintf(caption + used, sizeof caption - used, " Searched over 0–%.3g kPa, the "
 		    "best constant τ<sub>y</sub> is %.3g kPa (soft) and %.3g kPa (very soft).",
-		    r->c.tau_y_max * 1e-3, r->f.soft.best.tau_y * 1e-3, r->f.vsoft.best.tau_y * 1e-3);
+		    mrlg_show(MRLG_SHOW_STRESS, r->c.tau_y_max),
+		    mrlg_show(MRLG_SHOW_STRESS, r->f.soft.best.tau_y),
+		    mrlg_show(MRLG_SHOW_STRESS, r->f.vsoft.best.tau_y));
 		used = strlen(caption);
 		snprintf(caption + used, sizeof caption - used, " Each run ends after its "
 		    "first rebound (the tyre leaves the ground or the drop mass stops rising), so "
@@ -580,8 +599,10 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 		if (add_run(p, fin, (enum impact_x)xk, &sty, label, cause) != 0)
 			goto fail;
 		if (xk == X_STROKE) {
-			snprintf(lim, sizeof lim, "stroke limit %.4g mm", smax * 1e3);
-			if (plot_panel_add_vline(p, smax * 1e3, NULL, lim, cause) != 0)
+			snprintf(lim, sizeof lim, "stroke limit %.4g mm",
+			    mrlg_show(MRLG_SHOW_LENGTH, smax));
+			if (plot_panel_add_vline(p, mrlg_show(MRLG_SHOW_LENGTH, smax), NULL, lim,
+			    cause) != 0)
 				goto fail;
 		}
 	}
@@ -589,8 +610,10 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
 		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0): peak "
 		    "strut force %.4g kN (%.4g kN powered), stroke %.4g mm of %.4g mm, peak "
-		    "deceleration %.3g <i>g</i>.", fs->res->Fs_max * 1e-3, fin->res->Fs_max * 1e-3,
-		    fs->res->s_max * 1e3, smax * 1e3, fs->res->decel_max);
+		    "deceleration %.3g <i>g</i>.", mrlg_show(MRLG_SHOW_FORCE, fs->res->Fs_max),
+		    mrlg_show(MRLG_SHOW_FORCE, fin->res->Fs_max),
+		    mrlg_show(MRLG_SHOW_LENGTH, fs->res->s_max), mrlg_show(MRLG_SHOW_LENGTH, smax),
+		    fs->res->decel_max);
 	else
 		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
 		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0) "

@@ -175,7 +175,8 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	    "<i>Q</i><sub>max</sub> = %.4g m<sup>3</sup>/s and τ<sub>y,max</sub> = %.4g kPa; "
 	    "the target of steps F–I is Δ<i>P</i><sub>max</sub> = %.4g MPa. This is the "
 	    "evaluated valve, the case's own (<i>h</i> = %s mm): Figures 9–11 and the fail-safe "
-	    "case impact it.", r->f.Q_max, r->c.tau_y_max * 1e-3, r->f.dP_target * 1e-6, h_case);
+	    "case impact it.", r->f.Q_max, mrlg_show(MRLG_SHOW_STRESS, r->c.tau_y_max),
+	    mrlg_show(MRLG_SHOW_PRESSURE, r->f.dP_target), h_case);
 	if (r->f.sel_ok && used < sizeof para)
 		snprintf(para + used, sizeof para - used, " The sweep's choice of Figure 8, "
 		    "%d stages and %d wraps, has its gap tuned to the target, <i>h</i> = %s mm; "
@@ -253,11 +254,13 @@ landings_table(struct page_doc *d, const struct report_run *r, const struct figu
 	}
 	for (i = 0; i < n; i++) {
 		escape(l[i].name, c[0], sizeof c[0]);
-		snprintf(c[1], sizeof c[1], "%.4g", l[i].m.Fs_max * 1e-3);
+		snprintf(c[1], sizeof c[1], "%.4g", mrlg_show(MRLG_SHOW_FORCE, l[i].m.Fs_max));
 		snprintf(c[2], sizeof c[2], "%.3g", l[i].m.t_Fs_max);
 		snprintf(c[3], sizeof c[3], "%.3g", l[i].m.n);
-		snprintf(c[4], sizeof c[4], "%.4g%s", l[i].m.s_max * 1e3, l[i].ok ? "" : " (bottoms)");
-		snprintf(c[5], sizeof c[5], "%.3g %%", l[i].m.margin * 100);
+		snprintf(c[4], sizeof c[4], "%.4g%s", mrlg_show(MRLG_SHOW_LENGTH, l[i].m.s_max),
+		    l[i].ok ? "" : " (bottoms)");
+		snprintf(c[5], sizeof c[5], "%.3g %%",
+		    mrlg_show(MRLG_SHOW_FRACTION, l[i].m.margin));
 		snprintf(c[6], sizeof c[6], "%.3g", l[i].m.eta);
 		snprintf(c[7], sizeof c[7], "%.4g", l[i].m.E_absorbed);
 		snprintf(c[8], sizeof c[8], "%.4g", l[i].m.E_dissipated);

@@ -317,7 +317,8 @@ metrics_table(struct page_doc *d, const struct report_run *r, char **cause)
 			    m->peak_sim * shown[q].k);
 			snprintf(c[2], sizeof c[2], "%.3g (%.2g %%)", m->peak_error * shown[q].k,
 			    m->peak_error_pct);
-			snprintf(c[3], sizeof c[3], "%.3g ms", m->t_peak_error * 1e3);
+			snprintf(c[3], sizeof c[3], "%.3g ms",
+			    mrlg_show(MRLG_SHOW_TIME, m->t_peak_error));
 			snprintf(c[4], sizeof c[4], "%.3g", m->rms * shown[q].k);
 			snprintf(c[5], sizeof c[5], "%.3g / %.3g", m->nrmse, m->nrmse_comp);
 			snprintf(c[6], sizeof c[6], "%.4f", m->corr);
@@ -352,16 +353,19 @@ tests_table(struct page_doc *d, const struct report_run *r, char **cause)
 		snprintf(c[0], sizeof c[0], "%d: %.300s", i + 1, e);
 		g_free(e);
 		snprintf(c[1], sizeof c[1], "%.4g kg, %.3g m/s, <i>L</i> %.4g N, τ<sub>y</sub> "
-		    "%.3g kPa", ts->ip.mp, ts->ip.vsink, ts->ip.lift, ts->ip.tau_y * 1e-3);
-		snprintf(c[2], sizeof c[2], "%.4g ms (%s)", ts->offset * 1e3,
+		    "%.3g kPa", ts->ip.mp, ts->ip.vsink, ts->ip.lift,
+		    mrlg_show(MRLG_SHOW_STRESS, ts->ip.tau_y));
+		snprintf(c[2], sizeof c[2], "%.4g ms (%s)", mrlg_show(MRLG_SHOW_TIME, ts->offset),
 		    ts->offset_auto ? "found" : "given");
 		snprintf(c[3], sizeof c[3], "%zu / %zu / %zu", ts->m.n, ts->m.skipped,
 		    ts->i1 - ts->i0);
 		if (ts->m.v[MRLG_MQ_STROKE] != NULL)
-			snprintf(c[4], sizeof c[4], "%.4g / %.4g mm", ts->s_max_meas * 1e3,
-			    ts->s_max_sim * 1e3);
+			snprintf(c[4], sizeof c[4], "%.4g / %.4g mm",
+			    mrlg_show(MRLG_SHOW_LENGTH, ts->s_max_meas),
+			    mrlg_show(MRLG_SHOW_LENGTH, ts->s_max_sim));
 		else
-			snprintf(c[4], sizeof c[4], "not measured / %.4g mm", ts->s_max_sim * 1e3);
+			snprintf(c[4], sizeof c[4], "not measured / %.4g mm",
+			    mrlg_show(MRLG_SHOW_LENGTH, ts->s_max_sim));
 		if (ts->m.v[MRLG_MQ_STROKE] != NULL && ts->m.v[MRLG_MQ_FS] != NULL)
 			snprintf(c[5], sizeof c[5], "%.4g / %.4g J", ts->E_meas, ts->E_sim);
 		else

@@ -96,5 +96,5 @@ text_table2(FILE *fp, const struct mrlg_flow *f)
 		fputc('\n', fp);
 	}
 	fprintf(fp, "\nIndicators at Q_max = %.4g m3/s and tau_y,max = %.4g kPa.\n", f->Q_max,
-	    f->c.tau_y_max * 1e-3);
+	    mrlg_show(MRLG_SHOW_STRESS, f->c.tau_y_max));
 }

@@ -594,9 +594,11 @@ run_sheet_name(const struct mrlg_review_run *x, size_t i, char *out, size_t size
 		"Failsafe" };
 
 	if (x->kind == MRLG_REVIEW_GAP)
-		snprintf(out, size, "TS %zu %s h=%.3gmm", i + 1, kinds[x->kind], x->valve.h * 1e3);
+		snprintf(out, size, "TS %zu %s h=%.3gmm", i + 1, kinds[x->kind],
+		    mrlg_show(MRLG_SHOW_LENGTH, x->valve.h));
 	else if (x->kind == MRLG_REVIEW_SOFT || x->kind == MRLG_REVIEW_VSOFT)
-		snprintf(out, size, "TS %zu %s %.3gkPa", i + 1, kinds[x->kind], x->ip.tau_y * 1e-3);
+		snprintf(out, size, "TS %zu %s %.3gkPa", i + 1, kinds[x->kind],
+		    mrlg_show(MRLG_SHOW_STRESS, x->ip.tau_y));
 	else
 		snprintf(out, size, "TS %zu %s", i + 1, kinds[x->kind]);
 }
@@ -639,8 +641,8 @@ sheet_metrics(struct book *b, const struct report_run *r)
 		number(ws, row, 2, x->ip.mp, b->num3);
 		number(ws, row, 3, x->ip.vsink, b->num3);
 		number(ws, row, 4, x->ip.lift, b->num3);
-		number(ws, row, 5, x->ip.tau_y * 1e-3, b->num3);
-		number(ws, row, 6, x->valve.h * 1e3, b->num);
+		number(ws, row, 5, mrlg_show(MRLG_SHOW_STRESS, x->ip.tau_y), b->num3);
+		number(ws, row, 6, mrlg_show(MRLG_SHOW_LENGTH, x->valve.h), b->num);
 		for (k = 0; k < n; k++) {
 			double v = mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], x->res));
 
@@ -850,7 +852,8 @@ sheet_fig9(struct book *b, const struct report_run *r)
 		for (ti = 0; ti < 2; ti++, k++) {
 			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), NPTS, q, dp[k]);
 			snprintf(head, sizeof head, "%s, tau_y = %.3g kPa: dP (%s)",
-			    vi ? "final" : "preliminary", taus[ti] * 1e-3, mrlg_qty_unit_text(qp));
+			    vi ? "final" : "preliminary", mrlg_show(MRLG_SHOW_STRESS, taus[ti]),
+			    mrlg_qty_unit_text(qp));
 			worksheet_write_string(ws, 0, (lxw_col_t)(1 + k), head, b->head);
 		}
 	}
@@ -876,7 +879,7 @@ sheet_fig9(struct book *b, const struct report_run *r)
 		chart_series_set_values(se, "Figure 9", 1, (lxw_col_t)(1 + k), NPTS,
 		    (lxw_col_t)(1 + k));
 		snprintf(head, sizeof head, "%s, tau_y = %.3g kPa", k >= 2 ? "final" : "preliminary",
-		    taus[k % 2] * 1e-3);
+		    mrlg_show(MRLG_SHOW_STRESS, taus[k % 2]));
 		chart_series_set_name(se, head);
 		if (k % 2 == 0)
 			chart_series_set_line(se, &(lxw_chart_line){ .dash_type =

@@ -228,6 +228,29 @@ static const struct mrlg_qty sample_table[] = {
 	  "d2zp/dt2", "acceleration", "m/s2", "m/s2", 1, 6, 0, 0, sample_acc },
 };
 
+/* The units of values shown outside the tables, by kind. */
+static const struct mrlg_show_unit show_table[MRLG_SHOW_KINDS] = {
+	[MRLG_SHOW_LENGTH] = { "m", "mm", 1e3 },
+	[MRLG_SHOW_FORCE] = { "N", "kN", 1e-3 },
+	[MRLG_SHOW_STRESS] = { "Pa", "kPa", 1e-3 },
+	[MRLG_SHOW_PRESSURE] = { "Pa", "MPa", 1e-6 },
+	[MRLG_SHOW_FLOW] = { "m3/s", "L/s", 1e3 },
+	[MRLG_SHOW_TIME] = { "s", "ms", 1e3 },
+	[MRLG_SHOW_FRACTION] = { "1", "%", 100 },
+};
+
+const struct mrlg_show_unit *
+mrlg_show_unit(enum mrlg_show kind)
+{
+	return &show_table[kind];
+}
+
+double
+mrlg_show(enum mrlg_show kind, double si)
+{
+	return si * show_table[kind].scale;
+}
+
 const struct mrlg_qty *
 mrlg_qty_design(size_t *n)
 {

@@ -79,6 +79,32 @@ const struct mrlg_qty *mrlg_qty_grid(size_t i);
  * "gap h (mm)", "Re (-)"; a count has none, "stages n". */
 void mrlg_qty_heading(const struct mrlg_qty *q, char *buf, size_t size);
 
+/* What a value outside the tables is (a caption's, a legend's, a status
+ * line's, a side table's), for the unit it is shown in: the one place such
+ * a scaling is written.  The scales are checked against udunits by
+ * tests/test-quantity.c. */
+enum mrlg_show {
+	MRLG_SHOW_LENGTH,	/* gaps, diameters, strokes: m shown in mm */
+	MRLG_SHOW_FORCE,	/* N in kN */
+	MRLG_SHOW_STRESS,	/* yield stresses: Pa in kPa */
+	MRLG_SHOW_PRESSURE,	/* pressures: Pa in MPa */
+	MRLG_SHOW_FLOW,		/* flows: m3/s in 10^-3 m3/s (L/s), as Figure 9's axis */
+	MRLG_SHOW_TIME,		/* short times (offsets, errors, latencies): s in ms */
+	MRLG_SHOW_FRACTION,	/* fractions: 1 in % */
+	MRLG_SHOW_KINDS
+};
+
+/* The SI unit, the shown unit (udunits spelling) and the scale of kind
+ * (shown = SI x scale). */
+struct mrlg_show_unit {
+	const char *unit, *shown;
+	double scale;
+};
+const struct mrlg_show_unit *mrlg_show_unit(enum mrlg_show kind);
+
+/* An SI value of kind in the unit it is shown in. */
+double mrlg_show(enum mrlg_show kind, double si);
+
 /* The impact metrics (of struct mrlg_impact_result). */
 const struct mrlg_qty *mrlg_qty_impact(size_t *n);
 

@@ -48,6 +48,26 @@ test_table(const char *what, const struct mrlg_qty *t, size_t n)
 	check_true(texts, msg);
 }
 
+/* The units of values shown outside the tables: each scale udunits'. */
+static void
+test_show(void)
+{
+	const struct mrlg_show_unit *u;
+	char msg[160];
+	double scale;
+	int k;
+
+	for (k = 0; k < MRLG_SHOW_KINDS; k++) {
+		u = mrlg_show_unit((enum mrlg_show)k);
+		snprintf(msg, sizeof msg, "shown kind %d: %s to %s is x%g as udunits says, and "
+		    "mrlg_show scales by it", k, u->unit, u->shown, u->scale);
+		if (mrlg_units_from_si(1.0, u->unit, u->shown, &scale, NULL) != 0)
+			scale = NAN;
+		check_rel(u->scale, scale, 1e-12, msg);
+		check_rel(mrlg_show((enum mrlg_show)k, 0.25), 0.25 * scale, 1e-12, msg);
+	}
+}
+
 /* Table 2: the 22 rows of the seed's Table 2 (with R and dP0), in its order. */
 static void
 test_table2(void)
@@ -191,6 +211,7 @@ main(void)
 	test_table("impact", t, n);
 	t = mrlg_qty_sample(&n);
 	test_table("sample", t, n);
+	test_show();
 	for (i = 0; i < MRLG_FIG8_PANELS; i++)
 		all &= mrlg_qty_fig8(i, NULL) != NULL;
 	for (i = 0; i < MRLG_GRID_COLUMNS; i++)

@@ -56,7 +56,8 @@ full_progress(void *arg, double done, const char *what)
 	for (i = 0; i < 40; i++)
 		bar[i] = i < n ? '#' : '.';
 	bar[40] = '\0';
-	tui_message(t, 0, "full run [%s] %3.0f%% %s %s", bar, done * 100, g->to, what);
+	tui_message(t, 0, "full run [%s] %3.0f%% %s %s", bar, mrlg_show(MRLG_SHOW_FRACTION, done),
+	    g->to, what);
 	if (term_sig_winch) {
 		term_sig_winch = 0;
 		term_resize();
@@ -77,8 +78,9 @@ full_run(struct tui *t)
 	r = workbench_cur(&t->wb);
 	if (r->rc == 0)
 		tui_message(t, 0, "full run done in %.1f ms: preliminary gap %.4g mm; chosen "
-		    "n=%d, %d wraps, gap %.4g mm", (tui_now() - t0) * 1e3, r->f.prelim.h * 1e3,
-		    r->f.sel_stages, r->f.sel_wraps, r->f.sel_h * 1e3);
+		    "n=%d, %d wraps, gap %.4g mm", mrlg_show(MRLG_SHOW_TIME, tui_now() - t0),
+		    mrlg_show(MRLG_SHOW_LENGTH, r->f.prelim.h),
+		    r->f.sel_stages, r->f.sel_wraps, mrlg_show(MRLG_SHOW_LENGTH, r->f.sel_h));
 	else
 		tui_message(t, 1, "design flow: %s", r->cause);
 }
@@ -113,7 +115,7 @@ tui_loop(struct tui *t)
 			wnoutrefresh(stdscr);
 			doupdate();
 			if (t->lat_pending) {
-				t->lat_last = (tui_now() - t->t_key) * 1e3;
+				t->lat_last = mrlg_show(MRLG_SHOW_TIME, tui_now() - t->t_key);
 				if (t->lat_last > t->lat_max)
 					t->lat_max = t->lat_last;
 				t->lat_count++;

@@ -131,10 +131,10 @@ view_fig8_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 
 	/* The footer: which marks are which gap, and what the keys do here. */
 	k = (size_t)snprintf(foot, sizeof foot, "%c/%d lines h=%.3g mm", 'a' + ind,
-	    VIEWS_FIG8_COUNT, c->gaps.v[0] * 1e3);
+	    VIEWS_FIG8_COUNT, mrlg_show(MRLG_SHOW_LENGTH, c->gaps.v[0]));
 	for (i = 1; i < s->n_gaps && k < sizeof foot; i++)
 		k += (size_t)snprintf(foot + k, sizeof foot - k, "%s%.3g", i == 1 ?
-		    ", dots " : " ", c->gaps.v[i] * 1e3);
+		    ", dots " : " ", mrlg_show(MRLG_SHOW_LENGTH, c->gaps.v[i]));
 	if (k < sizeof foot)
 		snprintf(foot + k, sizeof foot - k, "%s", (cur->f.done & MRLG_FLOW_SELECTED) ? "" :
 		    "  no design chosen");

@@ -85,19 +85,19 @@ view_fig9_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	p.series = s;
 	p.nseries = n;
 	p.xmin = 0;
-	p.xmax = qmax * 1e3;
+	p.xmax = mrlg_show(MRLG_SHOW_FLOW, qmax);
 	p.yzero = 1;
 	p.has_mark = 1;
-	p.mark_x = cur->f.Q_max * 1e3;
-	p.mark_y = cur->f.dP_target * 1e-6;
+	p.mark_x = mrlg_show(MRLG_SHOW_FLOW, cur->f.Q_max);
+	p.mark_y = mrlg_show(MRLG_SHOW_PRESSURE, cur->f.dP_target);
 	p.mark_name = "target";
 	/* The caption in two lines that fit 45 columns (80x24). */
 	plot.h -= 2;
 	textplot_draw(cv, &plot, &p, NULL);
 	snprintf(foot, sizeof foot, "valve n=%d w=%d h=%.4g mm; prelim h=%.4g mm", c->stages,
-	    c->wraps, c->h * 1e3, pre.h * 1e3);
+	    c->wraps, mrlg_show(MRLG_SHOW_LENGTH, c->h), mrlg_show(MRLG_SHOW_LENGTH, pre.h));
 	views_text(cv, r, r->h - 2, foot, CANVAS_STYLE_LABEL);
 	snprintf(foot, sizeof foot, "upper tau_y %.3g kPa, lower 0; prelim d=%.3g mm",
-	    tmax * 1e-3, c->d_pre * 1e3);
+	    mrlg_show(MRLG_SHOW_STRESS, tmax), mrlg_show(MRLG_SHOW_LENGTH, c->d_pre));
 	views_text(cv, r, r->h - 1, foot, CANVAS_STYLE_LABEL);
 }

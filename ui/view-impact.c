@@ -103,7 +103,7 @@ measured_line(char *buf, size_t size, const struct mrlg_flow *f)
 	    name ? name + 1 : t->m.file, c->peak_error_pct, c->nrmse, c->corr);
 	if (t->m.v[MRLG_MQ_STROKE] != NULL && used < size)
 		snprintf(buf + used, size - used, "  smax %+.2g mm",
-		    (t->s_max_sim - t->s_max_meas) * 1e3);
+		    mrlg_show(MRLG_SHOW_LENGTH, t->s_max_sim - t->s_max_meas));
 }
 
 /* "Fs,max 14.52 kN": metric key of run x as its symbol, value and unit. */
@@ -165,10 +165,11 @@ cert_lines(struct canvas *cv, const struct canvas_rect *r, int row,
 	char line[192];
 
 	snprintf(line, sizeof line, "Fs,max %.4g kN  stroke %.4g mm (%.3g%% left)  eta %.1f%%",
-	    k->res.Fs_max * 1e-3, k->res.s_max * 1e3, k->margin * 100, k->res.eta * 100);
+	    mrlg_show(MRLG_SHOW_FORCE, k->res.Fs_max), mrlg_show(MRLG_SHOW_LENGTH, k->res.s_max),
+	    mrlg_show(MRLG_SHOW_FRACTION, k->margin), mrlg_show(MRLG_SHOW_FRACTION, k->res.eta));
 	views_text(cv, r, row, line, k->bottoms ? CANVAS_STYLE_LIMIT : CANVAS_STYLE_TITLE);
 	snprintf(line, sizeof line, "h %.4g mm  Vsink %.3g m/s  L %.3g  We %.4g kg",
-	    k->h * 1e3, k->vsink, k->L, k->We);
+	    mrlg_show(MRLG_SHOW_LENGTH, k->h), k->vsink, k->L, k->We);
 	views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
 	snprintf(line, sizeof line, "n %.3g = n_gr %.3g + L  (limit %.3g)  %s%s", k->n, k->n_gr,
 	    cur->f.c.cert.n_limit, mrlg_verdict_name(v), k->bottoms ? ", bottoms" : "");
@@ -179,7 +180,7 @@ cert_lines(struct canvas *cv, const struct canvas_rect *r, int row,
 static double
 tau_kpa(const struct mrlg_review_run *x)
 {
-	return x->ip.tau_y * 1e-3;
+	return mrlg_show(MRLG_SHOW_STRESS, x->ip.tau_y);
 }
 
 /* The series of the two plots, Fs(t) and Fs(stroke), and their arrays. */

@@ -23,9 +23,9 @@ static void
 shown(double v, const char *unit, char *buf, size_t size)
 {
 	if (strcmp(unit, "Pa") == 0)
-		snprintf(buf, size, "%.4g MPa", v * 1e-6);
+		snprintf(buf, size, "%.4g MPa", mrlg_show(MRLG_SHOW_PRESSURE, v));
 	else if (strcmp(unit, "m") == 0)
-		snprintf(buf, size, "%.4g mm", v * 1e3);
+		snprintf(buf, size, "%.4g mm", mrlg_show(MRLG_SHOW_LENGTH, v));
 	else if (strcmp(unit, "1") == 0)
 		snprintf(buf, size, "%.4g", v);
 	else

@@ -85,9 +85,11 @@ build(const struct tui *t, const struct workbench_run *run, struct table *tb)
 	add(tb, TERM_NORMAL, "%s", "");
 	if ((run->f.done & MRLG_FLOW_SELECTED)) {
 		add(tb, TERM_HEADING, "Sweep's choice: n=%d, %d wraps, h %.4g mm", run->f.sel_stages,
-		    run->f.sel_wraps, run->f.sel_h * 1e3);
+		    run->f.sel_wraps, mrlg_show(MRLG_SHOW_LENGTH, run->f.sel_h));
 		add(tb, TERM_NORMAL, "  dPmax %.3g MPa (target %.3g), lambda %.3g, I %.3g A",
-		    s->dp_max * 1e-6, run->f.dP_target * 1e-6, s->control_ratio, s->mag.current);
+		    mrlg_show(MRLG_SHOW_PRESSURE, s->dp_max),
+		    mrlg_show(MRLG_SHOW_PRESSURE, run->f.dP_target), s->control_ratio,
+		    s->mag.current);
 	} else {
 		add(tb, TERM_ERROR, "No design chosen: %s", run->cause);
 	}
