@@ -56,7 +56,7 @@ event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 		} else {
 			if (mrlg_impact_strut_rest(ws, y, &sr) != 0)
 				return 0.0;
-			Ft = mrlg_impact_tyre_force(ip, y[Y_ZW]);
+			Ft = mrlg_impact_tyre_force(ws, y[Y_ZW]);
 		}
 		return sr.Fs + (ip->mw * ip->lift - ip->mp * Ft) / ws->M;
 	case EV_TOP:

@@ -33,6 +33,7 @@
 
 #include "control.h"
 #include "impact-private.h"
+#include "strut-rates.h"
 
 /* The control law's states (control.h) follow the core ones. */
 #define Y_CTL MRLG_IMPACT_NY_CORE
@@ -69,6 +70,7 @@ mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	ws->st = st;
 	ws->ip = ip;
 	mrlg_strut_prepare(st, ip->tau_y, &ws->prep);
+	mrlg_impact_tyre_set(&ws->tyre, ip->r);
 	ws->law_ctl = ip->control;
 	ws->plateau = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PLATEAU;
 	ws->law = ws->law_ctl != NULL || ws->prep.km != 0.0;
@@ -113,12 +115,16 @@ mrlg_impact_model_tolerances(const struct mrlg_impact_ws *ws, double rtol, doubl
 		tol[i] = rtol * ctl_scale[i - Y_CTL];
 }
 
-double
-mrlg_impact_tyre_force(const struct mrlg_impact_params *ip, double zw)
+static inline double
+tyre_force(struct mrlg_impact_ws *ws, double zw)
 {
-	/* exp2(r log2 zw) is pow's value to ~5e-15 and quicker than pow or
-	 * exp(r log zw) (11 ns against 15 ns here; it is called in every RHS). */
-	return zw > 0.0 ? ip->c * exp2(ip->r * log2(zw)) : 0.0;	/* Eq. 3 */
+	return zw > 0.0 ? ws->ip->c * mrlg_impact_tyre_pow(&ws->tyre, zw) : 0.0;	/* Eq. 3 */
+}
+
+double
+mrlg_impact_tyre_force(struct mrlg_impact_ws *ws, double zw)
+{
+	return tyre_force(ws, zw);
 }
 
 double
@@ -143,7 +149,7 @@ stroke_accel(struct mrlg_impact_ws *ws, const double y[], double s, double sdot)
 	if (mrlg_strut_rates_y(&ws->prep, ws->prep.y_per_tau * mrlg_coil_map_tau(c->map,
 	    c->I_max, NULL), s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav, &sr, &dwdy) != 0)
 		return 0.0;
-	Ft = mrlg_impact_tyre_force(ws->ip, y[Y_ZW]);
+	Ft = mrlg_impact_tyre_force(ws, y[Y_ZW]);
 	return -(ws->ip->lift + sr.Fs) * ws->imp - (sr.Fs - Ft) * ws->imw;	/* Eqs. 1, 2 */
 }
 
@@ -169,8 +175,10 @@ strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
 }
 
 /* The strut and the tyre force at state y in the current mode, and the
- * factor of dy/dt in dw/dt (0 unless the yield pressure varies). */
-static int
+ * factor of dy/dt in dw/dt (0 unless the yield pressure varies).  Inline,
+ * with the strut's rates inline in the common case (no law, strut free):
+ * the calls were a third of the RHS's instructions. */
+static inline int
 strut_eval(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
     double *Ft, double *dwdy)
 {
@@ -181,11 +189,11 @@ strut_eval(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates 
 		rc = strut_law(ws, y, mrlg_impact_stroke(ws, y), ws->mode == MRLG_IMPACT_FREE ?
 		    y[Y_VP] - y[Y_VW] : 0.0, sr, dwdy);
 	else if (ws->mode == MRLG_IMPACT_FREE)
-		rc = mrlg_strut_rates(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
+		rc = mrlg_strut_rates_inline(&ws->prep, y[Y_ZP] - y[Y_ZW], y[Y_VP] - y[Y_VW],
 		    y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
 	else
 		rc = mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
-	*Ft = mrlg_impact_tyre_force(ws->ip, y[Y_ZW]);
+	*Ft = tyre_force(ws, y[Y_ZW]);
 	return rc;
 }
 
@@ -215,7 +223,7 @@ mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_st
 }
 
 /* The right-hand side at y with the strut and tyre there in *sr, *Ft. */
-static int
+static inline int
 model_rhs(struct mrlg_impact_ws *ws, const double y[], double f[], struct mrlg_strut_rates *sr,
     double *Ft)
 {

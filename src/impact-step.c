@@ -6,11 +6,15 @@
  * carried, the error the difference of the 5th- and 4th-order weights, and
  * the derivative at the new point evaluated at once (the next step's first
  * stage), so a step costs six right-hand sides.  It is the same method as
- * GSL's gsl_odeiv2_step_rkck with the same arithmetic, so the two agree to
- * the last bit (tests/test-impact-step.c runs both); what differs is the
- * cost around the stages: GSL copies y and dydt_in, calls the RHS through
- * a pointer and loops over heap vectors, about 1300 instructions a step
- * (callgrind) against about 1250 here, and ~8 % of the impact's time.
+ * GSL's gsl_odeiv2_step_rkck, its sums taken in another order (the newest
+ * stage added last, see rkck_apply), so the two differ by rounding only:
+ * tests/test-impact-step.c runs both on eleven impacts and finds the same
+ * steps and the metrics within 1e-13 at rtol 1e-6 (7e-11 at 1e-9).  GSL
+ * also copies y and dydt_in, calls the RHS through a pointer and loops
+ * over heap vectors, about 1300 instructions a step (callgrind) against
+ * about 1250 here.  The stages run one after the other and each waits for
+ * the last (the machine is mostly waiting on latency, not short of
+ * instructions), so what counts is the chain from one RHS to the next.
  * (Loops of constant count that the compiler vectorises cut the count to
  * ~800 but were 10 % slower in time: the vector loads of a stage read the
  * RHS's scalar stores just made, which defeats store forwarding.)
@@ -69,9 +73,11 @@
 #define E6	(B6 - 0.25)
 
 /* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
- * the new y (left as it was if the step fails). */
-/* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
- * the new y (left as it was if the step fails). */
+ * the new y (left as it was if the step fails).  Each stage's sum adds
+ * the newest stage last, onto the older ones already summed with their
+ * weights times h: the next RHS waits for one multiply and one add after
+ * the last, not for the whole sum (the stages run one after the other, so
+ * that latency is the step's; 6 % of an impact). */
 static int
 rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
     const double *restrict k1, double *restrict kout)
@@ -86,30 +92,31 @@ rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
 	if (mrlg_impact_rhs_stage(t + C2 * h, yt, k2, ws) != GSL_SUCCESS)
 		return -1;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+		yt[i] = (y[i] + A31 * h * k1[i]) + A32 * h * k2[i];
 	if (mrlg_impact_rhs_stage(t + C3 * h, yt, k3, ws) != GSL_SUCCESS)
 		return -1;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+		yt[i] = (y[i] + A41 * h * k1[i] + A42 * h * k2[i]) + A43 * h * k3[i];
 	if (mrlg_impact_rhs_stage(t + C4 * h, yt, k4, ws) != GSL_SUCCESS)
 		return -1;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+		yt[i] = (y[i] + A51 * h * k1[i] + A52 * h * k2[i] + A53 * h * k3[i]) +
+		    A54 * h * k4[i];
 	if (mrlg_impact_rhs_stage(t + h, yt, k5, ws) != GSL_SUCCESS)
 		return -1;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] +
-		    A65 * k5[i]);
+		yt[i] = (y[i] + A61 * h * k1[i] + A62 * h * k2[i] + A63 * h * k3[i] +
+		    A64 * h * k4[i]) + A65 * h * k5[i];
 	if (mrlg_impact_rhs_stage(t + C6 * h, yt, k6, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B6 * k6[i]);
+	for (i = 0; i < n; i++) {
+		yt[i] = (y[i] + B1 * h * k1[i] + B3 * h * k3[i] + B4 * h * k4[i]) + B6 * h * k6[i];
+		err[i] = (E1 * h * k1[i] + E3 * h * k3[i] + E4 * h * k4[i] + E5 * h * k5[i]) +
+		    E6 * h * k6[i];
+	}
 	if (mrlg_impact_rhs(t + h, yt, kout, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++) {
-		y[i] = yt[i];
-		err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i]);
-	}
+	memcpy(y, yt, n * sizeof *y);
 	return 0;
 }
 

@@ -6,10 +6,11 @@
  * the events impact-events.c (see impact-private.h).
  *
  * The integrator.  The RHS is cheap (no equation to solve: the valve state is
- * w, see strut.h; one exp2/log2 pair, the tyre's) and the problem is mildly
- * stiff: the chamber-2 pressure relaxes through the valve with time constant
- * v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs near full stroke, beside the
- * wheel ringing on the fluid spring at 270-560 Hz, in an impact of ~0.2 s.
+ * w, see strut.h; the tyre's power law from tables, impact-tyre.c) and the
+ * problem is mildly stiff: the chamber-2 pressure relaxes through the
+ * valve with time constant v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs
+ * near full stroke, beside the wheel ringing on the fluid spring at
+ * 270-560 Hz, in an impact of ~0.2 s.
  * In the middle of the stroke the steps are near the stability limit of
  * that relaxation (the error that rejects a step is w's), so the pair with
  * the most stability per stage wins: Cash-Karp (impact-step.c says why and

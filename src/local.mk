@@ -20,9 +20,9 @@ src_libmrlg_a_SOURCES = \
 	src/quantity.c src/quantity.h \
 	src/figures.c src/figures.h \
 	src/review.c src/review.h \
-	src/strut.c src/strut.h \
+	src/strut.c src/strut.h src/strut-rates.h \
 	src/impact.c src/impact.h src/impact-private.h \
-	src/impact-model.c src/impact-step.c src/impact-events.c \
+	src/impact-model.c src/impact-step.c src/impact-events.c src/impact-tyre.c \
 	src/impact-control.c src/impact-control.h \
 	src/gaptune.c src/gaptune.h \
 	src/impact-sweep.c src/impact-sweep.h \

@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "strut.h"
+#include "strut-rates.h"
 
 void
 mrlg_strut_valve_set(struct mrlg_valve *v, double l, double d, double alpha,
@@ -115,53 +116,11 @@ mrlg_strut_prepare(const struct mrlg_strut *st, double tau_y, struct mrlg_strut_
 	p->y_per_tau = 2.0 * v->la / v->h;
 }
 
-/* The seal friction's part of Fs; without friction Fs is untouched. */
-static void
-strut_friction(const struct mrlg_strut_prep *p, double sdot, struct mrlg_strut_rates *r)
-{
-	r->Ff = 0.0;
-	if (p->ff != 0.0) {
-		r->Ff = p->ff * tanh(sdot * (1.0 / MRLG_STRUT_FRICTION_V));
-		r->Fs += r->Ff;
-	}
-}
-
-/* Over the active length, with u = |w| - y the excess over the yield
- * pressure, Buckingham's equation is ka Q = u² (u + 3y/2) / (u + y)² (see
- * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³. */
 int
 mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, double w,
     double X, double P1, int cav, struct mrlg_strut_rates *r)
 {
-	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
-	double y = p->y, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, inv, iva;
-
-	if (!(va > 0.0) || !(v2 > 0.0))
-		return -1;
-	if (u > 0.0) {
-		inv = 1.0 / (p->ka * (u + y));
-		Q = copysign(u * u * (u + 1.5 * y) * inv * inv * p->ka, w);
-		dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) * inv * inv * inv * p->ka * p->ka;
-	}
-	iva = 1.0 / va;
-	r->va = va;
-	r->v2 = v2;
-	r->P1 = P1;
-	r->Q = Q;
-	r->dP = w + p->ki * Q;
-	r->P2 = r->P1 + r->dP;
-	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
-	strut_friction(p, sdot, r);
-	r->P1dot = p->m * P1 * (p->aann * sdot + Q) * iva;		/* polytropic */
-	if (cav) {
-		r->P2dot = 0.0;						/* at the vapour pressure */
-		r->Vcdot = Q - p->a2i * sdot;
-	} else {
-		r->P2dot = p->beta / v2 * (p->a2i * sdot - Q);		/* continuity */
-		r->Vcdot = 0.0;
-	}
-	r->wdot = (r->P2dot - r->P1dot) / (1.0 + p->ki * dQdw);
-	return 0;
+	return mrlg_strut_rates_inline(p, s, sdot, w, X, P1, cav, r);
 }
 
 double
@@ -202,7 +161,7 @@ strut_balance(const struct mrlg_strut_prep *p, double sdot, double P1, double iv
 	r->P1 = P1;
 	r->P2 = r->P1 + r->dP;
 	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
-	strut_friction(p, sdot, r);
+	mrlg_strut_friction(p, sdot, r);
 	r->P1dot = p->m * P1 * (p->aann * sdot + r->Q) * iva;		/* polytropic */
 	if (cav) {
 		r->P2dot = 0.0;						/* at the vapour pressure */
@@ -218,17 +177,14 @@ mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, doub
     double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy)
 {
 	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
-	double y = yield, u = fabs(w) - y, Q = 0.0, dQdw = 0.0, dQdy = 0.0, inv, kt;
+	double y = yield, u = fabs(w) - y, Q, dQdw, dQdy = 0.0, inv, kt;
 
 	if (!(va > 0.0) || !(v2 > 0.0))
 		return -1;
-	if (u > 0.0) {
-		inv = 1.0 / (p->ka * (u + y));
-		Q = copysign(u * u * (u + 1.5 * y) * inv * inv * p->ka, w);
-		dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) * inv * inv * inv * p->ka * p->ka;
-		/* ∂Q/∂y at fixed w: -(3/2) u (u + 2y) / (ka (u + y)²), signed as Q. */
+	inv = mrlg_strut_buckingham(p->ka, y, w, &Q, &dQdw);
+	/* ∂Q/∂y at fixed w: -(3/2) u (u + 2y) / (ka (u + y)²), signed as Q. */
+	if (u > 0.0)
 		dQdy = copysign(1.5 * u * (u + 2.0 * y) * inv * inv * p->ka, -w);
-	}
 	r->va = va;
 	r->v2 = v2;
 	r->Q = Q;

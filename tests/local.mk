@@ -71,6 +71,12 @@ tests_test_impact_step_SOURCES = tests/test-impact-step.c tests/check.h
 tests_test_impact_step_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact-step
 
+check_PROGRAMS += tests/test-impact-tyre
+tests_test_impact_tyre_SOURCES = tests/test-impact-tyre.c tests/check.h
+tests_test_impact_tyre_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_test_impact_tyre_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-tyre
+
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
 tests_test_sweep_LDADD = $(MRLG_LIBS)

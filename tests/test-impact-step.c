@@ -1,10 +1,15 @@
 /* test-impact-step.c - the engine's own Cash-Karp stepper (src/impact-step.c)
- * against GSL's gsl_odeiv2_step_rkck on the same impacts: the same method
- * with the same arithmetic, so every metric and every row of the time
- * series must agree to the last bit; and both against GSL's rk8pd at a
- * tight tolerance (an independent method), to the accuracy rtol promises. */
+ * against GSL's gsl_odeiv2_step_rkck on the same impacts: the same method,
+ * its sums taken in another order (the newest stage last), so the two
+ * differ by rounding only: the same outcome, step counts within 1 % and
+ * every metric within a hundredth of the tolerance, or 1e-10 (the rounding
+ * of 2000 steps at rtol 1e-9 came to 7e-11); and the own stepper
+ * against GSL's rk8pd at a tight tolerance (an independent method), to the
+ * accuracy rtol promises.  The tyre law's tables (src/impact-tyre.c)
+ * against pow. */
 #include <config.h>
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,17 +17,21 @@
 #include "i23.h"
 #include "impact.h"
 
-/* Every metric of a and b, and their series, equal bit for bit. */
-static int
-same_result(const struct mrlg_impact_result *a, const struct mrlg_impact_result *b)
+/* The largest relative difference of the metrics of a and b. */
+static double
+metrics_diff(const struct mrlg_impact_result *a, const struct mrlg_impact_result *b)
 {
-	struct mrlg_impact_result x = *a, y = *b;
+	const double va[] = { a->Fs_max, a->Ft_max, a->s_max, a->Q_max, a->eta, a->t_end,
+		a->t_s_max, a->E_dissipated, a->E_gas, a->decel_max };
+	const double vb[] = { b->Fs_max, b->Ft_max, b->s_max, b->Q_max, b->eta, b->t_end,
+		b->t_s_max, b->E_dissipated, b->E_gas, b->decel_max };
+	double d = 0.0;
+	size_t i;
 
-	if (a->n != b->n || (a->n > 0 && memcmp(a->series, b->series, a->n * sizeof *a->series)))
-		return 0;
-	x.series = y.series = NULL;
-	x.alloc = y.alloc = 0;
-	return memcmp(&x, &y, sizeof x) == 0;
+	for (i = 0; i < sizeof va / sizeof va[0]; i++)
+		if (va[i] != vb[i])
+			d = fmax(d, fabs(va[i] - vb[i]) / fmax(fabs(va[i]), fabs(vb[i])));
+	return d;
 }
 
 int
@@ -72,10 +81,13 @@ main(void)
 		    "rc %d/%d, %lu/%lu steps, %lu/%lu RHS, %zu rows%s%s\n", 1e3 * cases[i].h,
 		    cases[i].tau, cases[i].v, cases[i].mp, cases[i].rtol, cases[i].end, r1, r2,
 		    own.nsteps, gsl.nsteps, own.nrhs, gsl.nrhs, own.n, c1 ? ": " : "", c1 ? c1 : "");
-		snprintf(what, sizeof what, "case %zu: own rkck and GSL rkck agree bit for bit "
-		    "(metrics, counts, %zu rows, status)", i, own.n);
-		check_true(r1 == r2 && (c1 == NULL) == (c2 == NULL) &&
-		    (c1 == NULL || strcmp(c1, c2) == 0) && same_result(&own, &gsl), what);
+		printf("# metrics differ by %.1e at most\n", metrics_diff(&own, &gsl));
+		snprintf(what, sizeof what, "case %zu: own rkck and GSL rkck: the same outcome, "
+		    "steps within 1 %%, metrics within max(rtol / 100, 1e-10)", i);
+		check_true(r1 == r2 && (c1 == NULL) == (c2 == NULL) && own.stop == gsl.stop &&
+		    own.bottomed == gsl.bottomed && own.nevents == gsl.nevents &&
+		    fabs((double)own.nsteps - (double)gsl.nsteps) <= 0.01 * gsl.nsteps &&
+		    metrics_diff(&own, &gsl) <= fmax(0.01 * cases[i].rtol, 1e-10), what);
 		free(c1);
 		free(c2);
 		c1 = c2 = NULL;

@@ -1,0 +1,74 @@
+/* strut-rates.h - the strut's rates (mrlg_strut_rates) as inline
+ * functions, so that the impact's right-hand side, which calls them about
+ * 4000 times an impact, has them inlined (not installed; strut.c's
+ * mrlg_strut_rates is this). */
+#ifndef MRLG_STRUT_RATES_H
+#define MRLG_STRUT_RATES_H
+
+#include <math.h>
+
+#include "strut.h"
+
+/* The seal friction's part of Fs; without friction Fs is untouched. */
+static inline void
+mrlg_strut_friction(const struct mrlg_strut_prep *p, double sdot, struct mrlg_strut_rates *r)
+{
+	r->Ff = 0.0;
+	if (p->ff != 0.0) {
+		r->Ff = p->ff * tanh(sdot * (1.0 / MRLG_STRUT_FRICTION_V));
+		r->Fs += r->Ff;
+	}
+}
+
+/* Over the active length, with u = |w| - y the excess over the yield
+ * pressure y, Buckingham's equation is ka Q = u² (u + 3y/2) / (u + y)² (see
+ * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³.  *Q (signed as
+ * w) and *dQdw; returns 1 / (ka (u + y)), or 0 in the plug (|w| <= y, Q = 0). */
+static inline double
+mrlg_strut_buckingham(double ka, double y, double w, double *Q, double *dQdw)
+{
+	double u = fabs(w) - y, inv;
+
+	*Q = 0.0;
+	*dQdw = 0.0;
+	if (!(u > 0.0))
+		return 0.0;
+	inv = 1.0 / (ka * (u + y));
+	*Q = copysign(u * u * (u + 1.5 * y) * inv * inv * ka, w);
+	*dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) * inv * inv * inv * ka * ka;
+	return inv;
+}
+
+/* The strut's rates at (s, ds/dt, w, X, P1): mrlg_strut_rates. */
+static inline int
+mrlg_strut_rates_inline(const struct mrlg_strut_prep *p, double s, double sdot, double w,
+    double X, double P1, int cav, struct mrlg_strut_rates *r)
+{
+	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
+	double Q, dQdw, iva;
+
+	if (!(va > 0.0) || !(v2 > 0.0))
+		return -1;
+	(void)mrlg_strut_buckingham(p->ka, p->y, w, &Q, &dQdw);
+	iva = 1.0 / va;
+	r->va = va;
+	r->v2 = v2;
+	r->P1 = P1;
+	r->Q = Q;
+	r->dP = w + p->ki * Q;
+	r->P2 = r->P1 + r->dP;
+	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
+	mrlg_strut_friction(p, sdot, r);
+	r->P1dot = p->m * P1 * (p->aann * sdot + Q) * iva;		/* polytropic */
+	if (cav) {
+		r->P2dot = 0.0;						/* at the vapour pressure */
+		r->Vcdot = Q - p->a2i * sdot;
+	} else {
+		r->P2dot = p->beta / v2 * (p->a2i * sdot - Q);		/* continuity */
+		r->Vcdot = 0.0;
+	}
+	r->wdot = (r->P2dot - r->P1dot) / (1.0 + p->ki * dQdw);
+	return 0;
+}
+
+#endif
