@@ -207,7 +207,8 @@ read_header(struct reader *r, struct mrlg_measure *m, char **cause)
 	do {
 		if ((p = next_line(r, &len)) == NULL)
 			return mrlg_error(cause, "%s:%d: no header row (expected e.g. "
-			    "'t (s), stroke (mm), Fs (kN)')", r->file, r->lineno);
+			    "'t (s), stroke (mm), Fs (kN)')", r->file, r->lineno > 0 ?
+			    r->lineno : 1);
 	} while (line_ignored(p, len));
 	if (memchr(p, '\0', len) != NULL)
 		return mrlg_error(cause, "%s:%d: contains a NUL byte (not a text file)",
@@ -311,6 +312,11 @@ read_row(struct reader *r, struct mrlg_measure *m, const char *p, size_t len,
 			return mrlg_error(cause, "%s:%d: column %d (%s): '%s' is not a number",
 			    r->file, r->lineno, i + 1, mq_table[c->q].name, fields[i]);
 		row[c->q] = c->scale * v + c->shift;
+		/* A finite number in a large unit ("1e300 GN") may not be in SI. */
+		if (!isfinite(row[c->q]))
+			return mrlg_error(cause, "%s:%d: column %d (%s): '%s' is out of range "
+			    "once converted to %s", r->file, r->lineno, i + 1,
+			    mq_table[c->q].name, fields[i], mq_table[c->q].unit);
 	}
 	if (missing) {
 		m->skipped++;

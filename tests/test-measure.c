@@ -125,6 +125,10 @@ test_refusals(void)
 	refused("t (s),Fs (N),Fs (kN)\n", "Fs is given twice");
 	refused("# only comments\n", "no header row");
 	refused("t (s),Fs (N)\n0,1\n0.1,x2\n", "m.csv:3: column 2 (Fs): 'x2' is not a number");
+	/* Found by the fuzz target "measure": finite in the file, infinite in SI. */
+	refused("t (s),Fs (GN)\n0,1\n0.001,1e300\n", "m.csv:3: column 2 (Fs): '1e300' is out "
+	    "of range once converted to N");
+	refused("", "m.csv:1: no header row");
 	refused("t (s),Fs (N)\n0,1\n0.1,inf\n", "'inf' is not a number");
 	refused("t (s),Fs (N)\n0,1\n0.1,2,3\n", "m.csv:3: 3 fields where the header has 2");
 	text = rows("t (s),stroke (mm),Fs (kN)", 25, ',', 0);

@@ -2,8 +2,9 @@
  * harness.c, which aborts on a broken promise so that libFuzzer keeps the
  * input.  The entry is chosen at build time (tests/fuzz/local.mk):
  * FUZZ_ENTRY=fuzz_one (the whole flow, the default), fuzz_case_only (the
- * reader, --set and the round trip), fuzz_curves (the curve readers) or
- * fuzz_dist (a survey's distribution parser). */
+ * reader, --set and the round trip), fuzz_curves (the curve readers),
+ * fuzz_dist (a survey's distribution parser) or fuzz_measure (the
+ * measured-data CSV reader). */
 #include <config.h>
 
 #include <stdint.h>

@@ -1,5 +1,6 @@
 /* harness.c - one fuzz input through the case reader, --set and the design
- * flow (see harness.h for the input format).
+ * flow (see harness.h for the input format), and the curve, distribution
+ * and measured-data readers alone.
  *
  * The promises checked: a refused case, a refused --set and a failed design
  * flow always come with a message; a refused --set leaves the case as it
@@ -23,6 +24,7 @@
 #include "dist.h"
 #include "harness.h"
 #include "material.h"
+#include "measure.h"
 
 #define FUZZ_SET_KEY_MAX 128	/* mrlg-report's own limit on a --set key */
 #define FUZZ_QUANTITIES 128
@@ -546,6 +548,94 @@ fuzz_dist(const uint8_t *data, size_t size, struct fuzz_result *res)
 			check_point(k, mrlg_dist_grid_point(&d, j), j, res);
 	}
 out:
+	free(cause);
+	free(text);
+}
+
+/* A refusal of the measurement reader names the file and a line: "fuzz.csv:N: ". */
+static int
+names_line(const char *msg)
+{
+	const char *p;
+
+	if (strncmp(msg, "fuzz.csv:", 9) != 0)
+		return 0;
+	for (p = msg + 9; isdigit((unsigned char)*p); p++)
+		;
+	return p > msg + 9 && msg[9] != '0' && p[0] == ':' && p[1] == ' ';
+}
+
+/* An accepted measurement: enough rows, time finite and strictly rising,
+ * every measured value finite, finite noise, a touchdown inside the record
+ * or a refusal with a message. */
+static void
+check_measure(const struct mrlg_measure *m, struct fuzz_result *res)
+{
+	size_t i, n_q = 0;
+	double noise, t0 = NAN;
+	char *cause = NULL;
+	int q;
+
+	if (m->n < MRLG_MEASURE_MIN_ROWS)
+		fault(res, "a measurement of %zu rows was accepted", m->n);
+	for (i = 0; i < m->n; i++)
+		if (!isfinite(m->t[i]) || (i > 0 && !(m->t[i] > m->t[i - 1]))) {
+			fault(res, "time at row %zu is %g after %g", i, m->t[i],
+			    i > 0 ? m->t[i - 1] : NAN);
+			break;
+		}
+	for (q = 0; q < MRLG_MQ_N; q++) {
+		if (m->v[q] == NULL)
+			continue;
+		n_q++;
+		for (i = 0; i < m->n; i++)
+			if (!isfinite(m->v[q][i])) {
+				fault(res, "%s at row %zu is %g", mrlg_mq_name(q), i, m->v[q][i]);
+				break;
+			}
+		noise = mrlg_measure_noise(m, q);
+		if (!isfinite(noise) || noise < 0)
+			fault(res, "the noise of %s is %g", mrlg_mq_name(q), noise);
+	}
+	if (n_q == 0)
+		fault(res, "a measurement of time alone was accepted");
+	if (mrlg_measure_touchdown(m, &t0, &cause) == 0) {
+		if (!isfinite(t0) || t0 < m->t[0] || t0 > m->t[m->n - 1])
+			fault(res, "touchdown at %g s, outside the record %g-%g s", t0, m->t[0],
+			    m->t[m->n - 1]);
+	} else if (cause == NULL) {
+		fault(res, "no touchdown, and no message");
+	} else {
+		note(res, cause);
+	}
+	free(cause);
+}
+
+void
+fuzz_measure(const uint8_t *data, size_t size, struct fuzz_result *res)
+{
+	struct mrlg_measure m;
+	char *text, *cause = NULL;
+
+	memset(res, 0, sizeof *res);
+	fuzz_data = data;
+	fuzz_size = size;
+	/* A copy of exactly the input's length, so that reading past it is caught. */
+	if ((text = malloc(size > 0 ? size : 1)) == NULL)
+		return;
+	memcpy(text, data, size);
+	if (mrlg_measure_read_text(&m, text, size, "fuzz.csv", &cause) != 0) {
+		if (cause == NULL)
+			fault(res, "a measurement was refused without a message");
+		else if (!names_line(cause))
+			fault(res, "a refusal does not name the file and line: %s", cause);
+		else
+			note(res, cause);
+	} else {
+		res->accepted = res->ran = 1;
+		check_measure(&m, res);
+	}
+	mrlg_measure_free(&m);
 	free(cause);
 	free(text);
 }

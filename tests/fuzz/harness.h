@@ -53,4 +53,11 @@ void fuzz_curves(const uint8_t *data, size_t size, struct fuzz_result *res);
  * grid point. */
 void fuzz_dist(const uint8_t *data, size_t size, struct fuzz_result *res);
 
+/* The measured-data reader alone: the input is a rig-data CSV file.  A
+ * refusal must come with a message naming the file and line; an accepted
+ * measurement must hold at least MRLG_MEASURE_MIN_ROWS rows, time finite
+ * and strictly rising, finite values and noise, and a touchdown inside the
+ * record or a message why there is none. */
+void fuzz_measure(const uint8_t *data, size_t size, struct fuzz_result *res);
+
 #endif

@@ -1,8 +1,8 @@
 /* replay.c - make check's replay of the fuzz corpus: every file of
  * tests/fuzz/corpus/ and tests/fuzz/crashes/ through the whole-flow harness,
- * and of tests/fuzz/corpus-curves/ and corpus-dist/ through the curve readers'
- * and the distribution parser's harnesses, one
- * TAP line each, saying whether the case was accepted and the design flow
+ * and of tests/fuzz/corpus-curves/, corpus-dist/ and corpus-measure/ through
+ * the curve readers', the distribution parser's and the measured-data
+ * reader's harnesses, one TAP line each, saying whether the case was accepted and the design flow
  * ran, or the first message.  A crash fails the test by itself; a broken
  * promise (NaN, a refusal without a message...) is a "not ok". */
 #include <config.h>
@@ -113,6 +113,7 @@ main(void)
 	n += replay_dir(top, "crashes", fuzz_one);
 	n += replay_dir(top, "corpus-curves", fuzz_curves);
 	n += replay_dir(top, "corpus-dist", fuzz_dist);
+	n += replay_dir(top, "corpus-measure", fuzz_measure);
 	check_true(n > 0, "the corpus is not empty");
 	fuzz_cleanup();
 	return check_done();
