@@ -53,6 +53,8 @@ meta_fill(struct report_meta *m, const struct mrlg_case *c, const char *const *s
 		m->stem[dot - m->stem] = '\0';
 	if (strcmp(c->file, MRLG_CASE_BUILTIN_FILE) == 0)
 		snprintf(m->stem, sizeof m->stem, "i23-nose");
+	if (strcmp(c->file, META_STDIN_FILE) == 0)
+		snprintf(m->stem, sizeof m->stem, "mrlg-review");
 	snprintf(m->name, sizeof m->name, "%s", c->name[0] ? c->name : m->stem);
 	snprintf(m->version, sizeof m->version, "%s", PACKAGE_VERSION);
 	now = epoch && *epoch ? (time_t)strtoll(epoch, NULL, 10) : time(NULL);

@@ -7,6 +7,10 @@
 
 #include "case.h"
 
+/* The name of a case read from standard input without --stdin-name; its
+ * outputs in a directory are named mrlg-review. */
+#define META_STDIN_FILE "(standard input)"
+
 struct report_meta {
 	char name[MRLG_TEXT_MAX];	/* the case's name, or its file's stem */
 	char file[MRLG_TEXT_MAX];	/* the case file, or "(built-in)" */

@@ -530,6 +530,8 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 		return status;
 	}
 	close(fds[1]);
+	/* An interrupt stops the child too: it removes its own files. */
+	progress_forward(pid);
 	status = write_lane(o, outs, r, LANE_DRAW);
 	if (pending_receive(fds[0]) != 0) {
 		complain("out of memory");
@@ -538,10 +540,12 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 	close(fds[0]);
 	while (waitpid(pid, &child_status, 0) < 0) {
 		if (errno != EINTR) {
+			progress_forward(0);
 			complain("the table writer was lost");
 			return EXIT_OUTPUT;
 		}
 	}
+	progress_forward(0);
 	if (!WIFEXITED(child_status)) {
 		complain("the table writer (XLSX, CSV) died");
 		return EXIT_OUTPUT;
@@ -587,11 +591,39 @@ make_dirs(const struct output *outs, int n)
 }
 
 /* The case named by path (NULL: built in), with the overrides applied. */
+/* The case on standard input ("-"), named o->stdin_name (see
+ * mrlg_case_read_named) or META_STDIN_FILE with its data files in the
+ * current directory. */
+static int
+read_stdin_case(struct mrlg_case *c, const struct report_opts *o, char **cause)
+{
+	const char *name = o->stdin_name ? o->stdin_name : META_STDIN_FILE;
+	char *text = malloc(MRLG_CASE_MAX_BYTES + 1);
+	size_t len;
+	int rc;
+
+	if (text == NULL)
+		return mrlg_error(cause, "%s: out of memory", name);
+	len = fread(text, 1, MRLG_CASE_MAX_BYTES + 1, stdin);
+	if (ferror(stdin))
+		rc = mrlg_error(cause, "%s: %s", name, strerror(errno));
+	else if (len > MRLG_CASE_MAX_BYTES)
+		rc = mrlg_error(cause, "%s: more than %d bytes is too large for a case file",
+		    name, MRLG_CASE_MAX_BYTES);
+	else if (o->stdin_name != NULL)
+		rc = mrlg_case_read_named(c, text, len, name, cause);
+	else
+		rc = mrlg_case_read_text(c, text, len, name, ".", cause);
+	free(text);
+	return rc;
+}
+
 static int
 load_case(struct mrlg_case *c, const char *path, const struct report_opts *o)
 {
 	char *cause = NULL;
-	int rc = path ? mrlg_case_read_file(c, path, &cause) : mrlg_case_builtin(c, &cause);
+	int rc = path == NULL ? mrlg_case_builtin(c, &cause) : strcmp(path, "-") == 0 ?
+	    read_stdin_case(c, o, &cause) : mrlg_case_read_file(c, path, &cause);
 
 	if (rc == 0)
 		rc = mrlg_case_set_all(c, o->sets, (size_t)o->n_sets, &cause);

@@ -15,7 +15,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_SUMMARY = 256, O_TABLE, O_SET, O_SWEEP, O_FORMAT, O_FIGURE, O_DPI, O_DATA,
-	O_CHECK, O_KEYS, O_SERIES, O_FIT,
+	O_CHECK, O_KEYS, O_SERIES, O_FIT, O_STDIN_NAME,
 };
 
 /* The choices of an option, from the table of what it names. */
@@ -49,6 +49,7 @@ static const struct opt_def opt_table[] = {
 	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)", NULL },
 	{ "keys", no_argument, O_KEYS, NULL, "list every case-file key with its unit, default and range", NULL },
 	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the design is not met; print those not met and the conditional ones", NULL },
+	{ "stdin-name", required_argument, O_STDIN_NAME, "FILE", "the case given as - (read from standard input) is named FILE: shown so, its data files read beside FILE", NULL },
 	{ "quiet", no_argument, O_QUIET, NULL, "no progress or notes on standard error", NULL },
 	{ "help", no_argument, O_HELP, NULL, "print this help", NULL },
 	{ "version", no_argument, O_VERSION, NULL, "print the version", NULL },
@@ -321,6 +322,11 @@ options_parse(struct report_opts *o, int argc, char **argv)
 		case O_KEYS:
 			o->keys = 1;
 			break;
+		case O_STDIN_NAME:
+			if (*optarg == '\0')
+				return bad("stdin-name", "''", "empty name");
+			o->stdin_name = optarg;
+			break;
 		case O_QUIET:
 			o->quiet = 1;
 			break;
@@ -339,9 +345,19 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			return -1;
 		}
 	}
-	for (; optind < argc; optind++)
+	for (; optind < argc; optind++) {
+		if (strcmp(argv[optind], "-") == 0 && o->have_stdin++) {
+			fprintf(stderr, "mrlg-report: standard input (-) is one case, given twice\n");
+			return -1;
+		}
 		if (push(o->cases, &o->n_cases, argv[optind], "cases") != 0)
 			return -1;
+	}
+	if (o->stdin_name != NULL && !o->have_stdin) {
+		fprintf(stderr, "mrlg-report: --stdin-name names the case read from standard "
+		    "input, given as -\n");
+		return -1;
+	}
 	if ((o->summary || o->table) && o->n_outputs > 0) {
 		fprintf(stderr, "mrlg-report: --summary and --table print to standard output; "
 		    "they do not go with -o\n");

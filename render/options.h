@@ -57,8 +57,10 @@ struct report_opts {
 	int have_sweep;
 	const char *outputs[OPT_LIST_MAX];	/* -o */
 	int n_outputs;
-	const char *cases[OPT_LIST_MAX];	/* case files; none: the built-in case */
+	const char *cases[OPT_LIST_MAX];	/* case files ("-": standard input); none: the built-in case */
 	int n_cases;
+	int have_stdin;			/* 1: one of cases is "-" */
+	const char *stdin_name;		/* --stdin-name: the name of "-", or NULL */
 };
 
 /* Parse argv into o.  Returns 0; 1 when --help or --version was answered

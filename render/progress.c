@@ -28,9 +28,13 @@ now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static volatile sig_atomic_t forward_pid;	/* a pid_t */
+
 static void
 on_signal(int sig)
 {
+	if (forward_pid > 0)
+		kill((pid_t)forward_pid, sig);
 	if (progress_interrupted) {
 		/* A second signal: do not wait for the clean-up. */
 		mrlg_atomic_abort_all_unsafe();
@@ -54,6 +58,16 @@ progress_init(int quiet)
 	sigaction(SIGINT, &sa, NULL);
 	sigaction(SIGTERM, &sa, NULL);
 	sigaction(SIGHUP, &sa, NULL);
+	/* Past a file-size limit (ulimit -f) a write fails with EFBIG and the
+	 * output is abandoned as on a full disk, its temporary file removed;
+	 * SIGXFSZ's default would kill the run and leave it behind. */
+	signal(SIGXFSZ, SIG_IGN);
+}
+
+void
+progress_forward(pid_t pid)
+{
+	forward_pid = (sig_atomic_t)pid;
 }
 
 void

@@ -852,13 +852,12 @@ mrlg_case_builtin(struct mrlg_case *c, char **cause)
 }
 
 /* The largest case file read: far beyond any real case. */
-#define CASE_MAX_BYTES (1 << 20)
 
 int
 mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 {
 	struct stat st;
-	char *text, *dir, *slash;
+	char *text;
 	size_t got;
 	FILE *fp;
 	int rc;
@@ -872,10 +871,10 @@ mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 		fclose(fp);
 		return mrlg_error(cause, "%s: not a regular file", path);
 	}
-	if (st.st_size > CASE_MAX_BYTES) {
+	if (st.st_size > MRLG_CASE_MAX_BYTES) {
 		fclose(fp);
 		return mrlg_error(cause, "%s: %lld bytes is too large for a case file "
-		    "(at most %d)", path, (long long)st.st_size, CASE_MAX_BYTES);
+		    "(at most %d)", path, (long long)st.st_size, MRLG_CASE_MAX_BYTES);
 	}
 	if ((text = malloc((size_t)st.st_size + 1)) == NULL) {
 		fclose(fp);
@@ -884,17 +883,28 @@ mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 	got = fread(text, 1, (size_t)st.st_size, fp);
 	fclose(fp);
 	text[got] = '\0';
-	if ((dir = strdup(path)) == NULL) {
-		free(text);
-		return mrlg_error(cause, "%s: out of memory", path);
-	}
+	rc = mrlg_case_read_named(c, text, got, path, cause);
+	free(text);
+	return rc;
+}
+
+int
+mrlg_case_read_named(struct mrlg_case *c, const char *text, size_t len, const char *name,
+    char **cause)
+{
+	char *dir, *slash;
+	int rc;
+
+	if (strcmp(name, MRLG_CASE_BUILTIN_FILE) == 0)
+		return mrlg_case_read_text(c, text, len, name, "", cause);
+	if ((dir = strdup(name)) == NULL)
+		return mrlg_error(cause, "%s: out of memory", name);
 	if ((slash = strrchr(dir, '/')) != NULL)
 		slash[slash == dir] = '\0';
 	else
 		strcpy(dir, ".");
-	rc = mrlg_case_read_text(c, text, got, path, dir, cause);
+	rc = mrlg_case_read_text(c, text, len, name, dir, cause);
 	free(dir);
-	free(text);
 	return rc;
 }
 

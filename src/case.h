@@ -178,6 +178,15 @@ int mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause);
 int mrlg_case_read_text(struct mrlg_case *c, const char *text, size_t len,
     const char *file, const char *dir, char **cause);
 
+/* The largest case file read, bytes. */
+#define MRLG_CASE_MAX_BYTES (1 << 20)
+
+/* Read a case from text as the file name would be read: messages name it
+ * and relative data files are read from its directory (the built-in case's
+ * name, MRLG_CASE_BUILTIN_FILE: built-in data files only). */
+int mrlg_case_read_named(struct mrlg_case *c, const char *text, size_t len, const char *name,
+    char **cause);
+
 /* The built-in I-23 nose-gear case (the text of templates/i23-nose.ini),
  * named MRLG_CASE_BUILTIN_FILE, with no directory: it reads built-in data
  * files only. */

@@ -275,6 +275,34 @@ refuse "lift above the weight: said so" "$MRLG_BUILTIN: preliminary design (step
 refuse "gas preload above the load: said so" "$MRLG_BUILTIN: preliminary design (steps A-E): the strut never breaks out: the weight less the lift, 1520 N, and the sink velocity do not overcome the gas preload of 1.385e+05 N, so no fluid flows through the valve: there is no flow to design for" \
     --summary --set strut.Pa0=1000bar
 
+# --- 15. A file-size limit, an interrupt of the two writers, a case on stdin ---
+mkdir lim
+(ulimit -f 64; exec "$report" -q -o lim/r.pdf -o lim/r.xlsx) >/dev/null 2>lim.err; rc=$?
+check "ulimit -f: exit 2, a failed write, not killed by SIGXFSZ (got $rc)" [ "$rc" = 2 ]
+check "ulimit -f: nothing left in the directory ($(ls -A lim | tr '\n' ' '))" \
+    [ -z "$(ls -A lim)" ]
+# Two interrupts while the PDF lane and the forked XLSX lane write: each
+# process removes its own temporary files (the child used to be orphaned).
+mkdir hup
+"$report" -q -o hup/r.pdf -o hup/r.xlsx 2>/dev/null & pid=$!
+sleep 0.3; kill -HUP $pid; sleep 0.02; kill -HUP $pid 2>/dev/null
+wait $pid; rc=$?
+sleep 0.5	# the table writer, if it outlived its parent, would still write
+check "two SIGHUPs while both lanes write: died of SIGHUP (got $rc), nothing left ($(ls -A hup | tr '\n' ' '))" \
+    sh -c "[ '$rc' = 129 ] && [ -z \"\$(ls -A hup)\" ]"
+run --summary - < cases/a.ini > stdin.sum 2>&1
+run --summary cases/a.ini > file.sum 2>&1
+check "a case on standard input (-) gives the file's summary" cmp -s stdin.sum file.sum
+run -q --stdin-name cases/a.ini -o stdin-out/ - < cases/a.ini
+check "--stdin-name names the outputs of -o DIR/ (got: $(ls stdin-out | tr '\n' ' '))" \
+    [ -s stdin-out/a.pdf ]
+printf '[valve]\nh = x\n' | run --summary --stdin-name cases/typo.ini - >/dev/null 2>stdin.err
+check "a message about a case on stdin names it by --stdin-name" \
+    grep -q '^mrlg-report: cases/typo.ini:2: valve.h' stdin.err
+refuse "--stdin-name without -" "--stdin-name names the case read from standard input, given as -" \
+    --stdin-name x.ini --summary
+refuse "- twice" "standard input (-) is one case, given twice" --summary - -
+
 # --- 14. A wide gap: a weakly damped what-if, not a refused review ------------
 # A 3 mm gap (4.5 mm, 8 mm) relaxes the valve drop in microseconds: the
 # explicit stepper stopped at its 100 000-step limit and the whole review

@@ -290,9 +290,55 @@ keys f e
 check "e exports the review" wait_for f "exported $work/gear.pdf" 60
 check "the review is a PDF" sh -c "head -c 5 '$work/gear.pdf' | grep -q '%PDF-'"
 check "the export log does not follow a planted link" [ "$(cat "$work/victim")" = precious ]
+rm -f "$work/mrlg-tui-export-$(tui_pid f).log"
 check "the export leaves no log or hidden case behind" \
-    sh -c "! ls -A '$work' | grep -q '^mrlg-tui-export-[A-Za-z0-9]\{6\}\$\|^\.mrlg-tui-export'"
+    sh -c "! ls -A '$work' | grep -q '^mrlg-tui-\|^\.mrlg-tui-export\|^\.gear'"
+if command -v pdftotext >/dev/null 2>&1; then
+	pdftotext "$work/gear.pdf" "$work/gear.txt" 2>/dev/null
+	check "the cover names the case file, not a hidden one (issue 14)" \
+	    sh -c "grep -qx '$work/gear.ini' '$work/gear.txt' && ! grep -q 'mrlg-tui' '$work/gear.txt'"
+else
+	skip "the cover names the case file: pdftotext is not installed"
+fi
 keys f q
+
+# 9b. An export interrupted (issue 14): past the file-size limit (ulimit -f,
+# SIGXFSZ), and by SIGHUP while mrlg-report runs.  Nothing hidden may stay
+# in the case's directory (mrlg-report's temporary PDF) or in $TMPDIR (the
+# case and the log, which are unnamed files now).
+x=$work/x15
+mkdir "$x"
+cp "$template" "$x/gear.ini"
+echo old > "$x/gear.pdf"
+hidden() { ls -A "$x" | grep '^\.' ; ls -A "$work" | grep '^mrlg-tui-\|^\.mrlg'; }
+printf 'ulimit -f 64\nexec "$@"\n' > "$work/limited.sh"
+tui_plain=$tui
+tui="sh $work/limited.sh $tui"
+start u 80x24 C.UTF-8 "$x/gear.ini"
+tui=$tui_plain
+check "ulimit -f 64: gear.ini loads" wait_for u "gear.ini"
+keys u e
+check "ulimit -f: the export fails with a message, the session goes on" \
+    wait_for u "export failed: " 60
+check "ulimit -f: the old PDF is kept" [ "$(cat "$x/gear.pdf")" = old ]
+check "ulimit -f: no hidden file left behind ($(hidden | tr '\n' ' '))" [ -z "$(hidden)" ]
+keys u q
+check "ulimit -f: q quits" wait_file "$work/u.exit"
+# An 8 mm gap takes mrlg-report seconds (a stiff review): time to hang up.
+sed 's/^h = 0.59 mm/h = 8 mm/' "$template" > "$x/slow.ini"
+start v 80x24 C.UTF-8 "$x/slow.ini"
+check "slow.ini loads" wait_for v "slow.ini"
+keys v e
+check "e: the export starts" wait_for v "exporting $x/slow.pdf"
+pid=$(tui_pid v)
+[ -n "$pid" ] && kill -HUP "$pid"
+check "SIGHUP during an export ends the session" wait_file "$work/v.exit" 30
+check "SIGHUP during an export: no hidden file left behind ($(hidden | tr '\n' ' '))" \
+    [ -z "$(hidden)" ]
+check "SIGHUP during an export: no PDF half made, no mrlg-report left running" \
+    sh -c "[ ! -e '$x/slow.pdf' ] && ! pgrep -f 'stdin-nam[e] $x/slow.ini' >/dev/null"
+check "SIGHUP during an export: the session says the export was stopped" \
+    wait_for v "the export of $x/slow.pdf was stopped"
 
 # TERM=dumb cannot place the cursor: refused with a message, not a blank screen.
 pterm=dumb

@@ -45,21 +45,12 @@ case_text(const struct mrlg_case *c, size_t *len)
 }
 
 int
-tui_case_save(const struct mrlg_case *c, const char *path, const char *header, char **cause)
+tui_case_print(const struct mrlg_case *c, FILE *fp, const char *header)
 {
-	struct mrlg_atomic_out a;
 	char *text;
 	size_t len = 0;
-	FILE *fp;
 	int rc;
 
-	if (mrlg_atomic_begin(&a, path, cause) != 0)
-		return -1;
-	if ((fp = fopen(a.tmp, "w")) == NULL) {
-		mrlg_error(cause, "%s: %s", a.tmp, strerror(errno));
-		mrlg_atomic_abort(&a);
-		return -1;
-	}
 	if (header != NULL)
 		fputs(header, fp);
 	/* A save keeps the file's comments and layout; a recovery file (with
@@ -72,6 +63,24 @@ tui_case_save(const struct mrlg_case *c, const char *path, const char *header, c
 	}
 	if (fflush(fp) != 0 || ferror(fp))
 		rc = -1;
+	return rc;
+}
+
+int
+tui_case_save(const struct mrlg_case *c, const char *path, const char *header, char **cause)
+{
+	struct mrlg_atomic_out a;
+	FILE *fp;
+	int rc;
+
+	if (mrlg_atomic_begin(&a, path, cause) != 0)
+		return -1;
+	if ((fp = fopen(a.tmp, "w")) == NULL) {
+		mrlg_error(cause, "%s: %s", a.tmp, strerror(errno));
+		mrlg_atomic_abort(&a);
+		return -1;
+	}
+	rc = tui_case_print(c, fp, header);
 	if (fclose(fp) != 0)
 		rc = -1;
 	if (rc != 0) {

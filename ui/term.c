@@ -106,6 +106,9 @@ term_start(int ascii)
 	handle(SIGINT, on_end);
 	handle(SIGTERM, on_end);
 	signal(SIGPIPE, SIG_IGN);
+	/* Past ulimit -f a write fails (a save, the recovery file: reported, the
+	 * temporary file removed) instead of killing the session. */
+	signal(SIGXFSZ, SIG_IGN);
 	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
 		fprintf(stderr, "mrlg-tui: needs a terminal (use mrlg-report without one)\n");
 		return -1;

@@ -26,11 +26,15 @@ static int
 end_on_signal(struct tui *t, int sig)
 {
 	char *cause = NULL, *path = recovery_path();
-	int saved = -1;
+	int saved = -1, stopped;
 
 	if (t->gen != t->saved_gen)
 		saved = recovery_write(t, &cause);
+	stopped = export_stop(t);
 	term_restore();
+	if (stopped)
+		fprintf(stderr, "mrlg-tui: %s: the export of %s was stopped\n", strsignal(sig),
+		    t->export_out);
 	if (saved == 0)
 		fprintf(stderr, "mrlg-tui: %s: the unsaved case is in %s\n", strsignal(sig),
 		    path ? path : "the recovery file");

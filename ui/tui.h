@@ -96,8 +96,7 @@ struct tui {
 	const char *report_prog;	/* mrlg-report, for e */
 	int export_pid;			/* a running export, or 0 */
 	char export_out[TUI_PATH_MAX];	/* the PDF it writes */
-	char export_log[TUI_PATH_MAX];	/* its messages */
-	char export_case[TUI_PATH_MAX];	/* the case it reads */
+	int export_log;			/* its messages: an unnamed file, or -1 */
 };
 
 /* Seconds on a monotonic clock. */
@@ -159,8 +158,15 @@ int recovery_write(const struct tui *t, char **cause);
 int recovery_read(const char *path, struct mrlg_case *c, char *orig, size_t size,
     char **cause);
 
+/* casefile.c: write c to fp as tui_case_save does (header first if not
+ * NULL); 0, or -1 on a write error. */
+int tui_case_print(const struct mrlg_case *c, FILE *fp, const char *header);
+
 /* export.c: start exporting the review PDF of the case; poll for its end. */
 int export_start(struct tui *t);
 int export_poll(struct tui *t);
+/* Stop a running export (a session that ends on a signal), its temporary
+ * files removed by mrlg-report; 1 if one was running, else 0. */
+int export_stop(struct tui *t);
 
 #endif
