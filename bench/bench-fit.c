@@ -15,6 +15,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench-util.h"
 #include "design.h"
 #include "synth.h"
 
@@ -23,30 +24,6 @@
 static const char *const truth_sets[] = {
 	"fluid.beta=1.2 GPa", "fluid.mu=0.12 Pa s", "strut.friction=150 N",
 };
-
-static double
-clock_s(clockid_t id)
-{
-	struct timespec ts;
-
-	clock_gettime(id, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static double
-median(double *v, int n)
-{
-	qsort(v, (size_t)n, sizeof *v, cmp_double);
-	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static void
 die(const char *what, const char *cause)
@@ -88,23 +65,23 @@ bench(const char *what, const struct mrlg_case *c, double target)
 	if (mrlg_flow_run(&f, c, NULL, &cause) != 0)
 		die(what, cause);
 	for (k = 0; k < REPS; k++) {
-		w0 = clock_s(CLOCK_MONOTONIC);
-		c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+		w0 = bench_clock(CLOCK_MONOTONIC);
+		c0 = bench_clock(CLOCK_PROCESS_CPUTIME_ID);
 		if (mrlg_validate_run(v, c, &f.valve.geo, &f.mat, &cause) != 0 ||
 		    mrlg_fit_run(fit, v, c, &cause) != 0)
 			die(what, cause);
-		wall[k] = clock_s(CLOCK_MONOTONIC) - w0;
-		cpu[k] = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
+		wall[k] = bench_clock(CLOCK_MONOTONIC) - w0;
+		cpu[k] = bench_clock(CLOCK_PROCESS_CPUTIME_ID) - c0;
 		for (i = 0, rows = 0; i < v->n; i++)
 			rows += v->test[i].i1 - v->test[i].i0;
 		if (k + 1 < REPS)
 			mrlg_validate_free(v);
 	}
-	printf("%s: median wall %.0f ms (runs", what, 1e3 * median(wall, REPS));
+	printf("%s: median wall %.0f ms (runs", what, 1e3 * bench_median(wall, REPS));
 	for (k = 0; k < REPS; k++)
 		printf(" %.0f", 1e3 * wall[k]);
-	printf("), CPU %.0f ms; target %.0f s: %s\n", 1e3 * median(cpu, REPS), target,
-	    median(wall, REPS) <= target ? "met" : "MISSED");
+	printf("), CPU %.0f ms; target %.0f s: %s\n", 1e3 * bench_median(cpu, REPS), target,
+	    bench_median(wall, REPS) <= target ? "met" : "MISSED");
 	printf("  %d iterations, %lu impacts in the fit (%lu with the comparison), %zu rows, "
 	    "residual %.4f -> %.4f noise deviations\n", fit->iterations, fit->impacts,
 	    v->impacts, rows, fit->residual_before, fit->residual_after);

@@ -17,6 +17,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench-util.h"
 #include "gaptune.h"
 #include "design.h"
 #include "impact.h"
@@ -24,30 +25,6 @@
 #include "impact-sweep.h"
 
 #define NSWEEP	10000
-
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static double
-median(double *v, int n)
-{
-	qsort(v, n, sizeof *v, cmp_double);
-	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static void
 die(const char *what, char *cause)
@@ -68,12 +45,12 @@ time_impact(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	int i;
 
 	for (i = 0; i < reps && i < 2000; i++) {
-		t0 = now();
+		t0 = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_impact_run(ws, st, ip, opts, res, &cause) != 0)
 			die("impact", cause);
-		t[i] = now() - t0;
+		t[i] = bench_clock(CLOCK_MONOTONIC) - t0;
 	}
-	return median(t, i);
+	return bench_median(t, i);
 }
 
 /* The table behind every speed and accuracy sentence of the README and the
@@ -109,10 +86,10 @@ bench_table(struct mrlg_impact_ws *ws)
 		for (i = 0; i < NR; i++) {
 			mrlg_impact_opts_default(&opts);
 			opts.rtol = rtols[i];
-			t0 = now();
+			t0 = bench_clock(CLOCK_MONOTONIC);
 			if (mrlg_impact_run(ws, &st, &ip, &opts, &res[i], &cause) != 0)
 				die("impact", cause);
-			t[i][k] = now() - t0;
+			t[i][k] = bench_clock(CLOCK_MONOTONIC) - t0;
 		}
 	if (getloadavg(load, 3) < 0)
 		load[0] = -1.0;
@@ -123,7 +100,7 @@ bench_table(struct mrlg_impact_ws *ws)
 	    ref.nsteps, ref.Fs_max);
 	for (i = 0; i < NR; i++)
 		printf("  %6.0e  %6lu  %8lu  %5lu  %6.1f   %.1e%s\n", rtols[i], res[i].nsteps,
-		    res[i].nrejected, res[i].nrhs, 1e6 * median(t[i], ROUNDS),
+		    res[i].nrejected, res[i].nrhs, 1e6 * bench_median(t[i], ROUNDS),
 		    fabs(res[i].Fs_max - ref.Fs_max) / ref.Fs_max,
 		    rtols[i] == 1e-6 ? "  (default)" : "");
 	for (i = 0; i < NR; i++)
@@ -194,10 +171,10 @@ bench_design(const struct mrlg_case *c, const char *what)
 	int i;
 
 	for (i = 0; i < 21; i++) {
-		t0 = now();
+		t0 = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_flow_run(&f, c, NULL, &cause) != 0)
 			die("design flow", cause);
-		t[i] = now() - t0;
+		t[i] = bench_clock(CLOCK_MONOTONIC) - t0;
 		if (i < 20)
 			mrlg_flow_free(&f);
 	}
@@ -207,7 +184,7 @@ bench_design(const struct mrlg_case *c, const char *what)
 	    "  sizing: %d stages, %d wraps, h %.4f mm; final Fs,max %.0f N\n"
 	    "  soft best tau_y %.0f Pa (%u impacts), very soft %.0f Pa (%u impacts)\n"
 	    "  certification drop cases: %zu\n",
-	    what, 1e3 * median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
+	    what, 1e3 * bench_median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
 	    f.prelim.Q_max, 1e-6 * f.prelim.dP_Qmax, f.sel_stages, f.sel_wraps, 1e3 * f.sel_h,
 	    f.final_run.Fs_max, f.soft.best.tau_y, f.soft.best.evals, f.vsoft.best.tau_y,
 	    f.vsoft.best.evals, f.cert.n);
@@ -254,15 +231,15 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 		pts[i].tau_y = 55e3 * (i / 500) / 19.0;
 	}
 	for (k = 0; k < 3; k++) {
-		t[k] = now();
+		t[k] = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_impact_sweep_run(&st, &ip, &opts, pts, NSWEEP, 0, a, NULL, NULL, NULL, &cause) != 0)
 			die("sweep", cause);
-		t[k] = now() - t[k];
+		t[k] = bench_clock(CLOCK_MONOTONIC) - t[k];
 	}
-	ts = now();
+	ts = bench_clock(CLOCK_MONOTONIC);
 	if (mrlg_impact_sweep_run(&st, &ip, &opts, pts, NSWEEP, 1, b, NULL, NULL, NULL, &cause) != 0)
 		die("serial sweep", cause);
-	ts = now() - ts;
+	ts = bench_clock(CLOCK_MONOTONIC) - ts;
 	for (i = 0; i < NSWEEP; i++) {
 		same &= memcmp(&a[i], &b[i], sizeof a[i]) == 0;
 		steps += a[i].nsteps;
@@ -271,7 +248,7 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 	printf("\nSweep of %d impacts (Vsink 1-2.43 m/s, mp 284-473 kg, tau_y 0-55 kPa),\n"
 	    "runs %s:\n  all processors: %.3f s (median of 3, target 2 s); one thread: %.3f s; "
 	    "identical to serial: %s\n  mean %.0f steps, %.0f RHS per impact\n",
-	    NSWEEP, what, median(t, 3), ts, same ? "yes" : "NO", steps / NSWEEP, rhs / NSWEEP);
+	    NSWEEP, what, bench_median(t, 3), ts, same ? "yes" : "NO", steps / NSWEEP, rhs / NSWEEP);
 }
 
 int

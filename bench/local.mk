@@ -1,7 +1,7 @@
 # bench/local.mk - make bench: timing and accuracy figures of the impact engine.
 # Built with the tests (so it stays warning-free), run only by `make bench`.
 check_PROGRAMS += bench/mrlg-bench
-bench_mrlg_bench_SOURCES = bench/bench.c
+bench_mrlg_bench_SOURCES = bench/bench.c bench/bench-util.c bench/bench-util.h
 bench_mrlg_bench_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 bench_mrlg_bench_LDADD = $(MRLG_LIBS)
 
@@ -26,7 +26,8 @@ bench-report: render/mrlg-report$(EXEEXT)
 
 # --fit: a three-parameter fit to one synthetic drop (target 1 s) and to three (3 s).
 check_PROGRAMS += bench/mrlg-bench-fit
-bench_mrlg_bench_fit_SOURCES = bench/bench-fit.c tests/synth.h
+bench_mrlg_bench_fit_SOURCES = bench/bench-fit.c bench/bench-util.c bench/bench-util.h \
+	tests/synth.h
 bench_mrlg_bench_fit_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tests
 bench_mrlg_bench_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
 bench_mrlg_bench_fit_LDADD = $(MRLG_LIBS)

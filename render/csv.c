@@ -425,15 +425,10 @@ csv_data_find(const char *name, enum csv_data *what)
 	return -1;
 }
 
-void
-csv_data_names(char *buf, size_t size)
+const char *
+csv_data_name_at(size_t i)
 {
-	size_t i, n = sizeof csv_table / sizeof csv_table[0], used = 0;
-
-	buf[0] = '\0';
-	for (i = 0; i < n && used < size; i++)
-		used += (size_t)snprintf(buf + used, size - used, "%s%s",
-		    i == 0 ? "" : i + 1 == n ? " or " : ", ", csv_table[i].name);
+	return i < sizeof csv_table / sizeof csv_table[0] ? csv_table[i].name : NULL;
 }
 
 size_t

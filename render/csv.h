@@ -24,8 +24,9 @@ const char *csv_data_name(enum csv_data what);
 /* The table --data name names (any case) into *what; 0, or -1 if none. */
 int csv_data_find(const char *name, enum csv_data *what);
 
-/* Every table's name, "summary, table1, ... or worst", into buf. */
-void csv_data_names(char *buf, size_t size);
+/* The name of table i of the table of tables (as --data names it), NULL
+ * past its end. */
+const char *csv_data_name_at(size_t i);
 
 /* The tables csv_write can write for r, CSV_SUMMARY first; returns the count. */
 size_t csv_tables(const struct report_run *r, enum csv_data *out, size_t max);

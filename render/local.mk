@@ -24,6 +24,7 @@ noinst_LIBRARIES += render/libmrlgreport.a
 render_libmrlgreport_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_libmrlgreport_a_SOURCES = \
 	render/options.c render/options.h \
+	render/opt-table.c render/opt-table.h \
 	render/progress.c render/progress.h \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \
@@ -49,6 +50,7 @@ endif
 # libxlsxwriter: it starts in a few milliseconds on every node of a cluster).
 bin_PROGRAMS += render/mrlg-survey
 render_mrlg_survey_SOURCES = render/mrlg-survey.c \
+	render/opt-table.c render/opt-table.h \
 	render/survey-out.c render/survey-out.h \
 	render/survey-read.c render/survey-read.h \
 	render/survey-stats.c render/survey-stats.h

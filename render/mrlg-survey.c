@@ -18,6 +18,7 @@
 #include "case.h"
 #include "design.h"
 #include "error.h"
+#include "opt-table.h"
 #include "survey-out.h"
 #include "survey-stats.h"
 #include "survey.h"
@@ -30,33 +31,27 @@ enum {
 	O_STATS, O_LIMIT, O_CASE, O_HISTOGRAM, O_BINS, O_MERGE,
 };
 
-/* One option: getopt's view of it and what --help says. */
-static const struct opt_def {
-	const char *name;
-	int has_arg;
-	int id;
-	const char *arg;
-	const char *help;
-} opt_table[] = {
-	{ "output", required_argument, O_OUTPUT, "FILE", "write to FILE instead of standard output" },
-	{ "vary", required_argument, O_VARY, "KEY=DIST", "vary KEY, e.g. impact.Vsink='normal(2 m/s, 0.4 m/s)' (repeatable)" },
-	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. strut.Pa0=10bar (repeatable)" },
-	{ "samples", required_argument, O_SAMPLES, "N", "Monte Carlo samples per grid point (survey.samples)" },
-	{ "seed", required_argument, O_SEED, "S", "seed of the generator (survey.seed)" },
-	{ "shard", required_argument, O_SHARD, "K/N", "only block K (0 to N-1) of N contiguous blocks of samples" },
-	{ "threads", required_argument, O_THREADS, "T", "worker threads (default: every core this process may use)" },
-	{ "start", required_argument, O_START, "I", "begin at sample I, appending to -o FILE (resume)" },
-	{ "end", required_argument, O_END, "stroke|rebound", "end each impact at the end of the stroke or of the rebound (default)" },
-	{ "plan", no_argument, O_PLAN, NULL, "print the sample count and this shard's range, run nothing" },
-	{ "stats", no_argument, O_STATS, NULL, "statistics of the survey outputs FILE... instead of a run" },
-	{ "limit", required_argument, O_LIMIT, "COLUMN=VALUE", "with --stats: probability of COLUMN exceeding VALUE, e.g. load_factor=2.67" },
-	{ "case", required_argument, O_CASE, "CASE", "with --stats: the limit is load_factor=certification.n_limit of CASE" },
-	{ "histogram", required_argument, O_HISTOGRAM, "FILE.csv", "with --stats: write a histogram of every column" },
-	{ "bins", required_argument, O_BINS, "N", "with --histogram: bins per column, 1-10000 (default 50)" },
-	{ "merge", no_argument, O_MERGE, NULL, "the outputs FILE... as one, checked for gaps and overlaps" },
-	{ "quiet", no_argument, O_QUIET, NULL, "no progress line or summary on standard error" },
-	{ "help", no_argument, O_HELP, NULL, "print this help" },
-	{ "version", no_argument, O_VERSION, NULL, "print the version" },
+/* The options: the parser and --help read this. */
+static const struct opt_def opt_table[] = {
+	{ "output", required_argument, O_OUTPUT, "FILE", "write to FILE instead of standard output", NULL },
+	{ "vary", required_argument, O_VARY, "KEY=DIST", "vary KEY, e.g. impact.Vsink='normal(2 m/s, 0.4 m/s)' (repeatable)", NULL },
+	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. strut.Pa0=10bar (repeatable)", NULL },
+	{ "samples", required_argument, O_SAMPLES, "N", "Monte Carlo samples per grid point (survey.samples)", NULL },
+	{ "seed", required_argument, O_SEED, "S", "seed of the generator (survey.seed)", NULL },
+	{ "shard", required_argument, O_SHARD, "K/N", "only block K (0 to N-1) of N contiguous blocks of samples", NULL },
+	{ "threads", required_argument, O_THREADS, "T", "worker threads (default: every core this process may use)", NULL },
+	{ "start", required_argument, O_START, "I", "begin at sample I, appending to -o FILE (resume)", NULL },
+	{ "end", required_argument, O_END, "stroke|rebound", "end each impact at the end of the stroke or of the rebound (default)", NULL },
+	{ "plan", no_argument, O_PLAN, NULL, "print the sample count and this shard's range, run nothing", NULL },
+	{ "stats", no_argument, O_STATS, NULL, "statistics of the survey outputs FILE... instead of a run", NULL },
+	{ "limit", required_argument, O_LIMIT, "COLUMN=VALUE", "with --stats: probability of COLUMN exceeding VALUE, e.g. load_factor=2.67", NULL },
+	{ "case", required_argument, O_CASE, "CASE", "with --stats: the limit is load_factor=certification.n_limit of CASE", NULL },
+	{ "histogram", required_argument, O_HISTOGRAM, "FILE.csv", "with --stats: write a histogram of every column", NULL },
+	{ "bins", required_argument, O_BINS, "N", "with --histogram: bins per column, 1-10000 (default 50)", NULL },
+	{ "merge", no_argument, O_MERGE, NULL, "the outputs FILE... as one, checked for gaps and overlaps", NULL },
+	{ "quiet", no_argument, O_QUIET, NULL, "no progress line or summary on standard error", NULL },
+	{ "help", no_argument, O_HELP, NULL, "print this help", NULL },
+	{ "version", no_argument, O_VERSION, NULL, "print the version", NULL },
 };
 #define N_OPTS (sizeof opt_table / sizeof opt_table[0])
 
@@ -81,24 +76,12 @@ struct survey_opts {
 static void
 usage(FILE *fp)
 {
-	char left[64];
-	size_t i;
-
 	fprintf(fp, "usage: mrlg-survey [OPTION]... [CASE]\n"
 	    "       mrlg-survey --stats [--limit COLUMN=VALUE] [--histogram FILE.csv] FILE...\n"
 	    "       mrlg-survey --merge [-o FILE] FILE...\n"
 	    "Lands the final design of CASE (default: the built-in I-23 case) once per sample\n"
 	    "of its [survey] distributions and writes one CSV row per sample.\n\n");
-	for (i = 0; i < N_OPTS; i++) {
-		if (opt_table[i].id < 256)
-			snprintf(left, sizeof left, "-%c, --%s%s%s", opt_table[i].id,
-			    opt_table[i].name, opt_table[i].arg ? " " : "",
-			    opt_table[i].arg ? opt_table[i].arg : "");
-		else
-			snprintf(left, sizeof left, "    --%s%s%s", opt_table[i].name,
-			    opt_table[i].arg ? " " : "", opt_table[i].arg ? opt_table[i].arg : "");
-		fprintf(fp, "  %-30s %s\n", left, opt_table[i].help);
-	}
+	opt_table_usage(fp, opt_table, N_OPTS, 30);
 	fprintf(fp, "\nExit status: 0 ok, 1 invalid case, arguments or files, 2 usage or output\n"
 	    "failure, 130 interrupted (the rows written are whole; resume with --start).\n"
 	    "See mrlg-survey(1).\n");
@@ -155,15 +138,9 @@ parse_options(struct survey_opts *o, int argc, char **argv)
 	struct option lopts[N_OPTS + 1];
 	unsigned long long v;
 	char *slash;
-	size_t i;
 	int c;
 
-	memset(lopts, 0, sizeof lopts);
-	for (i = 0; i < N_OPTS; i++) {
-		lopts[i].name = opt_table[i].name;
-		lopts[i].has_arg = opt_table[i].has_arg;
-		lopts[i].val = opt_table[i].id;
-	}
+	opt_table_longopts(opt_table, N_OPTS, lopts);
 	o->shard_n = 1;
 	o->end = MRLG_IMPACT_END_REBOUND;
 	o->st.bins = 50;

@@ -8,6 +8,7 @@
 #include <strings.h>
 
 #include "csv.h"
+#include "opt-table.h"
 #include "options.h"
 #include "page.h"
 #include "report-figures.h"
@@ -24,17 +25,7 @@ static void data_choices(char *buf, size_t size);
 static void format_choices(char *buf, size_t size);
 static void dpi_choices(char *buf, size_t size);
 
-/* One option: getopt's view of it and what --help says, as tmux's
- * cmd_entry: the parser, --help and the error messages read this. */
-struct opt_def {
-	const char *name;
-	int has_arg;
-	int id;
-	const char *arg;	/* metavariable, NULL if none */
-	const char *help;
-	void (*choices)(char *buf, size_t size);	/* what the argument may be, or NULL */
-};
-
+/* The options: the parser, --help and the error messages read this. */
 static const struct opt_def opt_table[] = {
 	{ "output", required_argument, O_OUTPUT, "PATH", "write to PATH: .pdf .png .xlsx .csv, or a directory DIR/ (repeatable)", NULL },
 	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device (default pdf):", format_choices },
@@ -62,16 +53,26 @@ static const struct { const char *ext; unsigned kind; } kinds[] = {
 
 #define N_KINDS (sizeof kinds / sizeof kinds[0])
 
+/* The name of figure i of the figure table, NULL past its end. */
+static const char *
+figure_name(size_t i)
+{
+	size_t n;
+	const struct figure_def *t = figures_table(&n);
+
+	return i < n ? t[i].name : NULL;
+}
+
 static void
 figure_choices(char *buf, size_t size)
 {
-	figures_names(buf, size);
+	opt_join_names(buf, size, figure_name);
 }
 
 static void
 data_choices(char *buf, size_t size)
 {
-	csv_data_names(buf, size);
+	opt_join_names(buf, size, csv_data_name_at);
 }
 
 static void
@@ -94,27 +95,10 @@ dpi_choices(char *buf, size_t size)
 void
 options_usage(FILE *fp)
 {
-	char left[64], choices[128];
-	size_t i;
-
 	fprintf(fp, "usage: mrlg-report [OPTION]... [CASE]...\n"
 	    "Runs the MR landing-gear design flow on each CASE (default: the built-in I-23\n"
 	    "case) and writes its design review; without -o, prints the summary.\n\n");
-	for (i = 0; i < N_OPTS; i++) {
-		/* "-o, --output PATH" or "    --set KEY=VALUE" */
-		if (opt_table[i].id < 256)
-			snprintf(left, sizeof left, "-%c, --%s%s%s", opt_table[i].id,
-			    opt_table[i].name, opt_table[i].arg ? " " : "",
-			    opt_table[i].arg ? opt_table[i].arg : "");
-		else
-			snprintf(left, sizeof left, "    --%s%s%s", opt_table[i].name,
-			    opt_table[i].arg ? " " : "", opt_table[i].arg ? opt_table[i].arg : "");
-		choices[0] = '\0';
-		if (opt_table[i].choices != NULL)
-			opt_table[i].choices(choices, sizeof choices);
-		fprintf(fp, "  %-26s %s%s%s\n", left, opt_table[i].help, choices[0] ? " " : "",
-		    choices);
-	}
+	opt_table_usage(fp, opt_table, N_OPTS, 26);
 	fprintf(fp, "\nExit status: 0 ok, 1 invalid case or arguments, 2 output failure,\n"
 	    "3 a requirement not met (with --check).  See mrlg-report(1) and mrlg-case(5).\n");
 }
@@ -234,17 +218,11 @@ options_parse(struct report_opts *o, int argc, char **argv)
 	const struct figure_def *fig;
 	char *end, choices[128];
 	long v;
-	size_t i;
 	int ch;
 
 	memset(o, 0, sizeof *o);
 	o->dpi = 150;
-	memset(longopts, 0, sizeof longopts);
-	for (i = 0; i < N_OPTS; i++) {
-		longopts[i].name = opt_table[i].name;
-		longopts[i].has_arg = opt_table[i].has_arg;
-		longopts[i].val = opt_table[i].id;
-	}
+	opt_table_longopts(opt_table, N_OPTS, longopts);
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":o:qhV", longopts, NULL)) != -1) {
 		switch (ch) {

@@ -39,34 +39,14 @@ case_name(const struct mrlg_cert_case *k, int markup, char *buf, size_t size)
 static int
 add_case(struct plot_panel *p, const struct mrlg_cert_case *k, size_t i, char **cause)
 {
-	const struct mrlg_impact_result *res = &k->res;
 	struct plot_style st = plot_style_auto(i);
 	char label[128], name[64];
-	double *x, *y;
-	size_t j;
-	int rc;
 
-	if (res->n == 0)
-		return 0;
-	x = malloc(res->n * sizeof *x);
-	y = malloc(res->n * sizeof *y);
-	if (x == NULL || y == NULL) {
-		free(x);
-		free(y);
-		return mrlg_error(cause, "out of memory");
-	}
-	for (j = 0; j < res->n; j++) {
-		x[j] = mrlg_show(MRLG_SHOW_LENGTH, res->series[j].s);
-		y[j] = mrlg_show(MRLG_SHOW_FORCE, res->series[j].Fs);
-	}
 	st.highlight = k->kind == MRLG_CERT_LIMIT;
 	case_name(k, 1, name, sizeof name);
 	snprintf(label, sizeof label, "%s: <i>n</i> = %.3g%s", name, k->n, k->bottoms ?
 	    ", bottoms" : "");
-	rc = plot_panel_add_series(p, x, y, res->n, &st, label, cause);
-	free(x);
-	free(y);
-	return rc;
+	return figures_add_impact(p, &k->res, 1, &st, label, cause);
 }
 
 int

@@ -261,12 +261,10 @@ fail:
 
 enum impact_x { X_TIME, X_STROKE };
 
-/* One run's Fs (kN) against time (s) or stroke (mm). */
-static int
-add_run(struct plot_panel *p, const struct mrlg_review_run *run, enum impact_x xk,
+int
+figures_add_impact(struct plot_panel *p, const struct mrlg_impact_result *res, int stroke,
     const struct plot_style *st, const char *label, char **cause)
 {
-	const struct mrlg_impact_result *res = run->res;
 	double *x, *y;
 	size_t i;
 	int rc;
@@ -281,14 +279,21 @@ add_run(struct plot_panel *p, const struct mrlg_review_run *run, enum impact_x x
 		return mrlg_error(cause, "out of memory");
 	}
 	for (i = 0; i < res->n; i++) {
-		x[i] = xk == X_TIME ? res->series[i].t : mrlg_show(MRLG_SHOW_LENGTH,
-		    res->series[i].s);
+		x[i] = stroke ? mrlg_show(MRLG_SHOW_LENGTH, res->series[i].s) : res->series[i].t;
 		y[i] = mrlg_show(MRLG_SHOW_FORCE, res->series[i].Fs);
 	}
 	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
 	free(x);
 	free(y);
 	return rc;
+}
+
+/* One run's Fs (kN) against time (s) or stroke (mm). */
+static int
+add_run(struct plot_panel *p, const struct mrlg_review_run *run, enum impact_x xk,
+    const struct plot_style *st, const char *label, char **cause)
+{
+	return figures_add_impact(p, run->res, xk == X_STROKE, st, label, cause);
 }
 
 static int
@@ -705,17 +710,6 @@ figures_table(size_t *n)
 {
 	*n = sizeof figure_table / sizeof figure_table[0];
 	return figure_table;
-}
-
-void
-figures_names(char *buf, size_t size)
-{
-	size_t i, n = sizeof figure_table / sizeof figure_table[0], used = 0;
-
-	buf[0] = '\0';
-	for (i = 0; i < n && used < size; i++)
-		used += (size_t)snprintf(buf + used, size - used, "%s%s",
-		    i == 0 ? "" : i + 1 == n ? " or " : ", ", figure_table[i].name);
 }
 
 const struct figure_def *

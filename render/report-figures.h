@@ -38,14 +38,17 @@ int figures_applies(const struct figure_def *def, const struct report_run *r);
 void figures_landing(const struct report_run *r, const struct mrlg_review_run *x,
     const char *name, struct figure_landing *out);
 
+/* Impact res's strut force (kN) against time (s), or against stroke (mm)
+ * when stroke is set, as a series of p in style st named label; nothing
+ * when res has no series.  Returns 0, or -1 with *cause. */
+int figures_add_impact(struct plot_panel *p, const struct mrlg_impact_result *res, int stroke,
+    const struct plot_style *st, const char *label, char **cause);
+
 /* The figures in report order, and their count. */
 const struct figure_def *figures_table(size_t *n);
 
 /* The entry of id, or NULL. */
 const struct figure_def *figures_find(enum figure_id id);
-
-/* Every figure's name, "7, 8, ... or failsafe", into buf. */
-void figures_names(char *buf, size_t size);
 
 /* The entry named name (any case), or NULL. */
 const struct figure_def *figures_find_name(const char *name);

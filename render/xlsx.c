@@ -782,42 +782,54 @@ impact_charts(struct book *b, lxw_worksheet *ws, lxw_row_t at, const struct repo
 	}
 }
 
+/* A figure's sheet, name, with its heading what. */
+static lxw_worksheet *
+figure_sheet(struct book *b, const char *name, const char *what)
+{
+	lxw_worksheet *ws = workbook_add_worksheet(b->wb, name);
+
+	worksheet_write_string(ws, 0, 0, what, b->head);
+	return ws;
+}
+
+/* impact_charts of the review runs [first, first + n), from row. */
+static void
+range_charts(struct book *b, lxw_worksheet *ws, lxw_row_t row, const struct report_run *r,
+    size_t first, size_t n, size_t best, const char *title)
+{
+	size_t idx[2 * MRLG_LIST_MAX + MRLG_REVIEW_N_GAPS], i;
+
+	for (i = 0; i < n && i < sizeof idx / sizeof idx[0]; i++)
+		idx[i] = first + i;
+	impact_charts(b, ws, row, r, idx, i, best, title);
+}
+
 /* Figures 7, 10 and 11 and the fail-safe case as native charts over the
  * time-series sheets, one sheet each. */
 static void
 sheet_impact_figures(struct book *b, const struct report_run *r)
 {
 	const struct mrlg_review *rv = &r->rv;
-	size_t idx[2 * MRLG_LIST_MAX + MRLG_REVIEW_N_GAPS], i;
+	size_t idx[2];
 	lxw_worksheet *ws;
 
-	ws = workbook_add_worksheet(b->wb, "Figure 7");
-	worksheet_write_string(ws, 0, 0, "Figure 7: preliminary gap tuning, worst-case impact "
-	    "at tau_y,max; data on the TS sheets", b->head);
-	for (i = 0; i < rv->n_gaps; i++)
-		idx[i] = rv->gap0 + i;
-	impact_charts(b, ws, 2, r, idx, rv->n_gaps, rv->gap_tuned, "(a), (b)");
+	ws = figure_sheet(b, "Figure 7", "Figure 7: preliminary gap tuning, worst-case impact "
+	    "at tau_y,max; data on the TS sheets");
+	range_charts(b, ws, 2, r, rv->gap0, rv->n_gaps, rv->gap_tuned, "(a), (b)");
 
-	ws = workbook_add_worksheet(b->wb, "Figure 10");
-	worksheet_write_string(ws, 0, 0, "Figure 10: worst-case impact, preliminary and final "
-	    "valve; data on the TS sheets", b->head);
+	ws = figure_sheet(b, "Figure 10", "Figure 10: worst-case impact, preliminary and final "
+	    "valve; data on the TS sheets");
 	idx[0] = rv->worst_pre;
 	idx[1] = rv->worst_final;
 	impact_charts(b, ws, 2, r, idx, 2, rv->worst_final, "(a), (b)");
 
-	ws = workbook_add_worksheet(b->wb, "Figure 11");
-	worksheet_write_string(ws, 0, 0, "Figure 11: soft (a, b) and very soft (c, d) impacts "
-	    "at each constant yield stress; data on the TS sheets", b->head);
-	for (i = 0; i < rv->n_tau; i++)
-		idx[i] = rv->soft0 + i;
-	impact_charts(b, ws, 2, r, idx, rv->n_tau, rv->soft_best, "Soft");
-	for (i = 0; i < rv->n_tau; i++)
-		idx[i] = rv->vsoft0 + i;
-	impact_charts(b, ws, 26, r, idx, rv->n_tau, rv->vsoft_best, "Very soft");
+	ws = figure_sheet(b, "Figure 11", "Figure 11: soft (a, b) and very soft (c, d) impacts "
+	    "at each constant yield stress; data on the TS sheets");
+	range_charts(b, ws, 2, r, rv->soft0, rv->n_tau, rv->soft_best, "Soft");
+	range_charts(b, ws, 26, r, rv->vsoft0, rv->n_tau, rv->vsoft_best, "Very soft");
 
-	ws = workbook_add_worksheet(b->wb, "Fail-safe");
-	worksheet_write_string(ws, 0, 0, "Fail-safe: the worst case without power (tau_y = 0) "
-	    "and powered; data on the TS sheets", b->head);
+	ws = figure_sheet(b, "Fail-safe", "Fail-safe: the worst case without power (tau_y = 0) "
+	    "and powered; data on the TS sheets");
 	idx[0] = rv->failsafe;
 	idx[1] = rv->worst_final;
 	impact_charts(b, ws, 2, r, idx, 2, rv->failsafe, "(a), (b)");

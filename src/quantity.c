@@ -409,34 +409,34 @@ mrlg_qty_limit_text(const struct mrlg_qty *q, const struct mrlg_limits *lim, cha
 	}
 }
 
+/* Limit line l at si (SI) of q, tagged tag, labelled words and the value
+ * in q's shown unit. */
+static void
+limit_line(struct mrlg_limit_line *l, const struct mrlg_qty *q, double si, const char *tag,
+    const char *words)
+{
+	l->si = si;
+	l->tag = tag;
+	snprintf(l->label, sizeof l->label, "%s %.3g %s", words, si * q->scale, q->shown);
+}
+
 size_t
 mrlg_qty_limit_lines(const struct mrlg_qty *q, const struct mrlg_limits *lim,
     struct mrlg_limit_line *out)
 {
 	switch (q->limit) {
 	case MRLG_LIMIT_BS:
-		out[0].si = lim->Bs_max;
-		out[0].tag = "Bs,max";
-		snprintf(out[0].label, sizeof out[0].label, "saturation limit %.3g %s",
-		    lim->Bs_max * q->scale, q->shown);
+		limit_line(&out[0], q, lim->Bs_max, "Bs,max", "saturation limit");
 		return 1;
 	case MRLG_LIMIT_CURRENT:
-		out[0].si = lim->I_rating;
-		out[0].tag = "rated";
-		snprintf(out[0].label, sizeof out[0].label, "rating %.3g %s",
-		    lim->I_rating * q->scale, q->shown);
-		out[1].si = lim->I_short;
-		out[1].tag = "short";
-		snprintf(out[1].label, sizeof out[1].label, "short-time %.3g %s",
-		    lim->I_short * q->scale, q->shown);
+		limit_line(&out[0], q, lim->I_rating, "rated", "rating");
+		limit_line(&out[1], q, lim->I_short, "short", "short-time");
 		return 2;
 	case MRLG_LIMIT_DP:
-		out[0].si = lim->dP_target;
-		out[0].tag = "target";
-		snprintf(out[0].label, sizeof out[0].label, "desired %.3g %s",
-		    lim->dP_target * q->scale, q->shown);
+		limit_line(&out[0], q, lim->dP_target, "target", "desired");
 		return 1;
 	case MRLG_LIMIT_RE:
+		/* A pure number: no unit after it. */
 		out[0].si = lim->Re_max;
 		out[0].tag = "Re,c";
 		snprintf(out[0].label, sizeof out[0].label, "critical Re %.4g", lim->Re_max);
