@@ -3,7 +3,8 @@
 # built-in case's Table 2, an edit of the gap against mrlg-report --set, the
 # edit-to-redraw time, a refused value, resizes and the "too small" screen,
 # ASCII mode, save and reload, quit restoring the terminal, and SIGHUP
-# leaving a recovery file that the next start offers.
+# leaving a recovery file that the next start of that case offers, two
+# sessions of one case leaving two, and exports cut short (ulimit -f, SIGHUP).
 #
 # Every wait polls capture-pane for the text expected, up to a bound; no
 # fixed sleeps.  Runs without a terminal (setsid env -i), as in CI.
@@ -243,13 +244,20 @@ check "found mrlg-tui's pid ($pid)" [ -n "$pid" ]
 [ -n "$pid" ] && kill -HUP "$pid"
 check "SIGHUP ends the program" wait_file "$work/b.exit"
 check "SIGHUP: terminal modes restored" cmp -s "$work/b.before" "$work/b.after"
-rec="$state/mrlg/recovery.ini"
-check "SIGHUP: recovery file written in \$XDG_STATE_HOME/mrlg" [ -s "$rec" ]
+rec=$(ls "$state"/mrlg/recovery-saved-*.ini 2>/dev/null | head -n 1)
+check "SIGHUP: recovery file written in \$XDG_STATE_HOME/mrlg, named after the case ($rec)" \
+    [ -s "$rec" ]
 check "the recovery file holds the unsaved value" grep -Eq '^va0 = 171 cm3' "$rec"
 check "the recovery file names the case it came from" grep -q "saved.ini" "$rec"
 
-# 7. The next start offers it; l loads it.
-start c 80x24 C.UTF-8
+# 7. A start of another case (the built-in one) does not offer it; the next
+# start of saved.ini does, and l loads it.
+start c0 80x24 C.UTF-8
+check "the built-in case starts" wait_for c0 "built-in case"
+check "... and is not offered saved.ini's recovery file" \
+    sh -c "! tmux -L $sock -f /dev/null capture-pane -p -t c0 | grep -q 'Unsaved case found'"
+keys c0 q
+start c 80x24 C.UTF-8 "$work/saved.ini"
 check "next start offers the recovery file" wait_for c "l load it"
 keys c l
 check "l loads it" wait_for c "recovered the unsaved case"
@@ -339,6 +347,47 @@ check "SIGHUP during an export: no PDF half made, no mrlg-report left running" \
     sh -c "[ ! -e '$x/slow.pdf' ] && ! pgrep -f 'stdin-nam[e] $x/slow.ini' >/dev/null"
 check "SIGHUP during an export: the session says the export was stopped" \
     wait_for v "the export of $x/slow.pdf was stopped"
+
+# 9c. Two sessions of one case with unsaved edits, both hung up (issue 14):
+# both recovery files are kept, neither over the other, and the next start
+# of that case offers each in turn; a start of another case offers neither.
+cp "$template" "$x/two.ini"
+start s1 80x24 C.UTF-8 "$x/two.ini"
+start s2 80x24 C.UTF-8 "$x/two.ini"
+check "session 1 of two.ini starts" wait_for s1 "two.ini"
+check "session 2 of two.ini starts" wait_for s2 "two.ini"
+keys s1 j j +
+keys s2 j j -
+check "session 1 edits strut.va0 to 171 cm3" wait_for s1 "strut.va0 = 171 cm3"
+check "session 2 edits strut.va0 to 169 cm3" wait_for s2 "strut.va0 = 169 cm3"
+p1=$(tui_pid s1) p2=$(tui_pid s2)
+[ -n "$p1" ] && [ -n "$p2" ] && kill -HUP "$p1" "$p2"
+check "both sessions end on SIGHUP" sh -c "wait_file() { i=0; while [ \$i -lt 200 ] && \
+    [ ! -s \"\$1\" ]; do sleep 0.05; i=\$((i+1)); done; [ -s \"\$1\" ]; }; \
+    wait_file '$work/s1.exit' && wait_file '$work/s2.exit'"
+recs() { ls "$state"/mrlg/recovery-two-*.ini 2>/dev/null; }
+check "two recovery files, one per session ($(recs | wc -l))" [ "$(recs | wc -l)" = 2 ]
+check "... holding each session's value (171 and 169 cm3)" \
+    sh -c "grep -l '^va0 = 171 cm3' $(recs | tr '\n' ' ') && grep -l '^va0 = 169 cm3' $(recs | tr '\n' ' ')"
+start s4 80x24 C.UTF-8 "$x/gear.ini"
+check "another case (gear.ini) starts" wait_for s4 "gear.ini"
+check "... and is offered neither" \
+    sh -c "! tmux -L $sock -f /dev/null capture-pane -p -t s4 | grep -q 'Unsaved case found'"
+keys s4 q
+start s3 80x24 C.UTF-8 "$x/two.ini"
+check "the next start of two.ini offers the first (1 of 2)" wait_for s3 "Unsaved case found.*1 of 2"
+keys s3 k
+check "k keeps it and offers the second (2 of 2)" wait_for s3 "Unsaved case found.*2 of 2"
+keys s3 d
+check "d discards the second" wait_for s3 "recovery file discarded"
+check "one recovery file of two.ini left ($(recs | wc -l))" [ "$(recs | wc -l)" = 1 ]
+keys s3 q
+start s5 80x24 C.UTF-8 "$x/two.ini"
+check "the next start offers the kept one" wait_for s5 "Unsaved case found: l load it"
+keys s5 l
+check "l loads it" wait_for s5 "recovered the unsaved case of $x/two.ini"
+check "no recovery file of two.ini is left" [ -z "$(recs)" ]
+keys s5 C-c
 
 # TERM=dumb cannot place the cursor: refused with a message, not a blank screen.
 pterm=dumb

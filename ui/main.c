@@ -54,23 +54,13 @@ find_report(void)
 	return "mrlg-report";
 }
 
-/* Offer the recovery file a previous session left, if there is one. */
+/* Offer the recovery files previous sessions of this case left, if any. */
 static void
 offer_recovery(struct tui *t)
 {
-	char *path = recovery_path(), when[64];
-	struct stat st;
-
-	if (path == NULL)
-		return;
-	if (stat(path, &st) == 0 && S_ISREG(st.st_mode)) {
-		snprintf(t->recovery, sizeof t->recovery, "%s", path);
-		strftime(when, sizeof when, "%Y-%m-%d %H:%M", localtime(&st.st_mtime));
-		t->mode = TUI_MODE_RECOVER;
-		tui_message(t, 0, "Unsaved case found: l load it, d discard it, other keys "
-		    "keep it (%s, %s)", when, path);
-	}
-	free(path);
+	t->n_recover = recovery_find(t, t->recover, TUI_RECOVERY_MAX);
+	t->i_recover = 0;
+	tui_recovery_offer(t);
 }
 
 int

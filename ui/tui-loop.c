@@ -25,24 +25,22 @@
 static int
 end_on_signal(struct tui *t, int sig)
 {
-	char *cause = NULL, *path = recovery_path();
+	char *cause = NULL, path[TUI_PATH_MAX];
 	int saved = -1, stopped;
 
 	if (t->gen != t->saved_gen)
-		saved = recovery_write(t, &cause);
+		saved = recovery_write(t, path, sizeof path, &cause);
 	stopped = export_stop(t);
 	term_restore();
 	if (stopped)
 		fprintf(stderr, "mrlg-tui: %s: the export of %s was stopped\n", strsignal(sig),
 		    t->export_out);
 	if (saved == 0)
-		fprintf(stderr, "mrlg-tui: %s: the unsaved case is in %s\n", strsignal(sig),
-		    path ? path : "the recovery file");
+		fprintf(stderr, "mrlg-tui: %s: the unsaved case is in %s\n", strsignal(sig), path);
 	else if (t->gen != t->saved_gen)
 		fprintf(stderr, "mrlg-tui: %s: the unsaved case is lost: %s\n", strsignal(sig),
 		    cause ? cause : "no recovery file");
 	free(cause);
-	free(path);
 	return 128 + sig;
 }
 

@@ -140,39 +140,67 @@ key_quit(struct tui *t, int key)
 	}
 }
 
+void
+tui_recovery_offer(struct tui *t)
+{
+	const struct tui_recovery *r = &t->recover[t->i_recover];
+	char when[64], which[32] = "";
+
+	if (t->i_recover >= t->n_recover) {
+		t->mode = TUI_MODE_NORMAL;
+		return;
+	}
+	if (t->n_recover > 1)
+		snprintf(which, sizeof which, "%d of %d, ", t->i_recover + 1, t->n_recover);
+	strftime(when, sizeof when, "%Y-%m-%d %H:%M", localtime(&r->mtime));
+	t->mode = TUI_MODE_RECOVER;
+	tui_message(t, 0, "Unsaved case found: l load it, d discard it, other keys keep it "
+	    "(%s%s, %s)", which, when, r->path);
+}
+
 static int
 key_recover(struct tui *t, int key)
 {
+	const char *path = t->recover[t->i_recover].path;
 	struct mrlg_case c;
 	char orig[TUI_PATH_MAX], *cause = NULL;
+	int left;
 
 	t->mode = TUI_MODE_NORMAL;
+	t->i_recover++;
+	left = t->n_recover - t->i_recover;
 	switch (key) {
 	case 'l':
 	case 'L':
 	case 'y':
-		if (recovery_read(t->recovery, &c, orig, sizeof orig, &cause) != 0) {
+		if (recovery_read(path, &c, orig, sizeof orig, &cause) != 0) {
 			tui_message(t, 1, "recovery file not loaded: %s", cause ? cause : "invalid");
 			free(cause);
 			return TUI_REDRAW;
 		}
 		tui_case_changed(t, &t->c);
 		t->c = c;
-		snprintf(t->path, sizeof t->path, "%s", orig);
-		unlink(t->recovery);
-		tui_message(t, 0, "recovered the unsaved case%s%s; s saves it", orig[0] ? " of " : "",
-		    orig);
+		/* The built-in case has no file to save to. */
+		snprintf(t->path, sizeof t->path, "%s",
+		    strcmp(orig, MRLG_CASE_BUILTIN_FILE) == 0 ? "" : orig);
+		unlink(path);
+		/* The others stay for a later start; one case is loaded at a time. */
+		tui_message(t, 0, "recovered the unsaved case%s%s; s saves it%s", orig[0] ? " of " :
+		    "", orig, left > 0 ? " (older unsaved copies kept)" : "");
+		t->i_recover = t->n_recover;
 		return TUI_REDRAW | TUI_RECOMPUTE;
 	case 'd':
 	case 'D':
 	case 'n':
-		unlink(t->recovery);
+		unlink(path);
 		tui_message(t, 0, "recovery file discarded");
-		return TUI_REDRAW;
+		break;
 	default:
-		tui_message(t, 0, "recovery file kept: %s", t->recovery);
-		return TUI_REDRAW;
+		tui_message(t, 0, "recovery file kept: %s", path);
+		break;
 	}
+	tui_recovery_offer(t);
+	return TUI_REDRAW;
 }
 
 int

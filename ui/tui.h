@@ -8,6 +8,8 @@
 #define MRLG_TUI_H
 
 #include <stddef.h>
+#include <stdio.h>
+#include <time.h>
 
 #include "case.h"
 #include "history.h"
@@ -42,6 +44,13 @@ enum tui_mode {
 
 #define TUI_LINE_MAX 512	/* an edited value or a file name */
 #define TUI_PATH_MAX 4096
+#define TUI_RECOVERY_MAX 8	/* recovery files of one case offered at start */
+
+/* A recovery file found at start. */
+struct tui_recovery {
+	char path[TUI_PATH_MAX];
+	time_t mtime;
+};
 
 /* A one-line text field with a cursor. */
 struct tui_field {
@@ -92,7 +101,9 @@ struct tui {
 	int lat_pending;		/* the next redraw ends an edit */
 	int lat_count;
 
-	char recovery[TUI_PATH_MAX];	/* the recovery file offered at start */
+	struct tui_recovery recover[TUI_RECOVERY_MAX];	/* this case's, newest first */
+	int n_recover;			/* how many were found at start */
+	int i_recover;			/* the one offered */
 	const char *report_prog;	/* mrlg-report, for e */
 	int export_pid;			/* a running export, or 0 */
 	char export_out[TUI_PATH_MAX];	/* the PDF it writes */
@@ -149,14 +160,18 @@ void tui_format_value(const struct mrlg_case *c, const struct mrlg_key *k, char 
 int tui_case_save(const struct mrlg_case *c, const char *path, const char *header,
     char **cause);
 
-/* recovery.c: the recovery file's path (heap), or NULL if there is no
- * state directory (neither XDG_STATE_HOME nor a home directory). */
-char *recovery_path(void);
-/* Write c there with what it came from; 0 or -1 with *cause. */
-int recovery_write(const struct tui *t, char **cause);
+/* recovery.c: write the session's case to a new recovery file of its own
+ * (never over another), its path into out; 0, or -1 with *cause. */
+int recovery_write(const struct tui *t, char *out, size_t size, char **cause);
+/* The recovery files of the session's case, newest first, at most max;
+ * how many (0 without a private state directory). */
+int recovery_find(const struct tui *t, struct tui_recovery *found, int max);
 /* Read the recovery file at path into c and its original path into orig. */
 int recovery_read(const char *path, struct mrlg_case *c, char *orig, size_t size,
     char **cause);
+
+/* tui.c: offer the recovery file t->recover[t->i_recover], if there is one. */
+void tui_recovery_offer(struct tui *t);
 
 /* casefile.c: write c to fp as tui_case_save does (header first if not
  * NULL); 0, or -1 on a write error. */
