@@ -278,8 +278,25 @@ pending_drop(void)
 	n_pending = 0;
 }
 
-/* Hand the pending files to another process over fd, as NUL-terminated
- * fields: copy flag, temporary file, target; they are no longer ours. */
+/* Forget the pending files without removing them: another process has
+ * taken them over. */
+static void
+pending_forget(void)
+{
+	size_t i;
+
+	for (i = 0; i < n_pending; i++) {
+		mrlg_atomic_forget(&pending[i].a);
+		free(pending[i].path);
+	}
+	free(pending);
+	pending = NULL;
+	n_pending = 0;
+}
+
+/* Tell another process of the pending files over fd, as NUL-terminated
+ * fields: copy flag, temporary file, target.  They stay ours (removed by
+ * an interrupt) until it says it has taken them (pending_forget). */
 static int
 pending_send(int fd)
 {
@@ -301,16 +318,6 @@ pending_send(int fd)
 			w = 0;
 		}
 	g_string_free(m, TRUE);
-	if (rc == 0) {
-		/* Forget them without removing them. */
-		for (i = 0; i < n_pending; i++) {
-			mrlg_atomic_forget(&pending[i].a);
-			free(pending[i].path);
-		}
-		free(pending);
-		pending = NULL;
-		n_pending = 0;
-	}
 	return rc;
 }
 
@@ -500,8 +507,11 @@ static int
 write_outputs(const struct report_opts *o, const struct output *outs, const struct report_run *r)
 {
 	unsigned kinds = 0;
-	int status, child_status, i, fds[2];
+	int status, child_status, i, fds[2], ack[2];
 	pid_t pid;
+	void (*pipe_handler)(int);
+	char got;
+	ssize_t n;
 
 	for (i = 0; i < o->n_outputs; i++)
 		kinds |= outs[i].kinds;
@@ -510,26 +520,42 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 	fflush(NULL);	/* nothing buffered may be written twice */
 	if (pipe(fds) != 0)
 		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
-	if ((pid = fork()) < 0) {
+	if (pipe(ack) != 0) {
 		close(fds[0]);
 		close(fds[1]);
 		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
 	}
+	if ((pid = fork()) < 0) {
+		close(fds[0]);
+		close(fds[1]);
+		close(ack[0]);
+		close(ack[1]);
+		return write_lane(o, outs, r, LANE_DRAW | LANE_TABLES);
+	}
 	if (pid == 0) {
 		/* The tables' files are handed to the parent, which puts them in
-		 * place with its own, or removes them, as one. */
+		 * place with its own, or removes them, as one.  They are ours
+		 * until it says it has them: a parent that dies first (a second
+		 * interrupt while it draws) leaves them to us to remove. */
 		close(fds[0]);
+		close(ack[1]);
 		progress_off();
 		lane_child = 1;
 		status = write_lane(o, outs, r, LANE_TABLES);
 		if (status == 0 && pending_send(fds[1]) != 0)
 			status = EXIT_OUTPUT;
-		if (status != 0)
-			pending_drop();
 		close(fds[1]);
+		while ((n = read(ack[0], &got, 1)) < 0 && errno == EINTR)
+			;
+		if (status == 0 && n == 1)
+			pending_forget();
+		else
+			pending_drop();
+		close(ack[0]);
 		return status;
 	}
 	close(fds[1]);
+	close(ack[0]);
 	/* An interrupt stops the child too: it removes its own files. */
 	progress_forward(pid);
 	status = write_lane(o, outs, r, LANE_DRAW);
@@ -538,6 +564,13 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 		status = EXIT_OUTPUT;
 	}
 	close(fds[0]);
+	/* Ours now: the child may let go of them (if it is still there: a
+	 * child gone is no reason to die of SIGPIPE). */
+	pipe_handler = signal(SIGPIPE, SIG_IGN);
+	while (write(ack[1], "1", 1) < 0 && errno == EINTR)
+		;
+	close(ack[1]);
+	signal(SIGPIPE, pipe_handler);
 	while (waitpid(pid, &child_status, 0) < 0) {
 		if (errno != EINTR) {
 			progress_forward(0);

@@ -287,7 +287,8 @@ mkdir hup
 "$report" -q -o hup/r.pdf -o hup/r.xlsx 2>/dev/null & pid=$!
 sleep 0.3; kill -HUP $pid; sleep 0.02; kill -HUP $pid 2>/dev/null
 wait $pid; rc=$?
-sleep 0.5	# the table writer, if it outlived its parent, would still write
+# The table writer may outlive its parent by a moment, removing its files.
+i=0; while [ -n "$(ls -A hup)" ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
 check "two SIGHUPs while both lanes write: died of SIGHUP (got $rc), nothing left ($(ls -A hup | tr '\n' ' '))" \
     sh -c "[ '$rc' = 129 ] && [ -z \"\$(ls -A hup)\" ]"
 run --summary - < cases/a.ini > stdin.sum 2>&1
