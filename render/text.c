@@ -45,6 +45,17 @@ text_markup_replace(char **slot, const char *markup, const char *what,
 }
 
 /* Hinting off and unrounded positions: the same layout at every dpi. */
+/* 1 once the font map has been asked for: text_cleanup has something to do. */
+static int text_used;
+
+/* Pango's default font map, created at the first call. */
+static PangoFontMap *
+text_font_map(void)
+{
+	text_used = 1;
+	return pango_cairo_font_map_get_default();
+}
+
 static void
 text_setup_context(PangoContext *ctx)
 {
@@ -78,7 +89,7 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 	 * <sub> and <sup> wrongly under a scaled matrix (PNG at 144 dpi drew
 	 * "Fs" with a full-size "s").
 	 */
-	ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
+	ctx = pango_font_map_create_context(text_font_map());
 	text_setup_context(ctx);
 	layout = pango_layout_new(ctx);
 	g_object_unref(ctx);
@@ -169,7 +180,7 @@ text_font_check(char **cause)
 	const char *family;
 	int status = 0;
 
-	map = pango_cairo_font_map_get_default();
+	map = text_font_map();
 	ctx = pango_font_map_create_context(map);
 	fd = pango_font_description_from_string(TEXT_FAMILY " 10");
 	font = pango_font_map_load_font(map, ctx, fd);
@@ -205,6 +216,15 @@ text_cleanup(void)
 	 * of our own, wait (at most two seconds) until it is the only one, and
 	 * finalize the map on this thread before tearing down.
 	 */
+	/*
+	 * With no text drawn there is nothing to release, and asking for the
+	 * map here would create one: Pango 1.50 then starts loading the
+	 * fontconfig configuration in its worker thread, and FcFini below,
+	 * racing it, aborted in FcCacheFini (seen under load after
+	 * --summary runs).
+	 */
+	if (!text_used)
+		return;
 	map = g_object_ref(pango_cairo_font_map_get_default());
 	pango_cairo_font_map_set_default(NULL);
 	for (ms = 0; ms < 2000 &&
