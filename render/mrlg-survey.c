@@ -414,6 +414,8 @@ run_survey(struct survey_opts *o)
 	struct mrlg_case c;
 	struct mrlg_survey *s = NULL;
 	struct mrlg_flow *f = NULL;
+	/* The design alone: a survey lands the chosen design, not the case's valve. */
+	const struct mrlg_flow_opts flow_opts = { .design_only = 1 };
 	struct survey_report rep;
 	char *cause = NULL, header[8192];
 	unsigned long long lo, hi, first;
@@ -461,7 +463,7 @@ run_survey(struct survey_opts *o)
 			goto out;
 		}
 	}
-	if (mrlg_flow_run(f, &c, NULL, &cause) != 0 ||
+	if (mrlg_flow_run(f, &c, &flow_opts, &cause) != 0 ||
 	    mrlg_survey_design(s, f, o->end, &cause) != 0)
 		goto fail;
 	if (first == lo && o->output != NULL && ftruncate(fd, 0) != 0) {

@@ -281,12 +281,16 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	f->done |= MRLG_FLOW_VALVE;
 	step = "the case's valve";
 	flow_progress(&p, 0.5, 0.55);
-	if (flow_case_valve(f, ws, &p, cause) != 0)
+	if ((opts == NULL || !opts->design_only) && flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.92, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
 		goto done;
+	if (opts != NULL && opts->design_only) {
+		rc = 0;
+		goto done;
+	}
 	step = "measured drop tests";
 	if (flow_measured(f, opts, cause) != 0)
 		goto done;

@@ -48,6 +48,13 @@ struct mrlg_flow_opts {
 	/* Non-zero: fit measurement.fit to the measured tests when the case
 	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
 	int fit;
+	/* Non-zero: the design alone, steps A-E and F-I (the preliminary gap,
+	 * the sweep, the chosen and tuned design and its worst case), as
+	 * mrlg-survey needs it: the case's own valve is evaluated (Table 2)
+	 * but not landed (no worst, soft, very soft, fail-safe or
+	 * certification runs), the measured tests are left out and nothing
+	 * is judged (n_req 0); done lacks MRLG_FLOW_IMPACTS. */
+	int design_only;
 };
 
 /* The steps of the flow, as bits of mrlg_flow.done once each has finished. */

@@ -246,6 +246,22 @@ test_survey(void)
 	    "sample 0 at the case's values is the flow's final run, bit for bit");
 	check_rel(row.n, (f->final_run.Ft_max + c.L) / (c.mp * c.g), 1e-15,
 	    "load factor (Ft,max + L) / (mp g)");
+	{
+		/* mrlg-survey's flow, the design alone, chooses the same design. */
+		const struct mrlg_flow_opts design = { .design_only = 1 };
+		struct mrlg_flow *g = calloc(1, sizeof *g);
+
+		rc = mrlg_flow_run(g, &c, &design, &why);
+		check_true(rc == 0 && g->sel_ok && memcmp(&g->selected.geo, &f->selected.geo,
+		    sizeof g->selected.geo) == 0 && g->final_run.Fs_max == f->final_run.Fs_max &&
+		    g->final_run.nsteps == f->final_run.nsteps, "the design-only flow chooses the "
+		    "same design, bit for bit, and lands its worst case the same");
+		check_true(!(g->done & MRLG_FLOW_IMPACTS) && g->worst_run.nsteps == 0 &&
+		    g->n_req == 0, "the design-only flow lands nothing of the case's valve and "
+		    "judges nothing");
+		mrlg_flow_free(g);
+		free(g);
+	}
 	/* Full factorial: 3 × 2 cells × 4 draws, the last grid key fastest. */
 	mrlg_case_builtin(&c, NULL);
 	rc = mrlg_case_set_all(&c, sets, 4, &why) || mrlg_survey_init(s, &c, &why);
