@@ -44,3 +44,11 @@ EXTRA_DIST += man/mrlg-survey.1.in
 CLEANFILES += man/mrlg-survey.1
 man/mrlg-survey.1: $(srcdir)/man/mrlg-survey.1.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-survey.1.in > $@-t && mv $@-t $@
+
+if MRLG_REPORT
+man_MANS += man/mrlg-survey-plot.1
+endif
+EXTRA_DIST += man/mrlg-survey-plot.1.in
+CLEANFILES += man/mrlg-survey-plot.1
+man/mrlg-survey-plot.1: $(srcdir)/man/mrlg-survey-plot.1.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) man && $(MAN_SUBST) $(srcdir)/man/mrlg-survey-plot.1.in > $@-t && mv $@-t $@

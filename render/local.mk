@@ -43,6 +43,13 @@ render_mrlg_report_LDADD = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
 
 # What a test building the report's parts links.
 MRLG_REPORT_LIBS = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
+
+# mrlg-survey-plot: mrlg-survey's histograms as a PNG or PDF (the plot module
+# stays out of mrlg-survey itself).
+bin_PROGRAMS += render/mrlg-survey-plot
+render_mrlg_survey_plot_SOURCES = render/mrlg-survey-plot.c
+render_mrlg_survey_plot_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+render_mrlg_survey_plot_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 endif
 
 # mrlg-survey: the landing survey, engine only (no cairo, pango or

@@ -128,6 +128,8 @@ tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
 tests_test_survey_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-survey tests/test-survey.sh
 EXTRA_DIST += tests/test-survey.sh
+TESTS += tests/test-survey-plot.sh
+EXTRA_DIST += tests/test-survey-plot.sh
 # The same survey as a Slurm job array on a private one-node cluster, and
 # through GNU parallel.
 TESTS += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
