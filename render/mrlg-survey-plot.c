@@ -243,11 +243,10 @@ static int
 draw(const struct hists *hs, const int *picked, int n, const char *path, int dpi,
     char **cause)
 {
-	int cols = n > 1 ? 2 : 1, rows = (n + cols - 1) / cols, i, pdf;
+	int cols = n > 1 ? 2 : 1, rows = (n + cols - 1) / cols, i, pdf, rc;
 	size_t len = strlen(path);
-	double w = PAGE_A4_WIDTH - 2 * PAGE_MARGIN, h = rows * PANEL_HEIGHT, x, y, cw, bottom;
+	double w = PAGE_A4_WIDTH - 2 * PAGE_MARGIN, h = rows * PANEL_HEIGHT;
 	struct plot_figure *fig = plot_figure_new(rows, cols, cause);
-	struct page_doc *d;
 
 	if (fig == NULL)
 		return -1;
@@ -258,20 +257,9 @@ draw(const struct hists *hs, const int *picked, int n, const char *path, int dpi
 			return -1;
 		}
 	pdf = len >= 4 && strcmp(path + len - 4, ".pdf") == 0;
-	d = pdf ? page_doc_new_pdf(path, w + 2 * PAGE_MARGIN, h + 2 * PAGE_MARGIN,
-	    "Survey histograms", cause) : page_doc_new_png(path, w, h, dpi, cause);
-	if (d == NULL) {
-		plot_figure_free(fig);
-		return -1;
-	}
-	page_doc_column(d, &x, &y, &cw, &bottom);
-	if (page_doc_figure(d, fig, bottom - y, cause) != 0) {
-		plot_figure_free(fig);
-		page_doc_free(d);
-		return -1;
-	}
+	rc = page_figure_write(path, pdf, fig, w, h, dpi, "Survey histograms", cause);
 	plot_figure_free(fig);
-	return page_doc_close(d, cause);
+	return rc;
 }
 
 static void

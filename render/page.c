@@ -412,6 +412,24 @@ page_doc_close(struct page_doc *d, char **cause)
 	return status;
 }
 
+int
+page_figure_write(const char *path, int pdf, const struct plot_figure *f, double w, double h,
+    double dpi, const char *title, char **cause)
+{
+	struct page_doc *d = pdf ? page_doc_new_pdf(path, w + 2 * PAGE_MARGIN, h + 2 * PAGE_MARGIN,
+	    title, cause) : page_doc_new_png(path, w, h, dpi, cause);
+	double x, y, cw, bottom;
+
+	if (d == NULL)
+		return -1;
+	page_doc_column(d, &x, &y, &cw, &bottom);
+	if (page_doc_figure(d, f, bottom - y, cause) != 0) {
+		page_doc_free(d);
+		return -1;
+	}
+	return page_doc_close(d, cause);
+}
+
 void
 page_doc_free(struct page_doc *d)
 {

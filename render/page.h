@@ -83,6 +83,12 @@ int page_doc_figure(struct page_doc *d, const struct plot_figure *f,
  * *cause (and no file at path) if anything failed on the way. */
 int page_doc_close(struct page_doc *d, char **cause);
 
+/* Figure f alone into path: a PNG w × h pt at dpi (pdf 0), or a PDF page
+ * with the margins round it, titled title (pdf non-zero).  f stays the
+ * caller's.  -1 with *cause, and no file, on failure. */
+int page_figure_write(const char *path, int pdf, const struct plot_figure *f, double w,
+    double h, double dpi, const char *title, char **cause);
+
 /* Abandon the document: free it and remove its temporary file (NULL is fine). */
 void page_doc_free(struct page_doc *d);
 

@@ -329,44 +329,21 @@ report_figure_size(enum figure_id id, double *w, double *h)
 	*h = def ? def->height : 400;
 }
 
-/* A figure's PDF page: the figure and the document's margins round it. */
-static void
-figure_pdf_size(enum figure_id id, double *w, double *h)
-{
-	report_figure_size(id, w, h);
-	*w += 2 * PAGE_MARGIN;
-	*h += 2 * PAGE_MARGIN;
-}
-
 int
 report_figure_write(const char *path, unsigned kind, const struct report_run *r,
     enum figure_id id, int dpi, char **cause)
 {
 	const struct figure_def *def = figures_find(id);
 	struct plot_figure *fig = NULL;
-	struct page_doc *d;
-	double w, h, x, y, cw, bottom;
+	double w, h;
+	int rc;
 
 	if (def == NULL)
 		return mrlg_error(cause, "Figure %s is not available yet", options_figure_name(id));
-	if (kind == OUT_PNG)
-		report_figure_size(id, &w, &h);
-	else
-		figure_pdf_size(id, &w, &h);
+	report_figure_size(id, &w, &h);
 	if (def->build(r, &fig, cause) != 0)
 		return -1;
-	d = kind == OUT_PNG ? page_doc_new_png(path, w, h, dpi, cause) :
-	    page_doc_new_pdf(path, w, h, def->heading, cause);
-	if (d == NULL) {
-		plot_figure_free(fig);
-		return -1;
-	}
-	page_doc_column(d, &x, &y, &cw, &bottom);
-	if (page_doc_figure(d, fig, bottom - y, cause) != 0) {
-		plot_figure_free(fig);
-		page_doc_free(d);
-		return -1;
-	}
+	rc = page_figure_write(path, kind != OUT_PNG, fig, w, h, dpi, def->heading, cause);
 	plot_figure_free(fig);
-	return page_doc_close(d, cause);
+	return rc;
 }
