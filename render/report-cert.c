@@ -57,7 +57,6 @@ cert_build_figure(const struct report_run *r, struct plot_figure **out, char **c
 	const struct mrlg_cert_case *lim = mrlg_cert_find(ct, MRLG_CERT_LIMIT, 0);
 	struct plot_panel *p;
 	char title[96], label[160], caption[768];
-	double F_lim;
 	size_t i;
 	int col;
 
@@ -66,8 +65,6 @@ cert_build_figure(const struct report_run *r, struct plot_figure **out, char **c
 		    "(certification.basis = none)");
 	if ((*out = plot_figure_new(1, 2, cause)) == NULL)
 		return -1;
-	/* n = n_gr + L at n_limit: the ground force (n_limit - L) W g. */
-	F_lim = (x->n_limit - lim->L) * lim->W * r->c.g;
 	for (col = 0; col < 2; col++) {
 		p = plot_figure_panel(*out, 0, col);
 		snprintf(title, sizeof title, "(%c) %s", 'a' + col, col ? "fail-safe, "
@@ -91,12 +88,12 @@ cert_build_figure(const struct report_run *r, struct plot_figure **out, char **c
 		snprintf(label, sizeof label, "%.3g %% margin",
 		    mrlg_show(MRLG_SHOW_FRACTION, x->stroke_margin));
 		if (x->stroke_margin > 0 && plot_panel_add_vline(p,
-		    mrlg_show(MRLG_SHOW_LENGTH, lim->stroke * (1 - x->stroke_margin)), NULL, label,
+		    mrlg_show(MRLG_SHOW_LENGTH, ct->s_margin), NULL, label,
 		    cause) != 0)
 			goto fail;
 		snprintf(label, sizeof label, "(<i>n</i><sub>limit</sub> − <i>L</i>) <i>W g</i> = "
-		    "%.4g kN", mrlg_show(MRLG_SHOW_FORCE, F_lim));
-		if (plot_panel_add_hline(p, mrlg_show(MRLG_SHOW_FORCE, F_lim), NULL, label,
+		    "%.4g kN", mrlg_show(MRLG_SHOW_FORCE, ct->F_limit));
+		if (plot_panel_add_hline(p, mrlg_show(MRLG_SHOW_FORCE, ct->F_limit), NULL, label,
 		    cause) != 0)
 			goto fail;
 	}

@@ -192,6 +192,7 @@ mrlg_cert_run(struct mrlg_cert *ct, const struct mrlg_case *c, const struct mrlg
     struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, char **cause)
 {
 	struct mrlg_impact_opts o = *opts;
+	const struct mrlg_cert_case *lim;
 	size_t i, n;
 
 	mrlg_cert_free(ct);
@@ -210,6 +211,11 @@ mrlg_cert_run(struct mrlg_cert *ct, const struct mrlg_case *c, const struct mrlg
 		if (cert_impact(&ct->cases[i], c, st, ws, &o,
 		    ct->cases[i].failsafe ? 0.0 : c->tau_y_max, cause) != 0)
 			return -1;
+	/* n = n_gr + L (23.725(f)) at n_limit: the ground force (n_limit - L) W g. */
+	if ((lim = mrlg_cert_find(ct, MRLG_CERT_LIMIT, 0)) != NULL) {
+		ct->F_limit = (c->cert.n_limit - lim->L) * lim->W * c->g;
+		ct->s_margin = lim->stroke * (1 - c->cert.stroke_margin);
+	}
 	return 0;
 }
 

@@ -58,6 +58,10 @@ struct mrlg_cert {
 	enum mrlg_cert_basis basis;
 	double wing_loading;	/* W g / S, Pa */
 	double v_design;	/* far23: 23.473(d)'s design sink speed, m/s; else 0 */
+	double F_limit;		/* the ground force (n_limit - L) W g at which the powered
+				 * limit drop reaches n_limit, N; 0 without a limit drop */
+	double s_margin;	/* the stroke that leaves certification.stroke_margin of
+				 * the limit drop's usable stroke, m */
 	size_t n;		/* the powered cases first, then the same at zero field */
 	struct mrlg_cert_case cases[MRLG_CERT_CASES_MAX];
 };

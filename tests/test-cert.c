@@ -142,6 +142,12 @@ test_far23(const struct mrlg_flow *f)
 	    "the powered case at tau_y,max, the fail-safe one at zero field");
 	check_true(fsl->res.Fs_max > lim->res.Fs_max, "without field the limit drop peaks higher");
 	check_rel(ct->v_design, 8.23818 * FT, 1e-5, "23.473(d) V = 4.4 (12.289)^(1/4) ft/s, m/s");
+	/* The certification figure's lines, worked by hand: (4.4 - 0.667) x 473 kg
+	 * x 9.81 m/s2 = 17321.6 N; 90 % of the usable stroke. */
+	check_rel(ct->F_limit, 3.733 * 473 * 9.81, 1e-12,
+	    "the ground force at n_limit, (4.4 - 0.667) W g = 17.32 kN");
+	check_rel(ct->s_margin, 0.9 * lim->stroke, 1e-12,
+	    "the stroke that leaves the 10 % margin, 0.9 x usable stroke");
 	for (i = 0; i < ct->n; i++)
 		test_case_figures(f, &ct->cases[i]);
 	check_rel(quantity(f, "cert.limit.drop_height"), lim->h, 1e-15,
