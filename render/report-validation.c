@@ -179,35 +179,35 @@ residual_panel(struct plot_panel *p, const struct report_run *r, const char *tit
 	for (i = 0; i < v->n; i++) {
 		const struct mrlg_test *t = &v->test[i];
 		size_t n = t->i1 - t->i0, j;
+		double *x, *res, *y;
+		int rc = 0;
 
-		for (q = 0; q < MRLG_MQ_N; q++) {
-			double *x, *y;
-			int rc;
-
+		/* The engine's residuals: n per measured quantity, in enum order. */
+		x = malloc(n * sizeof *x);
+		res = malloc(mrlg_validate_nres(t) * sizeof *res);
+		if (x == NULL || res == NULL) {
+			free(x);
+			free(res);
+			return mrlg_error(cause, "out of memory");
+		}
+		mrlg_validate_residuals(t, t->offset, res);
+		for (j = 0; j < n; j++)
+			x[j] = t->m.t[t->i0 + j] - t->offset;
+		for (q = 0, y = res; q < MRLG_MQ_N && rc == 0; q++) {
 			if (t->m.v[q] == NULL)
 				continue;
-			x = malloc(n * sizeof *x);
-			y = malloc(n * sizeof *y);
-			if (x == NULL || y == NULL) {
-				free(x);
-				free(y);
-				return mrlg_error(cause, "out of memory");
-			}
-			for (j = 0; j < n; j++) {
-				x[j] = t->m.t[t->i0 + j] - t->offset;
-				y[j] = (t->sim[q][t->i0 + j] - t->m.v[q][t->i0 + j]) / t->sigma[q];
-			}
 			st = plot_style_auto((size_t)k++);
 			st.width = MEAS_WIDTH;
 			snprintf(label, sizeof label, "%s%s%s", names[q], v->n == 1 ? "" : ", test ",
 			    v->n == 1 ? "" : (const char *[]){ "1", "2", "3", "4", "5", "6", "7",
 			    "8" }[i]);
 			rc = plot_panel_add_series(p, x, y, n, &st, label, cause);
-			free(x);
-			free(y);
-			if (rc != 0)
-				return -1;
+			y += n;
 		}
+		free(x);
+		free(res);
+		if (rc != 0)
+			return -1;
 	}
 	return 0;
 }
