@@ -18,23 +18,29 @@ trap 'rm -rf "$tmp"' EXIT
 V='impact.Vsink=truncnormal(2.0 m/s, 0.4 m/s, 0.5 m/s, 3.2 m/s)'
 M='impact.mp=uniform(430, 520 kg)'
 
-ms() { echo $(( ($2 - $1) / 1000000 )); }
 median() { sort -n | awk '{ x[NR] = $1 } END { print "median " x[int((NR + 1) / 2)] " us, best " x[1] " us" }'; }
 
-# Process start: --version, 21 runs.
-i=0; : > "$tmp/v"
-while [ $i -lt 21 ]; do
-	t0=$(date +%s%N); "$survey" --version > /dev/null; t1=$(date +%s%N)
-	echo $(( (t1 - t0) / 1000 )) >> "$tmp/v"; i=$((i + 1))
-done
-echo "mrlg-survey --version (process start, engine only), 21 runs: $(median < "$tmp/v") (target <= 10 ms)"
-# Start to first sample: a 1-sample survey, 11 runs.
-i=0; : > "$tmp/f"
-while [ $i -lt 11 ]; do
-	t0=$(date +%s%N); "$survey" -q --vary "$V" --samples 1 > /dev/null; t1=$(date +%s%N)
-	echo $(( (t1 - t0) / 1000 )) >> "$tmp/f"; i=$((i + 1))
-done
-echo "start to first sample (case read, udunits2 load, design flow, one landing), 11 runs: $(median < "$tmp/f")"
+# starts NAME RUNS COMMAND...: the wall time and the CPU time (user +
+# system from getrusage, what a loaded machine does not stretch) of RUNS
+# runs, in us.
+starts() {
+	name=$1 runs=$2 i=0; shift 2
+	: > "$tmp/w"; : > "$tmp/c"
+	while [ $i -lt "$runs" ]; do
+		t0=$(date +%s%N)
+		/usr/bin/python3 -c 'import resource, subprocess, sys
+subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, check=True)
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(round((r.ru_utime + r.ru_stime) * 1e6))' "$@" >> "$tmp/c" || exit 2
+		t1=$(date +%s%N)
+		echo $(( (t1 - t0) / 1000 )) >> "$tmp/w"
+		i=$((i + 1))
+	done
+	echo "$name, $runs runs: CPU $(median < "$tmp/c"); wall (with the timer's python) $(median < "$tmp/w")"
+}
+starts "mrlg-survey --version (process start, engine only)" 21 "$survey" --version
+starts "start to first sample (case read, udunits2 load, design alone, one landing), 1 thread" 21 \
+    "$survey" -q --vary "$V" --samples 1 --threads 1
 
 # run NAME N THREADS END: one timed survey; prints wall, CPU and memory.
 run() {
