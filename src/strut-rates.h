@@ -23,20 +23,22 @@ mrlg_strut_friction(const struct mrlg_strut_prep *p, double sdot, struct mrlg_st
 /* Over the active length, with u = |w| - y the excess over the yield
  * pressure y, Buckingham's equation is ka Q = u² (u + 3y/2) / (u + y)² (see
  * valve.c); its slope in u is u (u² + 3uy + 3y²) / (u + y)³.  *Q (signed as
- * w) and *dQdw; returns 1 / (ka (u + y)), or 0 in the plug (|w| <= y, Q = 0). */
-static inline double
+ * w) and *dQdw (0 in the plug, |w| <= y).  Each is one quotient of its own,
+ * so that neither waits on the other's division: Q and dQ/dw are on the
+ * path from one stage of the integrator to the next. */
+static inline void
 mrlg_strut_buckingham(double ka, double y, double w, double *Q, double *dQdw)
 {
-	double u = fabs(w) - y, inv;
+	double u = fabs(w) - y, uy, d2;
 
 	*Q = 0.0;
 	*dQdw = 0.0;
 	if (!(u > 0.0))
-		return 0.0;
-	inv = 1.0 / (ka * (u + y));
-	*Q = copysign(u * u * (u + 1.5 * y) * inv * inv * ka, w);
-	*dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) * inv * inv * inv * ka * ka;
-	return inv;
+		return;
+	uy = u + y;
+	d2 = ka * (uy * uy);
+	*Q = copysign(u * u * (u + 1.5 * y) / d2, w);
+	*dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) / (d2 * uy);
 }
 
 /* The strut's rates at (s, ds/dt, w, X, P1): mrlg_strut_rates. */
@@ -49,7 +51,7 @@ mrlg_strut_rates_inline(const struct mrlg_strut_prep *p, double s, double sdot, 
 
 	if (!(va > 0.0) || !(v2 > 0.0))
 		return -1;
-	(void)mrlg_strut_buckingham(p->ka, p->y, w, &Q, &dQdw);
+	mrlg_strut_buckingham(p->ka, p->y, w, &Q, &dQdw);
 	iva = 1.0 / va;
 	r->va = va;
 	r->v2 = v2;

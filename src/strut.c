@@ -177,14 +177,14 @@ mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, doub
     double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy)
 {
 	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
-	double y = yield, u = fabs(w) - y, Q, dQdw, dQdy = 0.0, inv, kt;
+	double y = yield, u = fabs(w) - y, Q, dQdw, dQdy = 0.0, kt;
 
 	if (!(va > 0.0) || !(v2 > 0.0))
 		return -1;
-	inv = mrlg_strut_buckingham(p->ka, y, w, &Q, &dQdw);
+	mrlg_strut_buckingham(p->ka, y, w, &Q, &dQdw);
 	/* ∂Q/∂y at fixed w: -(3/2) u (u + 2y) / (ka (u + y)²), signed as Q. */
 	if (u > 0.0)
-		dQdy = copysign(1.5 * u * (u + 2.0 * y) * inv * inv * p->ka, -w);
+		dQdy = copysign(1.5 * u * (u + 2.0 * y) / (p->ka * ((u + y) * (u + y))), -w);
 	r->va = va;
 	r->v2 = v2;
 	r->Q = Q;
