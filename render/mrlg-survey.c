@@ -452,6 +452,14 @@ run_survey(struct survey_opts *o)
 		header[hlen] = '\0';
 		if (first > lo && check_resume(o->output, header, first) != 0)
 			goto out;
+		/* Written in place (it is resumed), so a link planted in a shared
+		 * directory must not lead the truncation to another file. */
+		if (!mrlg_atomic_link_trusted(o->output)) {
+			fprintf(stderr, "mrlg-survey: %s: a symbolic link of another user in a "
+			    "shared directory: not followed\n", o->output);
+			rc = 2;
+			goto out;
+		}
 		fd = open(o->output, O_WRONLY | (first > lo ? O_APPEND : O_CREAT | O_EXCL), 0666);
 		if (fd < 0 && errno == EEXIST && first == lo)
 			fd = open(o->output, O_WRONLY);

@@ -38,6 +38,36 @@ track(char *tmp, int add)
 	return -1;
 }
 
+/* Whether to follow the symbolic link path (lst its lstat) as the kernel's
+ * fs.protected_symlinks would: ours, or not in a sticky world-writable
+ * directory, or the directory's owner's.  realpath reads the link itself
+ * and would pass by that rule: a link planted in /tmp by another user
+ * would have the file it names (ours, or with root anything) replaced. */
+static int
+link_trusted(const char *path, const struct stat *lst)
+{
+	char *copy;
+	struct stat dst;
+	int ok;
+
+	if (lst->st_uid == geteuid())
+		return 1;
+	if ((copy = strdup(path)) == NULL)
+		return 0;
+	ok = stat(dirname(copy), &dst) == 0 &&
+	    (!((dst.st_mode & S_ISVTX) && (dst.st_mode & S_IWOTH)) || lst->st_uid == dst.st_uid);
+	free(copy);
+	return ok;
+}
+
+int
+mrlg_atomic_link_trusted(const char *path)
+{
+	struct stat lst;
+
+	return lstat(path, &lst) != 0 || !S_ISLNK(lst.st_mode) || link_trusted(path, &lst);
+}
+
 int
 mrlg_atomic_is_stream(const char *path)
 {
@@ -63,6 +93,9 @@ mrlg_atomic_begin(struct mrlg_atomic_out *a, const char *path, char **cause)
 	a->copy = mrlg_atomic_is_stream(path);
 	/* A symbolic link stays one: the file it names is what is replaced. */
 	if (!a->copy && lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode) && exists) {
+		if (!link_trusted(path, &lst))
+			return mrlg_error(cause, "%s: a symbolic link of another user (uid %ld) in "
+			    "a shared directory: not followed", path, (long)lst.st_uid);
 		if ((real = realpath(path, NULL)) == NULL)
 			return mrlg_error(cause, "%s: %s", path, strerror(errno));
 		path = real;

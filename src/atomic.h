@@ -6,7 +6,9 @@
  * a regular file (/dev/stdout, /dev/full, a FIFO), or that lies under /dev or
  * /proc (/dev/stdout redirected to a file), it lives in $TMPDIR and its bytes
  * are copied to the target at commit, so a device node is never replaced.  A
- * symbolic link stays in place: the file it names is replaced.  A file
+ * symbolic link stays in place: the file it names is replaced (unless it is
+ * another user's link in a sticky world-writable directory such as /tmp,
+ * which is refused, as the kernel's protected_symlinks would).  A file
  * replaced keeps its permissions.  A failure or an interrupted run removes the temporary file and
  * leaves the target as it was. */
 #ifndef MRLG_ATOMIC_H
@@ -21,6 +23,12 @@ struct mrlg_atomic_out {
 /* 1 if path is written by copying into it (a device, a FIFO, anything under
  * /dev or /proc), 0 if it is a file that is replaced whole. */
 int mrlg_atomic_is_stream(const char *path);
+
+/* 0 if path is a symbolic link that must not be followed: another user's,
+ * in a sticky world-writable directory not theirs (the kernel's
+ * protected_symlinks rule, which realpath and a root process pass by); 1
+ * otherwise (no link, or none at all). */
+int mrlg_atomic_link_trusted(const char *path);
 
 /* Create the temporary file for path.  The writer then writes to a->tmp by
  * name (it may replace the file).  Returns 0, or -1 with *cause naming the

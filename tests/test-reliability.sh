@@ -304,6 +304,32 @@ refuse "--stdin-name without -" "--stdin-name names the case read from standard 
     --stdin-name x.ini --summary
 refuse "- twice" "standard input (-) is one case, given twice" --summary - -
 
+# --- 3 (the class). A link planted by another user in a shared directory ----
+# mrlg-report keeps a symbolic link and replaces the file it names; realpath
+# reads the link itself, so with root (or with fs.protected_symlinks off) a
+# link that another user left in /tmp had its target replaced.  Now such a
+# link is refused, as the kernel's rule would; the user's own link is kept.
+if [ "$(id -u)" = 0 ] && id nobody >/dev/null 2>&1; then
+	mkdir shared && chmod 1777 shared
+	echo precious > victim
+	ln -s "$W/victim" shared/review.pdf && chown -h nobody shared/review.pdf
+	run -q -o shared/review.pdf 2>planted.err; rc=$?
+	check "a link of another user in a sticky shared directory: refused (exit $rc)" \
+	    sh -c "[ '$rc' = 2 ] && grep -q 'a symbolic link of another user (uid [0-9]*) in a shared directory: not followed' planted.err"
+	check "... and the file it names is untouched" [ "$(cat victim)" = precious ]
+	ln -s "$W/victim" shared/s.csv && chown -h nobody shared/s.csv
+	timeout 60 "$top_builddir/render/mrlg-survey" -o shared/s.csv --samples 1 >/dev/null \
+	    2>planted.err; rc=$?
+	check "mrlg-survey -o: the same link refused, nothing truncated (exit $rc)" \
+	    sh -c "[ '$rc' = 2 ] && [ \"\$(cat victim)\" = precious ]"
+	ln -s "$W/victim" shared/mine.pdf
+	run -q -o shared/mine.pdf; rc=$?
+	check "the user's own link in the shared directory is kept and its file replaced (exit $rc)" \
+	    sh -c "[ '$rc' = 0 ] && [ -L shared/mine.pdf ] && head -c 5 victim | grep -q '%PDF-'"
+else
+	ok "# SKIP links of another user: needs root and a user nobody"
+fi
+
 # --- 14. A wide gap: a weakly damped what-if, not a refused review ------------
 # A 3 mm gap (4.5 mm, 8 mm) relaxes the valve drop in microseconds: the
 # explicit stepper stopped at its 100 000-step limit and the whole review

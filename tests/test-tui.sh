@@ -306,7 +306,7 @@ if command -v pdftotext >/dev/null 2>&1; then
 	check "the cover names the case file, not a hidden one (issue 14)" \
 	    sh -c "grep -qx '$work/gear.ini' '$work/gear.txt' && ! grep -q 'mrlg-tui' '$work/gear.txt'"
 else
-	skip "the cover names the case file: pdftotext is not installed"
+	ok "# SKIP the cover names the case file: pdftotext is not installed"
 fi
 keys f q
 

@@ -4,9 +4,12 @@
 #include <config.h>
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "atomic.h"
 #include "error.h"
@@ -22,8 +25,10 @@ case_text(const struct mrlg_case *c, size_t *len)
 {
 	const char *b;
 	char *text = NULL;
+	struct stat st;
 	FILE *fp;
 	long n;
+	int fd;
 
 	if (strcmp(c->file, MRLG_CASE_BUILTIN_FILE) == 0) {
 		if ((b = mrlg_builtin_file("i23-nose.ini", len)) == NULL ||
@@ -33,8 +38,13 @@ case_text(const struct mrlg_case *c, size_t *len)
 		text[*len] = '\0';
 		return text;
 	}
-	if ((fp = fopen(c->file, "rb")) == NULL)
+	/* A regular file only: a FIFO put in its place would stall the save. */
+	if ((fd = open(c->file, O_RDONLY | O_NONBLOCK | O_CLOEXEC)) < 0)
 		return NULL;
+	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || (fp = fdopen(fd, "rb")) == NULL) {
+		close(fd);
+		return NULL;
+	}
 	if (fseek(fp, 0, SEEK_END) == 0 && (n = ftell(fp)) >= 0 && n <= CASE_TEXT_MAX &&
 	    fseek(fp, 0, SEEK_SET) == 0 && (text = malloc((size_t)n + 1)) != NULL) {
 		*len = fread(text, 1, (size_t)n, fp);
