@@ -222,8 +222,8 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 		for (ti = 1; ti >= 0; ti--) {
 			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), PQ_POINTS, q, dp);
 			for (i = 0; i < PQ_POINTS; i++) {
-				q[i] *= 1e3;
-				dp[i] *= 1e-6;
+				q[i] = mrlg_show(MRLG_SHOW_FLOW, q[i]);
+				dp[i] = mrlg_show(MRLG_SHOW_PRESSURE, dp[i]);
 			}
 			st = plot_style_auto((size_t)vi);
 			st.dash = ti ? PLOT_SOLID : PLOT_DASHED;

@@ -20,16 +20,27 @@
 
 /* How a measured quantity is shown: factor from SI, axis label, unit. */
 static const struct {
-	double k;
+	const char *key;	/* the time-series quantity (quantity.h) it is shown as */
 	const char *axis, *unit;
 } shown[MRLG_MQ_N] = {
-	[MRLG_MQ_STROKE] = { 1e3, "Stroke <i>s</i> / mm", "mm" },
-	[MRLG_MQ_FS] = { 1e-3, "Strut force <i>F</i><sub>s</sub> / kN", "kN" },
-	[MRLG_MQ_FT] = { 1e-3, "Tyre force <i>F</i><sub>t</sub> / kN", "kN" },
-	[MRLG_MQ_ACC] = { 1.0, "Acceleration / m s<sup>−2</sup>", "m/s²" },
-	[MRLG_MQ_P1] = { 1e-6, "<i>P</i><sub>1</sub> / MPa", "MPa" },
-	[MRLG_MQ_P2] = { 1e-6, "<i>P</i><sub>2</sub> / MPa", "MPa" },
+	[MRLG_MQ_STROKE] = { "stroke", "Stroke <i>s</i> / mm", "mm" },
+	[MRLG_MQ_FS] = { "Fs", "Strut force <i>F</i><sub>s</sub> / kN", "kN" },
+	[MRLG_MQ_FT] = { "Ft", "Tyre force <i>F</i><sub>t</sub> / kN", "kN" },
+	[MRLG_MQ_ACC] = { "acceleration", "Acceleration / m s<sup>−2</sup>", "m/s²" },
+	[MRLG_MQ_P1] = { "P1", "<i>P</i><sub>1</sub> / MPa", "MPa" },
+	[MRLG_MQ_P2] = { "P2", "<i>P</i><sub>2</sub> / MPa", "MPa" },
 };
+
+/* A measured quantity q's SI value v in the unit it is shown in: the time
+ * series' quantity's (quantity.h). */
+static double
+show_mq(int q, double v)
+{
+	size_t n;
+	const struct mrlg_qty *t = mrlg_qty_sample(&n);
+
+	return mrlg_qty_shown(mrlg_qty_find(t, n, shown[q].key), v);
+}
 
 static const char *
 base_name(const char *path)
@@ -56,8 +67,8 @@ add_measured(struct plot_panel *p, const struct mrlg_test *t, int qx, int qy,
 		return mrlg_error(cause, "out of memory");
 	}
 	for (i = 0; i < n; i++) {
-		x[i] = qx < 0 ? t->m.t[t->i0 + i] - t->offset : shown[qx].k * t->m.v[qx][t->i0 + i];
-		y[i] = shown[qy].k * t->m.v[qy][t->i0 + i];
+		x[i] = qx < 0 ? t->m.t[t->i0 + i] - t->offset : show_mq(qx, t->m.v[qx][t->i0 + i]);
+		y[i] = show_mq(qy, t->m.v[qy][t->i0 + i]);
 	}
 	st.rgb[0] = st.rgb[1] = st.rgb[2] = MEAS_GREY;
 	st.width = MEAS_WIDTH;
@@ -83,8 +94,8 @@ add_sim(struct plot_panel *p, const struct mrlg_impact_result *res, int qx, int 
 		return mrlg_error(cause, "out of memory");
 	}
 	for (i = 0; i < res->n; i++) {
-		x[i] = qx < 0 ? res->series[i].t + dt : shown[qx].k * mrlg_validate_sample(&res->series[i], qx);
-		y[i] = shown[qy].k * mrlg_validate_sample(&res->series[i], qy);
+		x[i] = qx < 0 ? res->series[i].t + dt : show_mq(qx, mrlg_validate_sample(&res->series[i], qx));
+		y[i] = show_mq(qy, mrlg_validate_sample(&res->series[i], qy));
 	}
 	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
 	free(x);
@@ -313,13 +324,13 @@ metrics_table(struct page_doc *d, const struct report_run *r, char **cause)
 				continue;
 			snprintf(c[0], sizeof c[0], "%d: %s / %s", i + 1, mrlg_mq_label(q),
 			    shown[q].unit);
-			snprintf(c[1], sizeof c[1], "%.4g / %.4g", m->peak_meas * shown[q].k,
-			    m->peak_sim * shown[q].k);
-			snprintf(c[2], sizeof c[2], "%.3g (%.2g %%)", m->peak_error * shown[q].k,
+			snprintf(c[1], sizeof c[1], "%.4g / %.4g", show_mq(q, m->peak_meas),
+			    show_mq(q, m->peak_sim));
+			snprintf(c[2], sizeof c[2], "%.3g (%.2g %%)", show_mq(q, m->peak_error),
 			    m->peak_error_pct);
 			snprintf(c[3], sizeof c[3], "%.3g ms",
 			    mrlg_show(MRLG_SHOW_TIME, m->t_peak_error));
-			snprintf(c[4], sizeof c[4], "%.3g", m->rms * shown[q].k);
+			snprintf(c[4], sizeof c[4], "%.3g", show_mq(q, m->rms));
 			snprintf(c[5], sizeof c[5], "%.3g / %.3g", m->nrmse, m->nrmse_comp);
 			snprintf(c[6], sizeof c[6], "%.4f", m->corr);
 			if (page_table_add(t, cause, c[0], c[1], c[2], c[3], c[4], c[5], c[6]) != 0)

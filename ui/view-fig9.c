@@ -23,8 +23,8 @@ curve(const struct mrlg_valve *v, double tau, double qmax, double *x, double *y)
 
 	mrlg_pq_curve(v, tau, qmax, NPTS, x, y);
 	for (i = 0; i < NPTS; i++) {
-		x[i] *= 1e3;
-		y[i] *= 1e-6;
+		x[i] = mrlg_show(MRLG_SHOW_FLOW, x[i]);
+		y[i] = mrlg_show(MRLG_SHOW_PRESSURE, y[i]);
 	}
 }
 
