@@ -84,7 +84,7 @@ static const struct mrlg_key case_keys[] = {
 	{ "control", "driver", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "current", "", "coil driver: current (a PI loop on the current) or voltage (plain voltage drive)", AT(driver) },
 	{ "control", "supply_voltage", MRLG_KEY_REAL, "V", "V", 0, 1e6, 1, "28 V", "<i>V</i><sub>supply</sub>", "drive voltage limit (28 V: the aircraft DC bus; the seed's series supply is 6.3 V)", AT(supply_voltage) },
 	{ "control", "delay", MRLG_KEY_REAL, "s", "ms", 0, 0.5, 0, "0 s", "", "sensor delay of the stroke and stroke-rate measurement", AT(delay) },
-	{ "control", "bandwidth", MRLG_KEY_REAL, "Hz", "Hz", 0, 1e6, 1, "500 Hz", "", "bandwidth of the current driver's PI loop", AT(bandwidth) },
+	{ "control", "bandwidth", MRLG_KEY_REAL, "Hz", "Hz", 0, 1e4, 1, "500 Hz", "", "bandwidth of the current driver's PI loop", AT(bandwidth) },
 	{ "control", "L_scale", MRLG_KEY_REAL, "1", "", 0, 1e3, 0, "1", "", "factor on the coil's inductance (Table 2); 0: an ideal coil that follows its command", AT(L_scale) },
 	{ "control", "stroke_use", MRLG_KEY_REAL, "1", "", 0, 1, 1, "0.97", "", "fraction of the usable stroke the plateau law aims to stop in", AT(stroke_use) },
 	{ "fluid", "response_time", MRLG_KEY_REAL, "s", "ms", 0, 1, 0, "1 ms", "", "first-order response time of the yield stress to the field; 0: instant", AT(response_time) },

@@ -122,12 +122,15 @@ mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double sdd
 
 	if (!(sdot > 0.0))
 		return 0.0;	/* rebound and rest: zero field */
+	/* While the stroke rate rises the tyre is still handing the drop
+	 * mass's motion over to the strut: the drop mass moves at about
+	 * sdot + T sddot, T the time constant of that hand-over. */
 	if (sddot > 0.0)
-		return HUGE_VAL;	/* still taking up the drop mass's speed */
+		sdot += MRLG_CONTROL_HANDOVER * sddot;
 	F = mrlg_control_level(c, s, sdot);
 	va = c->va0 - c->a2o * s;
 	if (!isfinite(F) || !(va > 0.0))
-		return HUGE_VAL;
+		return HUGE_VAL;	/* at or past the target stroke */
 	/* Fs = P1 a2o + dP a2i with P1 on the polytropic of an incompressible
 	 * transfer, so the valve must drop x over its active length at the
 	 * flow Q = a2i ds/dt. */
@@ -159,56 +162,47 @@ clamp(double v, double lo, double hi)
 
 /* The command after the driver's limit and the delay; *u the law's. */
 static double
-command(const struct mrlg_control *c, const double x[], double s, double sdot, double sddot,
-    double *u)
+command(const struct mrlg_control *c, const double x[], double s, double sdot, double *u)
 {
-	*u = clamp(mrlg_control_law(c, s, sdot, sddot), 0.0, c->I_max);
+	double a = (sdot - x[MRLG_CTL_DIFF]) / MRLG_CONTROL_DIFF_TIME;
+
+	*u = clamp(mrlg_control_law(c, s, sdot, a), 0.0, c->I_max);
 	if (c->delay > 0.0)
 		return clamp(2.0 * x[MRLG_CTL_DELAY] - *u, 0.0, c->I_max);
 	return *u;
 }
 
-int
-mrlg_control_instant(const struct mrlg_control *c)
-{
-	return !(c->L > 0.0) && !(c->t_fluid > 0.0);
-}
-
 double
 mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double sddot, double *I)
+    double s, double sdot, double *I)
 {
 	double u;
 
-	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, sdot, sddot, &u);
+	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, sdot, &u);
 	if (c->t_fluid > 0.0)
 		return x[MRLG_CTL_TAU];
 	return mrlg_coil_map_tau(c->map, *I, NULL);
 }
 
-/* d icmd / dt of an ideal coil, by a central difference of the law along
- * the motion (ds/dt, d²s/dt²): the law is a function of the measurements
- * only, so this is its rate to O(DT²).  (Its dependence on d²s/dt² is a
- * switch, not a slope: it is held.) */
+/* d icmd / dt of an ideal coil, by a central difference of the command
+ * along the motion: (s, ds/dt) moved by (ds/dt, d²s/dt²) and the law's
+ * states by their rates dx.  The command is a function of these only, so
+ * this is its rate to O(LAW_DT²) (across a switch of the law, the mean). */
 #define LAW_DT 1e-7	/* s */
 
 static double
 command_rate(const struct mrlg_control *c, const double x[], double s, double sdot,
     double sddot, const double dx[])
 {
-	double up, um, u0, i0;
+	double xp[MRLG_CTL_NX], xm[MRLG_CTL_NX], u;
+	int k;
 
-	i0 = command(c, x, s, sdot, sddot, &u0);
-	if (c->delay > 0.0) {
-		if (i0 <= 0.0 || i0 >= c->I_max)
-			return 0.0;
-		up = clamp(mrlg_control_law(c, s + LAW_DT * sdot, sdot + LAW_DT * sddot, sddot), 0.0, c->I_max);
-		um = clamp(mrlg_control_law(c, s - LAW_DT * sdot, sdot - LAW_DT * sddot, sddot), 0.0, c->I_max);
-		return 2.0 * dx[MRLG_CTL_DELAY] - (up - um) / (2.0 * LAW_DT);
+	for (k = 0; k < MRLG_CTL_NX; k++) {
+		xp[k] = x[k] + LAW_DT * dx[k];
+		xm[k] = x[k] - LAW_DT * dx[k];
 	}
-	up = clamp(mrlg_control_law(c, s + LAW_DT * sdot, sdot + LAW_DT * sddot, sddot), 0.0, c->I_max);
-	um = clamp(mrlg_control_law(c, s - LAW_DT * sdot, sdot - LAW_DT * sddot, sddot), 0.0, c->I_max);
-	return (up - um) / (2.0 * LAW_DT);
+	return (command(c, xp, s + LAW_DT * sdot, sdot + LAW_DT * sddot, &u) -
+	    command(c, xm, s - LAW_DT * sdot, sdot - LAW_DT * sddot, &u)) / (2.0 * LAW_DT);
 }
 
 void
@@ -217,8 +211,9 @@ mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
 {
 	double u, icmd, i, e, vu, Vs = c->V_supply, tss, slope;
 
-	icmd = command(c, x, s, sdot, sddot, &u);
+	icmd = command(c, x, s, sdot, &u);
 	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
+	dx[MRLG_CTL_DIFF] = (sdot - x[MRLG_CTL_DIFF]) / MRLG_CONTROL_DIFF_TIME;
 	if (c->L > 0.0) {
 		i = x[MRLG_CTL_I];
 		if (c->driver == MRLG_DRIVER_VOLTAGE) {

@@ -41,11 +41,24 @@ int mrlg_control_driver_parse(const char *name);
 const char *mrlg_control_strategy_name(int k);
 
 /* The extra ODE states of a controlled impact. */
-enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_NX };
+enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_DIFF, MRLG_CTL_NX };
+
+/* The time constant of the law's differentiator of the stroke rate, s:
+ * the measured stroke acceleration is (ds/dt - xf) / TD, dxf/dt = the same
+ * (a first-order "dirty" derivative, as a real one is filtered). */
+#define MRLG_CONTROL_DIFF_TIME 1e-3
+
+/* The horizon over which the law extrapolates a rising stroke rate to the
+ * drop mass's speed, s (see mrlg_control_law).  The hand-over's own time
+ * constant, tyre compliance times the valve's zero-field damping, is about
+ * 20 ms on the I-23 at break-out; 40 ms was chosen on its worst case
+ * (peak 14.34 kN, against 14.46 kN at 20 ms and 15.08 kN at 10 ms). */
+#define MRLG_CONTROL_HANDOVER 40e-3
 
 struct mrlg_control {
 	enum mrlg_control_strategy strategy;	/* PLATEAU or PASSIVE (CONSTANT needs none) */
 	double kor;		/* PASSIVE: the orifice's ρ / (2 Cd² A²), Pa s²/m⁶ (orifice.h) */
+	double klam;		/* PASSIVE: its laminar term at small flows, Pa s/m³ (orifice.h) */
 	enum mrlg_control_driver driver;
 	double V_supply;	/* supply voltage limit, V (> 0; HUGE_VAL: unlimited) */
 	double I_max;		/* the driver's current limit, A */
@@ -71,10 +84,12 @@ void mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double stroke_use);
 
 /* The plateau law: the current commanded at measured stroke s (m), stroke
- * rate sdot (m/s) and its rate sddot (m/s²), before the delay and the
- * driver's limit, A: while the stroke rate still rises (the tyre is still
- * handing its motion to the strut, so sdot is not yet the drop mass's
- * speed) all the current there is; then the level's (mrlg_control_level). */
+ * rate sdot (m/s) and its measured rate sddot (m/s², the differentiator's),
+ * before the delay and the driver's limit, A: the current whose yield
+ * stress holds the level (mrlg_control_level) at the stroke rate sdot, or,
+ * while it still rises (the tyre is still handing the drop mass's motion
+ * to the strut, so sdot is not yet its speed), at sdot + T sddot with T =
+ * MRLG_CONTROL_HANDOVER; none in rebound. */
 double mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double sddot);
 
 /* The strut force level the law holds at (s, sdot): the constant force that
@@ -86,18 +101,14 @@ double mrlg_control_level(const struct mrlg_control *c, double s, double sdot);
 void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX]);
 
 /* The current in the coil and the yield stress the valve sees now, from the
- * states x and the measurements (s, sdot, sddot; sddot matters only when
- * neither the coil nor the fluid lags): τ (Pa) returned, *I (A). */
+ * states x and the measurements (s, sdot): τ (Pa) returned, *I (A). */
 double mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double sddot, double *I);
-
-/* Non-zero when the yield stress follows the law without a lag (an ideal
- * coil, L = 0, and an instant fluid), so that mrlg_control_tau needs sddot. */
-int mrlg_control_instant(const struct mrlg_control *c);
+    double s, double sdot, double *I);
 
 /* The rates of the states dx and of the yield stress *taudot (Pa/s), given
- * the stroke's acceleration sddot (m/s²; needed only when neither the coil
- * nor the fluid has a lag); *v the drive voltage (V). */
+ * the stroke's acceleration sddot (m/s²: the rate of the law's own command
+ * along the motion, needed when neither the coil nor the fluid lags); *v
+ * the drive voltage (V). */
 void mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
     double s, double sdot, double sddot, double dx[MRLG_CTL_NX], double *taudot, double *v);
 

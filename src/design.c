@@ -245,6 +245,10 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	flow_progress(&p, 0.5, 0.55);
 	if (flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
+	step = "semi-active control";
+	if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
+	    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
+		goto done;
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.92, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
@@ -354,6 +358,7 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 {
 	const struct mrlg_design *v = &f->valve, *s = &f->selected;
 	const struct mrlg_impact_result *w = &f->worst_run;
+	const struct mrlg_control_study *cs = &f->control;
 	const struct mrlg_quantity all[] = {
 		{ "valve.stages", v->geo.stages, "1", "stage number" },
 		{ "valve.wraps", v->geo.wraps, "1", "coil wraps" },
@@ -423,6 +428,29 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 		{ "failsafe.peak_force", f->failsafe_run.Fs_max, "N", "fail-safe (zero field) worst case: peak strut force" },
 		{ "failsafe.max_stroke", f->failsafe_run.s_max, "m", "fail-safe worst case: maximum stroke" },
 		{ "failsafe.bottoms", f->failsafe_bottoms, "1", "fail-safe worst case: 1 if the strut bottoms" },
+		{ "worst.reynolds_max", cs->re_worst, "1", "case valve, worst case: peak Reynolds number of the gap flow" },
+		{ "control.bound", cs->bound, "N", "ideal bound: least peak strut force that stops the worst case" },
+		{ "control.bound_stroke", cs->bound_stroke, "m", "stroke of the ideal bound" },
+		{ "control.plateau.peak_force", cs->plateau_run.Fs_max, "N", "plateau law, worst case: peak strut force" },
+		{ "control.plateau.efficiency", cs->plateau_run.eta, "1", "plateau law, worst case: shock-strut efficiency" },
+		{ "control.plateau.peak_current", cs->plateau_run.I_max, "A", "plateau law, worst case: peak coil current" },
+		{ "control.plateau.coil_power", cs->plateau_run.P_coil_max, "W", "plateau law, worst case: peak coil power" },
+		{ "control.plateau.max_stroke", cs->plateau_run.s_max, "m", "plateau law, worst case: maximum stroke" },
+		{ "control.plateau.bottoms", cs->plateau_run.bottomed, "1", "plateau law, worst case: 1 if the strut bottoms" },
+		{ "control.runs_failed", cs->n_failed, "1", "control study: worst-case runs that failed (bottomed or chattered)" },
+		{ "control.voltage_6v3.peak_force", cs->volt_run.Fs_max, "N", "plateau law, 6.3 V voltage drive: peak strut force" },
+		{ "control.current_28v.peak_force", cs->curr_run.Fs_max, "N", "plateau law, 28 V current driver: peak strut force" },
+		{ "control.constant.peak_force", w->Fs_max, "N", "constant tau_y,max, worst case: peak strut force" },
+		{ "control.constant.efficiency", w->eta, "1", "constant tau_y,max, worst case: efficiency" },
+		{ "control.passive.peak_force", cs->passive_run.Fs_max, "N", "passive orifice strut, worst case: peak strut force" },
+		{ "control.passive.efficiency", cs->passive_run.eta, "1", "passive orifice strut, worst case: efficiency" },
+		{ "control.passive.orifice_area", cs->orifice.A, "m2", "passive strut: orifice area of least worst-case peak force" },
+		{ "control.passive.bottoms", cs->passive_run.bottomed, "1", "passive strut, worst case: 1 if the strut bottoms" },
+		{ "envelope.gain_mean", cs->env.gain_mean, "1", "envelope: mean gain of the best MR strategy over passive, percent" },
+		{ "envelope.gain_worst", cs->env.gain_worst, "1", "envelope: least gain of the best MR strategy over passive, percent" },
+		{ "envelope.points", cs->env.n_v * cs->env.n_m, "1", "envelope: landings in the grid" },
+		{ "envelope.points_compared", cs->env.n_gain, "1", "envelope: landings where no strategy bottoms" },
+		{ "envelope.bottomed", cs->env.n_bottomed, "1", "envelope: runs that bottom the strut" },
 	};
 	size_t i, n = 0;
 
@@ -430,6 +458,9 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 		/* Without an admissible design there is no choice to report. */
 		if (!f->sel_ok && (strncmp(all[i].key, "sizing.", 7) == 0 ||
 		    strncmp(all[i].key, "final.", 6) == 0))
+			continue;
+		/* The envelope is landed only when asked for (flow opts). */
+		if (!cs->have_envelope && strncmp(all[i].key, "envelope.", 9) == 0)
 			continue;
 		if (n < max)
 			out[n] = all[i];

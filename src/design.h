@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "case.h"
+#include "control-study.h"
 #include "certification.h"
 #include "gaptune.h"
 #include "impact.h"
@@ -43,6 +44,9 @@ struct mrlg_flow_opts {
 	/* Take the preliminary gap (steps A-E) from this earlier flow instead of
 	 * tuning it again, as an interactive edit does; NULL tunes it. */
 	const struct mrlg_flow *reuse;
+	/* Non-zero: also land the [envelope] grid under every strategy
+	 * (control.h; a few hundred milliseconds), for envelope.* results. */
+	int envelope;
 };
 
 struct mrlg_flow {
@@ -70,6 +74,7 @@ struct mrlg_flow {
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
 	int failsafe_bottoms;		/* 1: the fail-safe run bottoms the strut */
 	char failsafe_cause[256];	/* then why */
+	struct mrlg_control_study control;	/* issue 10: strategies, coil speed, envelope */
 	struct mrlg_cert cert;		/* the drop cases of [certification] */
 	size_t n_req;			/* the review's verdicts */
 	struct mrlg_requirement req[MRLG_REQUIREMENTS_MAX];

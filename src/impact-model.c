@@ -37,8 +37,9 @@
 /* The control law's states (control.h) follow the core ones. */
 #define Y_CTL MRLG_IMPACT_NY_CORE
 
-/* Their absolute scales: current, its integral, yield stress, delayed command. */
-static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1 };
+/* Their absolute scales: current (A), its integral (A s), yield stress (Pa),
+ * delayed command (A), filtered stroke rate (m/s). */
+static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1, 1.0 };
 
 /* Absolute scales for the error control, per component: a tolerance
  * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
@@ -127,26 +128,6 @@ mrlg_impact_stroke(const struct mrlg_impact_ws *ws, const double y[])
 	return ws->mode == MRLG_IMPACT_FREE ? y[Y_ZP] - y[Y_ZW] : 0.0;
 }
 
-/* d²s/dt² at state y with the valve at full field, for a law without lag
- * (mrlg_control_instant), which asks whether the stroke rate still rises
- * at full field; 0 for the other laws, which see it in mrlg_control_rates,
- * and while locked. */
-static double
-stroke_accel(struct mrlg_impact_ws *ws, const double y[], double s, double sdot)
-{
-	const struct mrlg_control *c = ws->law_ctl;
-	struct mrlg_strut_rates sr;
-	double dwdy, Ft;
-
-	if (!mrlg_control_instant(c) || ws->mode != MRLG_IMPACT_FREE)
-		return 0.0;
-	if (mrlg_strut_rates_y(&ws->prep, ws->prep.y_per_tau * mrlg_coil_map_tau(c->map,
-	    c->I_max, NULL), s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav, &sr, &dwdy) != 0)
-		return 0.0;
-	Ft = mrlg_impact_tyre_force(ws->ip, y[Y_ZW]);
-	return -(ws->ip->lift + sr.Fs) * ws->imp - (sr.Fs - Ft) * ws->imw;	/* Eqs. 1, 2 */
-}
-
 /* The strut at state y, stroke s and rate sdot under ip->control (or with
  * the minor losses of the valve): the orifice, or the MR valve at the yield
  * stress the control's states give now.  *dwdy as mrlg_strut_rates_y. */
@@ -159,11 +140,10 @@ strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
 
 	*dwdy = 0.0;
 	if (c != NULL && c->strategy == MRLG_CONTROL_PASSIVE)
-		return mrlg_strut_rates_orifice(&ws->prep, c->kor, s, sdot, y[Y_W], y[Y_X],
+		return mrlg_strut_rates_orifice(&ws->prep, c->kor, c->klam, s, sdot, y[Y_W], y[Y_X],
 		    y[Y_P1], ws->cav, sr);
 	if (ws->plateau)
-		yield = ws->prep.y_per_tau * mrlg_control_tau(c, y + Y_CTL, s, sdot,
-		    stroke_accel(ws, y, s, sdot), &I);
+		yield = ws->prep.y_per_tau * mrlg_control_tau(c, y + Y_CTL, s, sdot, &I);
 	return mrlg_strut_rates_y(&ws->prep, yield, s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav,
 	    sr, dwdy);
 }
@@ -288,8 +268,7 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	if (ws->plateau) {
 		double dx[MRLG_CTL_NX], taudot;
 
-		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, o->sdot,
-		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, &o->I);
+		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, o->sdot, &o->I);
 		mrlg_control_rates(ws->law_ctl, y + Y_CTL, o->s, o->sdot,
 		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, dx, &taudot, &o->V);
 	}

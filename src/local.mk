@@ -13,6 +13,9 @@ src_libmrlg_a_SOURCES = \
 	src/magnet.c src/magnet.h \
 	src/coil.c src/coil.h \
 	src/control.c src/control.h \
+	src/orifice.c src/orifice.h \
+	src/envelope.c src/envelope.h \
+	src/control-study.c src/control-study.h \
 	src/sizing.c src/sizing.h \
 	src/design.c src/design.h \
 	src/case-model.c src/case-model.h \
@@ -32,7 +35,7 @@ src_libmrlg_a_SOURCES = \
 	src/stats.c src/stats.h
 nodist_src_libmrlg_a_SOURCES = src/builtin-data.c
 pkginclude_HEADERS += src/error.h src/axis.h src/atomic.h src/valve.h src/units.h src/case.h src/material.h \
-	src/geometry.h src/magnet.h src/coil.h src/control.h src/sizing.h src/design.h \
+	src/geometry.h src/magnet.h src/coil.h src/control.h src/orifice.h src/envelope.h src/control-study.h src/sizing.h src/design.h \
 	src/strut.h src/impact.h src/gaptune.h src/impact-sweep.h src/case-model.h \
 	src/figures.h src/review.h src/certification.h src/requirements.h \
 	src/rng.h src/dist.h src/survey.h src/stats.h

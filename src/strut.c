@@ -222,7 +222,7 @@ mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, doub
 }
 
 int
-mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double s,
+mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double klam, double s,
     double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r)
 {
 	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
@@ -231,7 +231,8 @@ mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double s,
 		return -1;
 	r->va = va;
 	r->v2 = v2;
-	r->Q = copysign(sqrt(fabs(w) / kor), w);
+	/* kor Q² + klam Q = |w|, the root without cancellation. */
+	r->Q = copysign(2.0 * fabs(w) / (klam + sqrt(klam * klam + 4.0 * kor * fabs(w))), w);
 	r->dP = w;
 	strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
 	r->wdot = r->P2dot - r->P1dot;

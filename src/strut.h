@@ -113,10 +113,11 @@ int mrlg_strut_rates(const struct mrlg_strut_prep *p, double s, double sdot, dou
 int mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, double sdot,
     double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy);
 
-/* The strut with a fixed turbulent orifice in place of the MR valve:
- * ΔP = kor Q|Q|, kor = ρ / (2 Cd² A²) (Pa s²/m⁶), the valve state w being the
- * whole drop ΔP.  Otherwise as mrlg_strut_rates. */
-int mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double s,
+/* The strut with a fixed orifice in place of the MR valve: ΔP = kor Q|Q| +
+ * klam Q, kor = ρ / (2 Cd² A²) (Pa s²/m⁶) and a laminar klam (Pa s/m³) at
+ * small flows (orifice.h), the valve state w being the whole drop ΔP.
+ * Otherwise as mrlg_strut_rates. */
+int mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double klam, double s,
     double sdot, double w, double X, double P1, int cav, struct mrlg_strut_rates *r);
 
 /* The active-length drop w that goes with a whole valve drop dp, Pa. */

@@ -1,0 +1,153 @@
+/* control-study.c - the worst case under every strategy, the coil-speed
+ * study and the envelope, for the design flow. */
+#include <config.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case-model.h"
+#include "control-study.h"
+#include "error.h"
+
+/* The seed's series supply and the aircraft bus of the drive comparison, V. */
+#define STUDY_V_SERIES	6.3
+#define STUDY_V_BUS	28.0
+
+void
+mrlg_control_study_law(const struct mrlg_case *c, const struct mrlg_coil_map *map,
+    struct mrlg_control *law)
+{
+	*law = (struct mrlg_control){
+		.strategy = MRLG_CONTROL_PLATEAU,
+		.driver = mrlg_control_driver_parse(c->driver) == MRLG_DRIVER_VOLTAGE ?
+		    MRLG_DRIVER_VOLTAGE : MRLG_DRIVER_CURRENT,
+		.V_supply = c->supply_voltage, .I_max = c->I_short,
+		.R = map->R, .L = map->L * c->L_scale, .w_loop = 2.0 * M_PI * c->bandwidth,
+		.delay = c->delay, .t_fluid = c->response_time, .map = map,
+	};
+}
+
+/* One run of the study.  A run that fails (the strut bottoms, the law
+ * chatters past the step limit) is a finding of the study, not a failure
+ * of the flow: the first such is kept in cs->why. */
+static int
+study_impact(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
+    const struct mrlg_strut *st, const struct mrlg_impact_params *ip,
+    const struct mrlg_impact_opts *o, struct mrlg_impact_result *res, const char *what,
+    char **cause)
+{
+	char *why = NULL;
+
+	(void)cause;
+	if (mrlg_impact_run(ws, st, ip, o, res, &why) != 0) {
+		cs->n_failed++;
+		if (cs->why[0] == '\0')
+			snprintf(cs->why, sizeof cs->why, "%s: %s", what, why ? why : "failed");
+	}
+	free(why);
+	return 0;
+}
+
+int
+mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
+    const struct mrlg_geometry *g, const struct mrlg_materials *mat,
+    const struct mrlg_impact_result *worst, int series, int envelope, char **cause)
+{
+	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
+	struct mrlg_impact_ws *ws;
+	struct mrlg_impact_opts o;
+	struct mrlg_impact_params ip;
+	struct mrlg_strut st;
+	struct mrlg_valve v = mrlg_geometry_valve(g, c->mu);
+	struct mrlg_control law;
+	struct mrlg_envelope_spec es;
+	struct mrlg_impact_result r;
+	int i, rc = -1;
+
+	memset(cs, 0, sizeof *cs);
+	cs->strategy = mrlg_control_strategy_parse(c->strategy);
+	if (mrlg_coil_map_init(&cs->map, g, mat, c->tau_y_max, c->resistivity,
+	    1.25 * c->I_short, cause) != 0)
+		return -1;
+	if ((ws = mrlg_impact_ws_new()) == NULL)
+		return mrlg_error(cause, "out of memory");
+	mrlg_case_strut(c, &v, &st);
+	mrlg_case_impact(c, MRLG_WORST, 0.0, &ip);
+	mrlg_case_impact_opts(c, series, &o);
+	cs->re_per_q = c->rho / (c->mu * v.b);
+	cs->re_worst = cs->re_per_q * worst->Q_max;
+	cs->bound = mrlg_control_bound(&st, &ip, 1.0, &cs->bound_stroke);
+
+	/* The plateau law as the case sets it, and the two drives compared. */
+	mrlg_control_study_law(c, &cs->map, &cs->plateau);
+	mrlg_control_setup(&cs->plateau, &st, &ip, c->stroke_use);
+	ip.control = &cs->plateau;
+	if (study_impact(cs, ws, &st, &ip, &o, &cs->plateau_run, "plateau, worst case", cause) != 0)
+		goto done;
+	law = cs->plateau;
+	law.driver = MRLG_DRIVER_VOLTAGE;
+	law.V_supply = STUDY_V_SERIES;
+	ip.control = &law;
+	if (study_impact(cs, ws, &st, &ip, &o, &cs->volt_run, "plateau, 6.3 V voltage drive",
+	    cause) != 0)
+		goto done;
+	law = cs->plateau;
+	law.driver = MRLG_DRIVER_CURRENT;
+	law.V_supply = STUDY_V_BUS;
+	if (study_impact(cs, ws, &st, &ip, &o, &cs->curr_run, "plateau, 28 V current driver",
+	    cause) != 0)
+		goto done;
+
+	/* The passive strut: its orifice tuned at the worst case. */
+	if (mrlg_orifice_tune(ws, &st, &ip, c->rho, c->Cd, &cs->orifice, cause) != 0)
+		goto done;
+	mrlg_orifice_control(&cs->passive, c->rho, c->Cd, cs->orifice.A);
+	ip.control = &cs->passive;
+	if (study_impact(cs, ws, &st, &ip, &o, &cs->passive_run, "passive strut, worst case",
+	    cause) != 0)
+		goto done;
+
+	/* Coil speed: the case's law with the inductance scaled. */
+	mrlg_impact_result_init(&r);
+	o.series = 0;
+	for (i = 0; i < MRLG_STUDY_N_L; i++) {
+		law = cs->plateau;
+		law.L = cs->map.L * factors[i];
+		ip.control = &law;
+		cs->L_factor[i] = factors[i];
+		cs->L_tau[i] = law.L / law.R;
+		cs->L_ok[i] = mrlg_impact_run(ws, &st, &ip, &o, &r, NULL) == 0;
+		cs->L_peak[i] = r.Fs_max;
+		cs->L_eta[i] = r.eta;
+	}
+	mrlg_impact_result_free(&r);
+
+	if (envelope) {
+		ip.control = NULL;
+		es = (struct mrlg_envelope_spec){
+			.v_min = c->env_v_min, .v_max = c->env_v_max, .n_v = c->env_n_v,
+			.m_min = c->env_m_min * c->mp, .m_max = c->env_m_max * c->mp,
+			.n_m = c->env_n_m, .plateau = &cs->plateau, .passive = &cs->passive,
+			.tau_max = c->tau_y_max, .re_per_q = cs->re_per_q, .opts = &o,
+		};
+		if (mrlg_envelope_run(&cs->env, &es, &st, &ip, cause) != 0)
+			goto done;
+		cs->have_envelope = 1;
+	}
+	rc = 0;
+done:
+	mrlg_impact_ws_free(ws);
+	return rc;
+}
+
+void
+mrlg_control_study_free(struct mrlg_control_study *cs)
+{
+	mrlg_impact_result_free(&cs->plateau_run);
+	mrlg_impact_result_free(&cs->volt_run);
+	mrlg_impact_result_free(&cs->curr_run);
+	mrlg_impact_result_free(&cs->passive_run);
+	mrlg_envelope_free(&cs->env);
+}
