@@ -9,6 +9,7 @@ render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
 	render/plot.c render/plot.h render/plot-int.h \
 	render/plot-ticks.c render/plot-draw.c render/plot-place.c \
+	render/page-table.c render/page-table.h \
 	render/page.c render/page.h
 
 # What a program drawing with libmrlgplot links, before $(MRLG_LIBS)
@@ -17,21 +18,31 @@ MRLG_PLOT_LIBS = render/libmrlgplot.a $(CAIRO_LIBS)
 
 # mrlg-report: the review program; its files each do one job (see each file's top).
 bin_PROGRAMS += render/mrlg-report
-render_mrlg_report_SOURCES = render/mrlg-report.c \
+# Everything of mrlg-report but its main, as a library, so that tests can
+# build the report's figures and pages as the program does.
+noinst_LIBRARIES += render/libmrlgreport.a
+render_libmrlgreport_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
+render_libmrlgreport_a_SOURCES = \
 	render/options.c render/options.h \
 	render/progress.c render/progress.h \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \
 	render/tables.c render/tables.h \
 	render/report-figures.c render/report-figures.h \
+	render/report-validation.c render/report-validation.h \
+	render/report-cert.c render/report-cert.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \
 	render/csv.c render/csv.h \
 	render/param-sweep.c render/param-sweep.h \
 	render/text-out.c render/text-out.h \
 	render/key-list.c render/key-list.h
+render_mrlg_report_SOURCES = render/mrlg-report.c
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
-render_mrlg_report_LDADD = $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
+render_mrlg_report_LDADD = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
+
+# What a test building the report's parts links.
+MRLG_REPORT_LIBS = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
 endif
 
 # mrlg-survey: the landing survey, engine only (no cairo, pango or

@@ -7,10 +7,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "axis.h"
 #include "error.h"
 #include "figures.h"
 #include "case-model.h"
+#include "report-cert.h"
 #include "report-figures.h"
+#include "report-validation.h"
+#include "tables.h"
 
 #define PQ_POINTS 101
 
@@ -31,54 +35,66 @@ stage_style(int stages, int gap_index)
 	return s;
 }
 
-/* The six indicators of Figure 8, from one design. */
-enum fig8_panel { P_BS, P_LAMBDA, P_CURRENT, P_TAU, P_RE, P_DP, N_PANELS };
-
+/* Indicator q of design d in its shown unit, NAN without a geometry. */
 static double
-indicator(const struct mrlg_design *d, enum fig8_panel p)
+indicator(const struct mrlg_qty *q, const struct mrlg_design *d)
 {
-	if (!d->feasible)
-		return NAN;
-	switch (p) {
-	case P_BS:
-		return d->mag.Bs;
-	case P_LAMBDA:
-		return d->control_ratio;
-	case P_CURRENT:
-		return d->mag.current;
-	case P_TAU:
-		return d->mag.tau * 1e3;
-	case P_RE:
-		return d->reynolds;
-	case P_DP:
-		return d->dp_max * 1e-6;
-	default:
-		return NAN;
-	}
+	return mrlg_qty_shown(q, mrlg_qty_indicator(q, d));
+}
+
+/* v rounded up to a whole step of about four over [0, v], so that a cut
+ * axis ends on a labelled tick. */
+static double
+top_on_tick(double v)
+{
+	double step = mrlg_axis_nice(v / 4, 0);
+
+	return step > 0 ? ceil(v / step - 1e-9) * step : v;
+}
+
+/* Limit line l of quantity q on panel p: the first grey dashed, a second
+ * (the short-time current beside the rating) dotted.  The desired ΔPmax
+ * line is crowded by the data wherever a label could go, so it is named in
+ * a legend of its own, placed where no data is (an empty series in the
+ * line's style). */
+static int
+limit_line(struct plot_panel *p, const struct mrlg_qty *q,
+    const struct mrlg_limit_line *line, size_t l, char **cause)
+{
+	struct plot_style st = PLOT_STYLE_INIT;
+	double v = mrlg_qty_shown(q, line->si);
+
+	st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.3;
+	st.dash = l == 0 ? PLOT_DASHED : PLOT_DOTTED;
+	st.width = l == 0 ? 1.0 : 1.2;
+	if (q->limit != MRLG_LIMIT_DP)
+		return plot_panel_add_hline(p, v, &st, line->label, cause);
+	plot_panel_set_legend(p, PLOT_LEGEND_BEST);
+	if (plot_panel_add_hline(p, v, &st, NULL, cause) != 0)
+		return -1;
+	return plot_panel_add_series(p, NULL, NULL, 0, &st, line->label, cause);
 }
 
 static int
 build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 {
-	static const char *titles[N_PANELS] = {
-		"(a) Magnetic flux density in the steel", "(b) Control ratio", "(c) Current",
-		"(d) Time constant", "(e) Reynolds number", "(f) Maximum pressure drop",
-	};
-	static const char *ylabels[N_PANELS] = {
-		"<i>B</i><sub>s</sub> / T", "λ", "<i>I</i> / A", "τ / ms", "<i>Re</i>",
-		"Δ<i>P</i><sub>max</sub> / MPa",
-	};
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_sweep *s = &f->sweep;
 	const struct mrlg_case *c = &r->c;
 	const struct mrlg_design *d;
+	const struct mrlg_qty *q;
+	struct mrlg_limit_line lines[2];
+	struct mrlg_limits lim;
 	struct plot_figure *fig;
 	struct plot_panel *p;
 	struct plot_style st;
-	char label[128], caption[768];
-	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w, k;
-	double *x = NULL, *y = NULL;
+	const char *words;
+	char label[128], caption[768], title[96], unit[64];
+	int nw = s->wraps_max - s->wraps_min + 1, gi, n, w;
+	size_t k, l, nl;
+	double *x = NULL, *y = NULL, top;
 
+	mrlg_flow_limits(f, &lim);
 	if ((fig = plot_figure_new(3, 2, cause)) == NULL)
 		return -1;
 	if ((x = calloc((size_t)nw, sizeof *x)) == NULL ||
@@ -88,61 +104,53 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 	}
 	for (w = 0; w < nw; w++)
 		x[w] = s->wraps_min + w;
-	for (k = 0; k < N_PANELS; k++) {
-		p = plot_figure_panel(fig, k / 2, k % 2);
-		if (plot_panel_set_title(p, titles[k], cause) != 0 ||
+	for (k = 0; k < MRLG_FIG8_PANELS; k++) {
+		q = mrlg_qty_fig8(k, &words);
+		p = plot_figure_panel(fig, (int)k / 2, (int)k % 2);
+		snprintf(title, sizeof title, "(%c) %s", 'a' + (int)k, words);
+		unit_markup(q->shown, unit, sizeof unit);
+		if (strcmp(q->shown, "1") == 0)
+			snprintf(label, sizeof label, "%s", q->symbol);
+		else
+			snprintf(label, sizeof label, "%s / %s", q->symbol, unit);
+		if (plot_panel_set_title(p, title, cause) != 0 ||
 		    plot_panel_set_xlabel(p, "Wrap number", cause) != 0 ||
-		    plot_panel_set_ylabel(p, ylabels[k], cause) != 0)
+		    plot_panel_set_ylabel(p, label, cause) != 0)
 			goto fail;
 		plot_panel_set_xstep(p, nw > 10 ? 2 : 1);
 		/* One legend, above the Reynolds numbers (whose axis goes to twice the critical value). */
-		plot_panel_set_legend(p, k == P_RE ? PLOT_LEGEND_TOP_LEFT : PLOT_LEGEND_NONE);
+		plot_panel_set_legend(p, q->limit == MRLG_LIMIT_RE ? PLOT_LEGEND_TOP_LEFT :
+		    PLOT_LEGEND_NONE);
 		for (n = s->stages_min; n <= s->stages_max; n++) {
 			for (gi = 0; gi < s->n_gaps; gi++) {
 				for (w = 0; w < nw; w++) {
 					d = mrlg_sweep_at(s, gi, n, s->wraps_min + w);
-					y[w] = indicator(d, (enum fig8_panel)k);
+					y[w] = indicator(q, d);
 				}
 				st = stage_style(n, gi);
 				/* The legend names the stage counts; the caption the gaps. */
 				snprintf(label, sizeof label, "<i>n</i> = %d", n);
 				if (plot_panel_add_series(p, x, y, (size_t)nw, &st,
-				    gi == 0 ? label : NULL, cause) != 0)
+				    gi == 0 && q->limit == MRLG_LIMIT_RE ? label : NULL,
+				    cause) != 0)
 					goto fail;
 			}
 		}
-		switch (k) {
-		case P_BS:
-			snprintf(label, sizeof label, "saturation limit %.3g T", c->Bs_max);
-			if (plot_panel_add_hline(p, c->Bs_max, NULL, label, cause) != 0)
+		nl = mrlg_qty_limit_lines(q, &lim, lines);
+		for (l = 0; l < nl; l++) {
+			if (limit_line(p, q, &lines[l], l, cause) != 0)
 				goto fail;
-			break;
-		case P_CURRENT:
-			snprintf(label, sizeof label, "rating %.3g A", c->I_rating);
-			/* Currents far beyond the allowance (many stages, few wraps)
-			 * leave the frame, as in the seed's Figure 8(c). */
-			if (plot_panel_add_hline(p, c->I_rating, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 3 * c->I_short, cause) != 0)
-				goto fail;
-			break;
-		case P_RE:
-			snprintf(label, sizeof label, "critical <i>Re</i> %.4g", c->Re_max);
-			if (plot_panel_add_hline(p, c->Re_max, NULL, label, cause) != 0 ||
-			    plot_panel_set_yrange(p, 0, 2 * c->Re_max, cause) != 0)
-				goto fail;
-			break;
-		case P_DP:
-			snprintf(label, sizeof label, "desired %.3g MPa", f->dP_target * 1e-6);
-			if (plot_panel_add_hline(p, f->dP_target * 1e-6, NULL, label, cause) != 0)
-				goto fail;
-			break;
-		default:
-			break;
 		}
+		/* Values far beyond a limit leave the frame, as in the seed's
+		 * Figure 8(c); the cut is on a tick, so the axis top is labelled. */
+		top = mrlg_qty_axis_max(q, &lim);
+		if (isfinite(top) && plot_panel_set_yrange(p, 0,
+		    top_on_tick(mrlg_qty_shown(q, top)), cause) != 0)
+			goto fail;
 		/* The chosen design, at its tuned gap. */
 		if (f->selected.feasible &&
-		    plot_panel_add_point(p, f->sel_wraps, indicator(&f->selected,
-		    (enum fig8_panel)k), NULL, NULL, cause) != 0)
+		    plot_panel_add_point(p, f->sel_wraps, indicator(q, &f->selected), NULL, NULL,
+		    cause) != 0)
 			goto fail;
 	}
 	snprintf(caption, sizeof caption, "<b>Figure 8:</b> MR valve sizing results against "
@@ -158,10 +166,12 @@ build_fig8(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "%.3g mm (solid, filled) and %.3g mm (dashed, open). <i>Q</i> = %.3g × "
 		    "10<sup>−3</sup> m<sup>3</sup>/s, τ<sub>y</sub> = %.3g kPa. Ring: the chosen "
 		    "design, %d stages and %d wraps with <i>h</i> tuned to %.4g mm. Missing "
-		    "points: no geometry (Eq. 6); (c) is cut at three times the short-time current.",
+		    "points: no geometry (Eq. 6); (c) is cut at %.3g A, three times the "
+		    "short-time current rounded up to a tick.",
 		    s->stages_min, s->stages_max,
 		    c->gaps.v[0] * 1e3, c->gaps.v[1] * 1e3, f->Q_max * 1e3, c->tau_y_max * 1e-3,
-		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3);
+		    f->sel_stages, f->sel_wraps, f->sel_h * 1e3,
+		    top_on_tick(3 * lim.I_short));
 	}
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -181,7 +191,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_flow *f = &r->f;
 	const struct mrlg_case *c = &r->c;
-	const struct mrlg_valve *valves[2] = { &r->pre, &r->fin };
+	const struct mrlg_valve *valves[2] = { &f->prelim_valve, &f->case_valve };
 	const double taus[2] = { 0, c->tau_y_max };
 	double q[PQ_POINTS], dp[PQ_POINTS];
 	struct plot_figure *fig;
@@ -201,7 +211,7 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	plot_panel_set_legend(p, PLOT_LEGEND_TOP_LEFT);
 	for (vi = 0; vi < 2; vi++) {
 		for (ti = 1; ti >= 0; ti--) {
-			mrlg_pq_curve(valves[vi], taus[ti], 1.25 * f->Q_max, PQ_POINTS, q, dp);
+			mrlg_pq_curve(valves[vi], taus[ti], mrlg_pq_q_range(f), PQ_POINTS, q, dp);
 			for (i = 0; i < PQ_POINTS; i++) {
 				q[i] *= 1e3;
 				dp[i] *= 1e-6;
@@ -221,10 +231,10 @@ build_fig9(const struct report_run *r, struct plot_figure **out, char **cause)
 	    "of the preliminary valve (1 stage, <i>d</i> = %.3g mm, α = %.3g, <i>h</i> = %.3g mm) "
 	    "and the final valve (%d stages, %d wraps, <i>h</i> = %.3g mm, α = %.3g) at "
 	    "τ<sub>y</sub> = 0 (dashed) and τ<sub>y,max</sub> = %.3g kPa (solid).",
-	    c->d_pre * 1e3, c->alpha_pre, r->pre.h * 1e3,
+	    c->d_pre * 1e3, c->alpha_pre, f->prelim_valve.h * 1e3,
 	    f->valve.feasible ? f->valve.geo.stages : f->selected.geo.stages,
 	    f->valve.feasible ? f->valve.geo.wraps : f->selected.geo.wraps,
-	    r->fin.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
+	    f->case_valve.h * 1e3, (f->valve.feasible ? f->valve.geo.alpha : f->selected.geo.alpha),
 	    c->tau_y_max * 1e-3);
 	if (plot_figure_set_caption(fig, caption, cause) != 0)
 		goto fail;
@@ -334,6 +344,18 @@ fail:
 	return -1;
 }
 
+/* The first measured drop test over both panels of a one-row impact figure. */
+static int
+add_measured_overlay(const struct report_run *r, struct plot_figure *fig, char **cause)
+{
+	if (validation_add_measured(plot_figure_panel(fig, 0, 0), r, 0, cause) != 0 ||
+	    validation_add_measured(plot_figure_panel(fig, 0, 1), r, 1, cause) != 0) {
+		plot_figure_free(fig);
+		return -1;
+	}
+	return 0;
+}
+
 static int
 need_impacts(const struct report_run *r, char **cause)
 {
@@ -347,7 +369,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
-	char names[MRLG_REVIEW_N_GAPS][64], caption[512];
+	char names[MRLG_REVIEW_N_GAPS][64], caption[768];
 	const char *rt[1] = { "" };
 	size_t i, first = rv->gap0, count = rv->n_gaps, best = rv->gap_best;
 
@@ -358,15 +380,16 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    rv->runs[first + i].valve.h * 1e3);
 		labels[first + i] = names[i];
 	}
-	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
+	    add_measured_overlay(r, *out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the "
 		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
 		    "%.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s), τ<sub>y</sub> = %.3g kPa. Thick "
 		    "line: the gap of lowest peak force found by search over %.3g–%.3g mm, "
-		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.", r->c.mp,
-		    r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
-		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3);
+		    "<i>h</i> = %.4g mm (%.4g kN); the others are −12, −6, +7 and +14 %% of it.%s",
+		    r->c.mp, r->c.Vsink, r->c.tau_y_max * 1e-3, r->c.h_min * 1e3, r->c.h_max * 1e3,
+		    r->f.prelim.h * 1e3, r->f.prelim.Fs_max * 1e-3, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
@@ -376,7 +399,7 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	const struct mrlg_review *rv = &r->rv;
 	const char *labels[64] = { 0 };
 	const char *rt[1] = { "" };
-	char pre[96], fin[96], caption[512];
+	char pre[96], fin[96], caption[768];
 	size_t first = rv->worst_pre, count = 2, best = rv->worst_final;
 
 	if (need_impacts(r, cause) != 0)
@@ -385,17 +408,53 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	snprintf(fin, sizeof fin, "final");
 	labels[rv->worst_pre] = pre;
 	labels[rv->worst_final] = fin;
-	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0)
+	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
+	    add_measured_overlay(r, *out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
 	    "final valve (thick; %d stages, %d wraps, <i>h</i> = %.3g mm) and the preliminary "
 	    "valve (<i>h</i> = %.3g mm), τ<sub>y</sub> = %.3g kPa: peak strut force %.4g kN "
-	    "against %.4g kN.", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
+	    "against %.4g kN.%s", r->f.valve.feasible ? r->f.valve.geo.stages : r->f.selected.geo.stages,
 	    r->f.valve.feasible ? r->f.valve.geo.wraps : r->f.selected.geo.wraps,
 	    rv->runs[rv->worst_final].valve.h * 1e3, rv->runs[rv->worst_pre].valve.h * 1e3,
 	    r->c.tau_y_max * 1e-3, rv->runs[rv->worst_final].res->Fs_max * 1e-3,
-	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3);
+	    rv->runs[rv->worst_pre].res->Fs_max * 1e-3, validation_caption(r));
 	return plot_figure_set_caption(*out, caption, cause);
+}
+
+/* run's strut force at time t, kN, interpolated in its series. */
+static double
+force_at(const struct mrlg_impact_result *res, double t)
+{
+	size_t i;
+
+	for (i = 1; i + 1 < res->n && res->series[i].t < t; i++)
+		;
+	if (res->n < 2 || res->series[i].t <= res->series[i - 1].t)
+		return res->series[i].Fs * 1e-3;
+	return (res->series[i - 1].Fs + (res->series[i].Fs - res->series[i - 1].Fs) *
+	    (t - res->series[i - 1].t) / (res->series[i].t - res->series[i - 1].t)) * 1e-3;
+}
+
+/* A diamond in the run's colour on a force/time panel where the strut
+ * first returns to full extension (the engine's t_topout), labelled when
+ * label is not NULL. */
+static int
+mark_topout(struct plot_panel *p, const struct mrlg_review_run *run,
+    const struct plot_style *run_style, const char *label, char **cause)
+{
+	const struct mrlg_impact_result *res = run->res;
+	struct plot_style st = PLOT_STYLE_INIT;
+
+	if (!run->ok || res->n == 0 || res->t_topout < 0 || res->t_topout > res->t_end)
+		return 0;
+	memcpy(st.rgb, run_style->rgb, sizeof st.rgb);
+	st.marker = PLOT_MARK_DIAMOND;
+	st.marker_size = 7;
+	st.marker_filled = 1;
+	st.width = 1;
+	return plot_panel_add_point(p, res->t_topout, force_at(res, res->t_topout), &st,
+	    label, cause);
 }
 
 static int
@@ -407,6 +466,7 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	const char *rt[2] = { rt0, rt1 };
 	size_t first[2] = { rv->soft0, rv->vsoft0 }, count[2] = { rv->n_tau, rv->n_tau };
 	size_t best[2] = { rv->soft_best, rv->vsoft_best }, i;
+	int named[2] = { 0, 0 };
 
 	if (need_impacts(r, cause) != 0)
 		return -1;
@@ -421,6 +481,18 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 	snprintf(rt1, sizeof rt1, "Very soft impact");
 	if (impact_figure(r, 2, first, count, best, rt, labels, out, cause) != 0)
 		return -1;
+	/* The top-outs, as in the seed's Figure 11 the steps near the end;
+	 * the first of each panel named, the rest by colour. */
+	for (i = 0; i < 2 * rv->n_tau && i < 2 * MRLG_LIST_MAX; i++) {
+		struct plot_style st = plot_style_auto(i % rv->n_tau);
+		const struct mrlg_review_run *run = &rv->runs[rv->soft0 + i];
+		int g = i < rv->n_tau ? 0 : 1;
+
+		if (mark_topout(plot_figure_panel(*out, g, 0), run, &st,
+		    named[g] ? NULL : "top-out", cause) != 0)
+			return -1;
+		named[g] |= run->ok && run->res->t_topout >= 0;
+	}
 	snprintf(caption, sizeof caption, "<b>Figure 11:</b> Landing impacts with less severe "
 	    "inputs and constant yield stress (open loop), final valve. Soft: <i>m</i><sub>p</sub> "
 	    "= %.4g kg, <i>V</i><sub>sink</sub> = %.3g m/s; very soft: <i>m</i><sub>p</sub> = "
@@ -435,6 +507,13 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 		snprintf(caption + used, sizeof caption - used, " Searched over 0–%.3g kPa, the "
 		    "best constant τ<sub>y</sub> is %.3g kPa (soft) and %.3g kPa (very soft).",
 		    r->c.tau_y_max * 1e-3, r->f.soft.best.tau_y * 1e-3, r->f.vsoft.best.tau_y * 1e-3);
+		used = strlen(caption);
+		snprintf(caption + used, sizeof caption - used, " Each run ends after its "
+		    "first rebound (the tyre leaves the ground or the drop mass stops rising), so "
+		    "the curves end at different times. ◆: first return to full extension "
+		    "(top-out); the step up in force that follows comes when the top-out "
+		    "stop takes the load or, after chamber 2 has cavitated, when its cavity "
+		    "has closed.");
 	}
 	return plot_figure_set_caption(*out, caption, cause);
 }
@@ -503,19 +582,78 @@ fail:
 	return -1;
 }
 
+void
+figures_landing(const struct report_run *r, const struct mrlg_review_run *x, const char *name,
+    struct figure_landing *out)
+{
+	struct mrlg_strut st;
+
+	snprintf(out->name, sizeof out->name, "%s", name);
+	out->ok = x->ok;
+	mrlg_case_strut(&r->c, &x->valve, &st);
+	mrlg_landing_metrics(&st, &x->ip, x->res, !x->ok, &out->m);
+}
+
+/* The review runs [first, first + n) under their own names. */
+static size_t
+landings_of(const struct report_run *r, size_t first, size_t n, struct figure_landing *out,
+    size_t k)
+{
+	size_t i;
+
+	for (i = first; i < first + n && k < FIGURE_LANDINGS_MAX; i++)
+		figures_landing(r, &r->rv.runs[i], r->rv.runs[i].name, &out[k++]);
+	return k;
+}
+
+static size_t
+landings_fig7(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.gap0, r->rv.n_gaps, out, 0);
+}
+
+static size_t
+landings_fig10(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.worst_pre, 2, out, 0);
+}
+
+static size_t
+landings_fig11(const struct report_run *r, struct figure_landing *out)
+{
+	return landings_of(r, r->rv.soft0, 2 * r->rv.n_tau, out, 0);
+}
+
+static size_t
+landings_failsafe(const struct report_run *r, struct figure_landing *out)
+{
+	figures_landing(r, &r->rv.runs[r->rv.failsafe], "fail-safe, no power", &out[0]);
+	figures_landing(r, &r->rv.runs[r->rv.worst_final], "worst case, powered", &out[1]);
+	return 2;
+}
+
 static const struct figure_def figure_table[] = {
 	{ .id = FIG_7, .heading = "Figure 7: preliminary gap tuning", .height = 330,
-	  .build = build_fig7 },
+	  .build = build_fig7, .landings = landings_fig7 },
 	{ .id = FIG_8, .heading = "Figure 8: valve sizing", .height = 640, .build = build_fig8 },
 	{ .id = FIG_9, .heading = "Figure 9: pressure/flow characteristics", .height = 420,
 	  .build = build_fig9 },
 	{ .id = FIG_10, .heading = "Figure 10: worst-case impact, final valve", .height = 330,
-	  .build = build_fig10 },
-	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 600,
-	  .build = build_fig11 },
+	  .build = build_fig10, .landings = landings_fig10 },
+	{ .id = FIG_11, .heading = "Figure 11: less severe impacts", .height = 520,
+	  .build = build_fig11, .landings = landings_fig11 },
 	{ .id = FIG_FAILSAFE, .heading = "Fail-safe: worst case without power", .height = 330,
-	  .build = build_failsafe },
+	  .build = build_failsafe, .landings = landings_failsafe },
+	{ .id = FIG_CERT, .heading = "Certification: load against stroke of the drop cases",
+	  .height = 400, .build = cert_build_figure, .landings = cert_landings,
+	  .applies = cert_applies },
 };
+
+int
+figures_applies(const struct figure_def *def, const struct report_run *r)
+{
+	return def->applies == NULL || def->applies(r);
+}
 
 const struct figure_def *
 figures_table(size_t *n)

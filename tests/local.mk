@@ -4,6 +4,11 @@ tests_test_valve_SOURCES = tests/test-valve.c tests/check.h
 tests_test_valve_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-valve
 
+check_PROGRAMS += tests/test-quantity
+tests_test_quantity_SOURCES = tests/test-quantity.c tests/check.h
+tests_test_quantity_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-quantity
+
 check_PROGRAMS += tests/test-sizing tests/test-case
 tests_test_sizing_SOURCES = tests/test-sizing.c tests/check.h
 tests_test_sizing_LDADD = $(MRLG_LIBS)
@@ -31,6 +36,14 @@ tests_test_plot_sample_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
 tests_test_plot_sample_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 tests_test_plot_sample_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 TESTS += tests/test-plot
+
+# The report's figures rendered and checked by geometry: legends off the data.
+check_PROGRAMS += tests/test-figures
+tests_test_figures_SOURCES = tests/test-figures.c tests/check.h
+tests_test_figures_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/render
+tests_test_figures_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_figures_LDADD = $(MRLG_REPORT_LIBS) $(MRLG_LIBS)
+TESTS += tests/test-figures
 endif
 TESTS += tests/test-plot-output.sh
 EXTRA_DIST += tests/test-plot-output.sh
@@ -52,6 +65,11 @@ check_PROGRAMS += tests/test-impact-control
 tests_test_impact_control_SOURCES = tests/test-impact-control.c tests/check.h
 tests_test_impact_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact-control
+
+check_PROGRAMS += tests/test-impact-step
+tests_test_impact_step_SOURCES = tests/test-impact-step.c tests/check.h
+tests_test_impact_step_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-step
 
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
@@ -84,6 +102,14 @@ EXTRA_DIST += tests/test-adversarial.sh
 TESTS += tests/test-readme.sh
 EXTRA_DIST += tests/test-readme.sh
 
+# Measured drop tests: the reader and the metrics; the fit on synthetic rig data.
+check_PROGRAMS += tests/test-measure tests/test-fit
+tests_test_measure_SOURCES = tests/test-measure.c tests/check.h
+tests_test_measure_LDADD = $(MRLG_LIBS)
+tests_test_fit_SOURCES = tests/test-fit.c tests/check.h tests/synth.h
+tests_test_fit_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_test_fit_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-measure tests/test-fit
 check_PROGRAMS += tests/test-control
 tests_test_control_SOURCES = tests/test-control.c tests/check.h
 tests_test_control_LDADD = $(MRLG_LIBS)
@@ -95,6 +121,10 @@ tests_test_survey_SOURCES = tests/test-survey.c tests/check.h
 tests_test_survey_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-survey tests/test-survey.sh
 EXTRA_DIST += tests/test-survey.sh
+# The same survey as a Slurm job array on a private one-node cluster, and
+# through GNU parallel.
+TESTS += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
+EXTRA_DIST += tests/test-survey-slurm.sh tests/test-survey-parallel.sh
 
 # The drop cases of [certification] and the verdicts of requirements.c.
 check_PROGRAMS += tests/test-cert
