@@ -141,8 +141,9 @@ page_doc_new_png(const char *path, double w, double h, double dpi,
 	struct page_doc *d;
 	double px, py;
 
-	if (!(dpi >= 10 && dpi <= 2400)) {
-		mrlg_error(cause, "%s: %g dpi is out of range (10 to 2400)", path, dpi);
+	if (!(dpi >= PAGE_DPI_MIN && dpi <= PAGE_DPI_MAX)) {
+		mrlg_error(cause, "%s: %g dpi is out of range (%d to %d)", path, dpi, PAGE_DPI_MIN,
+		    PAGE_DPI_MAX);
 		return NULL;
 	}
 	px = round(w * dpi / 72);
@@ -392,10 +393,15 @@ page_doc_close(struct page_doc *d, char **cause)
 	}
 	cairo_surface_destroy(d->surface);
 	d->surface = NULL;
-	if (status == 0 && st != CAIRO_STATUS_SUCCESS)
+	/* cairo can finish a PDF "successfully" after a write of it failed: the
+	 * write callback's error is what counts. */
+	if (status == 0 && (st != CAIRO_STATUS_SUCCESS || d->write_errno != 0))
 		status = mrlg_error(cause, "cannot write %s: %s", d->path,
 		    d->write_errno != 0 ? strerror(d->write_errno) :
 		    cairo_status_to_string(st));
+	if (status == 0 && (fflush(d->fp) != 0 || ferror(d->fp)))
+		status = mrlg_error(cause, "cannot write %s: %s", d->path,
+		    strerror(errno != 0 ? errno : EIO));
 	if (fclose(d->fp) != 0 && status == 0)
 		status = mrlg_error(cause, "cannot write %s: %s", d->path,
 		    strerror(errno));

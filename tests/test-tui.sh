@@ -174,8 +174,17 @@ check "peak force $want kN as mrlg-report --set valve.h=0.62mm (worst.peak_force
 # A value that is not a length is refused in place, with the reason.
 keys a Enter C-u "12 kg" Enter
 check "a wrong unit is refused with the reason" wait_for a "refused: valve.h"
+# A gap that would make the pressure drops infinite is refused as --set
+# refuses it, not shown as NaN (issue 14).
+keys a Enter C-u "1e-100 mm" Enter
+check "a gap of 1e-100 mm is refused as by --set" wait_for a "refused: .*valve.h: 1e-100 mm is too small"
 keys a Escape
 check "Esc leaves the field; the value stays 0.62 mm" wait_for a "h +0.62 mm"
+# A gap too wide for the valve is refused on the key just edited, not on
+# the wraps of a line the user never touched.
+keys a Enter C-u "20 mm" Enter
+check "h = 20 mm is refused on valve.h" wait_for a "refused: .*valve\.h: 12 wraps, 3 stages"
+keys a Escape
 
 # 3. Resize: larger, too small, and back.
 T resize-window -t a -x 120 -y 40
@@ -198,6 +207,11 @@ check "back at 80x24: the workbench again" wait_for a "Fs,max [0-9.]+ kN"
 # 4. Save as, then quit: nothing unsaved, so no question; the terminal is restored.
 keys a S C-u "$work/saved.ini" Enter
 check "saved" wait_for a "saved $work/saved.ini"
+# The save edits the template's text in place: its comments and layout stay,
+# only the gap's line differs, its comment where it was.
+check "the save keeps the built-in case's comments and layout: one line differs" sh -c \
+    "[ \$(diff '$template' '$work/saved.ini' | grep -c '^[<>]') = 2 ]"
+check "the edited line keeps its comment" grep -Eq '^h = 0\.62 mm +#' "$work/saved.ini"
 check "the saved case reads back with the edited gap" sh -c \
     "'$report' --table 1 '$work/saved.ini' | grep -Eq '^valve.h +h +0.62 mm'"
 check "the saved case gives mrlg-report's results for the same edit" sh -c \
@@ -268,10 +282,24 @@ check "q after the help quits" wait_file "$work/e.exit"
 cp "$template" "$work/gear.ini"
 start f 80x24 C.UTF-8 "$work/gear.ini"
 check "gear.ini loads" wait_for f "gear.ini"
+# A symbolic link planted where the export log used to be made (issue 14):
+# the export must not follow it and truncate its target.
+echo "precious" > "$work/victim"
+ln -s "$work/victim" "$work/mrlg-tui-export-$(tui_pid f).log"
 keys f e
 check "e exports the review" wait_for f "exported $work/gear.pdf" 60
 check "the review is a PDF" sh -c "head -c 5 '$work/gear.pdf' | grep -q '%PDF-'"
+check "the export log does not follow a planted link" [ "$(cat "$work/victim")" = precious ]
+check "the export leaves no log or hidden case behind" \
+    sh -c "! ls -A '$work' | grep -q '^mrlg-tui-export-[A-Za-z0-9]\{6\}\$\|^\.mrlg-tui-export'"
 keys f q
+
+# TERM=dumb cannot place the cursor: refused with a message, not a blank screen.
+pterm=dumb
+start d2 80x24 C
+pterm=screen
+check "TERM=dumb: refused with a message" wait_for d2 "terminal 'dumb' cannot move the cursor"
+check "TERM=dumb: exit status 1" sh -c "wait_file_() { :; }; i=0; while [ \$i -lt 200 ] && [ ! -s '$work/d2.exit' ]; do sleep 0.05; i=\$((i+1)); done; grep -q 'EXIT 1' '$work/d2.exit'"
 
 # 10. Monochrome: a terminal without colours (vt100) still shows the views.
 pterm=vt100
@@ -284,5 +312,56 @@ keys g 2
 check "vt100: Figure 8 drawn" wait_for g "Fig 8"
 keys g q
 check "vt100: q quits" wait_file "$work/g.exit"
+
+# 11. A case with a measured drop test: the impact view draws it and shows the
+# engine's comparison, the numbers mrlg-report --summary gives.
+cp "$template" "$work/meas.ini"
+cp "$top_srcdir/templates/i23-drop.csv" "$work/"
+printf '\n[measurement]\nfile = i23-drop.csv\ntau_y = 55 kPa\n' >> "$work/meas.ini"
+nrmse=$(summary "$work/meas.ini" | value_of measured.nrmse_force)
+start h 100x32 C.UTF-8 "$work/meas.ini"
+check "measurement: the impact view compares with it (NRMSE $(printf '%.3f' "$nrmse"))" \
+    wait_for h "vs i23-drop.csv: Fs,max .* NRMSE $(printf '%.3f' "$nrmse")"
+keys h q
+check "measurement: q quits" wait_file "$work/h.exit"
+
+# 12. Monochrome in UTF-8 (braille): the soft impacts at 0, 6 and 55 kPa are
+# told apart by attributes, as mrlg-tui(1) promises; their metric lines,
+# the legend, carry each one's attribute.
+pterm=vt100
+start i 80x24 C.UTF-8
+pterm=screen
+check "vt100, UTF-8: starts" wait_for i "built-in case"
+keys i Tab Down
+check "vt100, UTF-8: the soft impacts' lines" wait_for i "55 kPa: Fs,max"
+n=$(T capture-pane -e -p -t i | grep 'kPa: Fs,max' | sed 's/.*│//; s/─.*//' | sort -u | wc -l)
+check "monochrome: the three soft impacts have three attributes ($n)" [ "$n" = 3 ]
+keys i q
+
+# 13. The requirements view (5), live as the case is edited, and a drop case
+# of [certification] chosen in the impact view.
+cp "$top_srcdir/templates/far23-example.ini" "$work/far23.ini"
+start r 110x40 C.UTF-8 "$work/far23.ini"
+check "the far23 example loads" wait_for r "far23.ini"
+check "the key bar lists the requirements key" wait_for r "5reqs"
+keys r 5
+check "5: the requirements view" wait_for r "Requirements of the design"
+check "Reqs: the 2.593 A coil current is conditional" wait_for r "conditional +valve.current: 2.593 A ≤ 2.5 A"
+check "Reqs: the reserve drop's load factor is conditional" wait_for r "conditional +cert.reserve.load_factor"
+check "Reqs: the limit drop's load factor is met" wait_for r "met +cert.limit.load_factor: [0-9.]+ ≤ 4.4"
+check "Reqs: the checks of the computation apart" wait_for r "Checks of the computation"
+# certification.n_limit is key number NR - 1 of --keys: that many j from case.name.
+n=$("$report" --keys | awk -F'\t' '$1 == "certification.n_limit" { print NR - 2 }')
+i=0; while [ "$i" -lt "$n" ]; do keys r j; i=$((i + 1)); done
+check "certification.n_limit selected" wait_for r "certification.n_limit: design limit"
+keys r Enter C-u "3" Enter
+check "n_limit = 3: the limit drop's load factor is not met, live" wait_for r "not met +cert.limit.load_factor: [0-9.]+ ≤ 3"
+keys r 1 Tab Down Down Down
+check "the impact view shows the far23 limit drop" wait_for r "far23 limit drop: Fs"
+check "... with its load factor and verdict" wait_for r "n [0-9.]+ = n_gr [0-9.]+ \+ L +\(limit 3\) +not met"
+keys r Down
+check "Down: the reserve energy drop" wait_for r "far23 reserve energy drop: Fs"
+keys r C-c
+check "^C ends the program" wait_file "$work/r.exit"
 
 done_testing

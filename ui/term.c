@@ -7,6 +7,7 @@
 #include <config.h>
 
 #include <curses.h>
+#include <term.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,6 +64,11 @@ setup_roles(void)
 	};
 	int i;
 
+	static const attr_t mono_series[] = {
+		A_BOLD, A_NORMAL, A_UNDERLINE, A_REVERSE, A_BOLD | A_UNDERLINE,
+		A_BOLD | A_REVERSE,
+	};
+
 	/* Monochrome: attributes alone tell the roles apart. */
 	role_attr[TERM_NORMAL] = A_NORMAL;
 	role_attr[TERM_BAR] = A_REVERSE;
@@ -73,8 +79,11 @@ setup_roles(void)
 	role_attr[TERM_WARN] = A_UNDERLINE;
 	role_attr[TERM_FAINT] = A_DIM;
 	role_attr[TERM_KEY] = A_BOLD;
+	/* Series told apart without colour, as mrlg-tui(1) promises: each
+	 * its own attribute (the legend and the metric lines carry it too). */
 	for (i = TERM_SERIES; i < TERM_ROLE_MAX; i++)
-		role_attr[i] = i == TERM_SERIES ? A_BOLD : A_NORMAL;
+		role_attr[i] = mono_series[(i - TERM_SERIES) % (sizeof mono_series /
+		    sizeof mono_series[0])];
 	if (!colour)
 		return;
 	for (i = 1; i < TERM_ROLE_MAX; i++) {
@@ -87,6 +96,7 @@ setup_roles(void)
 int
 term_start(int ascii)
 {
+	const char *cup;
 	static const struct term_glyphs uni = { "─", "│", "▸", "…", "→" };
 	static const struct term_glyphs asc = { "-", "|", ">", "~", "->" };
 
@@ -102,6 +112,16 @@ term_start(int ascii)
 	}
 	if (newterm(NULL, stdout, stdin) == NULL) {
 		fprintf(stderr, "mrlg-tui: cannot use terminal '%s'\n",
+		    getenv("TERM") ? getenv("TERM") : "(TERM not set)");
+		return -1;
+	}
+	/* A terminal that cannot place the cursor (TERM=dumb) would show a blank
+	 * screen: refuse it. */
+	cup = tigetstr("cup");
+	if (cup == NULL || cup == (char *)-1 || cup[0] == '\0') {
+		endwin();
+		fprintf(stderr, "mrlg-tui: terminal '%s' cannot move the cursor; set TERM to "
+		    "the terminal's type (use mrlg-report without one)\n",
 		    getenv("TERM") ? getenv("TERM") : "(TERM not set)");
 		return -1;
 	}

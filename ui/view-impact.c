@@ -1,7 +1,10 @@
 /* view-impact.c - the landing impact: strut force against time and against
  * stroke, the previous run faintly behind, and the key metrics (peak force,
  * stroke, efficiency, Qmax, dP at Qmax).  Up and Down choose the worst case
- * (at tau_y,max) or the soft or very soft impacts (at each tau level). */
+ * (at tau_y,max), the soft or very soft impacts (at each tau level) or, with
+ * a certification basis, one of its drop cases (with n, We and its verdict).
+ * With a [measurement], the first measured drop test is drawn faintly under
+ * the worst case (':') and the engine's comparison with it is the last line. */
 #include <config.h>
 
 #include <math.h>
@@ -9,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "term.h"
 #include "textplot.h"
 #include "views.h"
 
@@ -55,6 +59,53 @@ fill(struct arrays *a, const struct mrlg_impact_result *res)
 	return 0;
 }
 
+/* The first measured test's Fs against time from touchdown and against
+ * stroke, in the units the engine shows them; 0 without a measurement. */
+static int
+fill_measured(struct arrays *a, const struct mrlg_flow *f)
+{
+	const struct mrlg_qty *tab, *qf, *qs;
+	const struct mrlg_test *t;
+	size_t i, n, k;
+
+	if (f->val == NULL || f->val->n == 0 || f->val->test[0].m.v[MRLG_MQ_FS] == NULL)
+		return 0;
+	t = &f->val->test[0];
+	tab = mrlg_qty_sample(&n);
+	qf = mrlg_qty_find(tab, n, "Fs");
+	qs = mrlg_qty_find(tab, n, "stroke");
+	a->n = t->i1 - t->i0;
+	a->t = malloc((a->n + 1) * sizeof *a->t);
+	a->f = malloc((a->n + 1) * sizeof *a->f);
+	a->s = malloc((a->n + 1) * sizeof *a->s);
+	if (a->t == NULL || a->f == NULL || a->s == NULL)
+		return -1;
+	for (i = 0; i < a->n; i++) {
+		k = t->i0 + i;
+		a->t[i] = t->m.t[k] - t->offset;
+		a->f[i] = mrlg_qty_shown(qf, t->m.v[MRLG_MQ_FS][k]);
+		a->s[i] = t->m.v[MRLG_MQ_STROKE] ? mrlg_qty_shown(qs, t->m.v[MRLG_MQ_STROKE][k]) :
+		    NAN;
+	}
+	return 1;
+}
+
+/* The engine's comparison of the case with the first measured test. */
+static void
+measured_line(char *buf, size_t size, const struct mrlg_flow *f)
+{
+	const struct mrlg_test *t = &f->val->test[0];
+	const struct mrlg_compare *c = &t->cmp[MRLG_MQ_FS];
+	const char *name = strrchr(t->m.file, '/');
+	size_t used;
+
+	used = (size_t)snprintf(buf, size, "vs %s: Fs,max %+.2g %%  NRMSE %.3f  r %.3f",
+	    name ? name + 1 : t->m.file, c->peak_error_pct, c->nrmse, c->corr);
+	if (t->m.v[MRLG_MQ_STROKE] != NULL && used < size)
+		snprintf(buf + used, size - used, "  smax %+.2g mm",
+		    (t->s_max_sim - t->s_max_meas) * 1e3);
+}
+
 /* "Fs,max 14.52 kN": metric key of run x as its symbol, value and unit. */
 static int
 metric(char *buf, size_t size, const char *key, const struct mrlg_review_run *x)
@@ -86,6 +137,44 @@ metrics(char *buf, size_t size, const struct mrlg_review_run *x, const char *con
 	}
 }
 
+int
+views_impact_groups(const struct tui *t)
+{
+	const struct workbench_run *cur = workbench_cur(&t->wb);
+
+	return VIEWS_IMPACT_GROUPS + (cur != NULL && cur->rc == 0 ? (int)cur->f.cert.n : 0);
+}
+
+/* The drop case of group (past the paper's three) in run, or NULL. */
+static const struct mrlg_cert_case *
+cert_case(const struct workbench_run *run, int group)
+{
+	if (run == NULL || run->rc != 0 || group < VIEWS_IMPACT_GROUPS ||
+	    group - VIEWS_IMPACT_GROUPS >= (int)run->f.cert.n)
+		return NULL;
+	return &run->f.cert.cases[group - VIEWS_IMPACT_GROUPS];
+}
+
+/* The three lines under a drop case's plots. */
+static void
+cert_lines(struct canvas *cv, const struct canvas_rect *r, int row,
+    const struct workbench_run *cur, const struct mrlg_cert_case *k)
+{
+	enum mrlg_verdict v = mrlg_requirements_case_verdict(cur->f.req, cur->f.n_req,
+	    (int)(k - cur->f.cert.cases));
+	char line[192];
+
+	snprintf(line, sizeof line, "Fs,max %.4g kN  stroke %.4g mm (%.3g%% left)  eta %.1f%%",
+	    k->res.Fs_max * 1e-3, k->res.s_max * 1e3, k->margin * 100, k->res.eta * 100);
+	views_text(cv, r, row, line, k->bottoms ? CANVAS_STYLE_LIMIT : CANVAS_STYLE_TITLE);
+	snprintf(line, sizeof line, "h %.4g mm  Vsink %.3g m/s  L %.3g  We %.4g kg",
+	    k->h * 1e3, k->vsink, k->L, k->We);
+	views_text(cv, r, row + 1, line, CANVAS_STYLE_TITLE);
+	snprintf(line, sizeof line, "n %.3g = n_gr %.3g + L  (limit %.3g)  %s%s", k->n, k->n_gr,
+	    cur->f.c.cert.n_limit, mrlg_verdict_name(v), k->bottoms ? ", bottoms" : "");
+	views_text(cv, r, row + 2, line, v == MRLG_MET ? CANVAS_STYLE_FAINT : CANVAS_STYLE_LIMIT);
+}
+
 /* The yield stress of a run, kPa as the case file writes it. */
 static double
 tau_kpa(const struct mrlg_review_run *x)
@@ -107,8 +196,8 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	struct textplot p = { 0 };
 	struct canvas_rect top, bottom;
 	const struct mrlg_review_run *x, *worst = NULL, *before = NULL;
-	int group = t->impact_group, n = 0, i, nlines, row;
-	int nm = 0, wide = group == 0;
+	const struct mrlg_cert_case *ck;
+	int group, n = 0, i, nlines, row, nm = 0, wide, meas = 0;
 	size_t k, used;
 
 	if (cur == NULL || cur->rv.n == 0) {
@@ -116,14 +205,43 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 		views_text(cv, r, 1, cur ? cur->cause : "", CANVAS_STYLE_LIMIT);
 		return;
 	}
+	/* A basis taken away leaves no drop case to show. */
+	if (t->impact_group >= views_impact_groups(t))
+		t->impact_group = 0;
+	group = t->impact_group;
+	wide = group == 0 || group >= VIEWS_IMPACT_GROUPS;
 	worst = &cur->rv.runs[cur->rv.worst_final];
 	if (prev != NULL && prev->rv.n > 0 && prev->rv.runs[prev->rv.worst_final].ok)
 		before = &prev->rv.runs[prev->rv.worst_final];
+	/* The measured drop test faintly under everything, with the worst case. */
+	if (group == 0 && (meas = fill_measured(&arr[n], &cur->f)) < 0)
+		goto done;
+	if (meas) {
+		ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
+		    .style = CANVAS_STYLE_FAINT, .glyph = ':' };
+		fs[n] = ft[n];
+		fs[n].x = arr[n].s;
+		if (cur->f.val->test[0].m.v[MRLG_MQ_STROKE] == NULL)
+			fs[n].n = 0;
+		n++;
+	}
 	/* The previous run first, so that the current one draws over it. */
 	for (i = 0; i < 2; i++) {
 		if (runs[i] == NULL)
 			continue;
-		for (k = 0; k < runs[i]->rv.n && n < SERIES_MAX; k++) {
+		if ((ck = cert_case(runs[i], group)) != NULL && ck->res.n > 0) {
+			if (fill(&arr[n], &ck->res) != 0)
+				goto done;
+			ft[n] = (struct textplot_series){ .x = arr[n].t, .y = arr[n].f, .n = arr[n].n,
+			    .style = i == 0 ? CANVAS_STYLE_FAINT : CANVAS_STYLE_SERIES,
+			    .glyph = i == 0 ? '.' : '*' };
+			fs[n] = ft[n];
+			fs[n].x = arr[n].s;
+			n++;
+			continue;
+		}
+		for (k = 0; group < VIEWS_IMPACT_GROUPS && k < runs[i]->rv.n && n < SERIES_MAX;
+		    k++) {
 			x = &runs[i]->rv.runs[k];
 			if (x->kind != groups[group].kind || x->res->n == 0)
 				continue;
@@ -147,15 +265,19 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 			n++;
 		}
 	}
-	nlines = wide ? 3 : nm;
-	if (nlines > 3)
-		nlines = 3;
+	nlines = wide ? 3 + meas : nm;
+	if (nlines > 3 + meas)
+		nlines = 3 + meas;
 	top = bottom = *r;
 	top.h = (r->h - nlines) / 2;
 	bottom.y = r->y + top.h;
 	bottom.h = r->h - nlines - top.h;
 
-	snprintf(title, sizeof title, "Impact, %s: Fs(t)", groups[group].name);
+	if ((ck = cert_case(cur, group)) != NULL)
+		snprintf(title, sizeof title, "%.8s %s%s: Fs(t)", cur->f.c.cert.basis, ck->name,
+		    ck->failsafe ? ", tau_y 0" : "");
+	else
+		snprintf(title, sizeof title, "Impact, %s: Fs(t)", groups[group].name);
 	p.title = title;
 	p.xlabel = "t s";
 	p.ylabel = "Fs kN";
@@ -171,7 +293,9 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 	textplot_draw(cv, &bottom, &p, NULL);
 
 	row = r->h - nlines;
-	if (wide) {
+	if ((ck = cert_case(cur, group)) != NULL) {
+		cert_lines(cv, r, row, cur, ck);
+	} else if (wide) {
 		metrics(line, sizeof line, worst, line1, 3);
 		views_text(cv, r, row, line, worst->ok ? CANVAS_STYLE_TITLE : CANVAS_STYLE_LIMIT);
 		metrics(line, sizeof line, worst, line2, 2);
@@ -182,16 +306,23 @@ view_impact_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r)
 			used = (size_t)snprintf(line, sizeof line, "before: ");
 			metrics(line + used, sizeof line - used, before, line1, 2);
 		} else {
-			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts");
+			snprintf(line, sizeof line, "Up/Down: soft, very soft impacts%s",
+			    cur->f.cert.n > 0 ? ", drop cases" : "");
 		}
 		views_text(cv, r, row + 2, line, !worst->ok ? CANVAS_STYLE_LIMIT :
 		    CANVAS_STYLE_FAINT);
+		if (meas) {
+			measured_line(line, sizeof line, &cur->f);
+			views_text(cv, r, row + 3, line, CANVAS_STYLE_TITLE);
+		}
 	} else {
 		for (k = 0, i = 0; k < cur->rv.n && i < nlines; k++) {
 			x = &cur->rv.runs[k];
 			if (x->kind != groups[group].kind)
 				continue;
-			used = (size_t)snprintf(line, sizeof line, "tau %.3g kPa: ", tau_kpa(x));
+			/* The line is the legend too: the series' mark, in its style. */
+			used = (size_t)snprintf(line, sizeof line, "%s %.3g kPa: ", t->ascii ?
+			    (char[2]){ (char)('a' + i), '\0' } : term_glyphs()->hline, tau_kpa(x));
 			if (!x->ok)
 				snprintf(line + used, sizeof line - used, "%s", x->why);
 			else
