@@ -29,6 +29,23 @@ mrlg_control_study_law(const struct mrlg_case *c, const struct mrlg_coil_map *ma
 	};
 }
 
+int
+mrlg_case_control(const struct mrlg_case *c, const struct mrlg_coil_map *map, double A,
+    const struct mrlg_strut *st, const struct mrlg_impact_params *ip, struct mrlg_control *ctl)
+{
+	switch (mrlg_control_strategy_parse(c->strategy)) {
+	case MRLG_CONTROL_PLATEAU:
+		mrlg_control_study_law(c, map, ctl);
+		mrlg_control_setup(ctl, st, ip, c->stroke_use);
+		return 1;
+	case MRLG_CONTROL_PASSIVE:
+		mrlg_orifice_control(ctl, c->rho, c->Cd, A);
+		return 1;
+	default:
+		return 0;
+	}
+}
+
 /* One run of the study.  A run that fails (the strut bottoms, the law
  * chatters past the step limit) is a finding of the study, not a failure
  * of the flow: the first such is kept in cs->why. */

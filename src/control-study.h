@@ -48,6 +48,16 @@ struct mrlg_control_study {
 void mrlg_control_study_law(const struct mrlg_case *c, const struct mrlg_coil_map *map,
     struct mrlg_control *law);
 
+/* The control of case c's strategy (control.strategy) for impacts of strut
+ * st like ip: the plateau law with the case's driver, supply, current
+ * limit, delay, bandwidth, coil (L times control.L_scale) and fluid lag,
+ * its model of the gear set from st and ip (mrlg_control_setup); the
+ * passive orifice of area A (m²); 0 returned for constant (no control: the
+ * impact at τy,max), else 1 with *ctl filled.  map is the valve's coil
+ * table, which *ctl then points to. */
+int mrlg_case_control(const struct mrlg_case *c, const struct mrlg_coil_map *map, double A,
+    const struct mrlg_strut *st, const struct mrlg_impact_params *ip, struct mrlg_control *ctl);
+
 /* Run the study of case c with valve geometry g and materials mat; worst is
  * the worst case at τy,max (for the Reynolds number).  envelope non-zero
  * runs the envelope too.  series keeps the time series of the runs.  0, or

@@ -58,6 +58,9 @@ mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
 	c->ka = p.ka;
 	c->ki = p.ki;
 	c->h_2la = st->valve.la > 0.0 ? st->valve.h / (2.0 * st->valve.la) : 0.0;
+	c->mwg = ip->mw * ip->g;
+	c->tyre_c = ip->c;
+	c->tyre_r = ip->r;
 }
 
 /* The stroke at which the gas alone pushes with force F, m (0 below the
@@ -78,37 +81,59 @@ gas_stroke(double Pa0, double va0, double a2o, double m, double F, double *dsdF)
 	return va0 / a2o * (1.0 - x);
 }
 
-double
-mrlg_control_level(const struct mrlg_control *c, double s, double sdot)
+/* The tyre's deflection at force Ft (m) and the energy it then stores (J). */
+static double
+tyre_deflection(const struct mrlg_control *c, double Ft, double *E)
 {
-	double ke = 0.5 * c->mp * sdot * sdot, room = c->s_target - s, F, lo, hi, phi, d, se, Fn;
+	double z = Ft > 0.0 ? pow(Ft / c->tyre_c, 1.0 / c->tyre_r) : 0.0;
+
+	if (E != NULL)
+		*E = Ft * z / (c->tyre_r + 1.0);
+	return z;
+}
+
+/* φ(F) = (F - W)(se - s) - (W + mw g) zw(F) + Et(F) - K and its slope:
+ * the energy books of a plateau at F from stroke s (see mrlg_control_level). */
+static double
+level_residual(const struct mrlg_control *c, double s, double K, double F, double *dphi)
+{
+	double dse, se = gas_stroke(c->Pa0, c->va0, c->a2o, c->gas_m, F, &dse), Ft = F + c->mwg;
+	double Et, zw = tyre_deflection(c, Ft, &Et);
+
+	if (se >= c->s_target) {
+		se = c->s_target;
+		dse = 0.0;
+	}
+	*dphi = (se - s) + (F - c->W) * dse + zw * (F - c->W) / (c->tyre_r * Ft);
+	return (F - c->W) * (se - s) - (c->W + c->mwg) * zw + Et - K;
+}
+
+double
+mrlg_control_level(const struct mrlg_control *c, double s, double K)
+{
+	double lo = c->W, hi, F, Fn, phi, d;
 	int i;
 
-	if (!(room > 0.0))
+	if (!(c->s_target - s > 0.0))
 		return HUGE_VAL;
-	F = c->W + ke / room;
-	if (gas_stroke(c->Pa0, c->va0, c->a2o, c->gas_m, F, NULL) >= c->s_target)
-		return F;
-	/* The gas reaches F before the target: solve (F - W)(se(F) - s) = ke
-	 * with se the gas stroke, increasing in F; safeguarded Newton. */
-	lo = F;
-	hi = 2.0 * F;
-	while (hi < 1e12 && (hi - c->W) * (gas_stroke(c->Pa0, c->va0, c->a2o, c->gas_m, hi,
-	    NULL) - s) < ke)
+	/* φ increases with F above W (its slope above is positive there):
+	 * bracket, then safeguarded Newton. */
+	hi = 2.0 * lo + 1.0;
+	while (hi < 1e12 && level_residual(c, s, K, hi, &d) < 0.0) {
+		lo = hi;
 		hi *= 2.0;
-	F = hi;
-	for (i = 0; i < 60; i++) {
-		se = gas_stroke(c->Pa0, c->va0, c->a2o, c->gas_m, F, &d);
-		phi = (F - c->W) * (se - s) - ke;
+	}
+	F = 0.5 * (lo + hi);
+	for (i = 0; i < 100; i++) {
+		phi = level_residual(c, s, K, F, &d);
 		if (phi < 0.0)
 			lo = F;
 		else
 			hi = F;
-		d = (se - s) + (F - c->W) * d;
 		Fn = d > 0.0 ? F - phi / d : 0.5 * (lo + hi);
 		if (!(Fn > lo && Fn < hi))
 			Fn = 0.5 * (lo + hi);
-		if (fabs(Fn - F) <= 1e-10 * F)
+		if (fabs(Fn - F) <= 1e-13 * F || hi - lo <= 1e-13 * hi)
 			return Fn;
 		F = Fn;
 	}
@@ -116,83 +141,168 @@ mrlg_control_level(const struct mrlg_control *c, double s, double sdot)
 }
 
 double
-mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double sddot)
+mrlg_control_energy(const struct mrlg_control *c, double v, double Fs)
 {
-	double F, va, P1, q, x, kq, r, zeta;
+	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et);
 
-	if (!(sdot > 0.0))
-		return 0.0;	/* rebound and rest: zero field */
-	/* While the stroke rate rises the tyre is still handing the drop
-	 * mass's motion over to the strut: the drop mass moves at about
-	 * sdot + T sddot, T the time constant of that hand-over. */
-	if (sddot > 0.0)
-		sdot += MRLG_CONTROL_HANDOVER * sddot;
-	F = mrlg_control_level(c, s, sdot);
-	va = c->va0 - c->a2o * s;
-	if (!isfinite(F) || !(va > 0.0))
-		return HUGE_VAL;	/* at or past the target stroke */
-	/* Fs = P1 a2o + dP a2i with P1 on the polytropic of an incompressible
-	 * transfer, so the valve must drop x over its active length at the
-	 * flow Q = a2i ds/dt. */
-	P1 = c->Pa0 * pow(c->va0 / va, c->gas_m);
-	q = c->a2i * sdot;
-	x = (F - P1 * c->a2o) / c->a2i - c->ki * q;
+	return 0.5 * c->mp * v * v - (c->W + c->mwg) * zw + Et;
+}
+
+/* The gas pressure at stroke s on the polytropic of an incompressible
+ * transfer, Pa (HUGE_VAL at or past the gas volume). */
+static double
+gas_pressure(const struct mrlg_control *c, double s)
+{
+	double va = c->va0 - c->a2o * s;
+
+	return va > 0.0 ? c->Pa0 * pow(c->va0 / va, c->gas_m) : HUGE_VAL;
+}
+
+/* The law is continuously differentiable in its inputs (s, the filtered
+ * ds/dt, the held level) and so are the driver's limits: where they would
+ * switch or saturate they turn a corner of width d instead.  A switch or a
+ * sharp corner inside the closed loop makes the step-size control chatter
+ * at it (the old law's anti-windup switch, its one-sided extrapolation and
+ * its clamps did), and the answer then hinged on the last bit of the input:
+ * 590 um and 0.59 mm gave efficiencies 1e-6 apart.  With corners of 10 % of
+ * the top yield pressure and current and 20 % of the supply voltage, runs
+ * from inputs one bit apart agree to 1e-11 (tests/test-control.c). */
+#define CORNER_YIELD	0.1	/* of the top yield pressure */
+#define CORNER_CURRENT	0.1	/* of the top current */
+#define CORNER_VOLTAGE	0.2	/* of the supply voltage */
+
+/* The positive part of v, rounded over [-d, d] by a parabola (C1). */
+static double
+round_pos(double v, double d)
+{
+	if (v <= -d)
+		return 0.0;
+	if (v >= d)
+		return v;
+	return (v + d) * (v + d) / (4.0 * d);
+}
+
+/* v clamped to [0, hi], the corners rounded over d (C1); hi may be HUGE_VAL. */
+static double
+round_clamp(double v, double hi, double d)
+{
+	v = round_pos(v, d);
+	return isfinite(hi) ? hi - round_pos(hi - v, d) : v;
+}
+
+/* The most current the law can use, A: the driver's limit or the top of
+ * the coil's table (the yield stress is flat above it). */
+static double
+current_top(const struct mrlg_control *c)
+{
+	return fmin(c->I_max, c->map->I_top);
+}
+
+/* The yield stress that makes the strut push with force F at stroke s and
+ * rate sdot >= 0, Pa: Fs = P1 a2o + dP a2i, so the valve must drop x over
+ * its active length at the flow Q = a2i ds/dt. */
+static double
+hold_tau(const struct mrlg_control *c, double F, double s, double sdot)
+{
+	double P1 = gas_pressure(c, s), q = c->a2i * sdot, x, kq, r, zeta, d;
+
+	if (!isfinite(P1))
+		return HUGE_VAL;
+	/* Where the viscous losses alone exceed the level (x <= kq) no field
+	 * is needed; the corner is rounded. */
+	d = CORNER_YIELD * mrlg_coil_map_tau(c->map, c->map->I_top, NULL) / c->h_2la;
 	kq = c->ka * q;
-	if (!(x > kq))
-		return 0.0;	/* viscous losses alone exceed the level */
+	x = kq + round_pos((F - P1 * c->a2o) / c->a2i - c->ki * q - kq, d);
+	if (!(x > 0.0))
+		return 0.0;
 	/* Buckingham, ka Q = x (1 - 3ζ/2 + ζ³/2) with ζ = y / x, is the cubic
-	 * ζ³ - 3ζ + 2 (1 - r) = 0, r = ka Q / x; its root in [0, 1): */
+	 * ζ³ - 3ζ + 2 (1 - r) = 0, r = ka Q / x; its root in [0, 1] (1 at rest:
+	 * the plug holds until the force reaches F): */
 	r = kq / x;
 	zeta = 2.0 * cos((acos(r - 1.0) - 2.0 * M_PI) / 3.0);
-	return mrlg_coil_map_current(c->map, zeta * x * c->h_2la);
+	return zeta * x * c->h_2la;
+}
+
+double
+mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double F)
+{
+	double t = 1.0 + sdot / MRLG_CONTROL_V_FADE, fade;
+
+	if (!(t > 0.0))
+		return 0.0;	/* rebound: zero field */
+	t = fmin(t, 1.0);
+	fade = t * t * (3.0 - 2.0 * t);	/* C1 from 0 to 1 */
+	return fade * mrlg_coil_map_current(c->map, hold_tau(c, F, s, fmax(sdot, 0.0)));
+}
+
+/* The rates of the law's own states (see control.h). */
+static void
+law_rates(const struct mrlg_control *c, const double x[], double s, double sdot, double sddot,
+    double Fs, double dx[])
+{
+	double v, want;
+
+	dx[MRLG_CTL_RATE] = (sdot - x[MRLG_CTL_RATE]) / MRLG_CONTROL_RATE_TIME;
+	dx[MRLG_CTL_ACC] = (sddot - x[MRLG_CTL_ACC]) / MRLG_CONTROL_ACC_TIME;
+	/* The drop mass's speed: the stroke rate, extrapolated while it rises
+	 * (the tyre is still taking up the difference). */
+	v = fmax(sdot, 0.0) + MRLG_CONTROL_HANDOVER * fmax(x[MRLG_CTL_ACC], 0.0);
+	/* Past the target stroke the level is unbounded: it is held to the
+	 * gas force there (the law then asks for the most the valve gives). */
+	want = fmin(mrlg_control_level(c, s, mrlg_control_energy(c, v, Fs)),
+	    gas_pressure(c, c->s_target) * c->a2o);
+	dx[MRLG_CTL_LEVEL] = (want - x[MRLG_CTL_LEVEL]) / MRLG_CONTROL_LEVEL_TIME;
 }
 
 void
 mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX])
 {
-	(void)c;
 	memset(x, 0, MRLG_CTL_NX * sizeof x[0]);
+	x[MRLG_CTL_LEVEL] = mrlg_control_level(c, 0.0, 0.0);
 }
 
+/* v limited to [-hi, hi], the corners rounded over d (C1). */
 static double
-clamp(double v, double lo, double hi)
+round_limit(double v, double hi, double d)
 {
-	return v < lo ? lo : v > hi ? hi : v;
+	return v >= 0.0 ? hi - round_pos(hi - v, d) : -hi + round_pos(hi + v, d);
 }
 
-/* The command after the driver's limit and the delay; *u the law's. */
+/* The command after the driver's limit and the delay (the corners
+ * rounded); *u the law's. */
 static double
-command(const struct mrlg_control *c, const double x[], double s, double sdot, double *u)
+command(const struct mrlg_control *c, const double x[], double s, double *u)
 {
-	double a = (sdot - x[MRLG_CTL_DIFF]) / MRLG_CONTROL_DIFF_TIME;
+	double top = current_top(c), d = CORNER_CURRENT * top;
 
-	*u = clamp(mrlg_control_law(c, s, sdot, a), 0.0, c->I_max);
+	/* The law's current is >= 0: only the top corner is needed. */
+	*u = top - round_pos(top - mrlg_control_law(c, s, x[MRLG_CTL_RATE], x[MRLG_CTL_LEVEL]), d);
 	if (c->delay > 0.0)
-		return clamp(2.0 * x[MRLG_CTL_DELAY] - *u, 0.0, c->I_max);
+		return round_clamp(2.0 * x[MRLG_CTL_DELAY] - *u, top, d);
 	return *u;
 }
 
 double
-mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double *I)
+mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX], double s,
+    double *I)
 {
 	double u;
 
-	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, sdot, &u);
+	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, &u);
 	if (c->t_fluid > 0.0)
 		return x[MRLG_CTL_TAU];
 	return mrlg_coil_map_tau(c->map, *I, NULL);
 }
 
 /* d icmd / dt of an ideal coil, by a central difference of the command
- * along the motion: (s, ds/dt) moved by (ds/dt, d²s/dt²) and the law's
- * states by their rates dx.  The command is a function of these only, so
- * this is its rate to O(LAW_DT²) (across a switch of the law, the mean). */
+ * along the motion: s moved by ds/dt and the law's states by their rates
+ * dx.  The command is a function of these only (and continuously
+ * differentiable), so this is its rate to O(LAW_DT²). */
 #define LAW_DT 1e-7	/* s */
 
 static double
 command_rate(const struct mrlg_control *c, const double x[], double s, double sdot,
-    double sddot, const double dx[])
+    const double dx[])
 {
 	double xp[MRLG_CTL_NX], xm[MRLG_CTL_NX], u;
 	int k;
@@ -201,32 +311,33 @@ command_rate(const struct mrlg_control *c, const double x[], double s, double sd
 		xp[k] = x[k] + LAW_DT * dx[k];
 		xm[k] = x[k] - LAW_DT * dx[k];
 	}
-	return (command(c, xp, s + LAW_DT * sdot, sdot + LAW_DT * sddot, &u) -
-	    command(c, xm, s - LAW_DT * sdot, sdot - LAW_DT * sddot, &u)) / (2.0 * LAW_DT);
+	return (command(c, xp, s + LAW_DT * sdot, &u) - command(c, xm, s - LAW_DT * sdot, &u)) /
+	    (2.0 * LAW_DT);
 }
 
 void
 mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double sddot, double dx[MRLG_CTL_NX], double *taudot, double *v)
+    double s, double sdot, double sddot, double Fs, double dx[MRLG_CTL_NX], double *taudot,
+    double *v)
 {
-	double u, icmd, i, e, vu, Vs = c->V_supply, tss, slope;
+	double u, icmd, i, e, vu, Vs = c->V_supply, d = CORNER_VOLTAGE * Vs, tss, slope;
 
-	icmd = command(c, x, s, sdot, &u);
+	icmd = command(c, x, s, &u);
 	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
-	dx[MRLG_CTL_DIFF] = (sdot - x[MRLG_CTL_DIFF]) / MRLG_CONTROL_DIFF_TIME;
+	law_rates(c, x, s, sdot, sddot, Fs, dx);
 	if (c->L > 0.0) {
 		i = x[MRLG_CTL_I];
 		if (c->driver == MRLG_DRIVER_VOLTAGE) {
-			*v = clamp(c->R * icmd, 0.0, Vs);
+			*v = isfinite(Vs) ? Vs - round_pos(Vs - c->R * icmd, d) : c->R * icmd;
 			dx[MRLG_CTL_INT] = 0.0;
 		} else {
 			e = icmd - i;
 			vu = c->w_loop * (c->L * e + c->R * x[MRLG_CTL_INT]);
-			*v = clamp(vu, -Vs, Vs);
-			/* Anti-windup: integrate only while the output is not
-			 * saturated, or when the error pulls it back. */
-			dx[MRLG_CTL_INT] = (*v == vu || (vu > Vs && e < 0.0) ||
-			    (vu < -Vs && e > 0.0)) ? e : 0.0;
+			*v = isfinite(Vs) ? round_limit(vu, Vs, d) : vu;
+			/* Anti-windup by back-calculation: while the output
+			 * saturates the integral is pulled back at the loop's
+			 * rate (continuous, where stopping it would switch). */
+			dx[MRLG_CTL_INT] = e - (vu - *v) / c->R;
 		}
 		dx[MRLG_CTL_I] = (*v - c->R * i) / c->L;
 	} else {
@@ -241,8 +352,7 @@ mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
 		*taudot = dx[MRLG_CTL_TAU];
 	} else {
 		dx[MRLG_CTL_TAU] = 0.0;
-		*taudot = slope * (c->L > 0.0 ? dx[MRLG_CTL_I] :
-		    command_rate(c, x, s, sdot, sddot, dx));
+		*taudot = slope * (c->L > 0.0 ? dx[MRLG_CTL_I] : command_rate(c, x, s, sdot, dx));
 	}
 }
 

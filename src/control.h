@@ -2,20 +2,26 @@
  * element and the laws that command it (issue 10; derivation in mrlg-model(7)).
  *
  * The chain, all of it ODE states of the impact (mrlg_control_rates):
- *	law:	u = current commanded from the measured stroke s and stroke rate ds/dt
+ *	law:	u = current commanded from the measured stroke s, stroke rate
+ *		ds/dt and strut force Fs (see mrlg_control_law)
  *	delay:	the command seen through the sensor delay d, first-order Padé
  *		e^(-pd) ~ (1 - pd/2) / (1 + pd/2):  dxd/dt = 2 (u - xd) / d,
- *		icmd = clamp(2 xd - u, 0, Imax)  (d = 0: icmd = clamp(u, 0, Imax))
+ *		icmd = lim(2 xd - u, 0, Imax)  (d = 0: icmd = lim(u, 0, Imax))
  *	coil:	L di/dt = v - R i, the drive voltage v limited to +-Vsupply:
- *		voltage drive	v = clamp(R icmd, 0, Vsupply) (no reverse voltage),
- *		current driver	v = clamp(Kp e + Ki ∫e, -Vsupply, Vsupply), e = icmd - i,
+ *		voltage drive	v = lim(R icmd, Vsupply) (no reverse voltage),
+ *		current driver	v = lim(Kp e + Ki ∫e, +-Vsupply), e = icmd - i,
  *				Kp = L ωc, Ki = R ωc (the PI zero on the coil's pole: a
- *				first-order loop of bandwidth ωc while unsaturated; the
- *				integral is held while the output saturates);
+ *				first-order loop of bandwidth ωc while unsaturated;
+ *				anti-windup by back-calculation, d∫e/dt = e - (vu - v) / R);
  *		L = 0: an ideal coil, i = icmd.
  *	fluid:	dτ/dt = (τss(i) - τ) / tf, τss the forward chain (coil.h);
  *		tf = 0: τ = τss(i).
- * The valve then sees the yield pressure y = 2 τ la / h.  SI units. */
+ * The valve then sees the yield pressure y = 2 τ la / h.  SI units.
+ *
+ * Every limit "lim" above, and every switch of the law, is rounded into a
+ * continuously differentiable corner (control.c says how wide): the closed
+ * loop then has no corner sharp enough for the step-size control to chatter
+ * on, and its results do not hinge on the last bit of the input. */
 #ifndef MRLG_CONTROL_H
 #define MRLG_CONTROL_H
 
@@ -40,20 +46,36 @@ int mrlg_control_driver_parse(const char *name);
 /* The name of strategy k. */
 const char *mrlg_control_strategy_name(int k);
 
-/* The extra ODE states of a controlled impact. */
-enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_DIFF, MRLG_CTL_NX };
+/* The extra ODE states of a controlled impact: coil current, the PI
+ * driver's integral, the lagging yield stress, the delayed command, and the
+ * plateau law's own: the stroke rate and acceleration through their
+ * sensors' filters, and the level the law holds. */
+enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_RATE, MRLG_CTL_ACC,
+	MRLG_CTL_LEVEL, MRLG_CTL_NX };
 
-/* The time constant of the law's differentiator of the stroke rate, s:
- * the measured stroke acceleration is (ds/dt - xf) / TD, dxf/dt = the same
- * (a first-order "dirty" derivative, as a real one is filtered). */
-#define MRLG_CONTROL_DIFF_TIME 1e-3
+/* The time constant of the first-order filter on the stroke rate that the
+ * valve's inversion uses, s (it keeps the wheel's 270-560 Hz ringing out of
+ * the command, which the current driver would otherwise chase). */
+#define MRLG_CONTROL_RATE_TIME 3e-3
+
+/* The time constant of the first-order filter on the measured stroke
+ * acceleration, s (well below the wheel's ringing). */
+#define MRLG_CONTROL_ACC_TIME 20e-3
 
 /* The horizon over which the law extrapolates a rising stroke rate to the
- * drop mass's speed, s (see mrlg_control_law).  The hand-over's own time
- * constant, tyre compliance times the valve's zero-field damping, is about
- * 20 ms on the I-23 at break-out; 40 ms was chosen on its worst case
- * (peak 14.34 kN, against 14.46 kN at 20 ms and 15.08 kN at 10 ms). */
+ * drop mass's speed, s: while the tyre is still being loaded the drop mass
+ * moves faster than the strut strokes.  The hand-over's own time constant,
+ * the strut's damping over the tyre's stiffness, is 20-75 ms on the I-23;
+ * 40 ms was chosen on its worst case. */
 #define MRLG_CONTROL_HANDOVER 40e-3
+
+/* The time constant with which the held level follows the level the
+ * measurements call for (mrlg_control_level), s. */
+#define MRLG_CONTROL_LEVEL_TIME 1e-3
+
+/* The stroke rate over which the field fades out as the strut turns into
+ * rebound, m/s (no field in rebound; a ramp, not a switch). */
+#define MRLG_CONTROL_V_FADE 1e-2
 
 struct mrlg_control {
 	enum mrlg_control_strategy strategy;	/* PLATEAU or PASSIVE (CONSTANT needs none) */
@@ -75,6 +97,8 @@ struct mrlg_control {
 	double Pa0, va0, a2o, a2i, gas_m;	/* gas spring, SI */
 	double ka, ki;		/* valve slot resistances, Pa s/m³ */
 	double h_2la;		/* h / (2 la): yield stress per yield pressure */
+	double mwg;		/* wheel weight mw g, N */
+	double tyre_c, tyre_r;	/* tyre law Ft = c zw^r */
 };
 
 /* Fill the plateau law's model of strut st and impact ip, aiming at the
@@ -83,34 +107,47 @@ struct mrlg_control {
 void mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double stroke_use);
 
-/* The plateau law: the current commanded at measured stroke s (m), stroke
- * rate sdot (m/s) and its measured rate sddot (m/s², the differentiator's),
- * before the delay and the driver's limit, A: the current whose yield
- * stress holds the level (mrlg_control_level) at the stroke rate sdot, or,
- * while it still rises (the tyre is still handing the drop mass's motion
- * to the strut, so sdot is not yet its speed), at sdot + T sddot with T =
- * MRLG_CONTROL_HANDOVER; none in rebound. */
-double mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double sddot);
+/* The plateau law: the current commanded at stroke s (m) and filtered
+ * stroke rate sdot (m/s) while the law holds the strut force level F (N),
+ * before the delay and the driver's limit, A: the current whose yield stress
+ * makes the valve drop what F needs over the gas force at the stroke rate
+ * sdot (at rest: it holds the strut until the force reaches F), faded out
+ * as the stroke turns into rebound. */
+double mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double F);
 
-/* The strut force level the law holds at (s, sdot): the constant force that
- * absorbs ½ mp sdot² + W (se - s) between s and se, se the target stroke or
- * where the gas alone reaches that force if sooner, N. */
-double mrlg_control_level(const struct mrlg_control *c, double s, double sdot);
+/* The plateau level at stroke s for the energy K (J) of the drop mass,
+ * N: the constant strut force F that takes up K by the end of the stroke
+ * se with the tyre brought to F + mw g on the way,
+ *	(F - W)(se - s) = K + (W + mw g) zw(F) - Et(F),
+ * zw and Et the tyre's deflection and stored energy at F + mw g, se the
+ * target stroke or where the gas alone reaches F if sooner (HUGE_VAL at or
+ * past the target). */
+double mrlg_control_level(const struct mrlg_control *c, double s, double K);
 
-/* The states at first contact (no current, nothing in the loop). */
+/* The energy K of the books above that the measurements give now, J:
+ * ½ mp v² - (W + mw g) zw + Et(zw) with the drop mass moving at v and the
+ * tyre at the measured strut force Fs plus mw g (the wheel's inertia
+ * neglected; on a plateau, with the tyre at F, the level is then the one
+ * that absorbs ½ mp v² + W (se - s)). */
+double mrlg_control_energy(const struct mrlg_control *c, double v, double Fs);
+
+/* The states at first contact (no current, nothing in the loop, the held
+ * level that of the gear at rest, mrlg_control_level(0, 0)). */
 void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX]);
 
 /* The current in the coil and the yield stress the valve sees now, from the
- * states x and the measurements (s, sdot): τ (Pa) returned, *I (A). */
-double mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double *I);
+ * states x at stroke s: τ (Pa) returned, *I (A). */
+double mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX], double s,
+    double *I);
 
-/* The rates of the states dx and of the yield stress *taudot (Pa/s), given
- * the stroke's acceleration sddot (m/s²: the rate of the law's own command
- * along the motion, needed when neither the coil nor the fluid lags); *v
- * the drive voltage (V). */
+/* The rates of the states dx and of the yield stress *taudot (Pa/s) at
+ * stroke s, stroke rate sdot, stroke acceleration sddot (m/s², the
+ * difference of accelerometers on the two ends of the strut) and strut
+ * force Fs (the chamber pressures' P1 a2o + (P2 - P1) a2i, as transducers
+ * on the gear measure it); *v the drive voltage (V). */
 void mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double sddot, double dx[MRLG_CTL_NX], double *taudot, double *v);
+    double s, double sdot, double sddot, double Fs, double dx[MRLG_CTL_NX], double *taudot,
+    double *v);
 
 /* The ideal bound: the least peak strut force that can stop impact ip on
  * strut st within the fraction stroke_use of its usable stroke, all the

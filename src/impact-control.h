@@ -9,7 +9,7 @@
 #define MRLG_IMPACT_CONTROL_H
 
 /* The most states an impact carries (the core ten and those a model adds). */
-#define MRLG_IMPACT_NY_MAX	16
+#define MRLG_IMPACT_NY_MAX	18
 
 struct mrlg_impact_control {
 	int ny;				/* states controlled */

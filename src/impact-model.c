@@ -36,10 +36,12 @@
 
 /* The control law's states (control.h) follow the core ones. */
 #define Y_CTL MRLG_IMPACT_NY_CORE
+_Static_assert(Y_CTL + MRLG_CTL_NX <= MRLG_IMPACT_NY_MAX, "room for the control states");
 
 /* Their absolute scales: current (A), its integral (A s), yield stress (Pa),
- * delayed command (A), filtered stroke rate (m/s). */
-static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1, 1.0 };
+ * delayed command (A), filtered stroke rate (m/s) and acceleration (m/s²),
+ * held level (N). */
+static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1, 1.0, 1.0, 1e3 };
 
 /* Absolute scales for the error control, per component: a tolerance
  * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
@@ -143,7 +145,7 @@ strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
 		return mrlg_strut_rates_orifice(&ws->prep, c->kor, c->klam, s, sdot, y[Y_W], y[Y_X],
 		    y[Y_P1], ws->cav, sr);
 	if (ws->plateau)
-		yield = ws->prep.y_per_tau * mrlg_control_tau(c, y + Y_CTL, s, sdot, &I);
+		yield = ws->prep.y_per_tau * mrlg_control_tau(c, y + Y_CTL, s, &I);
 	return mrlg_strut_rates_y(&ws->prep, yield, s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav,
 	    sr, dwdy);
 }
@@ -227,7 +229,8 @@ model_rhs(struct mrlg_impact_ws *ws, const double y[], double f[], struct mrlg_s
 	if (ws->plateau) {
 		/* The law's states, and the yield pressure's rate in dw/dt. */
 		mrlg_control_rates(ws->law_ctl, y + Y_CTL, mrlg_impact_stroke(ws, y), sdot,
-		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, f + Y_CTL, &taudot, &v);
+		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, sr->Fs, f + Y_CTL, &taudot,
+		    &v);
 		f[Y_W] -= dwdy * ws->prep.y_per_tau * taudot;
 	}
 	return GSL_SUCCESS;
@@ -286,9 +289,9 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	if (ws->plateau) {
 		double dx[MRLG_CTL_NX], taudot;
 
-		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, o->sdot, &o->I);
+		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, &o->I);
 		mrlg_control_rates(ws->law_ctl, y + Y_CTL, o->s, o->sdot,
-		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, dx, &taudot, &o->V);
+		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, sr.Fs, dx, &taudot, &o->V);
 	}
 	*Fs_rate = p->a2i * sr.P2dot + p->aann * sr.P1dot;
 	*dP_rate = sr.P2dot - sr.P1dot;

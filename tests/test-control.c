@@ -123,8 +123,13 @@ test_bound(void)
 	check_true(F > 12e3 && F < 14.5e3, "the bound lies below the constant tau_y,max peak (14.5 kN)");
 }
 
-/* The law inverts Buckingham exactly: with the yield stress it asks for, the
- * valve (valve.c) drops what the level needs. */
+/* The level closes its energy books, worked by hand: at stroke s with
+ * energy K, (F - W)(se - s) = K + (W + mw g) zw - Ft zw / (r + 1), zw =
+ * (Ft / c)^(1/r), Ft = F + mw g, se = 122.74 mm (1 - (1315.75 / F)^(1/1.1)).
+ * On a plateau (the tyre already at F) K = ½ mp v² - (W + mw g) zw + Et:
+ * the level then absorbs ½ mp v² + W (se - s).  The law inverts Buckingham
+ * exactly: with the yield stress it asks for, the valve (valve.c) drops
+ * what the level needs. */
 static void
 test_law(void)
 {
@@ -133,24 +138,36 @@ test_law(void)
 	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu);
 	struct mrlg_control ctl;
 	struct mrlg_coil_map m;
-	double s = 0.03, sdot = 2.0, F, I, tau, P1, dp, ke, se;
+	double s = 0.03, sdot = 2.0, K = 900.0, F, I, tau, P1, dp, se, Ft, zw, W, K2;
 
 	mrlg_case_strut(&c, &v, &st);
 	mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
 	mrlg_coil_map_init(&m, &d.geo, &mat, c.tau_y_max, c.resistivity, 1.25 * c.I_short, NULL);
 	mrlg_control_setup(&ctl, &st, &ip, 0.97);
 	ctl.map = &m;
-	F = mrlg_control_level(&ctl, s, sdot);
-	ke = 0.5 * 473 * sdot * sdot;
+	ctl.I_max = c.I_short;
+	W = 473 * 9.81 - 3120;
+	F = mrlg_control_level(&ctl, s, K);
+	Ft = F + 4.7 * 9.81;
+	zw = pow(Ft / 8e6, 1.0 / 2.26);
 	se = fmin(ctl.s_target, 0.17e-3 / 13.85e-4 * (1.0 - pow(9.5e5 * 13.85e-4 / F, 1.0 / 1.1)));
-	check_rel((F - ctl.W) * (se - s), ke, 1e-9, "the level absorbs the kinetic energy by se, J");
-	I = mrlg_control_law(&ctl, s, sdot, -1.0);
+	check_rel((F - W) * (se - s), K + (W + 4.7 * 9.81) * zw - Ft * zw / 3.26, 1e-9,
+	    "the level closes its energy books, J");
+	/* A plateau at 13 kN: the drop mass at the speed whose ½ mp v² the
+	 * plateau absorbs, the tyre at the plateau's force. */
+	F = 13e3;
+	se = 0.17e-3 / 13.85e-4 * (1.0 - pow(9.5e5 * 13.85e-4 / F, 1.0 / 1.1));
+	sdot = sqrt(2.0 * (F - W) * (se - s) / 473);
+	K2 = mrlg_control_energy(&ctl, sdot, F);
+	check_rel(mrlg_control_level(&ctl, s, K2), F, 1e-9,
+	    "on a plateau the level is the force that absorbs the kinetic energy by se, N");
+	I = mrlg_control_law(&ctl, s, sdot, F);
 	tau = mrlg_coil_map_tau(&m, I, NULL);
 	P1 = 9.5e5 * pow(0.17e-3 / (0.17e-3 - 13.85e-4 * s), 1.1);
 	dp = mrlg_valve_dp(&v, 10.18e-4 * sdot, tau);
 	check_rel(P1 * 13.85e-4 + dp * 10.18e-4, F, 1e-9,
 	    "the law's yield stress makes the valve drop the level's force, N");
-	check_abs(mrlg_control_law(&ctl, s, -1.0, -1.0), 0.0, 0.0, "no field in rebound");
+	check_abs(mrlg_control_law(&ctl, s, -MRLG_CONTROL_V_FADE, F), 0.0, 0.0, "no field in rebound");
 }
 
 /* One worst-case run of the case's valve under ctl (NULL: constant tau_y,max). */
@@ -227,6 +244,63 @@ test_plateau(void)
 	mrlg_impact_result_free(&res);
 }
 
+/* The closed loop is well-posed: inputs one bit apart (the sink speed and
+ * the valve gap, as 590 um and 0.59 mm differ) give results that agree to
+ * 1e-9, under each drive.  The old law chattered between its switches and
+ * saturations and its results hinged on that bit (1e-6 apart). */
+static void
+test_last_bit(void)
+{
+	static const struct { int driver; double V, L; const char *what; } drive[] = {
+		{ MRLG_DRIVER_CURRENT, 28.0, 1.0, "28 V current driver" },
+		{ MRLG_DRIVER_VOLTAGE, 6.3, 1.0, "6.3 V voltage drive" },
+		{ MRLG_DRIVER_CURRENT, 28.0, 0.0, "ideal coil" },
+	};
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_result a, b;
+	struct mrlg_impact_opts o;
+	struct mrlg_strut st, st2;
+	struct mrlg_impact_params ip, ip2;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu), v2 = v;
+	struct mrlg_control ctl, ctl2;
+	double worst;
+	char what[160];
+	size_t k;
+
+	v2.h = nextafter(v.h, 1.0);
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_strut(&c, &v2, &st2);
+	mrlg_case_impact(&c, MRLG_WORST, 0.0, &ip);
+	mrlg_case_impact_opts(&c, 0, &o);
+	mrlg_impact_result_init(&a);
+	mrlg_impact_result_init(&b);
+	for (k = 0; k < sizeof drive / sizeof drive[0]; k++) {
+		control_default(&ctl);
+		ctl.driver = drive[k].driver;
+		ctl.V_supply = drive[k].V;
+		ctl.L *= drive[k].L;
+		ctl.t_fluid = drive[k].L > 0.0 ? ctl.t_fluid : 0.0;
+		ctl2 = ctl;
+		mrlg_control_setup(&ctl, &st, &ip, 0.97);
+		ip.control = &ctl;
+		mrlg_impact_run(ws, &st, &ip, &o, &a, NULL);
+		ip2 = ip;
+		ip2.vsink = nextafter(ip.vsink, 10.0);
+		mrlg_control_setup(&ctl2, &st2, &ip2, 0.97);
+		ip2.control = &ctl2;
+		mrlg_impact_run(ws, &st2, &ip2, &o, &b, NULL);
+		worst = fmax(fabs(a.Fs_max / b.Fs_max - 1.0), fabs(a.eta / b.eta - 1.0));
+		worst = fmax(worst, fmax(fabs(a.I_max / b.I_max - 1.0),
+		    fabs(a.P_coil_max / b.P_coil_max - 1.0)));
+		snprintf(what, sizeof what, "%s: Vsink and h one bit apart, worst relative change "
+		    "of peak force, efficiency, peak current and coil power", drive[k].what);
+		check_abs(worst, 0.0, 1e-9, what);
+	}
+	mrlg_impact_result_free(&a);
+	mrlg_impact_result_free(&b);
+	mrlg_impact_ws_free(ws);
+}
+
 /* valve.K_minor: with K = 0 the law path (mrlg_strut_rates_y) is the seed's
  * path bit for bit; with K > 0 the drop gains exactly km Q|Q|. */
 static void
@@ -279,6 +353,7 @@ main(void)
 	test_law();
 	test_minor();
 	test_plateau();
+	test_last_bit();
 	mrlg_materials_free(&mat);
 	return check_done();
 }

@@ -5,10 +5,12 @@
 #include <config.h>
 
 #include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "case-model.h"
 #include "check.h"
 #include "design.h"
 #include "dist.h"
@@ -208,6 +210,21 @@ test_quantiles(void)
 	    mrlg_stats_bin(0, 10, 5, 3.9) == 1, "histogram bins: ends and inside");
 }
 
+/* Make s a survey of flow f with one value of impact.Vsink, vs. */
+static void
+one_value_survey(struct mrlg_survey *s, const struct mrlg_flow *f, struct mrlg_case *c, double vs)
+{
+	char text[64], *why = NULL;
+	const char *one[1] = { text };
+	int rc;
+
+	snprintf(text, sizeof text, "survey.impact.Vsink=list(%.17g)", vs);
+	rc = mrlg_case_set_all(c, one, 1, &why) || mrlg_survey_init(s, c, &why) ||
+	    mrlg_survey_design(s, f, MRLG_IMPACT_END_REBOUND, &why);
+	check_true(rc == 0, "a one-value survey is accepted");
+	free(why);
+}
+
 static void
 test_survey(void)
 {
@@ -226,26 +243,63 @@ test_survey(void)
 	double x[MRLG_VARY_MAX], vs;
 	int rc;
 
-	rc = mrlg_case_builtin(&c, &why) || mrlg_flow_run(f, &c, NULL, &why);
-	check_true(rc == 0, "the built-in case's flow runs");
-	/* A survey with one value, the case's own, lands the flow's final run. */
-	vs = c.Vsink;
-	{
-		char text[64];
-		const char *one[1];
+	/* A survey with one value, the case's own, lands one impact of the
+	 * case's strategy: under constant, the flow's final run. */
+	const char *constant[] = { "control.strategy=constant" };
 
-		snprintf(text, sizeof text, "survey.impact.Vsink=list(%.17g)", vs);
-		one[0] = text;
-		rc = mrlg_case_set_all(&c, one, 1, &why) || mrlg_survey_init(s, &c, &why) ||
-		    mrlg_survey_design(s, f, MRLG_IMPACT_END_REBOUND, &why);
-		check_true(rc == 0, "a one-value survey is accepted");
-	}
+	rc = mrlg_case_builtin(&c, &why) || mrlg_case_set_all(&c, constant, 1, &why) ||
+	    mrlg_flow_run(f, &c, NULL, &why);
+	check_true(rc == 0, "the built-in case's flow runs (control.strategy = constant)");
+	vs = c.Vsink;
+	one_value_survey(s, f, &c, vs);
 	mrlg_survey_sample(s, ws, 0, &row);
 	check_true(row.status == MRLG_SURVEY_OK && row.Fs_max == f->final_run.Fs_max &&
 	    row.s_max == f->final_run.s_max && row.eta == f->final_run.eta,
-	    "sample 0 at the case's values is the flow's final run, bit for bit");
+	    "constant: sample 0 at the case's values is the flow's final run, bit for bit");
 	check_rel(row.n, (f->final_run.Ft_max + c.L) / (c.mp * c.g), 1e-15,
 	    "load factor (Ft,max + L) / (mp g)");
+	mrlg_flow_free(f);
+	/* Under the built-in case's plateau law: one controlled impact of the
+	 * final design, the law set up here from the case's values. */
+	rc = mrlg_case_builtin(&c, &why) || mrlg_flow_run(f, &c, NULL, &why);
+	check_true(rc == 0 && strcmp(c.strategy, "plateau") == 0,
+	    "the built-in case's flow runs (control.strategy = plateau)");
+	one_value_survey(s, f, &c, vs);
+	mrlg_survey_sample(s, ws, 0, &row);
+	{
+		struct mrlg_coil_map map;
+		struct mrlg_control law;
+		struct mrlg_strut st;
+		struct mrlg_impact_params ip;
+		struct mrlg_impact_opts o = f->opts;
+		struct mrlg_impact_result res;
+		struct mrlg_valve v = mrlg_geometry_valve(&f->selected.geo, c.mu);
+
+		mrlg_coil_map_init(&map, &f->selected.geo, &f->mat, c.tau_y_max, c.resistivity,
+		    1.25 * c.I_short, NULL);
+		law = (struct mrlg_control){
+			.strategy = MRLG_CONTROL_PLATEAU, .driver = MRLG_DRIVER_CURRENT,
+			.V_supply = c.supply_voltage, .I_max = c.I_short, .R = map.R,
+			.L = map.L * c.L_scale, .w_loop = 2.0 * M_PI * c.bandwidth,
+			.delay = c.delay, .t_fluid = c.response_time, .map = &map,
+		};
+		mrlg_case_strut(&c, &v, &st);
+		mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
+		mrlg_control_setup(&law, &st, &ip, c.stroke_use);
+		ip.control = &law;
+		o.series = 0;
+		o.end = MRLG_IMPACT_END_REBOUND;
+		mrlg_impact_result_init(&res);
+		rc = mrlg_impact_run(ws, &st, &ip, &o, &res, NULL);
+		check_true(rc == 0 && row.status == MRLG_SURVEY_OK && row.Fs_max == res.Fs_max &&
+		    row.s_max == res.s_max && row.eta == res.eta && row.Ft_max == res.Ft_max,
+		    "plateau: sample 0 at the case's values is one controlled impact, bit for bit");
+		printf("# plateau sample: peak %.1f N, eta %.4f; constant final run: %.1f N, %.4f\n",
+		    row.Fs_max, row.eta, f->final_run.Fs_max, f->final_run.eta);
+		check_true(fabs(row.eta - f->final_run.eta) > 1e-3,
+		    "plateau: the sample is not the constant-yield-stress final run");
+		mrlg_impact_result_free(&res);
+	}
 	/* Full factorial: 3 × 2 cells × 4 draws, the last grid key fastest. */
 	mrlg_case_builtin(&c, NULL);
 	rc = mrlg_case_set_all(&c, sets, 4, &why) || mrlg_survey_init(s, &c, &why);
