@@ -9,6 +9,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -438,17 +439,28 @@ case_read_line(char *buf, int size, void *arg)
 	return buf;
 }
 
+/* The schema's defaults, stored once a process (defaults_make). */
+static struct mrlg_case case_defaults;
+static pthread_once_t case_defaults_once = PTHREAD_ONCE_INIT;
+
 static void
-set_defaults(struct mrlg_case *c)
+defaults_make(void)
 {
 	const struct mrlg_key *keys;
 	size_t n, i;
 
-	memset(c, 0, sizeof *c);
+	memset(&case_defaults, 0, sizeof case_defaults);
 	keys = mrlg_case_keys(&n);
 	for (i = 0; i < n; i++)
 		if (keys[i].def != NULL)
-			store_value(c, &keys[i], keys[i].def, NULL);
+			store_value(&case_defaults, &keys[i], keys[i].def, NULL);
+}
+
+static void
+set_defaults(struct mrlg_case *c)
+{
+	pthread_once(&case_defaults_once, defaults_make);
+	*c = case_defaults;
 }
 
 int
@@ -840,25 +852,37 @@ mrlg_case_check(const struct mrlg_case *c, char **cause)
 	return 0;
 }
 
+/* The built-in case is read once a process (a refused --set and every
+ * program start want it) and copied out after that. */
 int
 mrlg_case_builtin(struct mrlg_case *c, char **cause)
 {
+	static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+	static struct mrlg_case builtin;
+	static int have;
 	size_t len;
 	const char *text = mrlg_builtin_file("i23-nose.ini", &len);
+	int rc = 0;
 
 	if (text == NULL)
 		return mrlg_error(cause, "the built-in case is missing");
-	return mrlg_case_read_text(c, text, len, MRLG_CASE_BUILTIN_FILE, "", cause);
+	pthread_mutex_lock(&lock);
+	if (!have)
+		have = (rc = mrlg_case_read_text(&builtin, text, len, MRLG_CASE_BUILTIN_FILE, "",
+		    cause)) == 0;
+	if (have)
+		*c = builtin;
+	pthread_mutex_unlock(&lock);
+	return rc;
 }
 
 /* The largest case file read: far beyond any real case. */
-#define CASE_MAX_BYTES (1 << 20)
 
 int
 mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 {
 	struct stat st;
-	char *text, *dir, *slash;
+	char *text;
 	size_t got;
 	FILE *fp;
 	int rc;
@@ -872,10 +896,10 @@ mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 		fclose(fp);
 		return mrlg_error(cause, "%s: not a regular file", path);
 	}
-	if (st.st_size > CASE_MAX_BYTES) {
+	if (st.st_size > MRLG_CASE_MAX_BYTES) {
 		fclose(fp);
 		return mrlg_error(cause, "%s: %lld bytes is too large for a case file "
-		    "(at most %d)", path, (long long)st.st_size, CASE_MAX_BYTES);
+		    "(at most %d)", path, (long long)st.st_size, MRLG_CASE_MAX_BYTES);
 	}
 	if ((text = malloc((size_t)st.st_size + 1)) == NULL) {
 		fclose(fp);
@@ -884,17 +908,28 @@ mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 	got = fread(text, 1, (size_t)st.st_size, fp);
 	fclose(fp);
 	text[got] = '\0';
-	if ((dir = strdup(path)) == NULL) {
-		free(text);
-		return mrlg_error(cause, "%s: out of memory", path);
-	}
+	rc = mrlg_case_read_named(c, text, got, path, cause);
+	free(text);
+	return rc;
+}
+
+int
+mrlg_case_read_named(struct mrlg_case *c, const char *text, size_t len, const char *name,
+    char **cause)
+{
+	char *dir, *slash;
+	int rc;
+
+	if (strcmp(name, MRLG_CASE_BUILTIN_FILE) == 0)
+		return mrlg_case_read_text(c, text, len, name, "", cause);
+	if ((dir = strdup(name)) == NULL)
+		return mrlg_error(cause, "%s: out of memory", name);
 	if ((slash = strrchr(dir, '/')) != NULL)
 		slash[slash == dir] = '\0';
 	else
 		strcpy(dir, ".");
-	rc = mrlg_case_read_text(c, text, got, path, dir, cause);
+	rc = mrlg_case_read_text(c, text, len, name, dir, cause);
 	free(dir);
-	free(text);
 	return rc;
 }
 

@@ -13,6 +13,7 @@ check_PROGRAMS += tests/test-sizing tests/test-case
 tests_test_sizing_SOURCES = tests/test-sizing.c tests/check.h
 tests_test_sizing_LDADD = $(MRLG_LIBS)
 tests_test_case_SOURCES = tests/test-case.c tests/check.h
+tests_test_case_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
 tests_test_case_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-sizing tests/test-case tests/test-case-errors.sh
 EXTRA_DIST += tests/tap.sh tests/test-case-errors.sh
@@ -70,6 +71,12 @@ check_PROGRAMS += tests/test-impact-step
 tests_test_impact_step_SOURCES = tests/test-impact-step.c tests/check.h
 tests_test_impact_step_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-impact-step
+
+check_PROGRAMS += tests/test-impact-tyre
+tests_test_impact_tyre_SOURCES = tests/test-impact-tyre.c tests/check.h
+tests_test_impact_tyre_CFLAGS = $(AM_CFLAGS) $(GSL_CFLAGS)
+tests_test_impact_tyre_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-tyre
 
 check_PROGRAMS += tests/test-sweep
 tests_test_sweep_SOURCES = tests/test-sweep.c tests/check.h
