@@ -61,6 +61,8 @@ mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
 	c->mwg = ip->mw * ip->g;
 	c->tyre_c = ip->c;
 	c->tyre_r = ip->r;
+	c->F_top = c->va0 - c->a2o * c->s_target > 0.0 ? c->Pa0 * c->a2o *
+	    pow(c->va0 / (c->va0 - c->a2o * c->s_target), c->gas_m) : HUGE_VAL;
 }
 
 /* The stroke at which the gas alone pushes with force F, m (0 below the
@@ -106,6 +108,28 @@ level_residual(const struct mrlg_control *c, double s, double K, double F, doubl
 	}
 	*dphi = (se - s) + (F - c->W) * dse + zw * (F - c->W) / (c->tyre_r * Ft);
 	return (F - c->W) * (se - s) - (c->W + c->mwg) * zw + Et - K;
+}
+
+/* The level from a guess F near it (the level held): Newton to 1e-13, or
+ * the bracketed solve where that does not converge at once. */
+static double
+level_near(const struct mrlg_control *c, double s, double K, double F)
+{
+	double phi, d, Fn;
+	int i;
+
+	if (!(c->s_target - s > 0.0))
+		return HUGE_VAL;
+	for (i = 0; i < 6 && F > c->W; i++) {
+		phi = level_residual(c, s, K, F, &d);
+		if (!(d > 0.0))
+			break;
+		Fn = F - phi / d;
+		if (fabs(Fn - F) <= 1e-13 * F)
+			return Fn;
+		F = Fn;
+	}
+	return mrlg_control_level(c, s, K);
 }
 
 double
@@ -249,8 +273,8 @@ law_rates(const struct mrlg_control *c, const double x[], double s, double sdot,
 	v = fmax(sdot, 0.0) + MRLG_CONTROL_HANDOVER * fmax(x[MRLG_CTL_ACC], 0.0);
 	/* Past the target stroke the level is unbounded: it is held to the
 	 * gas force there (the law then asks for the most the valve gives). */
-	want = fmin(mrlg_control_level(c, s, mrlg_control_energy(c, v, Fs)),
-	    gas_pressure(c, c->s_target) * c->a2o);
+	want = fmin(level_near(c, s, mrlg_control_energy(c, v, Fs), x[MRLG_CTL_LEVEL]),
+	    c->F_top);
 	dx[MRLG_CTL_LEVEL] = (want - x[MRLG_CTL_LEVEL]) / MRLG_CONTROL_LEVEL_TIME;
 }
 

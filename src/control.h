@@ -99,6 +99,7 @@ struct mrlg_control {
 	double h_2la;		/* h / (2 la): yield stress per yield pressure */
 	double mwg;		/* wheel weight mw g, N */
 	double tyre_c, tyre_r;	/* tyre law Ft = c zw^r */
+	double F_top;		/* the gas force at the target stroke, N */
 };
 
 /* Fill the plateau law's model of strut st and impact ip, aiming at the
