@@ -8,7 +8,9 @@
  * on each case file named on the command line (make bench names the FAR 23
  * example, whose certification drop cases add impacts), and a sweep of 10,000
  * impacts on all processors against the same sweep on one, with step and RHS
- * counts and the error against a tight-tolerance run.  Wall-clock times. */
+ * counts and the error against a tight-tolerance run, and one controlled
+ * impact against one uncontrolled with the landing envelope's time.
+ * Wall-clock times. */
 #include <config.h>
 
 #include <math.h>
@@ -17,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "case-model.h"
 #include "gaptune.h"
 #include "design.h"
 #include "impact.h"
@@ -274,6 +277,83 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 	    NSWEEP, what, median(t, 3), ts, same ? "yes" : "NO", steps / NSWEEP, rhs / NSWEEP);
 }
 
+/* The semi-active control (issue 10): one controlled worst-case impact (the
+ * plateau law with the built-in case's 28 V current driver and 18.7 ms
+ * coil) against one uncontrolled (constant tau_y,max), the two timed in
+ * turn, round after round, on the case's final valve; and the landing
+ * envelope (the case's 11 x 7 grid, every strategy) on all processors. */
+static void
+bench_control(void)
+{
+	enum { ROUNDS = 201 };
+	static double t[2][ROUNDS];
+	struct mrlg_case c;
+	struct mrlg_flow *f = calloc(1, sizeof *f);
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_result res[2];
+	struct mrlg_impact_params ip[2];
+	struct mrlg_impact_opts opts;
+	struct mrlg_envelope env;
+	struct mrlg_envelope_spec es;
+	struct mrlg_strut st;
+	struct mrlg_valve v;
+	const struct mrlg_control_study *cs;
+	double te[3], t0;
+	char *cause = NULL;
+	int i, k;
+
+	if (f == NULL || ws == NULL || mrlg_case_builtin(&c, &cause) != 0 ||
+	    mrlg_flow_run(f, &c, NULL, &cause) != 0)
+		die("control: the built-in case's flow", cause);
+	cs = &f->control;
+	v = mrlg_geometry_valve(&f->valve.geo, c.mu);
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip[0]);
+	ip[1] = ip[0];
+	ip[1].control = &cs->plateau;
+	mrlg_case_impact_opts(&c, 0, &opts);
+	for (k = 0; k < 2; k++)
+		mrlg_impact_result_init(&res[k]);
+	for (i = 0; i < ROUNDS; i++)
+		for (k = 0; k < 2; k++) {
+			t0 = now();
+			if (mrlg_impact_run(ws, &st, &ip[k], &opts, &res[k], &cause) != 0)
+				die("control: impact", cause);
+			t[k][i] = now() - t0;
+		}
+	printf("\nSemi-active control, the worst case on the case's valve, median of %d runs "
+	    "each, timed in turn:\n  uncontrolled (tau_y,max): %7.1f us  %4lu steps %5lu RHS\n"
+	    "  plateau law (28 V current driver, 18.7 ms coil): %7.1f us  %4lu steps %5lu RHS"
+	    "  (%.1f x, target 2 x)\n", ROUNDS, 1e6 * median(t[0], ROUNDS), res[0].nsteps,
+	    res[0].nrhs, 1e6 * median(t[1], ROUNDS), res[1].nsteps, res[1].nrhs,
+	    median(t[1], ROUNDS) / median(t[0], ROUNDS));
+	es = (struct mrlg_envelope_spec){
+		.v_min = c.env_v_min, .v_max = c.env_v_max, .n_v = c.env_n_v,
+		.m_min = c.env_m_min * c.mp, .m_max = c.env_m_max * c.mp, .n_m = c.env_n_m,
+		.plateau = &cs->plateau, .passive = &cs->passive, .tau_max = c.tau_y_max,
+		.re_per_q = cs->re_per_q, .opts = &opts,
+	};
+	ip[0].control = NULL;
+	for (i = 0; i < 3; i++) {
+		t0 = now();
+		if (mrlg_envelope_run(&env, &es, &st, &ip[0], &cause) != 0)
+			die("control: envelope", cause);
+		te[i] = now() - t0;
+		if (i < 2)
+			mrlg_envelope_free(&env);
+	}
+	printf("  envelope, %d x %d points x %d strategies, all processors: %.3f s "
+	    "(median of 3, target 0.5 s); gain over passive: worst %.1f %%, mean %.1f %%\n",
+	    env.n_v, env.n_m, MRLG_CONTROL_NSTRATEGIES, median(te, 3), env.gain_worst,
+	    env.gain_mean);
+	mrlg_envelope_free(&env);
+	for (k = 0; k < 2; k++)
+		mrlg_impact_result_free(&res[k]);
+	mrlg_impact_ws_free(ws);
+	mrlg_flow_free(f);
+	free(f);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -286,6 +366,7 @@ main(int argc, char **argv)
 	bench_designs(argc - 1, argv + 1);
 	bench_sweep(MRLG_IMPACT_END_STROKE, "to the end of the compression stroke (design map)");
 	bench_sweep(MRLG_IMPACT_END_REBOUND, "to the end of the first rebound (default)");
+	bench_control();
 	mrlg_impact_ws_free(ws);
 	return 0;
 }

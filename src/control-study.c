@@ -70,7 +70,7 @@ study_impact(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
 int
 mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
     const struct mrlg_geometry *g, const struct mrlg_materials *mat,
-    const struct mrlg_impact_result *worst, int series, int envelope, char **cause)
+    const struct mrlg_impact_result *worst, int series, int study, char **cause)
 {
 	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
 	struct mrlg_impact_ws *ws;
@@ -126,6 +126,10 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	    cause) != 0)
 		goto done;
 
+	if (!study) {
+		rc = 0;
+		goto done;
+	}
 	/* Coil speed: the case's law with the inductance scaled. */
 	mrlg_impact_result_init(&r);
 	o.series = 0;
@@ -141,18 +145,17 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	}
 	mrlg_impact_result_free(&r);
 
-	if (envelope) {
-		ip.control = NULL;
-		es = (struct mrlg_envelope_spec){
-			.v_min = c->env_v_min, .v_max = c->env_v_max, .n_v = c->env_n_v,
-			.m_min = c->env_m_min * c->mp, .m_max = c->env_m_max * c->mp,
-			.n_m = c->env_n_m, .plateau = &cs->plateau, .passive = &cs->passive,
-			.tau_max = c->tau_y_max, .re_per_q = cs->re_per_q, .opts = &o,
-		};
-		if (mrlg_envelope_run(&cs->env, &es, &st, &ip, cause) != 0)
-			goto done;
-		cs->have_envelope = 1;
-	}
+	/* The envelope. */
+	ip.control = NULL;
+	es = (struct mrlg_envelope_spec){
+		.v_min = c->env_v_min, .v_max = c->env_v_max, .n_v = c->env_n_v,
+		.m_min = c->env_m_min * c->mp, .m_max = c->env_m_max * c->mp,
+		.n_m = c->env_n_m, .plateau = &cs->plateau, .passive = &cs->passive,
+		.tau_max = c->tau_y_max, .re_per_q = cs->re_per_q, .opts = &o,
+	};
+	if (mrlg_envelope_run(&cs->env, &es, &st, &ip, cause) != 0)
+		goto done;
+	cs->have_envelope = 1;
 	rc = 0;
 done:
 	mrlg_impact_ws_free(ws);

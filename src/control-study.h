@@ -39,7 +39,7 @@ struct mrlg_control_study {
 	int L_ok[MRLG_STUDY_N_L];		/* 0: the run bottomed or failed */
 	int n_failed;				/* runs above that failed (see why) */
 	char why[256];				/* why the first of them failed */
-	int have_envelope;
+	int have_envelope;			/* the coil-speed study and the envelope ran */
 	struct mrlg_envelope env;
 };
 
@@ -59,12 +59,14 @@ int mrlg_case_control(const struct mrlg_case *c, const struct mrlg_coil_map *map
     const struct mrlg_strut *st, const struct mrlg_impact_params *ip, struct mrlg_control *ctl);
 
 /* Run the study of case c with valve geometry g and materials mat; worst is
- * the worst case at τy,max (for the Reynolds number).  envelope non-zero
- * runs the envelope too.  series keeps the time series of the runs.  0, or
+ * the worst case at τy,max (for the Reynolds number).  study non-zero
+ * runs the coil-speed study and the envelope too (the heavy part: some
+ * hundred runs; a design flow without it lands the worst case under each
+ * strategy only).  series keeps the time series of the runs.  0, or
  * -1 with *cause.  Free with mrlg_control_study_free, also after a failure. */
 int mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
     const struct mrlg_geometry *g, const struct mrlg_materials *mat,
-    const struct mrlg_impact_result *worst, int series, int envelope, char **cause);
+    const struct mrlg_impact_result *worst, int series, int study, char **cause);
 
 void mrlg_control_study_free(struct mrlg_control_study *cs);
 

@@ -46,8 +46,9 @@ struct mrlg_flow_opts {
 	/* Take the preliminary gap (steps A-E) from this earlier flow instead of
 	 * tuning it again, as an interactive edit does; NULL tunes it. */
 	const struct mrlg_flow *reuse;
-	/* Non-zero: also land the [envelope] grid under every strategy
-	 * (control.h; a few hundred milliseconds), for envelope.* results. */
+	/* Non-zero: also run the coil-speed study and land the [envelope]
+	 * grid under every strategy (control-study.h; a few hundred
+	 * milliseconds), for envelope.* results. */
 	int envelope;
 	/* Non-zero: fit measurement.fit to the measured tests when the case
 	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
