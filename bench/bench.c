@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench-util.h"
 #include "case-model.h"
 #include "gaptune.h"
 #include "design.h"
@@ -27,30 +28,6 @@
 #include "impact-sweep.h"
 
 #define NSWEEP	10000
-
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return x < y ? -1 : x > y;
-}
-
-static double
-median(double *v, int n)
-{
-	qsort(v, n, sizeof *v, cmp_double);
-	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static void
 die(const char *what, char *cause)
@@ -71,12 +48,12 @@ time_impact(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	int i;
 
 	for (i = 0; i < reps && i < 2000; i++) {
-		t0 = now();
+		t0 = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_impact_run(ws, st, ip, opts, res, &cause) != 0)
 			die("impact", cause);
-		t[i] = now() - t0;
+		t[i] = bench_clock(CLOCK_MONOTONIC) - t0;
 	}
-	return median(t, i);
+	return bench_median(t, i);
 }
 
 /* The table behind every speed and accuracy sentence of the README and the
@@ -112,10 +89,10 @@ bench_table(struct mrlg_impact_ws *ws)
 		for (i = 0; i < NR; i++) {
 			mrlg_impact_opts_default(&opts);
 			opts.rtol = rtols[i];
-			t0 = now();
+			t0 = bench_clock(CLOCK_MONOTONIC);
 			if (mrlg_impact_run(ws, &st, &ip, &opts, &res[i], &cause) != 0)
 				die("impact", cause);
-			t[i][k] = now() - t0;
+			t[i][k] = bench_clock(CLOCK_MONOTONIC) - t0;
 		}
 	if (getloadavg(load, 3) < 0)
 		load[0] = -1.0;
@@ -126,7 +103,7 @@ bench_table(struct mrlg_impact_ws *ws)
 	    ref.nsteps, ref.Fs_max);
 	for (i = 0; i < NR; i++)
 		printf("  %6.0e  %6lu  %8lu  %5lu  %6.1f   %.1e%s\n", rtols[i], res[i].nsteps,
-		    res[i].nrejected, res[i].nrhs, 1e6 * median(t[i], ROUNDS),
+		    res[i].nrejected, res[i].nrhs, 1e6 * bench_median(t[i], ROUNDS),
 		    fabs(res[i].Fs_max - ref.Fs_max) / ref.Fs_max,
 		    rtols[i] == 1e-6 ? "  (default)" : "");
 	for (i = 0; i < NR; i++)
@@ -197,10 +174,10 @@ bench_design(const struct mrlg_case *c, const char *what)
 	int i;
 
 	for (i = 0; i < 21; i++) {
-		t0 = now();
+		t0 = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_flow_run(&f, c, NULL, &cause) != 0)
 			die("design flow", cause);
-		t[i] = now() - t0;
+		t[i] = bench_clock(CLOCK_MONOTONIC) - t0;
 		if (i < 20)
 			mrlg_flow_free(&f);
 	}
@@ -210,7 +187,7 @@ bench_design(const struct mrlg_case *c, const char *what)
 	    "  sizing: %d stages, %d wraps, h %.4f mm; final Fs,max %.0f N\n"
 	    "  soft best tau_y %.0f Pa (%u impacts), very soft %.0f Pa (%u impacts)\n"
 	    "  certification drop cases: %zu\n",
-	    what, 1e3 * median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
+	    what, 1e3 * bench_median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
 	    f.prelim.Q_max, 1e-6 * f.prelim.dP_Qmax, f.sel_stages, f.sel_wraps, 1e3 * f.sel_h,
 	    f.final_run.Fs_max, f.soft.best.tau_y, f.soft.best.evals, f.vsoft.best.tau_y,
 	    f.vsoft.best.evals, f.cert.n);
@@ -257,15 +234,15 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 		pts[i].tau_y = 55e3 * (i / 500) / 19.0;
 	}
 	for (k = 0; k < 3; k++) {
-		t[k] = now();
+		t[k] = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_impact_sweep_run(&st, &ip, &opts, pts, NSWEEP, 0, a, NULL, NULL, NULL, &cause) != 0)
 			die("sweep", cause);
-		t[k] = now() - t[k];
+		t[k] = bench_clock(CLOCK_MONOTONIC) - t[k];
 	}
-	ts = now();
+	ts = bench_clock(CLOCK_MONOTONIC);
 	if (mrlg_impact_sweep_run(&st, &ip, &opts, pts, NSWEEP, 1, b, NULL, NULL, NULL, &cause) != 0)
 		die("serial sweep", cause);
-	ts = now() - ts;
+	ts = bench_clock(CLOCK_MONOTONIC) - ts;
 	for (i = 0; i < NSWEEP; i++) {
 		same &= memcmp(&a[i], &b[i], sizeof a[i]) == 0;
 		steps += a[i].nsteps;
@@ -274,7 +251,7 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 	printf("\nSweep of %d impacts (Vsink 1-2.43 m/s, mp 284-473 kg, tau_y 0-55 kPa),\n"
 	    "runs %s:\n  all processors: %.3f s (median of 3, target 2 s); one thread: %.3f s; "
 	    "identical to serial: %s\n  mean %.0f steps, %.0f RHS per impact\n",
-	    NSWEEP, what, median(t, 3), ts, same ? "yes" : "NO", steps / NSWEEP, rhs / NSWEEP);
+	    NSWEEP, what, bench_median(t, 3), ts, same ? "yes" : "NO", steps / NSWEEP, rhs / NSWEEP);
 }
 
 /* The semi-active control (issue 10): one controlled worst-case impact (the
@@ -316,17 +293,17 @@ bench_control(void)
 		mrlg_impact_result_init(&res[k]);
 	for (i = 0; i < ROUNDS; i++)
 		for (k = 0; k < 2; k++) {
-			t0 = now();
+			t0 = bench_clock(CLOCK_MONOTONIC);
 			if (mrlg_impact_run(ws, &st, &ip[k], &opts, &res[k], &cause) != 0)
 				die("control: impact", cause);
-			t[k][i] = now() - t0;
+			t[k][i] = bench_clock(CLOCK_MONOTONIC) - t0;
 		}
 	printf("\nSemi-active control, the worst case on the case's valve, median of %d runs "
 	    "each, timed in turn:\n  uncontrolled (tau_y,max): %7.1f us  %4lu steps %5lu RHS\n"
 	    "  plateau law (28 V current driver, 18.7 ms coil): %7.1f us  %4lu steps %5lu RHS"
-	    "  (%.1f x, target 2 x)\n", ROUNDS, 1e6 * median(t[0], ROUNDS), res[0].nsteps,
-	    res[0].nrhs, 1e6 * median(t[1], ROUNDS), res[1].nsteps, res[1].nrhs,
-	    median(t[1], ROUNDS) / median(t[0], ROUNDS));
+	    "  (%.1f x, target 2 x)\n", ROUNDS, 1e6 * bench_median(t[0], ROUNDS), res[0].nsteps,
+	    res[0].nrhs, 1e6 * bench_median(t[1], ROUNDS), res[1].nsteps, res[1].nrhs,
+	    bench_median(t[1], ROUNDS) / bench_median(t[0], ROUNDS));
 	es = (struct mrlg_envelope_spec){
 		.v_min = c.env_v_min, .v_max = c.env_v_max, .n_v = c.env_n_v,
 		.m_min = c.env_m_min * c.mp, .m_max = c.env_m_max * c.mp, .n_m = c.env_n_m,
@@ -335,16 +312,16 @@ bench_control(void)
 	};
 	ip[0].control = NULL;
 	for (i = 0; i < 3; i++) {
-		t0 = now();
+		t0 = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_envelope_run(&env, &es, &st, &ip[0], &cause) != 0)
 			die("control: envelope", cause);
-		te[i] = now() - t0;
+		te[i] = bench_clock(CLOCK_MONOTONIC) - t0;
 		if (i < 2)
 			mrlg_envelope_free(&env);
 	}
 	printf("  envelope, %d x %d points x %d strategies, all processors: %.3f s "
 	    "(median of 3, target 0.5 s); gain over passive: worst %.1f %%, mean %.1f %%\n",
-	    env.n_v, env.n_m, MRLG_CONTROL_NSTRATEGIES, median(te, 3), env.gain_worst,
+	    env.n_v, env.n_m, MRLG_CONTROL_NSTRATEGIES, bench_median(te, 3), env.gain_worst,
 	    env.gain_mean);
 	mrlg_envelope_free(&env);
 	for (k = 0; k < 2; k++)

@@ -24,6 +24,7 @@ noinst_LIBRARIES += render/libmrlgreport.a
 render_libmrlgreport_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_libmrlgreport_a_SOURCES = \
 	render/options.c render/options.h \
+	render/opt-table.c render/opt-table.h \
 	render/progress.c render/progress.h \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \
@@ -43,12 +44,20 @@ render_mrlg_report_LDADD = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
 
 # What a test building the report's parts links.
 MRLG_REPORT_LIBS = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
+
+# mrlg-survey-plot: mrlg-survey's histograms as a PNG or PDF (the plot module
+# stays out of mrlg-survey itself).
+bin_PROGRAMS += render/mrlg-survey-plot
+render_mrlg_survey_plot_SOURCES = render/mrlg-survey-plot.c
+render_mrlg_survey_plot_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+render_mrlg_survey_plot_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 endif
 
 # mrlg-survey: the landing survey, engine only (no cairo, pango or
 # libxlsxwriter: it starts in a few milliseconds on every node of a cluster).
 bin_PROGRAMS += render/mrlg-survey
 render_mrlg_survey_SOURCES = render/mrlg-survey.c \
+	render/opt-table.c render/opt-table.h \
 	render/survey-out.c render/survey-out.h \
 	render/survey-read.c render/survey-read.h \
 	render/survey-stats.c render/survey-stats.h
