@@ -10,6 +10,7 @@
 #include "coil.h"
 #include "control.h"
 #include "magnet.h"
+#include "orifice.h"
 #include "sizing.h"
 
 static struct mrlg_case c;
@@ -301,6 +302,54 @@ test_last_bit(void)
 	mrlg_impact_ws_free(ws);
 }
 
+/* The energy books close for every strategy, to 1e-6 of the impact energy:
+ * constant τy,max, the plateau law with an ideal coil and fluid, under the
+ * 28 V current driver and the 6.3 V voltage drive, and the passive strut on
+ * its tuned orifice. */
+static void
+test_energy_all(void)
+{
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_result res;
+	struct mrlg_orifice_result orf;
+	struct mrlg_impact_opts o;
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu);
+	struct mrlg_control ctl;
+	char what[128];
+	int k, rc;
+
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact_opts(&c, 0, &o);
+	mrlg_impact_result_init(&res);
+	for (k = 0; k < 5; k++) {
+		mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
+		control_default(&ctl);
+		if (k == 1) {
+			ctl.L = 0.0;
+			ctl.t_fluid = 0.0;
+		} else if (k == 3) {
+			ctl.driver = MRLG_DRIVER_VOLTAGE;
+			ctl.V_supply = 6.3;
+		}
+		mrlg_control_setup(&ctl, &st, &ip, 0.97);
+		if (k == 4) {
+			rc = mrlg_orifice_tune(ws, &st, &ip, c.rho, c.Cd, &orf, NULL);
+			mrlg_orifice_control(&ctl, c.rho, c.Cd, orf.A);
+		}
+		ip.control = k == 0 ? NULL : &ctl;
+		rc = mrlg_impact_run(ws, &st, &ip, &o, &res, NULL);
+		snprintf(what, sizeof what, "%s: the energy books close, residual / impact energy",
+		    (const char *[]){ "constant tau_y,max", "plateau, ideal coil and fluid",
+		    "plateau, 28 V current driver", "plateau, 6.3 V voltage drive",
+		    "passive, tuned orifice" }[k]);
+		check_abs(rc == 0 ? res.E_residual / res.E_impact : 1.0, 0.0, 1e-6, what);
+	}
+	mrlg_impact_result_free(&res);
+	mrlg_impact_ws_free(ws);
+}
+
 /* valve.K_minor: with K = 0 the law path (mrlg_strut_rates_y) is the seed's
  * path bit for bit; with K > 0 the drop gains exactly km Q|Q|. */
 static void
@@ -354,6 +403,7 @@ main(void)
 	test_minor();
 	test_plateau();
 	test_last_bit();
+	test_energy_all();
 	mrlg_materials_free(&mat);
 	return check_done();
 }
