@@ -188,8 +188,19 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	char *why = NULL;
 
 	mrlg_case_strut(c, v, &st);
-	if (flow_impact(ws, f, v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
-		return -1;
+	/* A valve that lets the worst case bottom is a bad design, judged as
+	 * such (worst.stroke not met), not a review refused. */
+	if (flow_impact(ws, f, v, MRLG_WORST, c->tau_y_max, &f->worst_run, &why) != 0) {
+		if (!f->worst_run.bottomed) {
+			mrlg_error(cause, "worst case: %s", why ? why : "failed");
+			free(why);
+			return -1;
+		}
+		f->worst_bottoms = 1;
+		snprintf(f->worst_cause, sizeof f->worst_cause, "%s", why ? why : "");
+		free(why);
+		why = NULL;
+	}
 	flow_progress(p, 0.55, 0.75);
 	if (flow_soft(f, ws, v, MRLG_SOFT, &f->soft, p, cause) != 0)
 		return -1;

@@ -90,6 +90,8 @@ struct mrlg_flow {
 	struct mrlg_design valve;	/* Table 2, at Q_max */
 	struct mrlg_valve case_valve;	/* its valve, as impacted (Figures 9-11) */
 	struct mrlg_impact_result worst_run;	/* the worst case at tau_y_max */
+	int worst_bottoms;		/* 1: the worst case bottoms the strut (a finding) */
+	char worst_cause[256];		/* then why */
 	struct mrlg_flow_soft soft, vsoft;	/* Figure 11 */
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
 	int failsafe_bottoms;		/* 1: the fail-safe run bottoms the strut */

@@ -196,13 +196,13 @@ judge_landings(struct judge *j, const struct mrlg_flow *f)
 
 	mrlg_case_strut(&f->c, &v, &st);
 	smax = mrlg_strut_stroke_limit(&st);
-	judge_stroke(j, "worst.stroke", "The worst-case landing stays within the stroke", w, 0,
-	    "", smax);
+	judge_stroke(j, "worst.stroke", "The worst-case landing stays within the stroke", w,
+	    f->worst_bottoms, f->worst_cause, smax);
 	judge_stroke(j, "failsafe.stroke", "Fail-safe: the worst-case landing without power "
 	    "(τy = 0) stays within the stroke", &f->failsafe_run, f->failsafe_bottoms,
 	    f->failsafe_cause, smax);
 	judge_one_stroke(j, "worst.one_stroke", "The worst-case landing is absorbed in one "
-	    "compression stroke", w, 0, smax);
+	    "compression stroke", w, f->worst_bottoms, smax);
 	judge_one_stroke(j, "failsafe.one_stroke", "Fail-safe: the worst-case landing without "
 	    "power is absorbed in one compression stroke", &f->failsafe_run, f->failsafe_bottoms,
 	    smax);

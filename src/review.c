@@ -105,8 +105,12 @@ mrlg_review_run(struct mrlg_review *rv, const struct mrlg_flow *f, int gaps, cha
 	add(rv, MRLG_REVIEW_WORST_PRE, MRLG_WORST, c->tau_y_max, &f->prelim_valve, &f->prelim_run,
 	    "worst case, preliminary");
 	rv->worst_final = rv->n;
-	add(rv, MRLG_REVIEW_WORST_FINAL, MRLG_WORST, c->tau_y_max, fin, &f->worst_run,
+	r = add(rv, MRLG_REVIEW_WORST_FINAL, MRLG_WORST, c->tau_y_max, fin, &f->worst_run,
 	    "worst case, final");
+	if (f->worst_bottoms) {
+		r->ok = 0;
+		snprintf(r->why, sizeof r->why, "%s", f->worst_cause);
+	}
 	rv->n_tau = (size_t)f->soft.n;
 	rv->soft0 = rv->n;
 	for (k = 0; k < f->soft.n; k++) {

@@ -345,6 +345,20 @@ for h in 3 4.5 8; do
 	check "valve.h=${h}mm: the finding says the stroke stops and goes on, the gear oscillates" \
 	    grep -q "not met: worst.one_stroke: the stroke stops at .* mm (t = .* s) and then goes on to .* mm: the gear oscillates on its tyre" wide.err
 done
+# The same class: a worst case that bottoms the strut with the case's valve
+# (an 8 m/s landing, a 500 kg wheel, a 0.1 bar gas charge) refused the whole
+# review; it is a requirement not met, with the review written.
+# (The PDF of the last two fails on a table of Figure 10's metrics that
+# does not fit, a layout fault of its own: --check and XLSX only here.)
+for s in impact.Vsink=8m/s impact.mw=500kg strut.Pa0=0.1bar; do
+	out=bottoms-${s%%=*}.xlsx
+	[ "$s" = impact.Vsink=8m/s ] && out=bottoms-${s%%=*}.pdf
+	run --check --set "$s" -o "$out" >/dev/null 2>bottoms.err; rc=$?
+	check "$s: the review is written ($out), --check exits 3 (got $rc: $(grep -v 'not met\|conditional' bottoms.err | head -c 200))" \
+	    sh -c "[ '$rc' = 3 ] && [ -s '$out' ]"
+	check "$s: not met: worst.stroke, the strut bottoms at a time and stroke" \
+	    grep -q "not met: worst.stroke: the strut bottoms: impact: the strut bottoms at t = [0-9.]* s (stroke [0-9.]* mm" bottoms.err
+done
 check "the built-in case's worst-case landing is one stroke (met)" sh -c \
     "$report --set valve.h=0.59mm -o one.csv --data requirements && grep -q '^worst.one_stroke,.*,met,one stroke to' one.csv && grep -q '^failsafe.one_stroke,.*,met,' one.csv"
 
