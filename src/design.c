@@ -177,6 +177,29 @@ flow_soft(struct mrlg_flow *f, struct mrlg_impact_ws *ws, const struct mrlg_valv
 	return flow_impact(ws, f, v, kind, out->best.tau_y, &out->best_run, cause);
 }
 
+/* The worst case with the case's valve at tau_y into res: a strut that
+ * bottoms is a finding (*bottoms = 1, why in buf), any other failure of the
+ * run (named what) fails the flow. */
+static int
+flow_landing(struct mrlg_impact_ws *ws, const struct mrlg_flow *f, double tau_y,
+    const char *what, struct mrlg_impact_result *res, int *bottoms, char *buf, size_t size,
+    char **cause)
+{
+	char *why = NULL;
+
+	if (flow_impact(ws, f, &f->case_valve, MRLG_WORST, tau_y, res, &why) != 0) {
+		if (!res->bottomed) {
+			mrlg_error(cause, "%s: %s", what, why ? why : "failed");
+			free(why);
+			return -1;
+		}
+		*bottoms = 1;
+		snprintf(buf, size, "%s", why ? why : "");
+	}
+	free(why);
+	return 0;
+}
+
 /* The case's own valve: Table 2, the worst case, Figure 11, the fail-safe case. */
 static int
 flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
@@ -185,22 +208,13 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	const struct mrlg_case *c = &f->c;
 	const struct mrlg_valve *v = &f->case_valve;
 	struct mrlg_strut st;
-	char *why = NULL;
 
 	mrlg_case_strut(c, v, &st);
 	/* A valve that lets the worst case bottom is a bad design, judged as
 	 * such (worst.stroke not met), not a review refused. */
-	if (flow_impact(ws, f, v, MRLG_WORST, c->tau_y_max, &f->worst_run, &why) != 0) {
-		if (!f->worst_run.bottomed) {
-			mrlg_error(cause, "worst case: %s", why ? why : "failed");
-			free(why);
-			return -1;
-		}
-		f->worst_bottoms = 1;
-		snprintf(f->worst_cause, sizeof f->worst_cause, "%s", why ? why : "");
-		free(why);
-		why = NULL;
-	}
+	if (flow_landing(ws, f, c->tau_y_max, "worst case", &f->worst_run, &f->worst_bottoms,
+	    f->worst_cause, sizeof f->worst_cause, cause) != 0)
+		return -1;
 	flow_progress(p, 0.55, 0.75);
 	if (flow_soft(f, ws, v, MRLG_SOFT, &f->soft, p, cause) != 0)
 		return -1;
@@ -208,16 +222,9 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	if (flow_soft(f, ws, v, MRLG_VSOFT, &f->vsoft, p, cause) != 0)
 		return -1;
 	/* Power lost: a strut that bottoms is a finding here, not a failure. */
-	if (flow_impact(ws, f, v, MRLG_WORST, 0.0, &f->failsafe_run, &why) != 0) {
-		if (!f->failsafe_run.bottomed) {
-			mrlg_error(cause, "fail-safe case: %s", why ? why : "failed");
-			free(why);
-			return -1;
-		}
-		f->failsafe_bottoms = 1;
-		snprintf(f->failsafe_cause, sizeof f->failsafe_cause, "%s", why ? why : "");
-	}
-	free(why);
+	if (flow_landing(ws, f, 0.0, "fail-safe case", &f->failsafe_run, &f->failsafe_bottoms,
+	    f->failsafe_cause, sizeof f->failsafe_cause, cause) != 0)
+		return -1;
 	flow_progress(p, 0.9, 0.92);
 	if (mrlg_cert_run(&f->cert, c, &st, ws, &f->opts, cause) != 0)
 		return -1;
