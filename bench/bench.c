@@ -168,26 +168,35 @@ bench_impact(struct mrlg_impact_ws *ws)
 static void
 bench_design(const struct mrlg_case *c, const char *what)
 {
+	static const struct mrlg_flow_opts design = { .no_control = 1 };
 	struct mrlg_flow f;
 	char *cause = NULL;
-	double t[21], t0;
+	double t[21], tc[21], t0;
 	int i;
 
+	/* In turn, so that the two medians see the same load. */
 	for (i = 0; i < 21; i++) {
 		t0 = bench_clock(CLOCK_MONOTONIC);
 		if (mrlg_flow_run(&f, c, NULL, &cause) != 0)
+			die("design flow", cause);
+		tc[i] = bench_clock(CLOCK_MONOTONIC) - t0;
+		mrlg_flow_free(&f);
+		t0 = bench_clock(CLOCK_MONOTONIC);
+		if (mrlg_flow_run(&f, c, &design, &cause) != 0)
 			die("design flow", cause);
 		t[i] = bench_clock(CLOCK_MONOTONIC) - t0;
 		if (i < 20)
 			mrlg_flow_free(&f);
 	}
 	printf("\nDesign flow of Figure 3 (mrlg_flow_run, %s), median of 21: %.1f ms "
-	    "(target 50 ms)\n"
+	    "(target 50 ms);\n"
+	    "  with the semi-active control study (mrlg-report's flow, not the TUI's): %.1f ms\n"
 	    "  preliminary: %u impacts, h %.4f mm, Fs,max %.0f N, Qmax %.4g m3/s, dP %.2f MPa\n"
 	    "  sizing: %d stages, %d wraps, h %.4f mm; final Fs,max %.0f N\n"
 	    "  soft best tau_y %.0f Pa (%u impacts), very soft %.0f Pa (%u impacts)\n"
 	    "  certification drop cases: %zu\n",
-	    what, 1e3 * bench_median(t, 21), f.prelim.evals, 1e3 * f.prelim.h, f.prelim.Fs_max,
+	    what, 1e3 * bench_median(t, 21), 1e3 * bench_median(tc, 21), f.prelim.evals,
+	    1e3 * f.prelim.h, f.prelim.Fs_max,
 	    f.prelim.Q_max, 1e-6 * f.prelim.dP_Qmax, f.sel_stages, f.sel_wraps, 1e3 * f.sel_h,
 	    f.final_run.Fs_max, f.soft.best.tau_y, f.soft.best.evals, f.vsoft.best.tau_y,
 	    f.vsoft.best.evals, f.cert.n);

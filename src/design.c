@@ -302,9 +302,12 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	if ((opts == NULL || !opts->design_only) && flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "semi-active control";
-	if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
-	    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
-		goto done;
+	if (opts == NULL || !opts->no_control) {
+		if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
+		    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
+			goto done;
+		f->done |= MRLG_FLOW_CONTROL;
+	}
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.92, 1.0);
 	if (flow_optimal(f, ws, cause) != 0)
@@ -436,12 +439,13 @@ enum flow_of {
 	OF_WORST,	/* the case's valve, worst case: an impact metric */
 	OF_FINAL,	/* the chosen design, worst case */
 	OF_FAILSAFE,	/* the case's valve, worst case at zero field */
+	OF_CONTROL,	/* the control study: get, when it ran */
 };
 
 /* Words before the label of a quantity of each kind of row. */
 static const char *const flow_of_words[] = {
 	"", "", "chosen design", "case valve, worst case", "final valve, worst case",
-	"fail-safe (zero field) worst case",
+	"fail-safe (zero field) worst case", "",
 };
 
 F(prelim_h, f->prelim.h)
@@ -476,6 +480,7 @@ F(ctl_failed, f->control.n_failed)
 
 #define ROW(k, o) { .key = (k), .of = (o) }
 #define FLOW(k, l, u, g) { .key = (k), .of = OF_FLOW, .label = (l), .unit = (u), .get = (g) }
+#define CONTROL(k, l, u, g) { .key = (k), .of = OF_CONTROL, .label = (l), .unit = (u), .get = (g) }
 
 /* Every --summary row in order.  A row of a design or an impact names its
  * quantity by the part of the key after the dot; a row of the flow itself
@@ -529,18 +534,18 @@ static const struct flow_row {
 	ROW("failsafe.peak_force", OF_FAILSAFE), ROW("failsafe.max_stroke", OF_FAILSAFE),
 	FLOW("failsafe.bottoms", "fail-safe worst case: 1 if the strut bottoms", "1",
 	  flow_failsafe_bottoms),
-	FLOW("worst.reynolds_max", "case valve, worst case: peak Reynolds number of the gap flow", "1", flow_re_worst),
-	FLOW("control.bound", "ideal bound: least peak strut force that stops the worst case", "N", flow_ctl_bound),
-	FLOW("control.plateau.peak_force", "plateau law, worst case: peak strut force", "N", flow_ctl_pl_Fs),
-	FLOW("control.plateau.efficiency", "plateau law, worst case: shock-strut efficiency", "1", flow_ctl_pl_eta),
-	FLOW("control.plateau.peak_current", "plateau law, worst case: peak coil current", "A", flow_ctl_pl_I),
-	FLOW("control.plateau.coil_power", "plateau law, worst case: peak coil power", "W", flow_ctl_pl_P),
-	FLOW("control.voltage_6v3.peak_force", "plateau law, 6.3 V voltage drive: peak strut force", "N", flow_ctl_v6_Fs),
-	FLOW("control.current_28v.peak_force", "plateau law, 28 V current driver: peak strut force", "N", flow_ctl_c28_Fs),
-	FLOW("control.constant.peak_force", "constant tau_y,max, worst case: peak strut force", "N", flow_ctl_const_Fs),
-	FLOW("control.passive.peak_force", "passive orifice strut, worst case: peak strut force", "N", flow_ctl_pas_Fs),
-	FLOW("control.passive.orifice_area", "passive strut: orifice area of least worst-case peak force", "m2", flow_ctl_pas_A),
-	FLOW("control.runs_failed", "control study: worst-case runs that failed", "1", flow_ctl_failed),
+	CONTROL("worst.reynolds_max", "case valve, worst case: peak Reynolds number of the gap flow", "1", flow_re_worst),
+	CONTROL("control.bound", "ideal bound: least peak strut force that stops the worst case", "N", flow_ctl_bound),
+	CONTROL("control.plateau.peak_force", "plateau law, worst case: peak strut force", "N", flow_ctl_pl_Fs),
+	CONTROL("control.plateau.efficiency", "plateau law, worst case: shock-strut efficiency", "1", flow_ctl_pl_eta),
+	CONTROL("control.plateau.peak_current", "plateau law, worst case: peak coil current", "A", flow_ctl_pl_I),
+	CONTROL("control.plateau.coil_power", "plateau law, worst case: peak coil power", "W", flow_ctl_pl_P),
+	CONTROL("control.voltage_6v3.peak_force", "plateau law, 6.3 V voltage drive: peak strut force", "N", flow_ctl_v6_Fs),
+	CONTROL("control.current_28v.peak_force", "plateau law, 28 V current driver: peak strut force", "N", flow_ctl_c28_Fs),
+	CONTROL("control.constant.peak_force", "constant tau_y,max, worst case: peak strut force", "N", flow_ctl_const_Fs),
+	CONTROL("control.passive.peak_force", "passive orifice strut, worst case: peak strut force", "N", flow_ctl_pas_Fs),
+	CONTROL("control.passive.orifice_area", "passive strut: orifice area of least worst-case peak force", "m2", flow_ctl_pas_A),
+	CONTROL("control.runs_failed", "control study: worst-case runs that failed", "1", flow_ctl_failed),
 };
 
 /* Row r of f as a named quantity; 0 if f has no such result (no chosen design). */
@@ -555,7 +560,9 @@ flow_row_get(const struct mrlg_flow *f, const struct flow_row *r, struct mrlg_qu
 	memset(out, 0, sizeof *out);
 	out->key = r->key;
 	out->of = flow_of_words[r->of];
-	if (r->of == OF_FLOW) {
+	if (r->of == OF_CONTROL && !(f->done & MRLG_FLOW_CONTROL))
+		return 0;
+	if (r->of == OF_FLOW || r->of == OF_CONTROL) {
 		out->value = r->get(f);
 		out->unit = r->unit;
 		out->label = r->label;

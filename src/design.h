@@ -60,6 +60,11 @@ struct mrlg_flow_opts {
 	 * certification runs), the measured tests are left out and nothing
 	 * is judged (n_req 0); done lacks MRLG_FLOW_IMPACTS. */
 	int design_only;
+	/* Non-zero: leave out the semi-active control study (control-study.h:
+	 * three plateau runs and the tuned passive strut, tens of
+	 * milliseconds), as the TUI's edits do, whose views show none of it;
+	 * done then lacks MRLG_FLOW_CONTROL and no control.* result is given. */
+	int no_control;
 };
 
 /* The steps of the flow, as bits of mrlg_flow.done once each has finished. */
@@ -69,6 +74,7 @@ enum mrlg_flow_step {
 	MRLG_FLOW_IMPACTS = 1 << 2,	/* its impacts: worst_run, soft, vsoft, failsafe_run */
 	MRLG_FLOW_SWEEP = 1 << 3,	/* the Figure 8 sweep: sweep */
 	MRLG_FLOW_SELECTED = 1 << 4,	/* steps F-I chose and tuned a design: selected, final_run */
+	MRLG_FLOW_CONTROL = 1 << 5,	/* the semi-active control study: control */
 };
 
 struct mrlg_flow {

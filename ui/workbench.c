@@ -54,7 +54,7 @@ workbench_update(struct workbench *wb, const struct mrlg_case *c, int full,
     workbench_progress_fn progress, void *arg)
 {
 	struct progress_arg pa = { progress, arg };
-	struct mrlg_flow_opts o = { .series = 1 };
+	struct mrlg_flow_opts o = { .series = 1, .no_control = 1 };
 	const struct workbench_run *prev = workbench_cur(wb);
 	struct workbench_run *r;
 	char *cause = NULL;
