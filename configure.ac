@@ -44,6 +44,8 @@ PKG_CHECK_MODULES([UDUNITS], [udunits >= 2.2], [], [
   AC_SEARCH_LIBS([ut_read_xml], [udunits2], [UDUNITS_LIBS="-ludunits2"],
     [AC_MSG_ERROR([libudunits2 not found: install libudunits2-dev])])])
 AC_SEARCH_LIBS([sqrt], [m])
+# mrlg-report's zip level (render/zip-level.c) finds zlib's deflateInit2_ by dlsym.
+AC_SEARCH_LIBS([dlsym], [dl])
 MRLG_PTHREAD
 
 AC_ARG_ENABLE([werror], [AS_HELP_STRING([--enable-werror], [treat warnings as errors])])

@@ -28,6 +28,7 @@
 #include "text-out.h"
 #include "text.h"
 #include "xlsx.h"
+#include "zip-level.h"
 
 enum { EXIT_INVALID = 1, EXIT_OUTPUT = 2, EXIT_CHECK = 3 };
 
@@ -240,8 +241,11 @@ write_file(const char *path, const struct job *j)
 		rc = report_figure_write(a.tmp, OUT_PNG, j->r, j->figure, j->o->dpi, &cause);
 		break;
 	case OUT_XLSX:
+		/* Level 1: the sheets' XML deflates twice as fast (zip-level.h). */
+		zip_level_set(1);
 		rc = j->sweep ? xlsx_write_sweep(a.tmp, j->sweep, &cause) :
 		    xlsx_write_review(a.tmp, j->r, &cause);
+		zip_level_set(-1);
 		break;
 	default:
 		rc = write_with_stdio(a.tmp, j, &cause);

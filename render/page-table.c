@@ -14,7 +14,6 @@
 
 #define TABLE_PADX	6.0	/* cell padding left and right, pt */
 #define TABLE_PADY	2.5	/* cell padding above and below */
-#define TABLE_MAXCOLS	32
 
 struct page_table {
 	size_t		  ncols, nrows, cap;
@@ -160,9 +159,8 @@ table_natural(cairo_t *cr, const char *markup, int bold, double *w, char **cause
 	return 0;
 }
 
-/* Column widths (content, without padding) that share w. */
-static int
-table_widths(const struct page_table *t, cairo_t *cr, double w, double *colw,
+int
+page_table_widths(const struct page_table *t, cairo_t *cr, double w, double *colw,
     char **cause)
 {
 	double need = 0, fair, narrow = 0, wide = 0, space, cw;
@@ -257,11 +255,11 @@ page_rule(cairo_t *cr, double x, double y, double w, double width)
 }
 
 int
-page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
-    double w, double avail, size_t first_row, size_t *next_row, double *used,
+page_table_draw(const struct page_table *t, const double *colw, cairo_t *cr, double x,
+    double y, double w, double avail, size_t first_row, size_t *next_row, double *used,
     char **cause)
 {
-	double colw[TABLE_MAXCOLS], tw = 0, top = y, ch = 0, hh, rh;
+	double tw = 0, top = y, ch = 0, hh, rh;
 	double left, capw, capx = x;
 	PangoLayout *head[TABLE_MAXCOLS], *row[TABLE_MAXCOLS], *cap = NULL;
 	char *captext = NULL;
@@ -271,8 +269,6 @@ page_table_draw(const struct page_table *t, cairo_t *cr, double x, double y,
 	*next_row = first_row;
 	*used = 0;
 	cairo_save(cr);
-	if (table_widths(t, cr, w, colw, cause) != 0)
-		goto out;
 	for (i = 0; i < t->ncols; i++)
 		tw += colw[i] + 2 * TABLE_PADX;
 	left = x;

@@ -37,11 +37,22 @@ int page_table_add(struct page_table *t, char **cause, ...);
 
 size_t page_table_rows(const struct page_table *t);
 
+/* The most columns a table has. */
+#define TABLE_MAXCOLS	32
+
+/* The widths (content, without padding) of t's columns in a table w pt
+ * wide, into colw (TABLE_MAXCOLS slots): their natural widths, shared out
+ * when they are too wide together (those cells wrap).  Every row is laid
+ * out for it, so a table drawn over several pages measures once.  Returns
+ * 0, or -1 with *cause when the columns cannot fit. */
+int page_table_widths(const struct page_table *t, cairo_t *cr, double w, double *colw,
+    char **cause);
+
 /* Draw the caption (if first_row is 0, else "(continued)"), header and
- * rows first_row.. of t at (x, y), width w, as far as fits in height avail.
- * Stores the first row not drawn in *next_row and the height used in
- * *used.  Columns share w by their natural widths; cells wrap if they must. */
-int page_table_draw(const struct page_table *t, cairo_t *cr, double x,
+ * rows first_row.. of t at (x, y), width w, as far as fits in height avail,
+ * with the column widths colw of page_table_widths for w.  Stores the first
+ * row not drawn in *next_row and the height used in *used. */
+int page_table_draw(const struct page_table *t, const double *colw, cairo_t *cr, double x,
     double y, double w, double avail, size_t first_row, size_t *next_row,
     double *used, char **cause);
 

@@ -331,14 +331,16 @@ page_doc_bullet(struct page_doc *d, const char *markup, char **cause)
 int
 page_doc_table(struct page_doc *d, const struct page_table *t, char **cause)
 {
-	double x, w, bottom, used;
+	double x, w, bottom, used, colw[TABLE_MAXCOLS];
 	size_t row = 0, next;
 
 	page_doc_column(d, &x, NULL, &w, &bottom);
+	if (page_table_widths(t, d->cr, w, colw, cause) != 0)
+		return -1;
 	if (d->y > d->margin + 0.01)
 		d->y += 6;
 	for (;;) {
-		if (page_table_draw(t, d->cr, x, d->y, w, bottom - d->y, row,
+		if (page_table_draw(t, colw, d->cr, x, d->y, w, bottom - d->y, row,
 		    &next, &used, cause) != 0)
 			return -1;
 		if (used > 0 && next >= page_table_rows(t)) {

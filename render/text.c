@@ -60,12 +60,16 @@ text_setup_context(PangoContext *ctx)
 	pango_cairo_context_set_resolution(ctx, 72.0);
 }
 
+/* The one context every layout is made in (its settings never change),
+ * made on first use and dropped by text_cleanup: a context per layout cost
+ * the review a fifth of its drawing time in font lookups. */
+static PangoContext *text_context;
+
 PangoLayout *
 text_layout(cairo_t *cr, const char *markup, double size, int bold,
     double width, enum text_align align, char **cause)
 {
 	PangoFontDescription *fd;
-	PangoContext *ctx;
 	PangoLayout *layout;
 
 	(void)cr;
@@ -78,10 +82,12 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 	 * <sub> and <sup> wrongly under a scaled matrix (PNG at 144 dpi drew
 	 * "Fs" with a full-size "s").
 	 */
-	ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
-	text_setup_context(ctx);
-	layout = pango_layout_new(ctx);
-	g_object_unref(ctx);
+	if (text_context == NULL) {
+		text_context = pango_font_map_create_context(
+		    pango_cairo_font_map_get_default());
+		text_setup_context(text_context);
+	}
+	layout = pango_layout_new(text_context);
 
 	fd = pango_font_description_new();
 	pango_font_description_set_family(fd, TEXT_FAMILY);
@@ -205,6 +211,10 @@ text_cleanup(void)
 	 * of our own, wait (at most two seconds) until it is the only one, and
 	 * finalize the map on this thread before tearing down.
 	 */
+	if (text_context != NULL) {
+		g_object_unref(text_context);
+		text_context = NULL;
+	}
 	map = g_object_ref(pango_cairo_font_map_get_default());
 	pango_cairo_font_map_set_default(NULL);
 	for (ms = 0; ms < 2000 &&
