@@ -175,7 +175,8 @@ table2(struct page_doc *d, const struct report_run *r, char **cause)
 	    "<i>Q</i><sub>max</sub> = %.4g m<sup>3</sup>/s and τ<sub>y,max</sub> = %.4g kPa; "
 	    "the target of steps F–I is Δ<i>P</i><sub>max</sub> = %.4g MPa. This is the "
 	    "evaluated valve, the case's own (<i>h</i> = %s mm): Figures 9–11 and the fail-safe "
-	    "case impact it.", r->f.Q_max, r->c.tau_y_max * 1e-3, r->f.dP_target * 1e-6, h_case);
+	    "case impact it.", r->f.Q_max, mrlg_show(MRLG_SHOW_STRESS, r->c.tau_y_max),
+	    mrlg_show(MRLG_SHOW_PRESSURE, r->f.dP_target), h_case);
 	if (r->f.sel_ok && used < sizeof para)
 		snprintf(para + used, sizeof para - used, " The sweep's choice of Figure 8, "
 		    "%d stages and %d wraps, has its gap tuned to the target, <i>h</i> = %s mm; "
@@ -253,11 +254,13 @@ landings_table(struct page_doc *d, const struct report_run *r, const struct figu
 	}
 	for (i = 0; i < n; i++) {
 		escape(l[i].name, c[0], sizeof c[0]);
-		snprintf(c[1], sizeof c[1], "%.4g", l[i].m.Fs_max * 1e-3);
+		snprintf(c[1], sizeof c[1], "%.4g", mrlg_show(MRLG_SHOW_FORCE, l[i].m.Fs_max));
 		snprintf(c[2], sizeof c[2], "%.3g", l[i].m.t_Fs_max);
 		snprintf(c[3], sizeof c[3], "%.3g", l[i].m.n);
-		snprintf(c[4], sizeof c[4], "%.4g%s", l[i].m.s_max * 1e3, l[i].ok ? "" : " (bottoms)");
-		snprintf(c[5], sizeof c[5], "%.3g %%", l[i].m.margin * 100);
+		snprintf(c[4], sizeof c[4], "%.4g%s", mrlg_show(MRLG_SHOW_LENGTH, l[i].m.s_max),
+		    l[i].ok ? "" : " (bottoms)");
+		snprintf(c[5], sizeof c[5], "%.3g %%",
+		    mrlg_show(MRLG_SHOW_FRACTION, l[i].m.margin));
 		snprintf(c[6], sizeof c[6], "%.3g", l[i].m.eta);
 		snprintf(c[7], sizeof c[7], "%.4g", l[i].m.E_absorbed);
 		snprintf(c[8], sizeof c[8], "%.4g", l[i].m.E_dissipated);
@@ -329,44 +332,21 @@ report_figure_size(enum figure_id id, double *w, double *h)
 	*h = def ? def->height : 400;
 }
 
-/* A figure's PDF page: the figure and the document's margins round it. */
-static void
-figure_pdf_size(enum figure_id id, double *w, double *h)
-{
-	report_figure_size(id, w, h);
-	*w += 2 * PAGE_MARGIN;
-	*h += 2 * PAGE_MARGIN;
-}
-
 int
 report_figure_write(const char *path, unsigned kind, const struct report_run *r,
     enum figure_id id, int dpi, char **cause)
 {
 	const struct figure_def *def = figures_find(id);
 	struct plot_figure *fig = NULL;
-	struct page_doc *d;
-	double w, h, x, y, cw, bottom;
+	double w, h;
+	int rc;
 
 	if (def == NULL)
 		return mrlg_error(cause, "Figure %s is not available yet", options_figure_name(id));
-	if (kind == OUT_PNG)
-		report_figure_size(id, &w, &h);
-	else
-		figure_pdf_size(id, &w, &h);
+	report_figure_size(id, &w, &h);
 	if (def->build(r, &fig, cause) != 0)
 		return -1;
-	d = kind == OUT_PNG ? page_doc_new_png(path, w, h, dpi, cause) :
-	    page_doc_new_pdf(path, w, h, def->heading, cause);
-	if (d == NULL) {
-		plot_figure_free(fig);
-		return -1;
-	}
-	page_doc_column(d, &x, &y, &cw, &bottom);
-	if (page_doc_figure(d, fig, bottom - y, cause) != 0) {
-		plot_figure_free(fig);
-		page_doc_free(d);
-		return -1;
-	}
+	rc = page_figure_write(path, kind != OUT_PNG, fig, w, h, dpi, def->heading, cause);
 	plot_figure_free(fig);
-	return page_doc_close(d, cause);
+	return rc;
 }
