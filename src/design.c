@@ -177,6 +177,29 @@ flow_soft(struct mrlg_flow *f, struct mrlg_impact_ws *ws, const struct mrlg_valv
 	return flow_impact(ws, f, v, kind, out->best.tau_y, &out->best_run, cause);
 }
 
+/* The worst case with the case's valve at tau_y into res: a strut that
+ * bottoms is a finding (*bottoms = 1, why in buf), any other failure of the
+ * run (named what) fails the flow. */
+static int
+flow_landing(struct mrlg_impact_ws *ws, const struct mrlg_flow *f, double tau_y,
+    const char *what, struct mrlg_impact_result *res, int *bottoms, char *buf, size_t size,
+    char **cause)
+{
+	char *why = NULL;
+
+	if (flow_impact(ws, f, &f->case_valve, MRLG_WORST, tau_y, res, &why) != 0) {
+		if (!res->bottomed) {
+			mrlg_error(cause, "%s: %s", what, why ? why : "failed");
+			free(why);
+			return -1;
+		}
+		*bottoms = 1;
+		snprintf(buf, size, "%s", why ? why : "");
+	}
+	free(why);
+	return 0;
+}
+
 /* The case's own valve: Table 2, the worst case, Figure 11, the fail-safe case. */
 static int
 flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
@@ -185,10 +208,12 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	const struct mrlg_case *c = &f->c;
 	const struct mrlg_valve *v = &f->case_valve;
 	struct mrlg_strut st;
-	char *why = NULL;
 
 	mrlg_case_strut(c, v, &st);
-	if (flow_impact(ws, f, v, MRLG_WORST, c->tau_y_max, &f->worst_run, cause) != 0)
+	/* A valve that lets the worst case bottom is a bad design, judged as
+	 * such (worst.stroke not met), not a review refused. */
+	if (flow_landing(ws, f, c->tau_y_max, "worst case", &f->worst_run, &f->worst_bottoms,
+	    f->worst_cause, sizeof f->worst_cause, cause) != 0)
 		return -1;
 	flow_progress(p, 0.55, 0.75);
 	if (flow_soft(f, ws, v, MRLG_SOFT, &f->soft, p, cause) != 0)
@@ -197,16 +222,9 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	if (flow_soft(f, ws, v, MRLG_VSOFT, &f->vsoft, p, cause) != 0)
 		return -1;
 	/* Power lost: a strut that bottoms is a finding here, not a failure. */
-	if (flow_impact(ws, f, v, MRLG_WORST, 0.0, &f->failsafe_run, &why) != 0) {
-		if (!f->failsafe_run.bottomed) {
-			mrlg_error(cause, "fail-safe case: %s", why ? why : "failed");
-			free(why);
-			return -1;
-		}
-		f->failsafe_bottoms = 1;
-		snprintf(f->failsafe_cause, sizeof f->failsafe_cause, "%s", why ? why : "");
-	}
-	free(why);
+	if (flow_landing(ws, f, 0.0, "fail-safe case", &f->failsafe_run, &f->failsafe_bottoms,
+	    f->failsafe_cause, sizeof f->failsafe_cause, cause) != 0)
+		return -1;
 	flow_progress(p, 0.9, 0.92);
 	if (mrlg_cert_run(&f->cert, c, &st, ws, &f->opts, cause) != 0)
 		return -1;
@@ -282,6 +300,10 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	step = "the case's valve";
 	flow_progress(&p, 0.5, 0.55);
 	if ((opts == NULL || !opts->design_only) && flow_case_valve(f, ws, &p, cause) != 0)
+		goto done;
+	step = "semi-active control";
+	if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
+	    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
 		goto done;
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.92, 1.0);
@@ -439,6 +461,18 @@ F(vsoft_tau, f->vsoft.best.tau_y)
 F(vsoft_I, f->vsoft.best_current)
 F(vsoft_Fs, f->vsoft.best.Fs_max)
 F(failsafe_bottoms, f->failsafe_bottoms)
+F(re_worst, f->control.re_worst)
+F(ctl_bound, f->control.bound)
+F(ctl_pl_Fs, f->control.plateau_run.Fs_max)
+F(ctl_pl_eta, f->control.plateau_run.eta)
+F(ctl_pl_I, f->control.plateau_run.I_max)
+F(ctl_pl_P, f->control.plateau_run.P_coil_max)
+F(ctl_v6_Fs, f->control.volt_run.Fs_max)
+F(ctl_c28_Fs, f->control.curr_run.Fs_max)
+F(ctl_const_Fs, f->worst_run.Fs_max)
+F(ctl_pas_Fs, f->control.passive_run.Fs_max)
+F(ctl_pas_A, f->control.orifice.A)
+F(ctl_failed, f->control.n_failed)
 
 #define ROW(k, o) { .key = (k), .of = (o) }
 #define FLOW(k, l, u, g) { .key = (k), .of = OF_FLOW, .label = (l), .unit = (u), .get = (g) }
@@ -495,6 +529,18 @@ static const struct flow_row {
 	ROW("failsafe.peak_force", OF_FAILSAFE), ROW("failsafe.max_stroke", OF_FAILSAFE),
 	FLOW("failsafe.bottoms", "fail-safe worst case: 1 if the strut bottoms", "1",
 	  flow_failsafe_bottoms),
+	FLOW("worst.reynolds_max", "case valve, worst case: peak Reynolds number of the gap flow", "1", flow_re_worst),
+	FLOW("control.bound", "ideal bound: least peak strut force that stops the worst case", "N", flow_ctl_bound),
+	FLOW("control.plateau.peak_force", "plateau law, worst case: peak strut force", "N", flow_ctl_pl_Fs),
+	FLOW("control.plateau.efficiency", "plateau law, worst case: shock-strut efficiency", "1", flow_ctl_pl_eta),
+	FLOW("control.plateau.peak_current", "plateau law, worst case: peak coil current", "A", flow_ctl_pl_I),
+	FLOW("control.plateau.coil_power", "plateau law, worst case: peak coil power", "W", flow_ctl_pl_P),
+	FLOW("control.voltage_6v3.peak_force", "plateau law, 6.3 V voltage drive: peak strut force", "N", flow_ctl_v6_Fs),
+	FLOW("control.current_28v.peak_force", "plateau law, 28 V current driver: peak strut force", "N", flow_ctl_c28_Fs),
+	FLOW("control.constant.peak_force", "constant tau_y,max, worst case: peak strut force", "N", flow_ctl_const_Fs),
+	FLOW("control.passive.peak_force", "passive orifice strut, worst case: peak strut force", "N", flow_ctl_pas_Fs),
+	FLOW("control.passive.orifice_area", "passive strut: orifice area of least worst-case peak force", "m2", flow_ctl_pas_A),
+	FLOW("control.runs_failed", "control study: worst-case runs that failed", "1", flow_ctl_failed),
 };
 
 /* Row r of f as a named quantity; 0 if f has no such result (no chosen design). */

@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "case.h"
+#include "control-study.h"
 #include "fit.h"
 #include "certification.h"
 #include "gaptune.h"
@@ -45,6 +46,10 @@ struct mrlg_flow_opts {
 	/* Take the preliminary gap (steps A-E) from this earlier flow instead of
 	 * tuning it again, as an interactive edit does; NULL tunes it. */
 	const struct mrlg_flow *reuse;
+	/* Non-zero: also run the coil-speed study and land the [envelope]
+	 * grid under every strategy (control-study.h; a few hundred
+	 * milliseconds), for envelope.* results. */
+	int envelope;
 	/* Non-zero: fit measurement.fit to the measured tests when the case
 	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
 	int fit;
@@ -90,10 +95,13 @@ struct mrlg_flow {
 	struct mrlg_design valve;	/* Table 2, at Q_max */
 	struct mrlg_valve case_valve;	/* its valve, as impacted (Figures 9-11) */
 	struct mrlg_impact_result worst_run;	/* the worst case at tau_y_max */
+	int worst_bottoms;		/* 1: the worst case bottoms the strut (a finding) */
+	char worst_cause[256];		/* then why */
 	struct mrlg_flow_soft soft, vsoft;	/* Figure 11 */
 	struct mrlg_impact_result failsafe_run;	/* the worst case at zero field */
 	int failsafe_bottoms;		/* 1: the fail-safe run bottoms the strut */
 	char failsafe_cause[256];	/* then why */
+	struct mrlg_control_study control;	/* issue 10: strategies, coil speed, envelope */
 	/* [measurement]: NULL when the case has none (validate.h, fit.h) */
 	struct mrlg_validation *val;	/* the case's valve against the tests */
 	struct mrlg_validation *fitval;	/* the same with the fitted values (--fit) */
