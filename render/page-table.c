@@ -195,11 +195,12 @@ table_widths(const struct page_table *t, cairo_t *cr, double w, double *colw,
 		}
 	}
 	space = w - narrow - 2 * TABLE_PADX * nwide;
+	/* Only a column made narrower must keep room to wrap into: one narrow
+	 * by nature ("η" over zeros, 7 pt) is no sign of a table too wide. */
 	for (i = 0; i < t->ncols; i++) {
-		if (colw[i] > fair)
-			colw[i] = space * colw[i] / wide;
-	}
-	for (i = 0; i < t->ncols; i++) {
+		if (colw[i] <= fair)
+			continue;
+		colw[i] = space * colw[i] / wide;
 		if (colw[i] < 12)
 			return mrlg_error(cause, "a table of %zu columns does not fit "
 			    "in %.0f pt", t->ncols, w);

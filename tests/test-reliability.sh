@@ -348,11 +348,11 @@ done
 # The same class: a worst case that bottoms the strut with the case's valve
 # (an 8 m/s landing, a 500 kg wheel, a 0.1 bar gas charge) refused the whole
 # review; it is a requirement not met, with the review written.
-# (The PDF of the last two fails on a table of Figure 10's metrics that
-# does not fit, a layout fault of its own: --check and XLSX only here.)
+# (The PDF of the last two failed on the fail-safe figure's metrics table,
+# whose "eta" column over two zeros is 7 pt wide: a column narrow by nature
+# was taken for one squeezed too far.)
 for s in impact.Vsink=8m/s impact.mw=500kg strut.Pa0=0.1bar; do
-	out=bottoms-${s%%=*}.xlsx
-	[ "$s" = impact.Vsink=8m/s ] && out=bottoms-${s%%=*}.pdf
+	out=bottoms-${s%%=*}.pdf
 	run --check --set "$s" -o "$out" >/dev/null 2>bottoms.err; rc=$?
 	check "$s: the review is written ($out), --check exits 3 (got $rc: $(grep -v 'not met\|conditional' bottoms.err | head -c 200))" \
 	    sh -c "[ '$rc' = 3 ] && [ -s '$out' ]"
