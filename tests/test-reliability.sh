@@ -285,7 +285,10 @@ check "ulimit -f: nothing left in the directory ($(ls -A lim | tr '\n' ' '))" \
 # process removes its own temporary files (the child used to be orphaned).
 mkdir hup
 "$report" -q -o hup/r.pdf -o hup/r.xlsx 2>/dev/null & pid=$!
-sleep 0.3; kill -HUP $pid; sleep 0.02; kill -HUP $pid 2>/dev/null
+# Signal once the writers' temporary files are there (a fixed delay raced
+# a fast machine: the review was done before the signal came).
+i=0; while [ -z "$(ls -A hup)" ] && [ $i -lt 2000 ]; do sleep 0.005; i=$((i + 1)); done
+kill -HUP $pid; sleep 0.02; kill -HUP $pid 2>/dev/null
 wait $pid; rc=$?
 # The table writer may outlive its parent by a moment, removing its files.
 i=0; while [ -n "$(ls -A hup)" ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
