@@ -344,6 +344,7 @@ mrlg_flow_free(struct mrlg_flow *f)
 	mrlg_materials_free(&f->mat);
 	mrlg_sweep_free(&f->sweep);
 	flow_each_result(f, mrlg_impact_result_free);
+	mrlg_control_study_free(&f->control);
 	if (f->val != NULL)
 		mrlg_validate_free(f->val);
 	if (f->fitval != NULL)
