@@ -293,7 +293,8 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	o->acc = f[Y_VP];
 	o->I = 0.0;
 	o->V = 0.0;
-	o->tau_y = ws->law_ctl != NULL && !ws->plateau ? 0.0 : ws->ip->tau_y;
+	o->tau_y = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PASSIVE ? 0.0 :
+	    ws->ip->tau_y;
 	if (ws->plateau) {
 		double dx[MRLG_CTL_NX], taudot;
 

@@ -121,6 +121,10 @@ check_PROGRAMS += tests/test-control
 tests_test_control_SOURCES = tests/test-control.c tests/check.h
 tests_test_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-control
+check_PROGRAMS += tests/test-control-study
+tests_test_control_study_SOURCES = tests/test-control-study.c tests/check.h
+tests_test_control_study_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-control-study
 
 # The survey's generator, distributions, statistics and plan.
 check_PROGRAMS += tests/test-survey

@@ -55,6 +55,19 @@ refuse areas "$W/areas.ini:$(line_of a2o): strut.a2o: must exceed strut.a2i (10.
 refuse duplicate "$W/duplicate.ini:$((L_h + 1)): valve.h: given twice (first on line $L_h)" 's/^h = .*/&\nh = 0.6 mm/'
 refuse syntax "$W/syntax.ini:$((L_h + 1)): expected '[section]' or 'key = value'" 's/^h = .*/&\nthis line has no equals sign/'
 refuse tau-level "$W/tau-level.ini:$(line_of tau_levels): control.tau_levels: 80 kPa exceeds fluid.tau_y_max = 55 kPa" 's/^tau_levels = .*/tau_levels = 0, 80 kPa/'
+# [control] and [envelope] (issue 10): a supply of no voltage, a delay longer than the impact,
+# an envelope of more than 10 000 landings (the later of the two counts is named), a strategy
+# or a driver that does not exist.
+L_ctl=$(($(line_of tau_levels) + 1))
+refuse supply-zero "$W/supply-zero.ini:$L_ctl: control.supply_voltage: must be greater than 0 and at most 1e+06 V" 's/^tau_levels = .*/&\nsupply_voltage = 0 V/'
+refuse supply-negative "$W/supply-negative.ini:$L_ctl: control.supply_voltage: must be greater than 0 and at most 1e+06 V" 's/^tau_levels = .*/&\nsupply_voltage = -28 V/'
+refuse delay-long "$W/delay-long.ini:$L_ctl: control.delay: 300 ms is longer than the impact (solver.t_end = 0.2 s)" 's/^tau_levels = .*/&\ndelay = 0.3 s/; s/^t_end = .*/t_end = 0.2 s/'
+refuse strategy "$W/strategy.ini:$L_ctl: control.strategy: 'bang-bang' is not a strategy (constant, plateau or passive)" 's/^tau_levels = .*/&\nstrategy = bang-bang/'
+refuse driver "$W/driver.ini:$L_ctl: control.driver: 'pwm' is not a driver (current or voltage)" 's/^tau_levels = .*/&\ndriver = pwm/'
+refuse envelope-grid "$W/envelope-grid.ini:$((L_ctl + 2)): envelope.n_mass: a grid of 200 x 51 = 10200 points is over 10000" 's/^tau_levels = .*/&\n[envelope]\nn_vsink = 200\nn_mass = 51/'
+refuse envelope-grid-v "$W/envelope-grid-v.ini:$((L_ctl + 2)): envelope.n_vsink: a grid of 101 x 100 = 10100 points is over 10000" 's/^tau_levels = .*/&\n[envelope]\nn_mass = 100\nn_vsink = 101/'
+sed -e 's/^tau_levels = .*/&\n[envelope]\nn_vsink = 100\nn_mass = 100/' "$template" > "$W/envelope-10000.ini"
+check "an envelope of exactly 10 000 landings is accepted" sh -c "'$report' --summary '$W/envelope-10000.ini' >/dev/null"
 long=$(printf 'name = %0210d' 0)
 refuse long-line "$W/long-line.ini:$(line_of name): line is 217 characters long, more than 199" "s/^name = .*/$long/"
 

@@ -4,6 +4,7 @@
 #include <config.h>
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "case-model.h"
 #include "check.h"
@@ -351,30 +352,47 @@ test_energy_all(void)
 }
 
 /* valve.K_minor: with K = 0 the law path (mrlg_strut_rates_y) is the seed's
- * path bit for bit; with K > 0 the drop gains exactly km Q|Q|. */
+ * path bit for bit, every row of the time series of the worst case, the
+ * fail-safe case (no field) and the soft impact at Figure 11's 6 kPa; with
+ * K > 0 the drop gains exactly km Q|Q|. */
 static void
 test_minor(void)
 {
+	static const struct { int kind; double tau; const char *what; } runs[] = {
+		{ MRLG_WORST, -1.0, "worst case" },
+		{ MRLG_WORST, 0.0, "fail-safe case" },
+		{ MRLG_SOFT, 6e3, "soft impact at 6 kPa" },
+	};
 	struct mrlg_control ctl = { .strategy = MRLG_CONTROL_CONSTANT };
 	struct mrlg_impact_result a, b;
 	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_opts o;
 	struct mrlg_strut st;
 	struct mrlg_impact_params ip;
 	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu), vk;
 	double q = 2e-3, km, worst = 0.0, dp;
+	char what[160];
+	size_t r;
 	int k, same;
 
 	mrlg_case_strut(&c, &v, &st);
-	mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
+	mrlg_case_impact_opts(&c, 1, &o);
 	mrlg_impact_result_init(&a);
 	mrlg_impact_result_init(&b);
-	mrlg_impact_run(ws, &st, &ip, NULL, &a, NULL);
-	ip.control = &ctl;
-	mrlg_impact_run(ws, &st, &ip, NULL, &b, NULL);
-	same = a.Fs_max == b.Fs_max && a.s_max == b.s_max && a.eta == b.eta &&
-	    a.Q_max == b.Q_max && a.E_dissipated == b.E_dissipated && a.nrhs == b.nrhs &&
-	    a.t_end == b.t_end;
-	check_true(same, "K_minor = 0 through the law's path: the worst case bit for bit");
+	for (r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+		mrlg_case_impact(&c, runs[r].kind, runs[r].tau < 0.0 ? c.tau_y_max : runs[r].tau,
+		    &ip);
+		mrlg_impact_run(ws, &st, &ip, &o, &a, NULL);
+		ip.control = &ctl;
+		mrlg_impact_run(ws, &st, &ip, &o, &b, NULL);
+		same = a.Fs_max == b.Fs_max && a.s_max == b.s_max && a.eta == b.eta &&
+		    a.Q_max == b.Q_max && a.E_dissipated == b.E_dissipated && a.nrhs == b.nrhs &&
+		    a.t_end == b.t_end && a.n == b.n && a.n > 0 &&
+		    memcmp(a.series, b.series, a.n * sizeof a.series[0]) == 0;
+		snprintf(what, sizeof what, "K_minor = 0 through the law's path: the %s bit for bit "
+		    "(metrics and all %zu rows of its time series)", runs[r].what, a.n);
+		check_true(same, what);
+	}
 	vk = v;
 	vk.K = 1.5;
 	vk.rho = c.rho;
