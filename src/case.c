@@ -15,13 +15,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 
 #include <ini.h>
 
 #include "case.h"
 #include "control.h"
 #include "error.h"
+#include "file-read.h"
 #include "fit.h"
 #include "geometry.h"
 #include "material.h"
@@ -876,39 +876,16 @@ mrlg_case_builtin(struct mrlg_case *c, char **cause)
 	return rc;
 }
 
-/* The largest case file read: far beyond any real case. */
-
 int
 mrlg_case_read_file(struct mrlg_case *c, const char *path, char **cause)
 {
-	struct stat st;
 	char *text;
-	size_t got;
-	FILE *fp;
+	size_t len;
 	int rc;
 
-	/* Opening a FIFO would wait for a writer: look before opening. */
-	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
-		return mrlg_error(cause, "%s: not a regular file", path);
-	if ((fp = fopen(path, "r")) == NULL)
-		return mrlg_error(cause, "%s: %s", path, strerror(errno));
-	if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
-		fclose(fp);
-		return mrlg_error(cause, "%s: not a regular file", path);
-	}
-	if (st.st_size > MRLG_CASE_MAX_BYTES) {
-		fclose(fp);
-		return mrlg_error(cause, "%s: %lld bytes is too large for a case file "
-		    "(at most %d)", path, (long long)st.st_size, MRLG_CASE_MAX_BYTES);
-	}
-	if ((text = malloc((size_t)st.st_size + 1)) == NULL) {
-		fclose(fp);
-		return mrlg_error(cause, "%s: out of memory", path);
-	}
-	got = fread(text, 1, (size_t)st.st_size, fp);
-	fclose(fp);
-	text[got] = '\0';
-	rc = mrlg_case_read_named(c, text, got, path, cause);
+	if (mrlg_file_read(path, MRLG_CASE_MAX_BYTES, "a case file", &text, &len, cause) != 0)
+		return -1;
+	rc = mrlg_case_read_named(c, text, len, path, cause);
 	free(text);
 	return rc;
 }

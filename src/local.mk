@@ -5,6 +5,7 @@ src_libmrlg_a_SOURCES = \
 	src/error.c src/error.h \
 	src/axis.c src/axis.h \
 	src/atomic.c src/atomic.h \
+	src/file-read.c src/file-read.h \
 	src/valve.c src/valve.h \
 	src/number.c src/number.h \
 	src/units.c src/units.h \

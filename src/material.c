@@ -18,15 +18,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 
 #include "case.h"
 #include "error.h"
+#include "file-read.h"
 #include "material.h"
 #include "number.h"
 
@@ -213,51 +212,6 @@ table_free(struct table *t)
 	free(t->line);
 }
 
-/* The bytes of a regular file of at most MATERIAL_MAX_BYTES, into *text
- * (heap, NUL-terminated).  Opened without blocking, so a FIFO put in its
- * place between a look and the open cannot stall the caller. */
-static int
-data_read_path(const char *path, char **text, size_t *len, char **cause)
-{
-	struct stat st;
-	ssize_t got;
-	size_t have = 0;
-	int fd;
-
-	if ((fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC)) < 0)
-		return mrlg_error(cause, "%s: %s", path, strerror(errno));
-	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-		close(fd);
-		return mrlg_error(cause, "%s: not a regular file", path);
-	}
-	if (st.st_size > MATERIAL_MAX_BYTES) {
-		close(fd);
-		return mrlg_error(cause, "%s: larger than %d bytes", path, MATERIAL_MAX_BYTES);
-	}
-	if ((*text = malloc((size_t)st.st_size + 1)) == NULL) {
-		close(fd);
-		return mrlg_error(cause, "%s: out of memory", path);
-	}
-	/* A file that grows meanwhile is read up to its size at the look. */
-	while (have < (size_t)st.st_size &&
-	    (got = read(fd, *text + have, (size_t)st.st_size - have)) != 0) {
-		if (got < 0 && errno == EINTR)
-			continue;
-		if (got < 0) {
-			mrlg_error(cause, "%s: %s", path, strerror(errno));
-			close(fd);
-			free(*text);
-			*text = NULL;
-			return -1;
-		}
-		have += (size_t)got;
-	}
-	close(fd);
-	(*text)[have] = '\0';
-	*len = have;
-	return 0;
-}
-
 /* Where the data file that case c names is: its built-in text in *builtin
  * (*len bytes), or *builtin NULL and the file at path.  shown receives the
  * name for messages.  Returns 0, or -1 with *cause. */
@@ -296,7 +250,7 @@ mrlg_data_file_read(const struct mrlg_case *c, const char *name, char **text, si
 	if (data_locate(c, name, &builtin, len, path, sizeof path, shown, shown_size, cause) != 0)
 		return -1;
 	if (builtin == NULL)
-		return data_read_path(path, text, len, cause);
+		return mrlg_file_read(path, MATERIAL_MAX_BYTES, "a data file", text, len, cause);
 	if ((*text = malloc(*len + 1)) == NULL)
 		return mrlg_error(cause, "%s: out of memory", shown);
 	memcpy(*text, builtin, *len + 1);
@@ -388,7 +342,7 @@ curves_load(const struct mrlg_case *c, const char *name, size_t ncol,
 		return -1;
 	if (builtin != NULL)
 		return curves_builtin(builtin, len, ncol, shown, curve, cause);
-	if (data_read_path(path, &text, &len, cause) != 0)
+	if (mrlg_file_read(path, MATERIAL_MAX_BYTES, "a data file", &text, &len, cause) != 0)
 		return -1;
 	rc = curves_parse(text, len, ncol, shown, curve, cause);
 	free(text);

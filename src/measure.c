@@ -9,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 
 #include "error.h"
+#include "file-read.h"
 #include "measure.h"
 #include "units.h"
 
@@ -375,31 +375,14 @@ fail:
 int
 mrlg_measure_read_file(struct mrlg_measure *m, const char *path, char **cause)
 {
-	struct stat st;
 	char *text;
-	size_t got;
-	FILE *fp;
+	size_t len;
 	int rc;
 
 	memset(m, 0, sizeof *m);
-	/* Look before opening: a FIFO would wait, a huge file is refused unread. */
-	if (stat(path, &st) != 0)
-		return mrlg_error(cause, "%s: %s", path, strerror(errno));
-	if (!S_ISREG(st.st_mode))
-		return mrlg_error(cause, "%s: not a regular file", path);
-	if (st.st_size > MRLG_MEASURE_MAX_BYTES)
-		return mrlg_error(cause, "%s:1: %lld bytes is too large for a drop test "
-		    "(at most %ld)", path, (long long)st.st_size, MRLG_MEASURE_MAX_BYTES);
-	if ((fp = fopen(path, "r")) == NULL)
-		return mrlg_error(cause, "%s: %s", path, strerror(errno));
-	if ((text = malloc((size_t)st.st_size + 1)) == NULL) {
-		fclose(fp);
-		return mrlg_error(cause, "%s: out of memory", path);
-	}
-	got = fread(text, 1, (size_t)st.st_size, fp);
-	fclose(fp);
-	text[got] = '\0';
-	rc = mrlg_measure_read_text(m, text, got, path, cause);
+	if (mrlg_file_read(path, MRLG_MEASURE_MAX_BYTES, "a drop test", &text, &len, cause) != 0)
+		return -1;
+	rc = mrlg_measure_read_text(m, text, len, path, cause);
 	free(text);
 	return rc;
 }

@@ -162,7 +162,7 @@ test_files(void)
 	/* A 1 GB file (sparse: no disk used) is refused by its size, unread. */
 	check_true(fd >= 0 && ftruncate(fd, 1L << 30) == 0, "a 1 GB file made");
 	rc = mrlg_measure_read_file(&m, path, &cause);
-	check_report(rc != 0 && cause && strstr(cause, ":1: 1073741824 bytes is too large"),
+	check_report(rc != 0 && cause && strstr(cause, ": 1073741824 bytes is too large for a drop test"),
 	    "1 GB refused: %s", cause ? cause : "(accepted)");
 	free(cause);
 	close(fd);
