@@ -26,6 +26,7 @@ render_libmrlgreport_a_SOURCES = \
 	render/options.c render/options.h \
 	render/opt-table.c render/opt-table.h \
 	render/progress.c render/progress.h \
+	render/stop-signals.c render/stop-signals.h \
 	render/meta.c render/meta.h \
 	render/run.c render/run.h \
 	render/tables.c render/tables.h \
@@ -60,6 +61,7 @@ endif
 bin_PROGRAMS += render/mrlg-survey
 render_mrlg_survey_SOURCES = render/mrlg-survey.c \
 	render/opt-table.c render/opt-table.h \
+	render/stop-signals.c render/stop-signals.h \
 	render/survey-out.c render/survey-out.h \
 	render/survey-read.c render/survey-read.h \
 	render/survey-stats.c render/survey-stats.h

@@ -9,6 +9,7 @@
 
 #include "atomic.h"
 #include "progress.h"
+#include "stop-signals.h"
 
 #define PROGRESS_DELAY 0.3	/* s before the first line: quick runs stay silent */
 #define PROGRESS_EVERY 0.1	/* s between redraws */
@@ -48,20 +49,9 @@ on_signal(int sig)
 void
 progress_init(int quiet)
 {
-	struct sigaction sa;
-
 	enabled = !quiet && isatty(STDERR_FILENO);
 	t_start = t_last = now();
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	sigaction(SIGINT, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGHUP, &sa, NULL);
-	/* Past a file-size limit (ulimit -f) a write fails with EFBIG and the
-	 * output is abandoned as on a full disk, its temporary file removed;
-	 * SIGXFSZ's default would kill the run and leave it behind. */
-	signal(SIGXFSZ, SIG_IGN);
+	stop_signals_install(on_signal);
 }
 
 void

@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "stop-signals.h"
 #include "survey-out.h"
 
 #define CHUNK		64	/* samples a worker takes at a time */
@@ -45,14 +46,7 @@ on_signal(int sig)
 void
 survey_out_signals(void)
 {
-	struct sigaction sa;
-
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	sigaction(SIGINT, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGHUP, &sa, NULL);
+	stop_signals_install(on_signal);
 }
 
 struct slot {

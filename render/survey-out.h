@@ -22,7 +22,8 @@ struct survey_report {
  * length, or 0 if it does not fit. */
 size_t survey_out_header(const struct mrlg_survey *s, char *buf, size_t size);
 
-/* Install the SIGINT/SIGTERM/SIGHUP handler that asks a run to stop. */
+/* Install the SIGINT/SIGTERM/SIGHUP handler that asks a run to stop (and
+ * ignore SIGXFSZ: a write past ulimit -f fails as on a full disk). */
 void survey_out_signals(void);
 
 /* Write the rows of samples [first, end) of s to fd on nthreads threads,

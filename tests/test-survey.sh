@@ -104,6 +104,14 @@ fi
 check "SIGINT: the file ends with a whole row, sample $((next - 1))" \
 	test "$(tail -c 1 "$work/int.csv" | od -An -c | tr -d ' ')" = '\n' -a \
 	"$(tail -n 1 "$work/int.csv" | cut -d, -f1)" = "$((next - 1))"
+# Past a file-size limit the write fails as on a full disk (SIGXFSZ would
+# kill the run mid-row): exit 2, the reason, whole rows only.
+(ulimit -f 16; "$survey" -q --vary "$R" --samples 4000 -o "$work/fsz.csv") 2> "$work/fsz.err"
+rc=$?
+check "ulimit -f: exit 2 and 'File too large', not killed by SIGXFSZ (got $rc)" \
+	test "$rc" = 2 -a -n "$(grep 'write error after sample [0-9]*: File too large' "$work/fsz.err")"
+check "ulimit -f: the file ends with a whole row" \
+	test "$(tail -c 1 "$work/fsz.csv" | od -An -c | tr -d ' ')" = '\n'
 refuse resume-wrong "--start $((next + 5)): the last row of $work/int.csv is sample $((next - 1)): resume with --start $next" --vary "$R" --samples 4000 --start $((next + 5)) -o "$work/int.csv"
 "$survey" -q --vary "$R" --samples 4000 --start "$next" -o "$work/int.csv"
 check "resumed with --start: the bytes of an uninterrupted run" cmp -s "$work/full.csv" "$work/int.csv"
