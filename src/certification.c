@@ -9,6 +9,7 @@
 
 #include "case-model.h"
 #include "certification.h"
+#include "design.h"
 #include "error.h"
 
 #define CERT_LB 0.45359237	/* kg */
@@ -228,4 +229,111 @@ mrlg_cert_find(const struct mrlg_cert *ct, enum mrlg_cert_kind kind, int failsaf
 		if (ct->cases[i].kind == kind && ct->cases[i].failsafe == failsafe)
 			return &ct->cases[i];
 	return NULL;
+}
+
+/* Getters of the summary rows: x is the row's drop case (NULL on a row of
+ * the basis itself). */
+#define CG(name, expr)							\
+	static double							\
+	cert_##name(const struct mrlg_cert *ct, const struct mrlg_cert_case *x)	\
+	{								\
+		(void)ct;						\
+		(void)x;						\
+		return (expr);						\
+	}
+
+CG(wing_loading, ct->wing_loading)
+CG(v_design, ct->v_design)
+CG(h, x->h)
+CG(vsink, x->vsink)
+CG(L, x->L)
+CG(We, x->We)
+CG(d, x->d)
+CG(Fs, x->res.Fs_max)
+CG(Ft, x->res.Ft_max)
+CG(n_gr, x->n_gr)
+CG(n, x->n)
+CG(s_max, x->res.s_max)
+CG(margin, x->margin)
+CG(eta, x->res.eta)
+CG(E, x->res.E_absorbed)
+CG(bottoms, x->bottoms)
+
+/* Every drop-case row of --summary in order: of the basis itself (under
+ * any basis, or only under one), or of the case of kind, powered or at zero
+ * field, when the basis has it. */
+#define BASIS(k, b, g, u, l) { k, 0, MRLG_CERT_LIMIT, 0, b, cert_##g, u, l }
+#define CASE(k, kind, fs, g, u, l) { k, 1, kind, fs, MRLG_CERT_NONE, cert_##g, u, l }
+#define LIM MRLG_CERT_LIMIT
+#define RES MRLG_CERT_RESERVE
+#define TKO MRLG_CERT_TAKEOFF
+
+static const struct cert_row {
+	const char *key;
+	int of_case;			/* 1: a row of the case kind, failsafe */
+	enum mrlg_cert_kind kind;
+	int failsafe;
+	enum mrlg_cert_basis basis;	/* a basis row: only under this basis (NONE: any) */
+	double (*get)(const struct mrlg_cert *, const struct mrlg_cert_case *);
+	const char *unit, *label;
+} cert_rows[] = {
+	BASIS("cert.wing_loading", MRLG_CERT_NONE, wing_loading, "Pa", "wing loading W g / S"),
+	CASE("cert.limit.drop_height", LIM, 0, h, "m", "limit drop: drop height h"),
+	CASE("cert.limit.sink_speed", LIM, 0, vsink, "m/s", "limit drop: sink speed"),
+	CASE("cert.limit.lift_ratio", LIM, 0, L, "1", "limit drop: lift / weight L"),
+	CASE("cert.limit.effective_mass", LIM, 0, We, "kg", "limit drop: effective drop-rig mass We"),
+	CASE("cert.limit.travel", LIM, 0, d, "m", "limit drop: tyre deflection plus axle travel d"),
+	CASE("cert.limit.peak_force", LIM, 0, Fs, "N", "limit drop: peak strut force"),
+	CASE("cert.limit.peak_tyre_force", LIM, 0, Ft, "N", "limit drop: peak tyre force"),
+	CASE("cert.limit.ground_factor", LIM, 0, n_gr, "1", "limit drop: ground-reaction factor n_gr"),
+	CASE("cert.limit.load_factor", LIM, 0, n, "1", "limit drop: inertia load factor n"),
+	CASE("cert.limit.max_stroke", LIM, 0, s_max, "m", "limit drop: maximum stroke"),
+	CASE("cert.limit.stroke_margin", LIM, 0, margin, "1", "limit drop: usable stroke left"),
+	CASE("cert.limit.efficiency", LIM, 0, eta, "1", "limit drop: shock-absorber efficiency"),
+	CASE("cert.limit.energy_absorbed", LIM, 0, E, "J", "limit drop: work of Fs, compression"),
+	CASE("cert.reserve.drop_height", RES, 0, h, "m", "reserve drop: drop height"),
+	CASE("cert.reserve.sink_speed", RES, 0, vsink, "m/s", "reserve drop: sink speed"),
+	CASE("cert.reserve.effective_mass", RES, 0, We, "kg", "reserve drop: effective drop-rig mass We"),
+	CASE("cert.reserve.peak_force", RES, 0, Fs, "N", "reserve drop: peak strut force"),
+	CASE("cert.reserve.load_factor", RES, 0, n, "1", "reserve drop: inertia load factor n"),
+	CASE("cert.reserve.max_stroke", RES, 0, s_max, "m", "reserve drop: maximum stroke"),
+	CASE("cert.reserve.bottoms", RES, 0, bottoms, "1", "reserve drop: 1 if the strut bottoms"),
+	CASE("cert.failsafe.limit.peak_force", LIM, 1, Fs, "N", "fail-safe limit drop: peak strut force"),
+	CASE("cert.failsafe.limit.load_factor", LIM, 1, n, "1", "fail-safe limit drop: inertia load factor n"),
+	CASE("cert.failsafe.limit.bottoms", LIM, 1, bottoms, "1", "fail-safe limit drop: 1 if the strut bottoms"),
+	CASE("cert.failsafe.reserve.peak_force", RES, 1, Fs, "N", "fail-safe reserve drop: peak strut force"),
+	CASE("cert.failsafe.reserve.bottoms", RES, 1, bottoms, "1", "fail-safe reserve drop: 1 if the strut bottoms"),
+	BASIS("cert.design_sink_speed", MRLG_CERT_FAR23, v_design, "m/s", "23.473(d) design sink speed 4.4 (W/S)^(1/4) ft/s"),
+	CASE("cert.takeoff.sink_speed", TKO, 0, vsink, "m/s", "take-off drop: sink speed"),
+	CASE("cert.takeoff.effective_mass", TKO, 0, We, "kg", "take-off drop: effective drop-rig mass We"),
+	CASE("cert.takeoff.peak_force", TKO, 0, Fs, "N", "take-off drop: peak strut force"),
+	CASE("cert.takeoff.load_factor", TKO, 0, n, "1", "take-off drop: inertia load factor n"),
+	CASE("cert.takeoff.max_stroke", TKO, 0, s_max, "m", "take-off drop: maximum stroke"),
+	CASE("cert.failsafe.takeoff.bottoms", TKO, 1, bottoms, "1", "fail-safe take-off drop: 1 if the strut bottoms"),
+};
+
+size_t
+mrlg_cert_quantities(const struct mrlg_cert *ct, struct mrlg_quantity *out, size_t max)
+{
+	const struct cert_row *r;
+	const struct mrlg_cert_case *x;
+	size_t i, n = 0;
+
+	if (ct->basis == MRLG_CERT_NONE)
+		return 0;
+	for (i = 0; i < sizeof cert_rows / sizeof cert_rows[0]; i++) {
+		r = &cert_rows[i];
+		x = NULL;
+		if (!r->of_case) {
+			if (r->basis != MRLG_CERT_NONE && r->basis != ct->basis)
+				continue;
+		} else if ((x = mrlg_cert_find(ct, r->kind, r->failsafe)) == NULL) {
+			continue;
+		}
+		if (out != NULL && n < max)
+			out[n] = (struct mrlg_quantity){ .key = r->key, .value = r->get(ct, x),
+			    .unit = r->unit, .label = r->label };
+		n++;
+	}
+	return n;
 }

@@ -26,6 +26,8 @@
 #include "impact.h"
 #include "strut.h"
 
+struct mrlg_quantity;
+
 enum mrlg_cert_basis { MRLG_CERT_NONE, MRLG_CERT_FAR23, MRLG_CERT_FAR25 };
 
 enum mrlg_cert_kind { MRLG_CERT_LIMIT, MRLG_CERT_RESERVE, MRLG_CERT_TAKEOFF };
@@ -113,6 +115,10 @@ int mrlg_cert_run(struct mrlg_cert *ct, const struct mrlg_case *c, const struct 
 /* The case of kind, powered or at zero field, or NULL when the basis has none. */
 const struct mrlg_cert_case *mrlg_cert_find(const struct mrlg_cert *ct, enum mrlg_cert_kind kind,
     int failsafe);
+
+/* Fill out[] (NULL: count only) with at most max summary results of the
+ * drop cases of ct (none when its basis is none); returns how many there are. */
+size_t mrlg_cert_quantities(const struct mrlg_cert *ct, struct mrlg_quantity *out, size_t max);
 
 /* Free the time series ct holds and zero it. */
 void mrlg_cert_free(struct mrlg_cert *ct);

@@ -357,81 +357,6 @@ mrlg_flow_free(struct mrlg_flow *f)
 	mrlg_cert_free(&f->cert);
 }
 
-/* A --summary row of a drop case. */
-#define CQ(k, v, u, l) { .key = (k), .value = (v), .unit = (u), .label = (l) }
-
-/* The drop cases of [certification], after the n results out already holds. */
-static size_t
-flow_cert_quantities(const struct mrlg_cert *ct, struct mrlg_quantity *out, size_t n,
-    size_t max)
-{
-	const struct mrlg_cert_case *l = mrlg_cert_find(ct, MRLG_CERT_LIMIT, 0);
-	const struct mrlg_cert_case *r = mrlg_cert_find(ct, MRLG_CERT_RESERVE, 0);
-	const struct mrlg_cert_case *t = mrlg_cert_find(ct, MRLG_CERT_TAKEOFF, 0);
-	const struct mrlg_cert_case *fl = mrlg_cert_find(ct, MRLG_CERT_LIMIT, 1);
-	const struct mrlg_cert_case *fr = mrlg_cert_find(ct, MRLG_CERT_RESERVE, 1);
-	size_t i;
-
-	if (ct->basis == MRLG_CERT_NONE)
-		return n;
-	{
-		const struct mrlg_quantity all[] = {
-			CQ("cert.wing_loading", ct->wing_loading, "Pa", "wing loading W g / S"),
-			CQ("cert.limit.drop_height", l->h, "m", "limit drop: drop height h"),
-			CQ("cert.limit.sink_speed", l->vsink, "m/s", "limit drop: sink speed"),
-			CQ("cert.limit.lift_ratio", l->L, "1", "limit drop: lift / weight L"),
-			CQ("cert.limit.effective_mass", l->We, "kg", "limit drop: effective drop-rig mass We"),
-			CQ("cert.limit.travel", l->d, "m", "limit drop: tyre deflection plus axle travel d"),
-			CQ("cert.limit.peak_force", l->res.Fs_max, "N", "limit drop: peak strut force"),
-			CQ("cert.limit.peak_tyre_force", l->res.Ft_max, "N", "limit drop: peak tyre force"),
-			CQ("cert.limit.ground_factor", l->n_gr, "1", "limit drop: ground-reaction factor n_gr"),
-			CQ("cert.limit.load_factor", l->n, "1", "limit drop: inertia load factor n"),
-			CQ("cert.limit.max_stroke", l->res.s_max, "m", "limit drop: maximum stroke"),
-			CQ("cert.limit.stroke_margin", l->margin, "1", "limit drop: usable stroke left"),
-			CQ("cert.limit.efficiency", l->res.eta, "1", "limit drop: shock-absorber efficiency"),
-			CQ("cert.limit.energy_absorbed", l->res.E_absorbed, "J", "limit drop: work of Fs, compression"),
-			CQ("cert.reserve.drop_height", r->h, "m", "reserve drop: drop height"),
-			CQ("cert.reserve.sink_speed", r->vsink, "m/s", "reserve drop: sink speed"),
-			CQ("cert.reserve.effective_mass", r->We, "kg", "reserve drop: effective drop-rig mass We"),
-			CQ("cert.reserve.peak_force", r->res.Fs_max, "N", "reserve drop: peak strut force"),
-			CQ("cert.reserve.load_factor", r->n, "1", "reserve drop: inertia load factor n"),
-			CQ("cert.reserve.max_stroke", r->res.s_max, "m", "reserve drop: maximum stroke"),
-			CQ("cert.reserve.bottoms", r->bottoms, "1", "reserve drop: 1 if the strut bottoms"),
-			CQ("cert.failsafe.limit.peak_force", fl->res.Fs_max, "N", "fail-safe limit drop: peak strut force"),
-			CQ("cert.failsafe.limit.load_factor", fl->n, "1", "fail-safe limit drop: inertia load factor n"),
-			CQ("cert.failsafe.limit.bottoms", fl->bottoms, "1", "fail-safe limit drop: 1 if the strut bottoms"),
-			CQ("cert.failsafe.reserve.peak_force", fr->res.Fs_max, "N", "fail-safe reserve drop: peak strut force"),
-			CQ("cert.failsafe.reserve.bottoms", fr->bottoms, "1", "fail-safe reserve drop: 1 if the strut bottoms"),
-		};
-
-		for (i = 0; i < sizeof all / sizeof all[0]; i++, n++)
-			if (n < max)
-				out[n] = all[i];
-	}
-	if (ct->basis == MRLG_CERT_FAR23) {
-		if (n < max)
-			out[n] = (struct mrlg_quantity)CQ("cert.design_sink_speed", ct->v_design,
-			    "m/s", "23.473(d) design sink speed 4.4 (W/S)^(1/4) ft/s");
-		n++;
-	}
-	if (t != NULL) {
-		const struct mrlg_cert_case *ft = mrlg_cert_find(ct, MRLG_CERT_TAKEOFF, 1);
-		const struct mrlg_quantity all[] = {
-			CQ("cert.takeoff.sink_speed", t->vsink, "m/s", "take-off drop: sink speed"),
-			CQ("cert.takeoff.effective_mass", t->We, "kg", "take-off drop: effective drop-rig mass We"),
-			CQ("cert.takeoff.peak_force", t->res.Fs_max, "N", "take-off drop: peak strut force"),
-			CQ("cert.takeoff.load_factor", t->n, "1", "take-off drop: inertia load factor n"),
-			CQ("cert.takeoff.max_stroke", t->res.s_max, "m", "take-off drop: maximum stroke"),
-			CQ("cert.failsafe.takeoff.bottoms", ft->bottoms, "1", "fail-safe take-off drop: 1 if the strut bottoms"),
-		};
-
-		for (i = 0; i < sizeof all / sizeof all[0]; i++, n++)
-			if (n < max)
-				out[n] = all[i];
-	}
-	return n;
-}
-
 /* What a --summary row is read from. */
 enum flow_of {
 	OF_FLOW,	/* the flow itself: get */
@@ -613,7 +538,7 @@ mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out, size_
 			out[n] = one;
 		n++;
 	}
-	n = flow_cert_quantities(&f->cert, out, n, max);
+	n += mrlg_cert_quantities(&f->cert, n < max ? out + n : NULL, n < max ? max - n : 0);
 	if (f->val != NULL)
 		n += mrlg_validate_quantities(f->val, n < max ? out + n : NULL, n < max ? max - n : 0);
 	if (f->fit != NULL)
