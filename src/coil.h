@@ -32,12 +32,17 @@ int mrlg_coil_forward(const struct mrlg_geometry *g, const struct mrlg_materials
 
 /* τy(I) of one valve for the impact's right-hand side: the forward chain at
  * MRLG_COIL_MAP_N currents from 0 to I_top, joined by monotone cubic Hermite
- * pieces (Fritsch-Carlson).  Above I_top it is held at τy(I_top). */
+ * pieces (Fritsch-Carlson).  Above I_top it is held at τy(I_top).  The
+ * inverse I(τy) is tabulated the same way on a uniform grid of yield
+ * stresses, for the first guess of the exact inverse (mrlg_coil_map_current). */
 struct mrlg_coil_map {
 	double I_top;			/* A */
 	double dI;			/* grid step, A */
 	double tau[MRLG_COIL_MAP_N];	/* τy at I = k dI, Pa */
 	double slope[MRLG_COIL_MAP_N];	/* dτy/dI there, Pa/A */
+	double dtau;			/* grid step of the inverse, Pa */
+	double cur[MRLG_COIL_MAP_N];	/* the inverse: I at τy = tau[0] + k dtau, A */
+	double cslope[MRLG_COIL_MAP_N];	/* dI/dτy there, A/Pa */
 	double R;			/* coil resistance, stages in series, ohm */
 	double L;			/* coil inductance N Φ / I at τy,max, series, H */
 };

@@ -150,8 +150,11 @@ strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
 	if (c != NULL && c->strategy == MRLG_CONTROL_PASSIVE)
 		return mrlg_strut_rates_orifice(&ws->prep, c->kor, c->klam, s, sdot, y[Y_W], y[Y_X],
 		    y[Y_P1], ws->cav, sr);
-	if (ws->plateau)
-		yield = ws->prep.y_per_tau * mrlg_control_tau(c, y + Y_CTL, s, &I);
+	if (ws->plateau) {
+		ws->law_tau = mrlg_control_tau(c, y + Y_CTL, s, &I);
+		ws->law_I = I;
+		yield = ws->prep.y_per_tau * ws->law_tau;
+	}
 	return mrlg_strut_rates_y(&ws->prep, yield, s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav,
 	    sr, dwdy);
 }
@@ -189,14 +192,21 @@ mrlg_impact_strut_rest(struct mrlg_impact_ws *ws, const double y[], struct mrlg_
 	return mrlg_strut_rates(&ws->prep, 0.0, 0.0, y[Y_W], y[Y_X], y[Y_P1], ws->cav, sr);
 }
 
+/* The last RHS kept is at y, in the current mode. */
+static int
+cache_at(const struct mrlg_impact_ws *ws, const double y[])
+{
+	return ws->cvalid && ws->cmode == ws->mode && ws->ccav == ws->cav &&
+	    memcmp(y, ws->cy, ws->ny * sizeof *y) == 0;
+}
+
 int
 mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
     double *Ft)
 {
 	double dwdy;
 
-	if (ws->cvalid && ws->cmode == ws->mode && ws->ccav == ws->cav &&
-	    memcmp(y, ws->cy, ws->ny * sizeof *y) == 0) {
+	if (cache_at(ws, y)) {
 		*sr = ws->csr;
 		*Ft = ws->cFt;
 		return 0;
@@ -240,6 +250,7 @@ model_rhs(struct mrlg_impact_ws *ws, const double y[], double f[], struct mrlg_s
 		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, sr->Fs, f + Y_CTL, &taudot,
 		    &v);
 		f[Y_W] -= dwdy * ws->prep.y_per_tau * taudot;
+		ws->law_V = v;
 	}
 	return GSL_SUCCESS;
 }
@@ -268,6 +279,11 @@ mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
 	ws->cmode = ws->mode;
 	ws->ccav = ws->cav;
 	memcpy(ws->cy, y, ws->ny * sizeof *y);
+	if (ws->plateau) {
+		ws->cI = ws->law_I;
+		ws->ctau = ws->law_tau;
+		ws->cV = ws->law_V;
+	}
 	return GSL_SUCCESS;
 }
 
@@ -277,6 +293,7 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 {
 	const struct mrlg_strut_prep *p = &ws->prep;
 	struct mrlg_strut_rates sr;
+	int kept = ws->plateau && cache_at(ws, y);
 
 	o->t = t;
 	o->zp = y[Y_ZP];
@@ -294,7 +311,12 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	o->I = 0.0;
 	o->V = 0.0;
 	o->tau_y = ws->law_ctl != NULL && !ws->plateau ? 0.0 : ws->ip->tau_y;
-	if (ws->plateau) {
+	if (kept) {
+		/* The law as the last RHS, at y with derivative f, gave it. */
+		o->tau_y = ws->ctau;
+		o->I = ws->cI;
+		o->V = ws->cV;
+	} else if (ws->plateau) {
 		double dx[MRLG_CTL_NX], taudot;
 
 		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, &o->I);

@@ -124,6 +124,12 @@ struct mrlg_impact_ws {
 	double cy[MRLG_IMPACT_NY_MAX];
 	struct mrlg_strut_rates csr;
 	double cFt;
+	/* Under the plateau law, what the RHS's law gave there too: the
+	 * current (A), the yield stress (Pa) and the drive voltage (V) of the
+	 * sample row, which then need not evaluate the law again; law_* are
+	 * the last RHS's, c* those kept. */
+	double law_I, law_tau, law_V;
+	double cI, ctau, cV;
 };
 
 /* The bookkeeping of one run that the driver and the events share. */
