@@ -26,6 +26,9 @@ mrlg_control_study_law(const struct mrlg_case *c, const struct mrlg_coil_map *ma
 		.V_supply = c->supply_voltage, .I_max = c->I_short,
 		.R = map->R, .L = map->L * c->L_scale, .w_loop = 2.0 * M_PI * c->bandwidth,
 		.delay = c->delay, .t_fluid = c->response_time, .map = map,
+		/* The gear's design sink speed: the worst case's (the speed the
+		 * observer starts from at every landing, mrlg-model(7)). */
+		.v_contact = c->Vsink,
 	};
 }
 
@@ -93,7 +96,7 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	mrlg_case_strut(c, &v, &st);
 	mrlg_case_impact(c, MRLG_WORST, 0.0, &ip);
 	mrlg_case_impact_opts(c, series, &o);
-	cs->re_per_q = c->rho / (c->mu * v.b);
+	cs->re_per_q = mrlg_valve_reynolds(&v, 1.0, c->rho);
 	cs->re_worst = cs->re_per_q * worst->Q_max;
 	cs->bound = mrlg_control_bound(&st, &ip, 1.0, &cs->bound_stroke);
 
@@ -130,11 +133,16 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 		rc = 0;
 		goto done;
 	}
-	/* Coil speed: the case's law with the inductance scaled. */
+	/* Coil speed: the case's law under the seed's 6.3 V voltage drive,
+	 * the inductance scaled.  Under voltage drive the coil's time constant
+	 * is what the current waits for; a current driver with headroom hides
+	 * it (its loop forces the current) until its supply saturates. */
 	mrlg_impact_result_init(&r);
 	o.series = 0;
 	for (i = 0; i < MRLG_STUDY_N_L; i++) {
 		law = cs->plateau;
+		law.driver = MRLG_DRIVER_VOLTAGE;
+		law.V_supply = STUDY_V_SERIES;
 		law.L = cs->map.L * factors[i];
 		ip.control = &law;
 		cs->L_factor[i] = factors[i];

@@ -31,7 +31,8 @@ struct mrlg_control_study {
 	struct mrlg_impact_result passive_run;	/* worst case, the tuned orifice */
 	double re_per_q;			/* ρ / (μ b), s/m³ */
 	double re_worst;			/* peak Reynolds number of the worst case (τy,max) */
-	/* coil-speed study: the plateau law at the worst case, L times each factor */
+	/* coil-speed study: the plateau law at the worst case under the 6.3 V
+	 * voltage drive, L times each factor */
 	double L_factor[MRLG_STUDY_N_L];
 	double L_tau[MRLG_STUDY_N_L];		/* the coil's time constant L / R, s */
 	double L_peak[MRLG_STUDY_N_L];		/* peak strut force, N */

@@ -125,7 +125,8 @@ level_near(const struct mrlg_control *c, double s, double K, double F)
 		if (!(d > 0.0))
 			break;
 		Fn = F - phi / d;
-		if (fabs(Fn - F) <= 1e-13 * F)
+		/* Quadratic convergence: the next step would be below 1e-13 F. */
+		if (fabs(Fn - F) <= 1e-7 * F)
 			return Fn;
 		F = Fn;
 	}
@@ -135,13 +136,15 @@ level_near(const struct mrlg_control *c, double s, double K, double F)
 double
 mrlg_control_level(const struct mrlg_control *c, double s, double K)
 {
-	double lo = c->W, hi, F, Fn, phi, d;
+	double lo = fmax(c->W, 0.0), hi, F, Fn, phi, d;
 	int i;
 
 	if (!(c->s_target - s > 0.0))
 		return HUGE_VAL;
 	/* φ increases with F above W (its slope above is positive there):
-	 * bracket, then safeguarded Newton. */
+	 * bracket, then safeguarded Newton.  A lift above the weight (W < 0)
+	 * brackets from 0, where φ = W s - K <= 0 (no gas stroke below the
+	 * preload, no tyre). */
 	hi = 2.0 * lo + 1.0;
 	while (hi < 1e12 && level_residual(c, s, K, hi, &d) < 0.0) {
 		lo = hi;
@@ -164,12 +167,19 @@ mrlg_control_level(const struct mrlg_control *c, double s, double K)
 	return F;
 }
 
+/* mrlg_control_energy with the tyre at deflection zw, storing Et. */
+static double
+energy_at(const struct mrlg_control *c, double v, double zw, double Et)
+{
+	return 0.5 * c->mp * v * v - (c->W + c->mwg) * zw + Et;
+}
+
 double
 mrlg_control_energy(const struct mrlg_control *c, double v, double Fs)
 {
 	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et);
 
-	return 0.5 * c->mp * v * v - (c->W + c->mwg) * zw + Et;
+	return energy_at(c, v, zw, Et);
 }
 
 /* The gas pressure at stroke s on the polytropic of an incompressible
@@ -261,19 +271,23 @@ mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double F)
 
 /* The rates of the law's own states (see control.h). */
 static void
-law_rates(const struct mrlg_control *c, const double x[], double s, double sdot, double sddot,
-    double Fs, double dx[])
+law_rates(const struct mrlg_control *c, const double x[], double s, double sdot, double Fs,
+    double dx[])
 {
-	double v, want;
+	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), e, want;
+	double w = MRLG_CONTROL_OBSERVER_W;
 
 	dx[MRLG_CTL_RATE] = (sdot - x[MRLG_CTL_RATE]) / MRLG_CONTROL_RATE_TIME;
-	dx[MRLG_CTL_ACC] = (sddot - x[MRLG_CTL_ACC]) / MRLG_CONTROL_ACC_TIME;
-	/* The drop mass's speed: the stroke rate, extrapolated while it rises
-	 * (the tyre is still taking up the difference). */
-	v = fmax(sdot, 0.0) + MRLG_CONTROL_HANDOVER * fmax(x[MRLG_CTL_ACC], 0.0);
+	/* The drop mass's travel and speed, observed: its own dynamics under
+	 * the measured strut force, corrected by its travel as measured, the
+	 * stroke plus the tyre's deflection at the strut force (only off the
+	 * top stop: topped out the chamber pressures do not see the tyre). */
+	e = s > 0.0 ? s + zw - x[MRLG_CTL_POS] : 0.0;
+	dx[MRLG_CTL_POS] = x[MRLG_CTL_SPEED] + 2.0 * MRLG_CONTROL_OBSERVER_ZETA * w * e;
+	dx[MRLG_CTL_SPEED] = (c->W - Fs) / c->mp + w * w * e;
 	/* Past the target stroke the level is unbounded: it is held to the
 	 * gas force there (the law then asks for the most the valve gives). */
-	want = fmin(level_near(c, s, mrlg_control_energy(c, v, Fs), x[MRLG_CTL_LEVEL]),
+	want = fmin(level_near(c, s, energy_at(c, x[MRLG_CTL_SPEED], zw, Et), x[MRLG_CTL_LEVEL]),
 	    c->F_top);
 	dx[MRLG_CTL_LEVEL] = (want - x[MRLG_CTL_LEVEL]) / MRLG_CONTROL_LEVEL_TIME;
 }
@@ -282,6 +296,7 @@ void
 mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX])
 {
 	memset(x, 0, MRLG_CTL_NX * sizeof x[0]);
+	x[MRLG_CTL_SPEED] = c->v_contact;
 	x[MRLG_CTL_LEVEL] = mrlg_control_level(c, 0.0, 0.0);
 }
 
@@ -341,14 +356,13 @@ command_rate(const struct mrlg_control *c, const double x[], double s, double sd
 
 void
 mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double sddot, double Fs, double dx[MRLG_CTL_NX], double *taudot,
-    double *v)
+    double s, double sdot, double Fs, double dx[MRLG_CTL_NX], double *taudot, double *v)
 {
 	double u, icmd, i, e, vu, Vs = c->V_supply, d = CORNER_VOLTAGE * Vs, tss, slope;
 
 	icmd = command(c, x, s, &u);
 	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
-	law_rates(c, x, s, sdot, sddot, Fs, dx);
+	law_rates(c, x, s, sdot, Fs, dx);
 	if (c->L > 0.0) {
 		i = x[MRLG_CTL_I];
 		if (c->driver == MRLG_DRIVER_VOLTAGE) {

@@ -48,30 +48,32 @@ const char *mrlg_control_strategy_name(int k);
 
 /* The extra ODE states of a controlled impact: coil current, the PI
  * driver's integral, the lagging yield stress, the delayed command, and the
- * plateau law's own: the stroke rate and acceleration through their
- * sensors' filters, and the level the law holds. */
-enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_RATE, MRLG_CTL_ACC,
-	MRLG_CTL_LEVEL, MRLG_CTL_NX };
+ * plateau law's own: the stroke rate through its sensor's filter, the drop
+ * mass's travel and speed as its observer has them, and the level the law
+ * holds. */
+enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_RATE, MRLG_CTL_POS,
+	MRLG_CTL_SPEED, MRLG_CTL_LEVEL, MRLG_CTL_NX };
 
 /* The time constant of the first-order filter on the stroke rate that the
  * valve's inversion uses, s (it keeps the wheel's 270-560 Hz ringing out of
  * the command, which the current driver would otherwise chase). */
 #define MRLG_CONTROL_RATE_TIME 3e-3
 
-/* The time constant of the first-order filter on the measured stroke
- * acceleration, s (well below the wheel's ringing). */
-#define MRLG_CONTROL_ACC_TIME 20e-3
-
-/* The horizon over which the law extrapolates a rising stroke rate to the
- * drop mass's speed, s: while the tyre is still being loaded the drop mass
- * moves faster than the strut strokes.  The hand-over's own time constant,
- * the strut's damping over the tyre's stiffness, is 20-75 ms on the I-23;
- * 40 ms was chosen on its worst case. */
-#define MRLG_CONTROL_HANDOVER 40e-3
+/* The drop mass's speed observer (mrlg-model(7)): its bandwidth, rad/s,
+ * and damping ratio.  Its travel as measured (the stroke plus the tyre's
+ * deflection at the strut force, the wheel's inertia neglected) is off by
+ * about 1 mm while the wheel rings, which a faster observer turns into
+ * speed; a slower one corrects the speed assumed at contact too late in
+ * the 120 ms stroke.  20 Hz was chosen on the worst case and the envelope
+ * at 1.5 m/s (worst case +3.9 % over the bound with 20 Hz; +6.1 % at 25,
+ * +4.2 % at 15 Hz with 1.5 m/s then 14 % over its bound). */
+#define MRLG_CONTROL_OBSERVER_W (2.0 * M_PI * 20.0)
+#define MRLG_CONTROL_OBSERVER_ZETA 0.7
 
 /* The time constant with which the held level follows the level the
- * measurements call for (mrlg_control_level), s. */
-#define MRLG_CONTROL_LEVEL_TIME 1e-3
+ * measurements call for (mrlg_control_level), s (3 ms: at 1 ms the level
+ * follows the observer's ringing, +4.7 % over the bound at the worst case). */
+#define MRLG_CONTROL_LEVEL_TIME 3e-3
 
 /* The stroke rate over which the field fades out as the strut turns into
  * rebound, m/s (no field in rebound; a ramp, not a switch). */
@@ -100,6 +102,9 @@ struct mrlg_control {
 	double mwg;		/* wheel weight mw g, N */
 	double tyre_c, tyre_r;	/* tyre law Ft = c zw^r */
 	double F_top;		/* the gas force at the target stroke, N */
+	double v_contact;	/* drop mass's speed the observer starts from at first
+				 * contact, m/s: the gear's design sink speed (the
+				 * caller's to set; 0: the gear assumes it at rest) */
 };
 
 /* Fill the plateau law's model of strut st and impact ip, aiming at the
@@ -129,11 +134,12 @@ double mrlg_control_level(const struct mrlg_control *c, double s, double K);
  * ½ mp v² - (W + mw g) zw + Et(zw) with the drop mass moving at v and the
  * tyre at the measured strut force Fs plus mw g (the wheel's inertia
  * neglected; on a plateau, with the tyre at F, the level is then the one
- * that absorbs ½ mp v² + W (se - s)). */
+ * that absorbs ½ mp v² + W (se - s)).  The law takes v from its observer. */
 double mrlg_control_energy(const struct mrlg_control *c, double v, double Fs);
 
-/* The states at first contact (no current, nothing in the loop, the held
- * level that of the gear at rest, mrlg_control_level(0, 0)). */
+/* The states at first contact (no current, nothing in the loop, the
+ * observer's drop mass at rest travel-wise and at v_contact, the held level
+ * that of the gear at rest, mrlg_control_level(0, 0)). */
 void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX]);
 
 /* The current in the coil and the yield stress the valve sees now, from the
@@ -142,13 +148,11 @@ double mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX
     double *I);
 
 /* The rates of the states dx and of the yield stress *taudot (Pa/s) at
- * stroke s, stroke rate sdot, stroke acceleration sddot (m/s², the
- * difference of accelerometers on the two ends of the strut) and strut
- * force Fs (the chamber pressures' P1 a2o + (P2 - P1) a2i, as transducers
- * on the gear measure it); *v the drive voltage (V). */
+ * stroke s, stroke rate sdot and strut force Fs (the chamber pressures'
+ * P1 a2o + (P2 - P1) a2i, as transducers on the gear measure it): all the
+ * law measures; *v the drive voltage (V). */
 void mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double sddot, double Fs, double dx[MRLG_CTL_NX], double *taudot,
-    double *v);
+    double s, double sdot, double Fs, double dx[MRLG_CTL_NX], double *taudot, double *v);
 
 /* The ideal bound: the least peak strut force that can stop impact ip on
  * strut st within the fraction stroke_use of its usable stroke, all the

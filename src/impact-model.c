@@ -42,7 +42,7 @@ _Static_assert(Y_CTL + MRLG_CTL_NX <= MRLG_IMPACT_NY_MAX, "room for the control 
 /* Their absolute scales: current (A), its integral (A s), yield stress (Pa),
  * delayed command (A), filtered stroke rate (m/s) and acceleration (m/s²),
  * held level (N). */
-static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1, 1.0, 1.0, 1e3 };
+static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1, 1.0, 1e-2, 1.0, 1e3 };
 
 /* Absolute scales for the error control, per component: a tolerance
  * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
@@ -246,9 +246,8 @@ model_rhs(struct mrlg_impact_ws *ws, const double y[], double f[], struct mrlg_s
 	f[Y_P1] = sr->P1dot;
 	if (ws->plateau) {
 		/* The law's states, and the yield pressure's rate in dw/dt. */
-		mrlg_control_rates(ws->law_ctl, y + Y_CTL, mrlg_impact_stroke(ws, y), sdot,
-		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, sr->Fs, f + Y_CTL, &taudot,
-		    &v);
+		mrlg_control_rates(ws->law_ctl, y + Y_CTL, mrlg_impact_stroke(ws, y), sdot, sr->Fs,
+		    f + Y_CTL, &taudot, &v);
 		f[Y_W] -= dwdy * ws->prep.y_per_tau * taudot;
 		ws->law_V = v;
 	}
@@ -321,8 +320,7 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 		double dx[MRLG_CTL_NX], taudot;
 
 		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, &o->I);
-		mrlg_control_rates(ws->law_ctl, y + Y_CTL, o->s, o->sdot,
-		    ws->mode == MRLG_IMPACT_FREE ? f[Y_VP] - f[Y_VW] : 0.0, sr.Fs, dx, &taudot, &o->V);
+		mrlg_control_rates(ws->law_ctl, y + Y_CTL, o->s, o->sdot, sr.Fs, dx, &taudot, &o->V);
 	}
 	*Fs_rate = p->a2i * sr.P2dot + p->aann * sr.P1dot;
 	*dP_rate = sr.P2dot - sr.P1dot;

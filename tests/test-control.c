@@ -10,6 +10,7 @@
 #include "check.h"
 #include "coil.h"
 #include "control.h"
+#include "control-study.h"
 #include "magnet.h"
 #include "orifice.h"
 #include "sizing.h"
@@ -202,6 +203,7 @@ control_default(struct mrlg_control *ctl)
 		.strategy = MRLG_CONTROL_PLATEAU, .driver = MRLG_DRIVER_CURRENT,
 		.V_supply = 28.0, .I_max = c.I_short, .R = map.R, .L = map.L,
 		.w_loop = 2 * M_PI * 500, .delay = 0.0, .t_fluid = 1e-3, .map = &map,
+		.v_contact = c.Vsink,
 	};
 }
 
@@ -243,6 +245,67 @@ test_plateau(void)
 	    "plateau, 6.3 V: energy balance, residual / impact energy");
 	check_true(res.Fs_max > 1.02 * F28,
 	    "the 18.7 ms coil at 6.3 V is measurably worse than the 28 V current driver (> 2 %)");
+	mrlg_impact_result_free(&res);
+}
+
+/* Issue 10's tests of the plateau law at the worst case.  With a coil and
+ * a fluid of no response (L = 0, response time 0) and an unlimited supply it
+ * reaches an efficiency of at least 0.95 with a peak force within 5 % of
+ * the ideal bound (mrlg_control_bound, its energy books checked by hand in
+ * test_bound).  Under the seed's 6.3 V voltage drive Table 2's coil
+ * (18.7 ms) is measurably worse (> 5 % more peak force), and the peak force
+ * rises strictly with the coil's time constant over the coil-speed study's
+ * factors on L (0 to 8: 0 to 149 ms). */
+static void
+test_ideal(void)
+{
+	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
+	struct mrlg_control ctl;
+	struct mrlg_impact_result res;
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu);
+	double bound, F_ideal, prev = 0.0;
+	char what[160];
+	int rc, i, rising = 1, ok = 1;
+
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact(&c, MRLG_WORST, 0.0, &ip);
+	bound = mrlg_control_bound(&st, &ip, 1.0, NULL);
+	mrlg_impact_result_init(&res);
+	control_default(&ctl);
+	ctl.L = 0.0;
+	ctl.t_fluid = 0.0;
+	ctl.V_supply = HUGE_VAL;
+	rc = run(&ctl, &res, 0, NULL);
+	printf("# plateau, ideal coil and fluid, unlimited supply: peak %.1f N (bound %.1f N, "
+	    "%+.2f %%), eta %.4f, stroke %.2f mm\n", res.Fs_max, bound,
+	    100.0 * (res.Fs_max / bound - 1.0), res.eta, res.s_max * 1e3);
+	check_true(rc == 0 && !res.bottomed, "plateau, ideal coil and fluid: the worst case runs");
+	check_true(res.eta >= 0.95, "plateau, ideal coil and fluid: efficiency at least 0.95");
+	check_true(res.Fs_max >= bound && res.Fs_max <= 1.05 * bound,
+	    "plateau, ideal coil and fluid: peak force from the ideal bound to 5 % above it");
+	F_ideal = res.Fs_max;
+	for (i = 0; i < MRLG_STUDY_N_L; i++) {
+		control_default(&ctl);
+		ctl.driver = MRLG_DRIVER_VOLTAGE;
+		ctl.V_supply = 6.3;
+		ctl.L = map.L * factors[i];
+		rc = run(&ctl, &res, 0, NULL);
+		printf("# plateau, 6.3 V voltage drive, L x %g (%.1f ms): peak %.1f N, eta %.4f\n",
+		    factors[i], 1e3 * ctl.L / ctl.R, res.Fs_max, res.eta);
+		ok &= rc == 0 && !res.bottomed;
+		rising &= i == 0 || res.Fs_max > prev;
+		prev = res.Fs_max;
+		if (factors[i] == 1.0) {
+			snprintf(what, sizeof what, "6.3 V voltage drive, Table 2's %.1f ms coil: peak "
+			    "force more than 5 %% above the ideal coil's", 1e3 * ctl.L / ctl.R);
+			check_true(res.Fs_max > 1.05 * F_ideal, what);
+		}
+	}
+	check_true(ok, "6.3 V voltage drive: every coil of the study runs without bottoming");
+	check_true(rising, "6.3 V voltage drive: the peak force rises strictly with the coil's "
+	    "time constant (L x 0 ... 8)");
 	mrlg_impact_result_free(&res);
 }
 
@@ -420,6 +483,7 @@ main(void)
 	test_law();
 	test_minor();
 	test_plateau();
+	test_ideal();
 	test_last_bit();
 	test_energy_all();
 	mrlg_materials_free(&mat);

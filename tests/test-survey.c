@@ -298,6 +298,7 @@ test_survey(void)
 			.V_supply = c.supply_voltage, .I_max = c.I_short, .R = map.R,
 			.L = map.L * c.L_scale, .w_loop = 2.0 * M_PI * c.bandwidth,
 			.delay = c.delay, .t_fluid = c.response_time, .map = &map,
+			.v_contact = c.Vsink,
 		};
 		mrlg_case_strut(&c, &v, &st);
 		mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
