@@ -306,6 +306,8 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	o->P2 = sr.P2;
 	o->dP = sr.dP;
 	o->Q = sr.Q;
+	o->Re = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PASSIVE ? 0.0 :
+	    mrlg_valve_reynolds(&ws->st->valve, sr.Q, ws->st->valve.rho);
 	o->acc = f[Y_VP];
 	o->I = 0.0;
 	o->V = 0.0;

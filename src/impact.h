@@ -83,6 +83,8 @@ struct mrlg_impact_sample {
 	double I;	/* coil current under ip->control's plateau law, A (else 0) */
 	double tau_y;	/* yield stress in the gap, Pa (ip->tau_y; 0 for the orifice) */
 	double V;	/* drive voltage of the coil, V (0 without the plateau law) */
+	double Re;	/* Reynolds number of the gap flow, ρ |Q| / (μ b) (Eq. 8; 0 for the
+			 * passive orifice, which has no gap) */
 };
 
 /* Why a successful run stopped. */

@@ -198,6 +198,7 @@ S(P2, x->P2)
 S(dP, x->dP)
 S(Q, x->Q)
 S(acc, x->acc)
+S(Re, x->Re)
 
 /* The columns of a time series. */
 static const struct mrlg_qty sample_table[] = {
@@ -226,6 +227,8 @@ static const struct mrlg_qty sample_table[] = {
 	{ "acceleration", "drop-mass acceleration (negative decelerating)",
 	  "Drop-mass acceleration", "d<sup>2</sup><i>z</i><sub>p</sub>/d<i>t</i><sup>2</sup>",
 	  "d2zp/dt2", "acceleration", "m/s2", "m/s2", 1, 6, 0, 0, sample_acc },
+	{ "Re", "Reynolds number of the gap flow (Eq. 8)", "Reynolds number", "<i>Re</i>", "Re",
+	  "Re", "1", "1", 1, 4, 0, 0, sample_Re },
 };
 
 /* The units of values shown outside the tables, by kind. */

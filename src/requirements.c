@@ -184,6 +184,58 @@ judge_one_stroke(struct judge *j, const char *id, const char *statement,
 	}
 }
 
+/* The gap's flow along the landings of the case's valve: the worst case,
+ * the fail-safe case, Figure 11's impacts at each level and at the best
+ * yield stress, and the worst case under each drive of the control study.
+ * Each run's peak Reynolds number is that of its peak flow (Re grows with
+ * |Q|, Eq. 8); the time series carry Re along the run (sample.Re).  A flow
+ * past limits.Re_max is not laminar: Eq. 8's laminar plug-flow model of the
+ * gap no longer holds there. */
+struct re_run {
+	const char *name;
+	const struct mrlg_impact_result *res;
+};
+
+static void
+judge_reynolds(struct judge *j, const struct mrlg_flow *f, const struct mrlg_valve *v)
+{
+	struct re_run run[4 + 2 * (MRLG_LIST_MAX + 1)];
+	const struct mrlg_flow_soft *soft[2] = { &f->soft, &f->vsoft };
+	struct mrlg_requirement *r;
+	size_t n = 0, i, top = 0, over = 0;
+	double re, re_top = -1.0;
+	int k, l;
+
+	run[n++] = (struct re_run){ "worst case", &f->worst_run };
+	run[n++] = (struct re_run){ "fail-safe case", &f->failsafe_run };
+	for (k = 0; k < 2; k++) {
+		for (l = 0; l < soft[k]->n; l++)
+			run[n++] = (struct re_run){ k ? "very soft impact" : "soft impact",
+			    &soft[k]->level[l] };
+		run[n++] = (struct re_run){ k ? "very soft impact, best tau_y" :
+		    "soft impact, best tau_y", &soft[k]->best_run };
+	}
+	if (f->done & MRLG_FLOW_CONTROL) {
+		run[n++] = (struct re_run){ "worst case, plateau law", &f->control.plateau_run };
+		run[n++] = (struct re_run){ "worst case, plateau law at 6.3 V",
+		    &f->control.volt_run };
+	}
+	for (i = 0; i < n; i++) {
+		re = mrlg_valve_reynolds(v, run[i].res->Q_max, f->c.rho);
+		over += re >= f->c.Re_max;
+		if (re > re_top) {
+			re_top = re;
+			top = i;
+		}
+	}
+	r = add(j, "impacts.reynolds", MRLG_REQ_DESIGN, "The gap flow stays laminar along "
+	    "every landing of the case's valve");
+	bound(r, re_top, f->c.Re_max, "1", "<", 1);
+	detail(r, "peak Re = %.4g in the %s (Q = %.4g m³/s at t = %.3g s) against the critical "
+	    "%.4g; %zu of %zu landings reach it", re_top, run[top].name, run[top].res->Q_max,
+	    run[top].res->t_Qmax, f->c.Re_max, over, n);
+}
+
 /* The worst case of §4.2 and the fail-safe case with the case's valve. */
 static void
 judge_landings(struct judge *j, const struct mrlg_flow *f)
@@ -218,6 +270,7 @@ judge_landings(struct judge *j, const struct mrlg_flow *f)
 		    "during compression", w->t_Fs_max, w->t_s_max);
 	else
 		detail(r, "no cavitation; lowest chamber-2 pressure %.3g MPa", w->P2_min * 1e-6);
+	judge_reynolds(j, f, &v);
 }
 
 /* The index of drop case k in ct. */

@@ -2,7 +2,8 @@
  * values found another way: the constant strategy of the envelope engine
  * against Figure 11's impacts of the design flow, and the passive strut on
  * its tuned orifice against an integration of the same orifice law written
- * here from mrlg-model(7), on another formulation and another integrator. */
+ * here from mrlg-model(7), on another formulation and another integrator;
+ * the Reynolds number of the gap flow along the impacts, and its finding. */
 #include <config.h>
 
 #include <stdlib.h>
@@ -185,12 +186,83 @@ test_passive(void)
 	    "passive, tuned orifice: the engine's most stroke is the RK4's, m");
 }
 
+/* The requirement on the gap's Reynolds number, by id. */
+static const struct mrlg_requirement *
+req_find(const struct mrlg_flow *fl, const char *id)
+{
+	size_t i;
+
+	for (i = 0; i < fl->n_req; i++)
+		if (strcmp(fl->req[i].id, id) == 0)
+			return &fl->req[i];
+	return NULL;
+}
+
+/* Re = rho |Q| / (mu pi d) (Eq. 8) along every row of the worst case's time
+ * series, and its peak over the flow's landings of the case's valve (worst,
+ * fail-safe, Figure 11's, the controlled worst cases) judged against
+ * limits.Re_max: met on the built-in case (critical 1000), and a finding
+ * (not met) with a critical number between the design flow's Re (Table 2,
+ * at Qmax) and the landings' peak, where the design row alone is met. */
+static void
+test_reynolds(void)
+{
+	const struct mrlg_impact_result *runs[] = { &f.worst_run, &f.failsafe_run,
+	    &f.soft.best_run, &f.vsoft.best_run, &f.control.plateau_run, &f.control.volt_run };
+	const struct mrlg_requirement *r;
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_result res;
+	struct mrlg_impact_opts o;
+	struct mrlg_impact_params ip;
+	struct mrlg_strut st;
+	struct mrlg_case c2 = f.c;
+	struct mrlg_flow f2;
+	struct mrlg_flow_opts fo = { 0 };
+	double per_q = f.c.rho / (f.c.mu * M_PI * f.valve.geo.d), worst = 0.0, peak = 0.0, mid;
+	char buf[32], *cause = NULL;
+	size_t i;
+
+	mrlg_case_strut(&f.c, &f.case_valve, &st);
+	mrlg_case_impact(&f.c, MRLG_WORST, f.c.tau_y_max, &ip);
+	mrlg_case_impact_opts(&f.c, 1, &o);
+	mrlg_impact_result_init(&res);
+	mrlg_impact_run(ws, &st, &ip, &o, &res, NULL);
+	for (i = 0; i < res.n; i++)
+		worst = fmax(worst, fabs(res.series[i].Re - per_q * fabs(res.series[i].Q)));
+	check_true(res.n > 0 && worst <= 1e-12 * per_q * res.Q_max,
+	    "the worst case's time series carries Re = rho |Q| / (mu pi d) in every row");
+	mrlg_impact_result_free(&res);
+	mrlg_impact_ws_free(ws);
+	for (i = 0; i < sizeof runs / sizeof runs[0]; i++)
+		peak = fmax(peak, per_q * runs[i]->Q_max);
+	r = req_find(&f, "impacts.reynolds");
+	printf("# peak Re of the landings %.2f (design, at Qmax: %.2f), critical %g\n", peak,
+	    f.valve.reynolds, f.c.Re_max);
+	check_true(r != NULL && r->verdict == MRLG_MET, "built-in case: impacts.reynolds met");
+	check_rel(r ? r->value : 0.0, peak, 1e-12,
+	    "impacts.reynolds: the peak Re over the landings of the case's valve");
+	mid = 0.5 * (f.valve.reynolds + peak);
+	snprintf(buf, sizeof buf, "%.17g", mid);
+	if (mrlg_case_set(&c2, "limits.Re_max", buf, &cause) != 0 ||
+	    mrlg_flow_run(&f2, &c2, &fo, &cause) != 0) {
+		printf("Bail out! %s\n", cause);
+		exit(1);
+	}
+	r = req_find(&f2, "impacts.reynolds");
+	check_true(r != NULL && r->verdict == MRLG_NOT_MET && req_find(&f2, "valve.reynolds") &&
+	    req_find(&f2, "valve.reynolds")->verdict == MRLG_MET,
+	    "limits.Re_max between the design's Re and the landings' peak: impacts.reynolds is a "
+	    "finding (not met), valve.reynolds met");
+	mrlg_flow_free(&f2);
+}
+
 int
 main(void)
 {
 	load();
 	test_constant();
 	test_passive();
+	test_reynolds();
 	mrlg_flow_free(&f);
 	return check_done();
 }
