@@ -171,7 +171,7 @@ esac
 # cell is the engine's value (--series, in N) rounded, and says so.
 "$report" -q --series "$W/ts.csv"
 set -- $(cat "$X/cell:TS 6 Worst final!F100")
-fs=$(awk -F, 'NR == 100 { printf "%.7g", $(NF - 6) / 1000 }' "$W/ts.csv")	# Fs, counted from the end: the case name holds a comma
+fs=$(awk -F, 'NR == 100 { printf "%.7g", $(NF - 7) / 1000 }' "$W/ts.csv")	# Fs, counted from the end: the case name holds a comma
 check "a time-series cell (Fs $1 kN) is the engine's $fs kN to 7 digits" \
 	awk -v a="$1" -v b="$fs" 'BEGIN { exit !(a == b && length(a) <= 9) }'
 check "the time-series sheet says its values are rounded to 7 digits" \
@@ -254,13 +254,13 @@ check "--check exits 0 when every requirement is met (advisories aside)" [ "$rc"
 check "--check exits 3 when a requirement is not met (Bs over a 1.1 T limit)" [ "$rc" = 3 ]
 # --series: the worst case's time series alone, with units in the header.
 "$report" -q --series "$W/worst.csv"
-check "--series: header with units" sh -c "head -1 '$W/worst.csv' | grep -q '^case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2)\$'"
+check "--series: header with units" sh -c "head -1 '$W/worst.csv' | grep -q '^case,t (s),zp (m),zw (m),stroke (m),stroke rate (m/s),Fs (N),Ft (N),P1 (Pa),P2 (Pa),dP (Pa),Q (m3/s),acceleration (m/s2),Re (-)\$'"
 check "--series: one run only, the worst case" sh -c "[ \$(tail -n +2 '$W/worst.csv' | cut -d, -f1 | sort -u | wc -l) = 1 ] && [ \$(wc -l < '$W/worst.csv') -gt 100 ]"
 # The summary prints 6 significant digits: no row may pass the peak by more
 # than half a unit of the last (5e-6 of it).
 peak=$("$report" --summary | awk -F'\t' '$1 == "worst.peak_force" { print $2 }')
 check "--series: its largest Fs is the summary's worst.peak_force ($peak N) to 0.5 %" awk -F, -v p="$peak" \
-    'NR > 2 { f = $(NF - 6); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000005 && m > 0.995 * p) }' "$W/worst.csv"
+    'NR > 2 { f = $(NF - 7); if (f > m) m = f } END { exit !(m > 0 && m <= p * 1.000005 && m > 0.995 * p) }' "$W/worst.csv"
 expect 1 "valve.h: 12 wraps, 3 stages: Eq. 6a has no positive root" --summary --set valve.h=20mm
 expect 1 "--dpi 2000: expected a whole number from 36 to 1200" -o "$W/x.png" --dpi 2000
 expect 1 "unknown extension" -o "$W/r.doc"
