@@ -73,7 +73,7 @@ mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	ws->st = st;
 	ws->ip = ip;
 	mrlg_strut_prepare(st, ip->tau_y, &ws->prep);
-	mrlg_impact_tyre_set(&ws->tyre, ip->r);
+	mrlg_powtab_clear(&ws->tyre, ip->r);
 	ws->law_ctl = ip->control;
 	ws->plateau = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PLATEAU;
 	ws->law = ws->law_ctl != NULL || ws->prep.km != 0.0;
@@ -121,7 +121,7 @@ mrlg_impact_model_tolerances(const struct mrlg_impact_ws *ws, double rtol, doubl
 static inline double
 tyre_force(struct mrlg_impact_ws *ws, double zw)
 {
-	return zw > 0.0 ? ws->ip->c * mrlg_impact_tyre_pow(&ws->tyre, zw) : 0.0;	/* Eq. 3 */
+	return zw > 0.0 ? ws->ip->c * mrlg_powtab_pow_lazy(&ws->tyre, zw) : 0.0;	/* Eq. 3 */
 }
 
 double

@@ -26,6 +26,7 @@
 
 #include "impact-control.h"
 #include "impact.h"
+#include "powtab.h"
 #include "strut.h"
 
 /* The core states. */
@@ -59,23 +60,6 @@ enum {
 	MRLG_IMPACT_NEV
 };
 
-/* The tables of the tyre law zw^r for one exponent r (impact-tyre.c). */
-#define MRLG_TYRE_J_BITS	7			/* mantissa bits tabulated */
-#define MRLG_TYRE_NJ		(1 << MRLG_TYRE_J_BITS)
-#define MRLG_TYRE_E_MIN		(-64)			/* lowest binary exponent tabulated */
-#define MRLG_TYRE_NE		72			/* exponents -64 .. 7 */
-#define MRLG_TYRE_NB		8			/* terms of the binomial series */
-#define MRLG_TYRE_R_MAX		10.0			/* largest r the series is good for */
-struct mrlg_impact_tyre {
-	int valid;			/* the fields are for r */
-	int tables;			/* the tables are made (r <= MRLG_TYRE_R_MAX) */
-	double r;			/* the exponent the tables are for */
-	double e[MRLG_TYRE_NE];		/* 2^(e r), 0 until first needed */
-	double m[MRLG_TYRE_NJ];		/* (1 + j/128)^r, 0 until first needed */
-	double inv[MRLG_TYRE_NJ];	/* 1 / (1 + j/128), set with m */
-	double b[MRLG_TYRE_NB];		/* C(r, k), k = 1 .. MRLG_TYRE_NB */
-};
-
 /* One accepted point of the solution with its derivative. */
 struct mrlg_impact_point {
 	double t;
@@ -106,7 +90,7 @@ struct mrlg_impact_ws {
 	const struct mrlg_strut *st;
 	const struct mrlg_impact_params *ip;
 	struct mrlg_strut_prep prep;	/* st at ip->tau_y */
-	struct mrlg_impact_tyre tyre;	/* zw^r at ip->r */
+	struct mrlg_powtab tyre;	/* zw^r at ip->r, its entries made as needed */
 	const struct mrlg_control *law_ctl;	/* ip->control */
 	int plateau;		/* law_ctl is the plateau law: its states follow the core ones */
 	int law;		/* the strut goes through strut_law (a control or minor losses) */
@@ -194,44 +178,6 @@ int mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[],
 
 /* Mechanical energy of the masses and tyre with gravity and lift, J. */
 double mrlg_impact_mech_energy(const struct mrlg_impact_params *ip, const double y[]);
-
-/* impact-tyre.c */
-
-/* Make t's tables for exponent r (nothing to do when they are for r). */
-void mrlg_impact_tyre_set(struct mrlg_impact_tyre *t, double r);
-
-/* 2^(e r) (1 + j/128)^r for table entries e, j, working out those not yet made. */
-double mrlg_impact_tyre_fill(struct mrlg_impact_tyre *t, int e, int j);
-
-/* zw^r for zw > 0, to a few units in the last place of pow's (inline: it
- * is in every RHS). */
-static inline double
-mrlg_impact_tyre_pow(struct mrlg_impact_tyre *t, double zw)
-{
-	const double *b = t->b;
-	uint64_t u;
-	double m, mj, d, d2, p, em;
-	int e, j;
-
-	memcpy(&u, &zw, sizeof u);
-	e = (int)(u >> 52) - 1023 - MRLG_TYRE_E_MIN;	/* zw > 0: no sign bit */
-	if (e < 0 || e >= MRLG_TYRE_NE || !t->tables)
-		return exp2(t->r * log2(zw));
-	j = (int)(u >> (52 - MRLG_TYRE_J_BITS)) & (MRLG_TYRE_NJ - 1);
-	u = (u & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
-	memcpy(&m, &u, sizeof m);
-	mj = 1.0 + (double)j / MRLG_TYRE_NJ;
-	em = t->e[e] * t->m[j];
-	if (em == 0.0)
-		em = mrlg_impact_tyre_fill(t, e, j);
-	/* m - mj is exact: both lie in [1, 2) and share the top bits. */
-	d = (m - mj) * t->inv[j];
-	/* Estrin's scheme: three levels deep, not Horner's eight (latency). */
-	d2 = d * d;
-	p = (b[0] + d * b[1] + d2 * (b[2] + d * b[3])) +
-	    d2 * d2 * (b[4] + d * b[5] + d2 * (b[6] + d * b[7]));
-	return em * (1.0 + d * p);
-}
 
 /* impact-step.c */
 

@@ -6,7 +6,7 @@
  * the events impact-events.c (see impact-private.h).
  *
  * The integrator.  The RHS is cheap (no equation to solve: the valve state is
- * w, see strut.h; the tyre's power law from tables, impact-tyre.c) and the
+ * w, see strut.h; the tyre's power law from tables, powtab.h) and the
  * problem is mildly stiff: the chamber-2 pressure relaxes through the
  * valve with time constant v2 (ka + ki) / β, 0.25 ms at rest and ~55 µs
  * near full stroke, beside the wheel ringing on the fluid spring at

@@ -13,6 +13,7 @@ src_libmrlg_a_SOURCES = \
 	src/material.c src/material.h \
 	src/geometry.c src/geometry.h \
 	src/magnet.c src/magnet.h \
+	src/powtab.c src/powtab.h \
 	src/coil.c src/coil.h \
 	src/control.c src/control.h \
 	src/orifice.c src/orifice.h \
@@ -26,7 +27,7 @@ src_libmrlg_a_SOURCES = \
 	src/review.c src/review.h \
 	src/strut.c src/strut.h src/strut-rates.h \
 	src/impact.c src/impact.h src/impact-private.h \
-	src/impact-model.c src/impact-step.c src/impact-events.c src/impact-tyre.c \
+	src/impact-model.c src/impact-step.c src/impact-events.c \
 	src/impact-control.c src/impact-control.h \
 	src/gaptune.c src/gaptune.h \
 	src/impact-sweep.c src/impact-sweep.h \
