@@ -51,7 +51,8 @@ MRLG_REPORT_LIBS = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS)
 # mrlg-survey-plot: mrlg-survey's histograms as a PNG or PDF (the plot module
 # stays out of mrlg-survey itself).
 bin_PROGRAMS += render/mrlg-survey-plot
-render_mrlg_survey_plot_SOURCES = render/mrlg-survey-plot.c
+render_mrlg_survey_plot_SOURCES = render/mrlg-survey-plot.c \
+	render/opt-table.c render/opt-table.h
 render_mrlg_survey_plot_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 render_mrlg_survey_plot_LDADD = $(MRLG_PLOT_LIBS) $(MRLG_LIBS)
 endif

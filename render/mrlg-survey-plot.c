@@ -14,13 +14,13 @@
 #include <string.h>
 
 #include "error.h"
+#include "opt-table.h"
 #include "page.h"
 #include "plot.h"
 
 #define MAX_COLUMNS	64	/* columns a histogram file may hold */
 #define MAX_ASKED	16	/* --column options */
 #define PANEL_HEIGHT	190.0	/* pt, one row of panels */
-#define DPI_DEFAULT	150
 
 /* One column's histogram: bins [from[i], to[i]) with count[i] landings. */
 struct hist {
@@ -262,60 +262,66 @@ draw(const struct hists *hs, const int *picked, int n, const char *path, int dpi
 	return rc;
 }
 
+enum { O_OUTPUT = 'o', O_HELP = 'h', O_VERSION = 'V', O_COLUMN = 256, O_DPI };
+
+static void
+dpi_choices(char *buf, size_t size)
+{
+	snprintf(buf, size, "%d-%d (default %d)", PAGE_DPI_MIN, PAGE_DPI_MAX, PAGE_DPI_DEFAULT);
+}
+
+/* The options: the parser and --help read this. */
+static const struct opt_def opt_table[] = {
+	{ "output", required_argument, O_OUTPUT, "FILE", "the PNG (or, ending in .pdf, the PDF) to write", NULL },
+	{ "column", required_argument, O_COLUMN, "NAME", "only this column (repeatable; default every column)", NULL },
+	{ "dpi", required_argument, O_DPI, "N", "PNG resolution:", dpi_choices },
+	{ "help", no_argument, O_HELP, NULL, "print this help", NULL },
+	{ "version", no_argument, O_VERSION, NULL, "print the version", NULL },
+};
+#define N_OPTS (sizeof opt_table / sizeof opt_table[0])
+
 static void
 usage(FILE *fp)
 {
 	fprintf(fp, "usage: mrlg-survey-plot -o FILE.png|FILE.pdf [--column NAME]... [--dpi N] "
 	    "HISTOGRAM.csv\n"
-	    "Draws the histograms of mrlg-survey --stats --histogram HISTOGRAM.csv.\n"
-	    "  -o, --output FILE   the PNG (or, ending in .pdf, the PDF) to write\n"
-	    "  --column NAME       only this column (repeatable; default every column)\n"
-	    "  --dpi N             PNG resolution, %d-%d (default %d)\n"
-	    "  -h, --help          print this help\n"
-	    "  -V, --version       print the version\n", PAGE_DPI_MIN, PAGE_DPI_MAX, DPI_DEFAULT);
+	    "Draws the histograms of mrlg-survey --stats --histogram HISTOGRAM.csv.\n");
+	opt_table_usage(fp, opt_table, N_OPTS, 22);
 }
 
 int
 main(int argc, char **argv)
 {
-	static const struct option opts[] = {
-		{ "output", required_argument, NULL, 'o' }, { "column", required_argument, NULL, 'c' },
-		{ "dpi", required_argument, NULL, 'd' }, { "help", no_argument, NULL, 'h' },
-		{ "version", no_argument, NULL, 'V' }, { NULL, 0, NULL, 0 },
-	};
+	struct option lopts[N_OPTS + 1];
 	const char *out = NULL, *asked[MAX_ASKED];
 	struct hists hs;
-	int picked[MAX_COLUMNS], n_asked = 0, n = 0, dpi = DPI_DEFAULT, c, i, j;
-	char *cause = NULL, *end;
-	long v;
+	int picked[MAX_COLUMNS], n_asked = 0, n = 0, dpi = PAGE_DPI_DEFAULT, c, i, j;
+	char *cause = NULL;
 
-	while ((c = getopt_long(argc, argv, "o:hV", opts, NULL)) != -1) {
+	opt_table_longopts(opt_table, N_OPTS, lopts);
+	while ((c = getopt_long(argc, argv, "o:hV", lopts, NULL)) != -1) {
 		switch (c) {
-		case 'o':
+		case O_OUTPUT:
 			out = optarg;
 			break;
-		case 'c':
+		case O_COLUMN:
 			if (n_asked == MAX_ASKED) {
 				fprintf(stderr, "mrlg-survey-plot: --column: at most %d\n", MAX_ASKED);
 				return 2;
 			}
 			asked[n_asked++] = optarg;
 			break;
-		case 'd':
-			errno = 0;
-			v = strtol(optarg, &end, 10);
-			if (*optarg == '\0' || *end != '\0' || errno != 0 || v < PAGE_DPI_MIN ||
-			    v > PAGE_DPI_MAX) {
+		case O_DPI:
+			if (page_dpi_parse(optarg, &dpi) != 0) {
 				fprintf(stderr, "mrlg-survey-plot: --dpi %s: must be a whole number "
 				    "from %d to %d\n", optarg, PAGE_DPI_MIN, PAGE_DPI_MAX);
 				return 2;
 			}
-			dpi = (int)v;
 			break;
-		case 'h':
+		case O_HELP:
 			usage(stdout);
 			return 0;
-		case 'V':
+		case O_VERSION:
 			printf("mrlg-survey-plot %s\n", PACKAGE_VERSION);
 			return 0;
 		default:

@@ -30,7 +30,7 @@ static const struct opt_def opt_table[] = {
 	{ "output", required_argument, O_OUTPUT, "PATH", "write to PATH: .pdf .png .xlsx .csv, or a directory DIR/ (repeatable)", NULL },
 	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device (default pdf):", format_choices },
 	{ "figure", required_argument, O_FIGURE, "N", "one figure only:", figure_choices },
-	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output (default 150):", dpi_choices },
+	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output:", dpi_choices },
 	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)", NULL },
 	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only:", data_choices },
 	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)", NULL },
@@ -89,7 +89,7 @@ format_choices(char *buf, size_t size)
 static void
 dpi_choices(char *buf, size_t size)
 {
-	snprintf(buf, size, "%d-%d", PAGE_DPI_MIN, PAGE_DPI_MAX);
+	snprintf(buf, size, "%d-%d (default %d)", PAGE_DPI_MIN, PAGE_DPI_MAX, PAGE_DPI_DEFAULT);
 }
 
 void
@@ -216,12 +216,11 @@ options_parse(struct report_opts *o, int argc, char **argv)
 {
 	struct option longopts[N_OPTS + 1];
 	const struct figure_def *fig;
-	char *end, choices[128];
-	long v;
+	char choices[128];
 	int ch;
 
 	memset(o, 0, sizeof *o);
-	o->dpi = 150;
+	o->dpi = PAGE_DPI_DEFAULT;
 	opt_table_longopts(opt_table, N_OPTS, longopts);
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":o:qhV", longopts, NULL)) != -1) {
@@ -244,11 +243,9 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			o->figure = fig->id;
 			break;
 		case O_DPI:
-			v = strtol(optarg, &end, 10);
-			if (end == optarg || *end != '\0' || v < PAGE_DPI_MIN || v > PAGE_DPI_MAX)
+			if (page_dpi_parse(optarg, &o->dpi) != 0)
 				return bad("dpi", optarg, "expected a whole number from %d to %d",
 				    PAGE_DPI_MIN, PAGE_DPI_MAX);
-			o->dpi = (int)v;
 			o->dpi_given = 1;
 			break;
 		case O_DATA:

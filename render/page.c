@@ -134,6 +134,20 @@ page_doc_new_pdf(const char *path, double w, double h, const char *title,
 	return d;
 }
 
+int
+page_dpi_parse(const char *text, int *dpi)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(text, &end, 10);
+	if (end == text || *end != '\0' || errno != 0 || v < PAGE_DPI_MIN || v > PAGE_DPI_MAX)
+		return -1;
+	*dpi = (int)v;
+	return 0;
+}
+
 struct page_doc *
 page_doc_new_png(const char *path, double w, double h, double dpi,
     char **cause)

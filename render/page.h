@@ -33,6 +33,11 @@ struct page_doc *page_doc_new_pdf(const char *path, double w, double h,
 /* The resolutions a PNG can have, dots per inch (mrlg-report --dpi). */
 #define PAGE_DPI_MIN 36
 #define PAGE_DPI_MAX 1200
+#define PAGE_DPI_DEFAULT 150
+
+/* The whole number text as a resolution into *dpi: 0, or -1 (untouched)
+ * when it is not one from PAGE_DPI_MIN to PAGE_DPI_MAX. */
+int page_dpi_parse(const char *text, int *dpi);
 
 /* A one-page PNG of w × h pt at dpi dots per inch (PAGE_DPI_MIN to
  * PAGE_DPI_MAX): the image is round(w dpi / 72) × round(h dpi / 72) pixels
