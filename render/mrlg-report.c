@@ -267,30 +267,16 @@ write_file(const char *path, const struct job *j)
 	return rc != 0 ? EXIT_OUTPUT : 0;
 }
 
-/* Remove the pending files, quietly. */
+/* Let go of the pending files: release is mrlg_atomic_abort to remove
+ * them, quietly, or mrlg_atomic_forget when another process has taken
+ * them over. */
 static void
-pending_drop(void)
+pending_clear(void (*release)(struct mrlg_atomic_out *))
 {
 	size_t i;
 
 	for (i = 0; i < n_pending; i++) {
-		mrlg_atomic_abort(&pending[i].a);
-		free(pending[i].path);
-	}
-	free(pending);
-	pending = NULL;
-	n_pending = 0;
-}
-
-/* Forget the pending files without removing them: another process has
- * taken them over. */
-static void
-pending_forget(void)
-{
-	size_t i;
-
-	for (i = 0; i < n_pending; i++) {
-		mrlg_atomic_forget(&pending[i].a);
+		release(&pending[i].a);
 		free(pending[i].path);
 	}
 	free(pending);
@@ -300,7 +286,7 @@ pending_forget(void)
 
 /* Tell another process of the pending files over fd, as NUL-terminated
  * fields: copy flag, temporary file, target.  They stay ours (removed by
- * an interrupt) until it says it has taken them (pending_forget). */
+ * an interrupt) until it says it has taken them (pending_clear). */
 static int
 pending_send(int fd)
 {
@@ -552,9 +538,9 @@ write_outputs(const struct report_opts *o, const struct output *outs, const stru
 		while ((n = read(ack[0], &got, 1)) < 0 && errno == EINTR)
 			;
 		if (status == 0 && n == 1)
-			pending_forget();
+			pending_clear(mrlg_atomic_forget);
 		else
-			pending_drop();
+			pending_clear(mrlg_atomic_abort);
 		close(ack[0]);
 		return status;
 	}
