@@ -76,13 +76,16 @@ struct sweep_pool {
 static void
 sweep_point(struct sweep_pool *pool, struct mrlg_flow *f, size_t i)
 {
+	/* The columns are the rows every flow has (see sweep_table_new), which
+	 * the control study's are not: it is left out. */
+	static const struct mrlg_flow_opts opts = { .no_control = 1 };
 	struct sweep_table *t = pool->t;
 	struct mrlg_quantity q[MAX_Q];
 	char *why = NULL;
 	size_t j, n;
 
 	memset(f, 0, sizeof *f);
-	if (mrlg_flow_run(f, &pool->pc[i], NULL, &why) != 0) {
+	if (mrlg_flow_run(f, &pool->pc[i], &opts, &why) != 0) {
 		if (asprintf(&t->status[i], "failed: %s", why ? why : "invalid") < 0)
 			t->status[i] = NULL;
 	} else {
