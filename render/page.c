@@ -85,6 +85,21 @@ page_doc_open(const char *path, enum page_kind kind, double w, double h,
 	return d;
 }
 
+/* Draw d on surface (d owns it from here).  0, or -1 with *cause and d
+ * freed: a surface or context cairo could not make. */
+static int
+page_doc_draw_on(struct page_doc *d, cairo_surface_t *surface, char **cause)
+{
+	d->surface = surface;
+	d->cr = cairo_create(d->surface);
+	if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
+		mrlg_error(cause, "%s: %s", d->path, cairo_status_to_string(cairo_status(d->cr)));
+		page_doc_free(d);
+		return -1;
+	}
+	return 0;
+}
+
 /* White paper, for surfaces that start transparent. */
 static void
 page_doc_blank(struct page_doc *d)
@@ -109,14 +124,9 @@ page_doc_new_pdf(const char *path, double w, double h, const char *title,
 	if ((d = page_doc_open(path, PAGE_PDF, w, h, cause)) == NULL)
 		return NULL;
 	d->margin = PAGE_MARGIN;
-	d->surface = cairo_pdf_surface_create_for_stream(page_doc_write, d, w, h);
-	d->cr = cairo_create(d->surface);
-	if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
-		mrlg_error(cause, "%s: %s", path,
-		    cairo_status_to_string(cairo_status(d->cr)));
-		page_doc_free(d);
+	if (page_doc_draw_on(d, cairo_pdf_surface_create_for_stream(page_doc_write, d, w, h),
+	    cause) != 0)
 		return NULL;
-	}
 	cairo_pdf_surface_set_metadata(d->surface, CAIRO_PDF_METADATA_CREATOR,
 	    PACKAGE_NAME " " PACKAGE_VERSION);
 	if (title != NULL)
@@ -155,14 +165,9 @@ page_doc_new_png(const char *path, double w, double h, double dpi,
 	if ((d = page_doc_open(path, PAGE_PNG, w, h, cause)) == NULL)
 		return NULL;
 	d->margin = PNG_MARGIN;
-	d->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)px, (int)py);
-	d->cr = cairo_create(d->surface);
-	if (cairo_status(d->cr) != CAIRO_STATUS_SUCCESS) {
-		mrlg_error(cause, "%s: %s", path,
-		    cairo_status_to_string(cairo_status(d->cr)));
-		page_doc_free(d);
+	if (page_doc_draw_on(d, cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)px, (int)py),
+	    cause) != 0)
 		return NULL;
-	}
 	cairo_scale(d->cr, px / w, py / h);
 	page_doc_blank(d);
 	return d;
