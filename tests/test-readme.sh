@@ -35,5 +35,24 @@ check "README: with n_limit 3.8 --check exits 3" [ $? = 3 ]
     --set measurement.tau_y=55kPa --fit fluid.beta,fluid.mu,strut.friction --summary) |
     grep -E '^(measured\.(peak_force_error_pct|nrmse_force|stroke_error|time_offset|rows_used|rows_skipped)|fit\.)' > "$work/meas"
 shown 'measured.peak_force_error_pct' 'fit.impacts' > "$work/meas.readme"
-check "README: the validation example" cmp -s "$work/meas" "$work/meas.readme"
+# The fit stops where its step no longer lowers the residual, so a change of
+# the model by rounding moves the fitted values within their scatter and the
+# iteration count with them: the example is kept to what it claims.  The same
+# keys in the same order; each fitted value within a quarter of its standard
+# error of the README's, the standard errors within 10 %, the metrics and
+# residuals within 0.1 % (counts exactly), the iterations and impacts at most
+# 100 and 1000.
+awk -F'\t' 'NR == FNR { k[FNR] = $1; v[$1] = $2; n = FNR; next }
+	function near(a, b, rel) { d = a - b; if (d < 0) d = -d; return d <= rel * (b < 0 ? -b : b) }
+	{ m++; if (k[m] != $1) { print "key " m ": " $1 ", README " k[m]; bad = 1; next } }
+	$1 ~ /^fit\.(iterations|impacts)$/ { lim = $1 ~ /iter/ ? 100 : 1000
+		if (!($2 >= 1 && $2 <= lim)) { print $1 " " $2; bad = 1 }; next }
+	$1 ~ /\.stderr$/ { if (!near($2, v[$1], 0.1)) { print $1 " " $2 " README " v[$1]; bad = 1 }; next }
+	$1 ~ /^fit\./ && ($1 ".stderr") in v { d = $2 - v[$1]; if (d < 0) d = -d
+		if (d > 0.25 * v[$1 ".stderr"]) { print $1 " " $2 " README " v[$1]; bad = 1 }; next }
+	v[$1] ~ /^-?[0-9]+$/ { if ($2 != v[$1]) { print $1 " " $2 " README " v[$1]; bad = 1 }; next }
+	{ if (!near($2, v[$1], 1e-3)) { print $1 " " $2 " README " v[$1]; bad = 1 } }
+	END { if (m != n) { print m " lines, README " n; bad = 1 }; exit bad }' \
+	"$work/meas.readme" "$work/meas" > "$work/meas.diff"
+check "README: the validation example ($(tr '\n' ';' < "$work/meas.diff"))" test ! -s "$work/meas.diff"
 done_testing
