@@ -64,25 +64,72 @@ sweep_typed_unit(const struct sweep_spec *spec, char *unit, size_t size)
 	}
 }
 
+/* The --summary rows of one point's flow, keys and units copied (some are
+ * the flow's own strings, freed with it). */
+struct sweep_rows {
+	size_t n;
+	char **key, **unit;
+	double *v;
+};
+
 /* The points shared out over threads: each takes the next unclaimed one. */
 struct sweep_pool {
 	struct sweep_table *t;
 	struct mrlg_case *pc;	/* npoints cases, the point's value set */
+	struct sweep_rows *rows;	/* npoints */
 	atomic_size_t next, done;
 	atomic_int nomem;
 };
 
-/* Run the flow of point i into row i of the table. */
+static void
+sweep_rows_free(struct sweep_rows *r)
+{
+	size_t j;
+
+	for (j = 0; j < r->n; j++) {
+		free(r->key[j]);
+		free(r->unit[j]);
+	}
+	free(r->key);
+	free(r->unit);
+	free(r->v);
+	memset(r, 0, sizeof *r);
+}
+
+/* Keep the n rows q of a flow in r; -1 when out of memory. */
+static int
+sweep_rows_keep(struct sweep_rows *r, const struct mrlg_quantity *q, size_t n)
+{
+	size_t j;
+
+	r->key = calloc(n ? n : 1, sizeof *r->key);
+	r->unit = calloc(n ? n : 1, sizeof *r->unit);
+	r->v = calloc(n ? n : 1, sizeof *r->v);
+	if (r->key == NULL || r->unit == NULL || r->v == NULL)
+		return -1;
+	for (r->n = 0; r->n < n; r->n++) {
+		j = r->n;
+		if ((r->key[j] = strdup(q[j].key)) == NULL ||
+		    (r->unit[j] = strdup(q[j].unit)) == NULL) {
+			r->n++;
+			return -1;
+		}
+		r->v[j] = q[j].value;
+	}
+	return 0;
+}
+
+/* Run the flow of point i into its rows. */
 static void
 sweep_point(struct sweep_pool *pool, struct mrlg_flow *f, size_t i)
 {
-	/* The columns are the rows every flow has (see sweep_table_new), which
-	 * the control study's are not: it is left out. */
+	/* The control study's rows are left out of a sweep: it would run ~60 ms
+	 * a point, for a study of the control law, not of the design. */
 	static const struct mrlg_flow_opts opts = { .no_control = 1 };
 	struct sweep_table *t = pool->t;
 	struct mrlg_quantity q[MAX_Q];
 	char *why = NULL;
-	size_t j, n;
+	size_t n;
 
 	memset(f, 0, sizeof *f);
 	if (mrlg_flow_run(f, &pool->pc[i], &opts, &why) != 0) {
@@ -90,14 +137,66 @@ sweep_point(struct sweep_pool *pool, struct mrlg_flow *f, size_t i)
 			t->status[i] = NULL;
 	} else {
 		n = mrlg_flow_quantities(f, q, MAX_Q);
-		for (j = 0; j < t->ncols && j < n; j++)
-			t->v[i * t->ncols + j] = q[j].value;
+		if (n > MAX_Q || sweep_rows_keep(&pool->rows[i], q, n) != 0)
+			atomic_store(&pool->nomem, 1);
 		t->status[i] = strdup("ok");
 	}
 	if (t->status[i] == NULL)
 		atomic_store(&pool->nomem, 1);
 	free(why);
 	mrlg_flow_free(f);
+}
+
+/* Column of key among the table's, or -1. */
+static long
+sweep_col(const struct sweep_table *t, const char *key)
+{
+	size_t j;
+
+	for (j = 0; j < t->ncols; j++)
+		if (strcmp(t->col_key[j], key) == 0)
+			return (long)j;
+	return -1;
+}
+
+/* The columns: the keys of every point, each point's in its order (the
+ * points' orders agree: they are --summary's), then the values under them.
+ * 0, or -1 with *cause. */
+static int
+sweep_columns(struct sweep_table *t, const struct sweep_rows *rows, char **cause)
+{
+	size_t i, j, at, cells;
+	long c;
+
+	for (i = 0; i < t->npoints; i++)
+		for (j = 0, at = 0; j < rows[i].n; j++) {
+			if ((c = sweep_col(t, rows[i].key[j])) >= 0) {
+				at = (size_t)c + 1;
+				continue;
+			}
+			if (t->ncols == SWEEP_MAX_COLS)
+				return mrlg_error(cause, "--sweep %s: more than %d result columns",
+				    t->key, SWEEP_MAX_COLS);
+			memmove(t->col_key + at + 1, t->col_key + at,
+			    (t->ncols - at) * sizeof *t->col_key);
+			memmove(t->col_unit + at + 1, t->col_unit + at,
+			    (t->ncols - at) * sizeof *t->col_unit);
+			t->col_key[at] = strdup(rows[i].key[j]);
+			t->col_unit[at] = strdup(rows[i].unit[j]);
+			t->ncols++;
+			if (t->col_key[at] == NULL || t->col_unit[at] == NULL)
+				return mrlg_error(cause, "out of memory");
+			at++;
+		}
+	cells = t->npoints * t->ncols;
+	if ((t->v = malloc((cells > 0 ? cells : 1) * sizeof *t->v)) == NULL)
+		return mrlg_error(cause, "out of memory");
+	for (i = 0; i < cells; i++)
+		t->v[i] = NAN;
+	for (i = 0; i < t->npoints; i++)
+		for (j = 0; j < rows[i].n; j++)
+			t->v[i * t->ncols + (size_t)sweep_col(t, rows[i].key[j])] = rows[i].v[j];
+	return 0;
 }
 
 static void
@@ -148,14 +247,12 @@ sweep_run(struct sweep_table *t, const struct mrlg_case *c, const struct sweep_s
     const char *const *sets, int n_sets, run_progress_fn progress, void *arg, char **cause)
 {
 	const struct mrlg_key *k = mrlg_case_key_find(spec->key);
-	struct mrlg_quantity q[MAX_Q];
-	struct mrlg_flow empty;
 	struct sweep_pool pool;
 	pthread_t tid[SWEEP_MAX_THREADS];
 	double from, to, step, span, shown;
 	char text[96], *why = NULL, typed[32];
-	size_t i, j, n;
-	int nthreads, started = 0;
+	size_t i;
+	int nthreads, started = 0, rc = -1;
 
 	(void)sets;
 	(void)n_sets;
@@ -189,21 +286,13 @@ sweep_run(struct sweep_table *t, const struct mrlg_case *c, const struct sweep_s
 	    mrlg_units_from_si(from, k->unit, typed, &shown, NULL) != 0)
 		typed[0] = '\0';
 
-	/* The columns are the --summary keys, the same for every flow. */
-	memset(&empty, 0, sizeof empty);
-	n = mrlg_flow_quantities(&empty, q, MAX_Q);
-	t->ncols = n < SWEEP_MAX_COLS ? n : SWEEP_MAX_COLS;
-	for (j = 0; j < t->ncols; j++) {
-		t->col_key[j] = q[j].key;
-		t->col_unit[j] = q[j].unit;
-	}
 	memset(&pool, 0, sizeof pool);
 	pool.t = t;
 	t->x = calloc(t->npoints, sizeof *t->x);
-	t->v = calloc(t->npoints * t->ncols, sizeof *t->v);
 	t->status = calloc(t->npoints, sizeof *t->status);
 	pool.pc = malloc(t->npoints * sizeof *pool.pc);
-	if (t->x == NULL || t->v == NULL || t->status == NULL || pool.pc == NULL)
+	pool.rows = calloc(t->npoints, sizeof *pool.rows);
+	if (t->x == NULL || t->status == NULL || pool.pc == NULL || pool.rows == NULL)
 		goto nomem;
 	/* Each point's case, on this thread: udunits2's parser is not reentrant. */
 	for (i = 0; i < t->npoints; i++) {
@@ -214,8 +303,6 @@ sweep_run(struct sweep_table *t, const struct mrlg_case *c, const struct sweep_s
 			snprintf(text, sizeof text, "%.17g", t->x[i]);
 		else
 			snprintf(text, sizeof text, "%.17g %s", t->x[i], k->unit);
-		for (j = 0; j < t->ncols; j++)
-			t->v[i * t->ncols + j] = NAN;
 		pool.pc[i] = *c;
 		if (mrlg_case_set(&pool.pc[i], t->key, text, &why) != 0) {
 			if (asprintf(&t->status[i], "failed: %s", why ? why : "invalid") < 0)
@@ -250,16 +337,25 @@ sweep_run(struct sweep_table *t, const struct mrlg_case *c, const struct sweep_s
 		pthread_join(tid[--started], NULL);
 	if (atomic_load(&pool.nomem))
 		goto nomem;
+	if (sweep_columns(t, pool.rows, cause) != 0)
+		goto out;
 	for (i = 0; i < t->npoints; i++)
 		if (strcmp(t->status[i], "ok") != 0)
 			t->n_failed++;
 	t->created = 0;
-	free(pool.pc);
-	return 0;
+	rc = 0;
+	goto out;
 nomem:
+	mrlg_error(cause, "out of memory");
+out:
+	if (pool.rows != NULL)
+		for (i = 0; i < t->npoints; i++)
+			sweep_rows_free(&pool.rows[i]);
+	free(pool.rows);
 	free(pool.pc);
-	sweep_free(t);
-	return mrlg_error(cause, "out of memory");
+	if (rc != 0)
+		sweep_free(t);
+	return rc;
 }
 
 void
@@ -270,6 +366,10 @@ sweep_free(struct sweep_table *t)
 	if (t->status != NULL)
 		for (i = 0; i < t->npoints; i++)
 			free(t->status[i]);
+	for (i = 0; i < t->ncols; i++) {
+		free(t->col_key[i]);
+		free(t->col_unit[i]);
+	}
 	free(t->status);
 	free(t->x);
 	free(t->v);

@@ -1,5 +1,8 @@
 /* param-sweep.h - --sweep section.key=FROM:TO:STEP: the case run at each point,
- * one table row per point with the swept value and every --summary result. */
+ * one table row per point with the swept value and every --summary result
+ * (the columns are every key that any point's flow gives, in --summary's
+ * order: a certification case's cert.* and a measured case's measured.* among
+ * them; a point without one, e.g. with no admissible design, has none there). */
 #ifndef MRLG_PARAM_SWEEP_H
 #define MRLG_PARAM_SWEEP_H
 
@@ -11,14 +14,14 @@
 #include "run.h"
 
 #define SWEEP_MAX_POINTS 1000
-#define SWEEP_MAX_COLS 128
+#define SWEEP_MAX_COLS 512
 
 struct sweep_table {
 	char key[64];			/* the swept key, section.name */
 	char key_unit[32];		/* its SI unit ("1": none) */
-	size_t ncols;			/* result columns */
-	const char *col_key[SWEEP_MAX_COLS];	/* --summary keys */
-	const char *col_unit[SWEEP_MAX_COLS];	/* their SI units */
+	size_t ncols;			/* result columns: every --summary key of a point */
+	char *col_key[SWEEP_MAX_COLS];	/* --summary keys, in their order */
+	char *col_unit[SWEEP_MAX_COLS];	/* their SI units */
 	size_t npoints;
 	double *x;			/* npoints swept values, SI */
 	double *v;			/* npoints × ncols results (NAN where a point failed) */

@@ -229,6 +229,20 @@ check "a sweep shows the swept values in the unit typed: valve.h (mm) 0.58 0.59 
 	[ "$(cut -d, -f1 "$W/sweep.csv" | tr '\n' ' ')" = "valve.h (mm) 0.58 0.59 0.6 " ]
 # The cap is judged on the point count, slack included: exactly 1000 points
 # run (on every core), 1001 are refused.
+# The columns are every key a point gives: a certification case's drop cases
+# and the chosen design among them, each equal to the single run's.
+f23="$top_srcdir/templates/far23-example.ini"
+"$report" -q --sweep valve.h=0.55mm:0.59mm:0.04mm -o "$W/sweep23.csv" "$f23"
+for key in cert.limit.load_factor final.peak_force sizing.gap; do
+	col=$(head -n1 "$W/sweep23.csv" | tr ',' '\n' | grep -n "^$key (" | cut -d: -f1)
+	i=0
+	for h in 0.55 0.59; do
+		want=$("$report" --summary --set valve.h=${h}mm "$f23" | awk -v k="$key" '$1 == k { print $2 }')
+		got=$(awk -F, -v r=$((i + 2)) -v c="${col:-0}" 'NR == r && c > 0 { printf "%.6g", $c }' "$W/sweep23.csv")
+		check "FAR 23 sweep h = $h mm: $key '$got' equals the single run's '$want'" [ -n "$want" ] && [ "$got" = "$want" ]
+		i=$((i + 1))
+	done
+done
 "$report" -q --sweep 'valve.h=0.5mm:1.499mm:0.001mm' -o "$W/sweep1000.csv"; rc=$?
 check "a sweep of exactly 1000 points runs (exit $rc)" [ "$rc" = 0 ] && \
 	[ "$(wc -l < "$W/sweep1000.csv")" = 1001 ] && \
