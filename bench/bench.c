@@ -266,7 +266,8 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 /* The semi-active control (issue 10): one controlled worst-case impact (the
  * plateau law with the built-in case's 28 V current driver and 18.7 ms
  * coil) against one uncontrolled (constant tau_y,max), the two timed in
- * turn, round after round, on the case's final valve; and the landing
+ * turn, round after round, on the case's final valve; the passive
+ * orifice's tuning; and the landing
  * envelope (the case's 11 x 7 grid, every strategy) on all processors. */
 static void
 bench_control(void)
@@ -284,7 +285,8 @@ bench_control(void)
 	struct mrlg_strut st;
 	struct mrlg_valve v;
 	const struct mrlg_control_study *cs;
-	double te[3], t0;
+	struct mrlg_orifice_result orf;
+	double te[3], to[7], t0;
 	char *cause = NULL;
 	int i, k;
 
@@ -313,6 +315,19 @@ bench_control(void)
 	    "  (%.1f x, target 2 x)\n", ROUNDS, 1e6 * bench_median(t[0], ROUNDS), res[0].nsteps,
 	    res[0].nrhs, 1e6 * bench_median(t[1], ROUNDS), res[1].nsteps, res[1].nrhs,
 	    bench_median(t[1], ROUNDS) / bench_median(t[0], ROUNDS));
+	/* The passive orifice's tuning, as the study runs it. */
+	ip[0].tau_y = 0.0;
+	for (i = 0; i < 7; i++) {
+		t0 = bench_clock(CLOCK_MONOTONIC);
+		if (mrlg_orifice_tune(ws, &st, &ip[0], c.rho, c.Cd, f->worst_run.Q_max, &orf,
+		    &cause) != 0)
+			die("control: orifice", cause);
+		to[i] = bench_clock(CLOCK_MONOTONIC) - t0;
+	}
+	printf("  passive orifice tuning (worst case): %.1f ms (median of 7), %u runs, %lu steps; "
+	    "A %.4f mm2 (first guess %.2f), Fs,max %.1f N\n", 1e3 * bench_median(to, 7),
+	    orf.evals, orf.steps, 1e6 * orf.A, 1e6 * orf.A0, orf.Fs_max);
+	ip[0].tau_y = c.tau_y_max;
 	es = (struct mrlg_envelope_spec){
 		.v_min = c.env_v_min, .v_max = c.env_v_max, .n_v = c.env_n_v,
 		.m_min = c.env_m_min * c.mp, .m_max = c.env_m_max * c.mp, .n_m = c.env_n_m,

@@ -118,7 +118,8 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 		goto done;
 
 	/* The passive strut: its orifice tuned at the worst case. */
-	if (mrlg_orifice_tune(ws, &st, &ip, c->rho, c->Cd, &cs->orifice, cause) != 0)
+	if (mrlg_orifice_tune(ws, &st, &ip, c->rho, c->Cd, worst->Q_max, &cs->orifice,
+	    cause) != 0)
 		goto done;
 	mrlg_orifice_control(&cs->passive, c->rho, c->Cd, cs->orifice.A);
 	ip.control = &cs->passive;

@@ -27,19 +27,33 @@ void mrlg_orifice_control(struct mrlg_control *c, double rho, double Cd, double 
 #define MRLG_ORIFICE_A_MIN 1e-6
 #define MRLG_ORIFICE_A_MAX 3e-4
 
+/* The area whose orifice drops (F - Pa0 a2o) / a2i at flow Q (m³/s): the
+ * strut st's force F (N) with the gas at its preload, the first guess of
+ * the tuning (F the ideal bound, Q the worst case's peak flow), m². */
+double mrlg_orifice_estimate(const struct mrlg_strut *st, double F, double Q, double rho,
+    double Cd);
+
 struct mrlg_orifice_result {
 	double A;		/* the area of least peak strut force, m² */
 	double Fs_max;		/* that peak force, N */
+	double A0;		/* the first guess (mrlg_orifice_estimate), m² */
 	unsigned evals;		/* impact runs used */
+	unsigned long steps;	/* their steps */
 };
 
 /* Tune the orifice of strut st (its MR valve is not used) for impact ip
  * (ip->control is ignored): the area in [MRLG_ORIFICE_A_MIN, _MAX] that
- * minimises the peak strut force of the run to its first rebound, to 1e-4
- * relative in A; runs that bottom or chatter are kept out of the optimum.  ws is the caller's.  0, or -1 and *cause
- * when every area bottoms the strut. */
+ * minimises the peak strut force of the compression stroke.  That peak is
+ * either at the peak flow (a small orifice; it falls as A grows) or at the
+ * end of the stroke (a large one; it rises): the least is the kink where
+ * the two meet, found to 1e-4 relative in A from the estimate at the ideal
+ * bound's force and flow Q (the worst case's peak flow, m³/s; 0: a2i
+ * Vsink), bracketed by where the peak falls, then by the kink of the two
+ * branches' secant lines.  A run that bottoms or fails counts as a too
+ * large orifice.  ws is the caller's.  0, or -1 and *cause when every run
+ * bottoms the strut. */
 int mrlg_orifice_tune(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
-    const struct mrlg_impact_params *ip, double rho, double Cd,
+    const struct mrlg_impact_params *ip, double rho, double Cd, double Q,
     struct mrlg_orifice_result *res, char **cause);
 
 #endif

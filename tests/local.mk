@@ -121,6 +121,11 @@ check_PROGRAMS += tests/test-control
 tests_test_control_SOURCES = tests/test-control.c tests/check.h
 tests_test_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-control
+# The passive orifice's first guess and tuning.
+check_PROGRAMS += tests/test-orifice
+tests_test_orifice_SOURCES = tests/test-orifice.c tests/check.h
+tests_test_orifice_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-orifice
 
 # The survey's generator, distributions, statistics and plan.
 check_PROGRAMS += tests/test-survey

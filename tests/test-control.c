@@ -335,7 +335,7 @@ test_energy_all(void)
 		}
 		mrlg_control_setup(&ctl, &st, &ip, 0.97);
 		if (k == 4) {
-			rc = mrlg_orifice_tune(ws, &st, &ip, c.rho, c.Cd, &orf, NULL);
+			rc = mrlg_orifice_tune(ws, &st, &ip, c.rho, c.Cd, 0.0, &orf, NULL);
 			mrlg_orifice_control(&ctl, c.rho, c.Cd, orf.A);
 		}
 		ip.control = k == 0 ? NULL : &ctl;
