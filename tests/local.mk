@@ -126,6 +126,10 @@ check_PROGRAMS += tests/test-orifice
 tests_test_orifice_SOURCES = tests/test-orifice.c tests/check.h
 tests_test_orifice_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-orifice
+check_PROGRAMS += tests/test-control-study
+tests_test_control_study_SOURCES = tests/test-control-study.c tests/check.h
+tests_test_control_study_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-control-study
 
 # The survey's generator, distributions, statistics and plan.
 check_PROGRAMS += tests/test-survey
