@@ -386,6 +386,53 @@ measured(FILE *fp, const struct report_run *r)
 	}
 }
 
+/* Every landing of the envelope: one row per point and strategy, the
+ * points in the order of the engine's grid (sink speed fastest). */
+static void
+envelope(FILE *fp, const struct report_run *r)
+{
+	const struct mrlg_envelope *e = &r->f.control.env;
+	struct mrlg_envelope_cell x = { .e = e };
+	const struct mrlg_qty *t;
+	char head[64];
+	size_t k, n;
+
+	t = mrlg_qty_envelope(&n);
+	fputs("strategy,", fp);
+	for (k = 0; k < n; k++) {
+		mrlg_qty_heading(&t[k], head, sizeof head);
+		field(fp, head, k + 1 == n);
+	}
+	for (x.im = 0; x.im < e->n_m; x.im++)
+		for (x.iv = 0; x.iv < e->n_v; x.iv++)
+			for (x.k = 0; x.k < MRLG_CONTROL_NSTRATEGIES; x.k++) {
+				field(fp, mrlg_control_strategy_name(x.k), 0);
+				for (k = 0; k < n; k++)
+					num(fp, mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], &x)),
+					    k + 1 == n);
+			}
+}
+
+/* The coil-speed study: the plateau law at the worst case, one row per
+ * factor on the coil's inductance. */
+static void
+coil_speed(FILE *fp, const struct report_run *r)
+{
+	struct mrlg_coil_speed_row x = { .cs = &r->f.control };
+	const struct mrlg_qty *t;
+	char head[64];
+	size_t k, n;
+
+	t = mrlg_qty_coil_speed(&n);
+	for (k = 0; k < n; k++) {
+		mrlg_qty_heading(&t[k], head, sizeof head);
+		field(fp, head, k + 1 == n);
+	}
+	for (x.i = 0; x.i < MRLG_STUDY_N_L; x.i++)
+		for (k = 0; k < n; k++)
+			num(fp, mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], &x)), k + 1 == n);
+}
+
 static const struct { enum csv_data what; const char *name; void (*write)(FILE *,
     const struct report_run *); } csv_table[] = {
 	{ CSV_SUMMARY, "summary", summary },
@@ -398,6 +445,8 @@ static const struct { enum csv_data what; const char *name; void (*write)(FILE *
 	{ CSV_REQUIREMENTS, "requirements", requirements },
 	{ CSV_CERTIFICATION, "certification", certification },
 	{ CSV_MEASURED, "measured", measured },
+	{ CSV_ENVELOPE, "envelope", envelope },
+	{ CSV_COIL_SPEED, "coil_speed", coil_speed },
 };
 
 const char *
@@ -431,6 +480,13 @@ csv_data_name_at(size_t i)
 	return i < sizeof csv_table / sizeof csv_table[0] ? csv_table[i].name : NULL;
 }
 
+/* A table of the landing envelope's study. */
+static int
+csv_envelope(enum csv_data what)
+{
+	return what == CSV_ENVELOPE || what == CSV_COIL_SPEED;
+}
+
 size_t
 csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 {
@@ -441,7 +497,8 @@ csv_tables(const struct report_run *r, enum csv_data *out, size_t max)
 		if (csv_table[i].what != CSV_WORST && (r->impacts ||
 		    (csv_table[i].what != CSV_METRICS && csv_table[i].what != CSV_SERIES)) &&
 		    (csv_table[i].what != CSV_CERTIFICATION || r->f.cert.basis != MRLG_CERT_NONE) &&
-		    (csv_table[i].what != CSV_MEASURED || r->f.val != NULL))
+		    (csv_table[i].what != CSV_MEASURED || r->f.val != NULL) &&
+		    (!csv_envelope(csv_table[i].what) || r->f.control.have_envelope))
 			out[n++] = csv_table[i].what;
 	return n;
 }
@@ -456,6 +513,9 @@ csv_write(FILE *fp, const struct report_run *r, enum csv_data what, char **cause
 	if (what == CSV_CERTIFICATION && r->f.cert.basis == MRLG_CERT_NONE)
 		return mrlg_error(cause, "--data certification: the case has no certification "
 		    "basis (certification.basis = none)");
+	if (csv_envelope(what) && !r->f.control.have_envelope)
+		return mrlg_error(cause, "--data %s: the landing envelope was not run "
+		    "(--no-envelope)", csv_data_name(what));
 	if (what == CSV_MEASURED && r->f.val == NULL)
 		return mrlg_error(cause, "--data measured: the case has no [measurement] "
 		    "(measurement.file)");

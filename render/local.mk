@@ -8,7 +8,7 @@ render_libmrlgplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
 	render/plot.c render/plot.h render/plot-int.h \
-	render/plot-ticks.c render/plot-draw.c render/plot-place.c \
+	render/plot-ticks.c render/plot-draw.c render/plot-place.c render/plot-contour.c \
 	render/page-table.c render/page-table.h \
 	render/page.c render/page.h
 
@@ -32,8 +32,11 @@ render_libmrlgreport_a_SOURCES = \
 	render/report-figures.c render/report-figures.h \
 	render/report-validation.c render/report-validation.h \
 	render/report-cert.c render/report-cert.h \
+	render/report-envelope.c render/report-envelope.h \
 	render/report-pdf.c render/report-pdf.h \
 	render/xlsx.c render/xlsx.h \
+	render/xlsx-book.c render/xlsx-book.h \
+	render/xlsx-envelope.c render/xlsx-envelope.h \
 	render/csv.c render/csv.h \
 	render/param-sweep.c render/param-sweep.h \
 	render/text-out.c render/text-out.h \

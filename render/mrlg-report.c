@@ -754,7 +754,11 @@ one_case(const struct report_opts *o, const struct output *outs, int index, int 
 		sweep_free(&t);
 		goto out;
 	}
-	if (run_case(r, c, o->sets, o->n_sets, o->n_outputs > 0, progress_step, NULL, &cause) != 0) {
+	/* The landing envelope runs for every review and summary (unless
+	 * --no-envelope), so that --summary's envelope.* keys are those of the
+	 * PDF and the XLSX; a --sweep, above, runs none. */
+	if (run_case(r, c, o->sets, o->n_sets, (o->n_outputs > 0 ? RUN_IMPACTS : 0) |
+	    (o->no_envelope ? 0 : RUN_ENVELOPE), progress_step, NULL, &cause) != 0) {
 		complain(cause);
 		run_free(r);
 		status = EXIT_INVALID;

@@ -16,7 +16,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_SUMMARY = 256, O_TABLE, O_SET, O_SWEEP, O_FORMAT, O_FIGURE, O_DPI, O_DATA,
-	O_CHECK, O_KEYS, O_SERIES, O_FIT, O_STDIN_NAME,
+	O_CHECK, O_KEYS, O_SERIES, O_FIT, O_STDIN_NAME, O_NO_ENVELOPE,
 };
 
 /* The choices of an option, from the table of what it names. */
@@ -40,6 +40,7 @@ static const struct opt_def opt_table[] = {
 	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)", NULL },
 	{ "keys", no_argument, O_KEYS, NULL, "list every case-file key with its unit, default and range", NULL },
 	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the design is not met; print those not met and the conditional ones", NULL },
+	{ "no-envelope", no_argument, O_NO_ENVELOPE, NULL, "leave out the landing envelope and the coil-speed study (their figures, sheets, tables and envelope.* keys): quicker", NULL },
 	{ "stdin-name", required_argument, O_STDIN_NAME, "FILE", "the case given as - (read from standard input) is named FILE: shown so, its data files read beside FILE", NULL },
 	{ "quiet", no_argument, O_QUIET, NULL, "no progress or notes on standard error", NULL },
 	{ "help", no_argument, O_HELP, NULL, "print this help", NULL },
@@ -296,6 +297,9 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			break;
 		case O_CHECK:
 			o->check = 1;
+			break;
+		case O_NO_ENVELOPE:
+			o->no_envelope = 1;
 			break;
 		case O_KEYS:
 			o->keys = 1;

@@ -21,6 +21,10 @@ enum figure_id {
 	FIG_7 = 7, FIG_8, FIG_9, FIG_10, FIG_11,
 	FIG_FAILSAFE = 12,
 	FIG_CERT = 13,		/* the drop cases of [certification] */
+	FIG_ENVELOPE,		/* the landing envelope: peak force per strategy */
+	FIG_GAIN,		/* the envelope: gain over the passive strut */
+	FIG_DRIVES,		/* the plateau law under the two coil drives */
+	FIG_COIL,		/* the coil-speed study */
 };
 
 /* What a CSV output holds (--data). */
@@ -31,6 +35,8 @@ enum csv_data {
 	CSV_REQUIREMENTS,	/* the verdicts of requirements.h */
 	CSV_CERTIFICATION,	/* the drop cases of [certification] */
 	CSV_MEASURED,	/* the measured tests as used, with the simulation beside them */
+	CSV_ENVELOPE,	/* the landing envelope: every point under every strategy */
+	CSV_COIL_SPEED,	/* the coil-speed study of the plateau law */
 };
 
 /* A parsed --sweep section.key=FROM:TO:STEP (texts as given, with units). */
@@ -44,6 +50,7 @@ struct report_opts {
 	int table;			/* --table 1|2, 0 if not given */
 	int keys;			/* --keys */
 	int check;			/* --check */
+	int no_envelope;		/* --no-envelope */
 	int quiet;			/* --quiet */
 	int dpi;			/* --dpi, default 150 */
 	int dpi_given;			/* 1: --dpi was given */

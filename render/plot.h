@@ -119,6 +119,15 @@ int plot_panel_add_vline(struct plot_panel *p, double x,
 int plot_panel_add_point(struct plot_panel *p, double x, double y,
     const struct plot_style *style, const char *label, char **cause);
 
+/* Contour lines of a field on the grid x[0, nx) × y[0, ny) (both
+ * ascending; z[j nx + i] is the value at (x[i], y[j]), NAN where there is
+ * none: cells touching it get no line) at each of levels[0, nlevels), by
+ * marching squares: level l is one series in style plot_style_auto(l),
+ * named labels[l] (labels may be NULL). */
+int plot_panel_add_contour(struct plot_panel *p, const double *x, size_t nx, const double *y,
+    size_t ny, const double *z, const double *levels, size_t nlevels,
+    const char *const *labels, char **cause);
+
 /* Draw the panel (title, labels and all) inside the box (x, y, w, h), pt.
  * -1 with *cause if the box is too small for the axes or cairo fails. */
 int plot_panel_draw(const struct plot_panel *p, cairo_t *cr, double x,

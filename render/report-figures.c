@@ -13,6 +13,7 @@
 #include "figures.h"
 #include "case-model.h"
 #include "report-cert.h"
+#include "report-envelope.h"
 #include "report-figures.h"
 #include "report-validation.h"
 #include "tables.h"
@@ -692,6 +693,15 @@ static const struct figure_def figure_table[] = {
 	  .build = build_fig10, .landings = landings_fig10 },
 	{ .id = FIG_11, .name = "11", .heading = "Figure 11: less severe impacts", .height = 520,
 	  .build = build_fig11, .landings = landings_fig11 },
+	{ .id = FIG_ENVELOPE, .name = "envelope", .heading = "Landing envelope: peak strut force",
+	  .height = 560, .build = envelope_build_force, .applies = envelope_applies },
+	{ .id = FIG_GAIN, .name = "gain", .heading = "Landing envelope: gain over the passive strut",
+	  .height = 330, .build = envelope_build_gain, .applies = envelope_applies,
+	  .table = envelope_gain_table },
+	{ .id = FIG_DRIVES, .name = "drives", .heading = "Plateau law: voltage drive against a current driver",
+	  .height = 560, .build = envelope_build_drives, .applies = envelope_applies },
+	{ .id = FIG_COIL, .name = "coil", .heading = "Coil speed: where the closed loop stops paying off",
+	  .height = 300, .build = envelope_build_coil, .applies = envelope_applies },
 	{ .id = FIG_FAILSAFE, .name = "failsafe", .heading = "Fail-safe: worst case without power", .height = 330,
 	  .build = build_failsafe, .landings = landings_failsafe },
 	{ .id = FIG_CERT, .name = "cert", .heading = "Certification: load against stroke of the drop cases",

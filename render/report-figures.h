@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 #include "options.h"
+#include "page.h"
 #include "plot.h"
 #include "run.h"
 
@@ -29,6 +30,8 @@ struct figure_def {
 	size_t (*landings)(const struct report_run *r, struct figure_landing *out);
 	/* 1 if r has the figure; NULL: every run has it. */
 	int (*applies)(const struct report_run *r);
+	/* A table of the PDF page under the figure (and its landings); NULL: none. */
+	int (*table)(struct page_doc *d, const struct report_run *r, char **cause);
 };
 
 /* 1 if run r has figure def (the certification figure needs a basis). */

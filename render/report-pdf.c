@@ -284,7 +284,8 @@ figure_page(struct page_doc *d, const struct report_run *r, const struct figure_
 		return -1;
 	rc = page_doc_new_page(d, cause) != 0 || page_doc_heading(d, 1, def->heading, cause) != 0 ||
 	    page_doc_figure(d, fig, def->height, cause) != 0 ||
-	    landings_table(d, r, def, cause) != 0 ? -1 : 0;
+	    landings_table(d, r, def, cause) != 0 ||
+	    (def->table != NULL && def->table(d, r, cause) != 0) ? -1 : 0;
 	plot_figure_free(fig);
 	return rc;
 }

@@ -17,10 +17,11 @@ flow_progress(void *arg, double fraction)
 
 int
 run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
-    int n_sets, int impacts, run_progress_fn progress, void *arg, char **cause)
+    int n_sets, int what, run_progress_fn progress, void *arg, char **cause)
 {
+	int impacts = (what & RUN_IMPACTS) != 0;
 	struct mrlg_flow_opts o = { .series = impacts, .progress = flow_progress, .arg = r,
-	    .fit = 1 };
+	    .fit = 1, .envelope = (what & RUN_ENVELOPE) != 0 };
 
 	memset(r, 0, sizeof *r);
 	r->c = *c;

@@ -22,11 +22,15 @@ struct report_run {
 /* A progress callback: what is being done, step done of total. */
 typedef void (*run_progress_fn)(void *arg, const char *what, int done, int total);
 
-/* Run case c (already read and overridden) into r; with impacts, also lay
- * out the review's impacts and run Figure 7's gaps (a sweep leaves them out).  Returns 0, or -1 with
- * *cause.  Free with run_free, also after a failure. */
+/* What run_case runs besides the design flow. */
+#define RUN_IMPACTS	0x1	/* lay out the review's impacts, run Figure 7's gaps */
+#define RUN_ENVELOPE	0x2	/* the landing envelope and the coil-speed study */
+
+/* Run case c (already read and overridden) into r, with what the RUN_*
+ * bits of what ask.  Returns 0, or -1 with *cause.  Free with run_free,
+ * also after a failure. */
 int run_case(struct report_run *r, const struct mrlg_case *c, const char *const *sets,
-    int n_sets, int impacts, run_progress_fn progress, void *arg, char **cause);
+    int n_sets, int what, run_progress_fn progress, void *arg, char **cause);
 
 void run_free(struct report_run *r);
 

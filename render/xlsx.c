@@ -19,96 +19,10 @@
 #include "figures.h"
 #include "tables.h"
 #include "xlsx.h"
+#include "xlsx-book.h"
+#include "xlsx-envelope.h"
 
 #define MAX_Q 256
-
-struct book {
-	lxw_workbook *wb;
-	lxw_format *head, *num, *num3, *num6, *integer, *wrap, *bad;
-};
-
-static int
-book_open(struct book *b, const char *path, const char *title, time_t created, char **cause)
-{
-	lxw_workbook_options opt = { .constant_memory = LXW_TRUE, .tmpdir = NULL };
-	lxw_doc_properties props = { 0 };
-
-	memset(b, 0, sizeof *b);
-	if ((b->wb = workbook_new_opt(path, &opt)) == NULL)
-		return mrlg_error(cause, "%s: cannot start the workbook", path);
-	props.title = (char *)title;
-	props.author = (char *)"mrlg-report " PACKAGE_VERSION;
-	props.comments = (char *)"Written by mrlg-report; see mrlg-report(1).";
-	props.created = created;
-	workbook_set_properties(b->wb, &props);
-	b->head = workbook_add_format(b->wb);
-	format_set_bold(b->head);
-	format_set_bottom(b->head, LXW_BORDER_THIN);
-	format_set_text_wrap(b->head);
-	format_set_align(b->head, LXW_ALIGN_VERTICAL_TOP);
-	b->num = workbook_add_format(b->wb);
-	format_set_num_format(b->num, "0.0000");
-	b->num3 = workbook_add_format(b->wb);
-	format_set_num_format(b->num3, "0.000");
-	b->num6 = workbook_add_format(b->wb);
-	format_set_num_format(b->num6, "0.00000E+00");
-	b->integer = workbook_add_format(b->wb);
-	format_set_num_format(b->integer, "0");
-	b->wrap = workbook_add_format(b->wb);
-	format_set_text_wrap(b->wrap);
-	b->bad = workbook_add_format(b->wb);
-	format_set_bold(b->bad);
-	format_set_font_color(b->bad, LXW_COLOR_RED);
-	return 0;
-}
-
-static int
-book_close(struct book *b, const char *path, char **cause)
-{
-	lxw_error e = workbook_close(b->wb);
-
-	b->wb = NULL;
-	if (e != LXW_NO_ERROR)
-		return mrlg_error(cause, "%s: %s", path, lxw_strerror(e));
-	return 0;
-}
-
-/* A header row: texts, frozen, with widths. */
-static void
-header(struct book *b, lxw_worksheet *ws, const char *const *cols, const double *widths,
-    int n)
-{
-	int i;
-
-	for (i = 0; i < n; i++) {
-		worksheet_write_string(ws, 0, (lxw_col_t)i, cols[i], b->head);
-		worksheet_set_column(ws, (lxw_col_t)i, (lxw_col_t)i, widths[i], NULL);
-	}
-	worksheet_freeze_panes(ws, 1, 0);
-}
-
-/* A number, or an empty cell when it is not finite. */
-static void
-number(lxw_worksheet *ws, lxw_row_t row, lxw_col_t col, double v, lxw_format *fmt)
-{
-	if (isfinite(v))
-		worksheet_write_number(ws, row, col, v, fmt);
-}
-
-/* A format by the size of the value: SI values span many decades. */
-static lxw_format *
-si_format(struct book *b, double v)
-{
-	double a = fabs(v);
-
-	return a == 0 || (a >= 1e-2 && a < 1e5) ? b->num : b->num6;
-}
-
-static void
-unit_text(const char *si, char *out, size_t size)
-{
-	snprintf(out, size, "%s", strcmp(si, "1") == 0 ? "-" : si);
-}
 
 static void
 sheet_summary(struct book *b, const struct report_run *r)
@@ -120,12 +34,12 @@ sheet_summary(struct book *b, const struct report_run *r)
 	size_t n = mrlg_flow_quantities(&r->f, q, MAX_Q), i;
 	char unit[32];
 
-	header(b, ws, cols, widths, 4);
+	book_header(b, ws, cols, widths, 4);
 	for (i = 0; i < n && i < MAX_Q; i++) {
-		unit_text(q[i].unit, unit, sizeof unit);
+		book_unit_text(q[i].unit, unit, sizeof unit);
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, q[i].key, NULL);
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, q[i].label, NULL);
-		number(ws, (lxw_row_t)(i + 1), 2, q[i].value, si_format(b, q[i].value));
+		book_number(ws, (lxw_row_t)(i + 1), 2, q[i].value, book_si_format(b, q[i].value));
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 3, unit, NULL);
 	}
 }
@@ -146,7 +60,7 @@ sheet_table1(struct book *b, const struct report_run *r)
 	lxw_row_t row;
 
 	keys = mrlg_case_keys(&n);
-	header(b, ws, cols, widths, 8);
+	book_header(b, ws, cols, widths, 8);
 	for (i = 0; i < n; i++) {
 		k = &keys[i];
 		row = (lxw_row_t)(i + 1);
@@ -155,7 +69,7 @@ sheet_table1(struct book *b, const struct report_run *r)
 		markup_plain(k->symbol, sym, sizeof sym);
 		table1_value(&r->f, k, value, sizeof value, unit, sizeof unit);
 		table1_source(&r->f, i, source, sizeof source);
-		unit_text(k->unit, si_unit, sizeof si_unit);
+		book_unit_text(k->unit, si_unit, sizeof si_unit);
 		worksheet_write_string(ws, row, 0, key, NULL);
 		worksheet_write_string(ws, row, 1, k->help, NULL);
 		worksheet_write_string(ws, row, 2, sym, NULL);
@@ -164,7 +78,7 @@ sheet_table1(struct book *b, const struct report_run *r)
 			/* The value used, also where the case left it to the flow. */
 			if (!mrlg_flow_input_used(&r->f, k, &si, &from))
 				si = *(const double *)slot;
-			number(ws, row, 3, si, si_format(b, si));
+			book_number(ws, row, 3, si, book_si_format(b, si));
 			worksheet_write_string(ws, row, 4, si_unit, NULL);
 			break;
 		case MRLG_KEY_INT:
@@ -195,7 +109,7 @@ sheet_table2(struct book *b, const struct report_run *r)
 	char label[160], sym[32], unit[16], formula[64];
 	lxw_row_t row;
 
-	header(b, ws, cols, widths, 7);
+	book_header(b, ws, cols, widths, 7);
 	for (i = 0; i < n; i++) {
 		if (strcmp(rows[i].key, "valve.stages") == 0)
 			i_n = i;
@@ -213,7 +127,7 @@ sheet_table2(struct book *b, const struct report_run *r)
 			    row_l + 2, rows[i].q->scale, i_n + 2);
 			worksheet_write_formula_num(ws, row, 2, formula, b->num, rows[i].value);
 		} else {
-			number(ws, row, 2, rows[i].value,
+			book_number(ws, row, 2, rows[i].value,
 			    rows[i].q->flags & MRLG_QTY_INT ? b->integer : b->num);
 		}
 		worksheet_write_string(ws, row, 3, unit, NULL);
@@ -341,7 +255,7 @@ fig8_indicators(struct book *b, lxw_worksheet *ws, lxw_row_t row, const struct m
 			worksheet_write_formula_num(ws, row, fc->col[k], formula, b->num,
 			    mrlg_qty_shown(q, mrlg_qty_indicator(q, d)));
 		} else {
-			number(ws, row, fc->col[k], mrlg_qty_shown(q, mrlg_qty_indicator(q, d)),
+			book_number(ws, row, fc->col[k], mrlg_qty_shown(q, mrlg_qty_indicator(q, d)),
 			    b->num);
 		}
 		if (q->limit != MRLG_LIMIT_NONE && q->limit != MRLG_LIMIT_DP) {
@@ -371,7 +285,7 @@ fig8_rows(struct book *b, lxw_worksheet *ws, const struct report_run *r,
 	for (i = 0; i < s->n; i++) {
 		d = &s->rows[i];
 		row = (lxw_row_t)(i + 1);
-		number(ws, row, 0, mrlg_qty_shown(gap, d->geo.h), b->num3);
+		book_number(ws, row, 0, mrlg_qty_shown(gap, d->geo.h), b->num3);
 		worksheet_write_number(ws, row, 1, d->geo.stages, b->integer);
 		worksheet_write_number(ws, row, 2, d->geo.wraps, b->integer);
 		worksheet_write_boolean(ws, row, 3, d->feasible, NULL);
@@ -492,7 +406,7 @@ sheet_requirements(struct book *b, const struct report_run *r)
 	lxw_row_t row;
 	size_t i;
 
-	header(b, ws, cols, widths, 10);
+	book_header(b, ws, cols, widths, 10);
 	for (i = 0; i < r->f.n_req; i++) {
 		q = &r->f.req[i];
 		row = (lxw_row_t)(i + 1);
@@ -534,7 +448,7 @@ sheet_certification(struct book *b, const struct report_run *r)
 		cert_case_name(&ct->cases[k], names[k], sizeof names[k]);
 		cols[2 + k] = names[k];
 	}
-	header(b, ws, cols, widths, 2 + (int)ct->n);
+	book_header(b, ws, cols, widths, 2 + (int)ct->n);
 	worksheet_write_string(ws, row, 0, "rule", NULL);
 	for (k = 0; k < ct->n; k++)
 		worksheet_write_string(ws, row, (lxw_col_t)(2 + k), ct->cases[k].rule, NULL);
@@ -578,7 +492,7 @@ sheet_about(struct book *b, const struct report_run *r)
 	};
 	size_t i;
 
-	header(b, ws, cols, widths, 2);
+	book_header(b, ws, cols, widths, 2);
 	for (i = 0; i < sizeof items / sizeof items[0]; i++) {
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 0, items[i][0], NULL);
 		worksheet_write_string(ws, (lxw_row_t)(i + 1), 1, items[i][1], NULL);
@@ -621,7 +535,7 @@ sheet_metrics(struct book *b, const struct report_run *r)
 	lxw_col_t c;
 
 	t = mrlg_qty_impact(&n);
-	header(b, ws, inputs, widths, (int)ni);
+	book_header(b, ws, inputs, widths, (int)ni);
 	for (k = 0; k < n; k++) {
 		c = (lxw_col_t)(ni + k);
 		mrlg_qty_heading(&t[k], head, sizeof head);
@@ -638,15 +552,15 @@ sheet_metrics(struct book *b, const struct report_run *r)
 		row = (lxw_row_t)(i + 1);
 		worksheet_write_string(ws, row, 0, x->name, NULL);
 		worksheet_write_boolean(ws, row, 1, x->ok, NULL);
-		number(ws, row, 2, x->ip.mp, b->num3);
-		number(ws, row, 3, x->ip.vsink, b->num3);
-		number(ws, row, 4, x->ip.lift, b->num3);
-		number(ws, row, 5, mrlg_show(MRLG_SHOW_STRESS, x->ip.tau_y), b->num3);
-		number(ws, row, 6, mrlg_show(MRLG_SHOW_LENGTH, x->valve.h), b->num);
+		book_number(ws, row, 2, x->ip.mp, b->num3);
+		book_number(ws, row, 3, x->ip.vsink, b->num3);
+		book_number(ws, row, 4, x->ip.lift, b->num3);
+		book_number(ws, row, 5, mrlg_show(MRLG_SHOW_STRESS, x->ip.tau_y), b->num3);
+		book_number(ws, row, 6, mrlg_show(MRLG_SHOW_LENGTH, x->valve.h), b->num);
 		for (k = 0; k < n; k++) {
 			double v = mrlg_qty_shown(&t[k], mrlg_qty_si(&t[k], x->res));
 
-			number(ws, row, (lxw_col_t)(ni + k), v, si_format(b, v));
+			book_number(ws, row, (lxw_col_t)(ni + k), v, book_si_format(b, v));
 		}
 		run_sheet_name(x, i, sheet, sizeof sheet);
 		worksheet_write_string(ws, row, c, sheet, NULL);
@@ -877,7 +791,7 @@ sheet_fig9(struct book *b, const struct report_run *r)
 	for (i = 0; i < NPTS; i++) {
 		worksheet_write_number(ws, (lxw_row_t)(i + 1), 0, mrlg_qty_shown(qq, q[i]), b->num6);
 		for (k = 0; k < 4; k++)
-			number(ws, (lxw_row_t)(i + 1), (lxw_col_t)(1 + k), mrlg_qty_shown(qp, dp[k][i]),
+			book_number(ws, (lxw_row_t)(i + 1), (lxw_col_t)(1 + k), mrlg_qty_shown(qp, dp[k][i]),
 			    b->num);
 		if (i == 0) {
 			worksheet_write_number(ws, 1, 5, mrlg_qty_shown(qq, f->Q_max), b->num6);
@@ -957,15 +871,15 @@ sheet_measurement(struct book *b, const struct report_run *r)
 		for (k = t->i0; k < t->i1; k++, row++) {
 			worksheet_write_number(ws, row, 0, i + 1, b->integer);
 			worksheet_write_string(ws, row, 1, t->m.file, NULL);
-			number(ws, row, 2, t->m.t[k], b->num6);
-			number(ws, row, 3, t->m.t[k] - t->offset, b->num6);
+			book_number(ws, row, 2, t->m.t[k], b->num6);
+			book_number(ws, row, 3, t->m.t[k] - t->offset, b->num6);
 			for (q = 0; q < MRLG_MQ_N; q++) {
 				if (!used[q] || t->m.v[q] == NULL)
 					continue;
-				number(ws, row, (lxw_col_t)col[q], t->m.v[q][k], b->num6);
-				number(ws, row, (lxw_col_t)(col[q] + 1), t->sim[q][k], b->num6);
+				book_number(ws, row, (lxw_col_t)col[q], t->m.v[q][k], b->num6);
+				book_number(ws, row, (lxw_col_t)(col[q] + 1), t->sim[q][k], b->num6);
 				if (fv != NULL)
-					number(ws, row, (lxw_col_t)(col[q] + 2),
+					book_number(ws, row, (lxw_col_t)(col[q] + 2),
 					    fv->test[i].sim[q][k], b->num6);
 			}
 		}
@@ -995,23 +909,23 @@ sheet_fit(struct book *b, const struct report_run *r)
 	size_t k;
 	int i, j;
 
-	header(b, ws, cols, widths, 7);
+	book_header(b, ws, cols, widths, 7);
 	for (i = 0; i < fit->np; i++, row++) {
 		const struct mrlg_fit_param *p = &fit->p[i];
 
 		worksheet_write_string(ws, row, 0, p->k->key, NULL);
-		number(ws, row, 1, p->start, si_format(b, p->start));
-		number(ws, row, 2, p->value, si_format(b, p->value));
-		number(ws, row, 3, p->stderr_, si_format(b, p->stderr_));
-		number(ws, row, 4, p->lo95, si_format(b, p->lo95));
-		number(ws, row, 5, p->hi95, si_format(b, p->hi95));
-		unit_text(p->schema->unit, unit, sizeof unit);
+		book_number(ws, row, 1, p->start, book_si_format(b, p->start));
+		book_number(ws, row, 2, p->value, book_si_format(b, p->value));
+		book_number(ws, row, 3, p->stderr_, book_si_format(b, p->stderr_));
+		book_number(ws, row, 4, p->lo95, book_si_format(b, p->lo95));
+		book_number(ws, row, 5, p->hi95, book_si_format(b, p->hi95));
+		book_unit_text(p->schema->unit, unit, sizeof unit);
 		worksheet_write_string(ws, row, 6, unit, NULL);
 	}
 	row++;
 	for (k = 0; k < sizeof more / sizeof more[0]; k++, row++) {
 		worksheet_write_string(ws, row, 0, more[k].what, NULL);
-		number(ws, row, 2, more[k].v, k < 2 ? b->num : b->integer);
+		book_number(ws, row, 2, more[k].v, k < 2 ? b->num : b->integer);
 	}
 	if (fit->warning[0] != '\0')
 		worksheet_write_string(ws, row++, 0, fit->warning, b->bad);
@@ -1022,7 +936,7 @@ sheet_fit(struct book *b, const struct report_run *r)
 	for (i = 0, row++; i < fit->np; i++, row++) {
 		worksheet_write_string(ws, row, 0, fit->p[i].k->key, NULL);
 		for (j = 0; j < fit->np; j++)
-			number(ws, row, (lxw_col_t)(j + 1), fit->corr[i][j], b->num3);
+			book_number(ws, row, (lxw_col_t)(j + 1), fit->corr[i][j], b->num3);
 	}
 }
 
@@ -1049,6 +963,7 @@ xlsx_write_review(const char *path, const struct report_run *r, char **cause)
 		for (i = 0; i < r->rv.n; i++)
 			sheet_series(&b, &r->rv.runs[i], i);
 	}
+	xlsx_sheets_envelope(&b, r);
 	sheet_certification(&b, r);
 	if (r->f.val != NULL)
 		sheet_measurement(&b, r);
@@ -1070,12 +985,12 @@ xlsx_write_sweep(const char *path, const struct sweep_table *t, char **cause)
 	if (book_open(&b, path, "mrlg sweep", t->created, cause) != 0)
 		return -1;
 	ws = workbook_add_worksheet(b.wb, "Sweep");
-	unit_text(t->key_unit, unit, sizeof unit);
+	book_unit_text(t->key_unit, unit, sizeof unit);
 	snprintf(head, sizeof head, "%s (%s)", t->key, unit);
 	worksheet_write_string(ws, 0, 0, head, b.head);
 	worksheet_set_column(ws, 0, 0, 18, NULL);
 	for (j = 0; j < t->ncols; j++) {
-		unit_text(t->col_unit[j], unit, sizeof unit);
+		book_unit_text(t->col_unit[j], unit, sizeof unit);
 		snprintf(head, sizeof head, "%s (%s)", t->col_key[j], unit);
 		worksheet_write_string(ws, 0, (lxw_col_t)(j + 1), head, b.head);
 	}
@@ -1085,10 +1000,10 @@ xlsx_write_sweep(const char *path, const struct sweep_table *t, char **cause)
 	worksheet_freeze_panes(ws, 1, 1);
 	for (i = 0; i < t->npoints; i++) {
 		row = (lxw_row_t)(i + 1);
-		number(ws, row, 0, t->x[i], si_format(&b, t->x[i]));
+		book_number(ws, row, 0, t->x[i], book_si_format(&b, t->x[i]));
 		for (j = 0; j < t->ncols; j++)
-			number(ws, row, (lxw_col_t)(j + 1), t->v[i * t->ncols + j],
-			    si_format(&b, t->v[i * t->ncols + j]));
+			book_number(ws, row, (lxw_col_t)(j + 1), t->v[i * t->ncols + j],
+			    book_si_format(&b, t->v[i * t->ncols + j]));
 		worksheet_write_string(ws, row, (lxw_col_t)(t->ncols + 1), t->status[i],
 		    strcmp(t->status[i], "ok") == 0 ? NULL : b.bad);
 	}

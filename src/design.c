@@ -441,12 +441,13 @@ enum flow_of {
 	OF_FINAL,	/* the chosen design, worst case */
 	OF_FAILSAFE,	/* the case's valve, worst case at zero field */
 	OF_CONTROL,	/* the control study: get, when it ran */
+	OF_ENVELOPE,	/* the landing envelope: get, when it ran and is a number */
 };
 
 /* Words before the label of a quantity of each kind of row. */
 static const char *const flow_of_words[] = {
 	"", "", "chosen design", "case valve, worst case", "final valve, worst case",
-	"fail-safe (zero field) worst case", "",
+	"fail-safe (zero field) worst case", "", "landing envelope",
 };
 
 F(prelim_h, f->prelim.h)
@@ -479,9 +480,39 @@ F(ctl_pas_Fs, f->control.passive_run.Fs_max)
 F(ctl_pas_A, f->control.orifice.A)
 F(ctl_failed, f->control.n_failed)
 
+/* What strategy k (MRLG_CONTROL_NSTRATEGIES: the better MR one of each
+ * point) did over the envelope. */
+static struct mrlg_envelope_stats
+flow_env(const struct mrlg_flow *f, int k)
+{
+	struct mrlg_envelope_stats s;
+
+	mrlg_envelope_stats(&f->control.env, k, &s);
+	return s;
+}
+
+#define ENV_BEST MRLG_CONTROL_NSTRATEGIES
+F(env_points, (double)f->control.env.n_v * f->control.env.n_m)
+F(env_compared, f->control.env.n_gain)
+F(env_bottomed, f->control.env.n_bottomed)
+F(env_gain_mean, flow_env(f, ENV_BEST).gain_mean)
+F(env_gain_worst, flow_env(f, ENV_BEST).gain_worst)
+F(env_worst_v, flow_env(f, ENV_BEST).n_gain ?
+    f->control.env.vsink[flow_env(f, ENV_BEST).worst_v] : NAN)
+F(env_worst_m, flow_env(f, ENV_BEST).n_gain ?
+    f->control.env.mp[flow_env(f, ENV_BEST).worst_m] : NAN)
+F(env_c_mean, flow_env(f, MRLG_CONTROL_CONSTANT).gain_mean)
+F(env_c_worst, flow_env(f, MRLG_CONTROL_CONSTANT).gain_worst)
+F(env_c_Fs, flow_env(f, MRLG_CONTROL_CONSTANT).Fs_max)
+F(env_p_mean, flow_env(f, MRLG_CONTROL_PLATEAU).gain_mean)
+F(env_p_worst, flow_env(f, MRLG_CONTROL_PLATEAU).gain_worst)
+F(env_p_Fs, flow_env(f, MRLG_CONTROL_PLATEAU).Fs_max)
+F(env_o_Fs, flow_env(f, MRLG_CONTROL_PASSIVE).Fs_max)
+
 #define ROW(k, o) { .key = (k), .of = (o) }
 #define FLOW(k, l, u, g) { .key = (k), .of = OF_FLOW, .label = (l), .unit = (u), .get = (g) }
 #define CONTROL(k, l, u, g) { .key = (k), .of = OF_CONTROL, .label = (l), .unit = (u), .get = (g) }
+#define ENVELOPE(k, l, u, g) { .key = (k), .of = OF_ENVELOPE, .label = (l), .unit = (u), .get = (g) }
 
 /* Every --summary row in order.  A row of a design or an impact names its
  * quantity by the part of the key after the dot; a row of the flow itself
@@ -547,6 +578,20 @@ static const struct flow_row {
 	CONTROL("control.passive.peak_force", "passive orifice strut, worst case: peak strut force", "N", flow_ctl_pas_Fs),
 	CONTROL("control.passive.orifice_area", "passive strut: orifice area of least worst-case peak force", "m2", flow_ctl_pas_A),
 	CONTROL("control.runs_failed", "control study: worst-case runs that failed", "1", flow_ctl_failed),
+	ENVELOPE("envelope.points", "points of the envelope grid (sink speed x drop mass)", "1", flow_env_points),
+	ENVELOPE("envelope.points_compared", "points where every strategy ran to the end of the stroke", "1", flow_env_compared),
+	ENVELOPE("envelope.runs_bottomed", "envelope runs (points x strategies) that bottomed the strut", "1", flow_env_bottomed),
+	ENVELOPE("envelope.gain_mean", "mean over the envelope of the better MR strategy's peak force saved over the passive strut", "%", flow_env_gain_mean),
+	ENVELOPE("envelope.gain_worst", "least over the envelope of the better MR strategy's peak force saved over the passive strut", "%", flow_env_gain_worst),
+	ENVELOPE("envelope.gain_worst_sink_speed", "sink speed of the envelope point of least gain", "m/s", flow_env_worst_v),
+	ENVELOPE("envelope.gain_worst_drop_mass", "drop mass of the envelope point of least gain", "kg", flow_env_worst_m),
+	ENVELOPE("envelope.constant.gain_mean", "constant best tau_y: mean gain over the passive strut over the envelope", "%", flow_env_c_mean),
+	ENVELOPE("envelope.constant.gain_worst", "constant best tau_y: least gain over the passive strut over the envelope", "%", flow_env_c_worst),
+	ENVELOPE("envelope.constant.peak_force_max", "constant best tau_y: largest peak strut force over the envelope", "N", flow_env_c_Fs),
+	ENVELOPE("envelope.plateau.gain_mean", "plateau law: mean gain over the passive strut over the envelope", "%", flow_env_p_mean),
+	ENVELOPE("envelope.plateau.gain_worst", "plateau law: least gain over the passive strut over the envelope", "%", flow_env_p_worst),
+	ENVELOPE("envelope.plateau.peak_force_max", "plateau law: largest peak strut force over the envelope", "N", flow_env_p_Fs),
+	ENVELOPE("envelope.passive.peak_force_max", "passive orifice strut: largest peak strut force over the envelope", "N", flow_env_o_Fs),
 };
 
 /* Row r of f as a named quantity; 0 if f has no such result (no chosen design). */
@@ -563,7 +608,10 @@ flow_row_get(const struct mrlg_flow *f, const struct flow_row *r, struct mrlg_qu
 	out->of = flow_of_words[r->of];
 	if (r->of == OF_CONTROL && !(f->done & MRLG_FLOW_CONTROL))
 		return 0;
-	if (r->of == OF_FLOW || r->of == OF_CONTROL) {
+	if (r->of == OF_ENVELOPE && (!(f->done & MRLG_FLOW_CONTROL) ||
+	    !f->control.have_envelope || isnan(r->get(f))))
+		return 0;
+	if (r->of == OF_FLOW || r->of == OF_CONTROL || r->of == OF_ENVELOPE) {
 		out->value = r->get(f);
 		out->unit = r->unit;
 		out->label = r->label;

@@ -129,7 +129,7 @@ envelope_gains(struct mrlg_envelope *e)
 			}
 			for (k = 0; k < MRLG_CONTROL_NSTRATEGIES; k++)
 				e->gain[at + k] = have ? 100.0 * (r[MRLG_CONTROL_PASSIVE].Fs_max -
-				    r[k].Fs_max) / r[MRLG_CONTROL_PASSIVE].Fs_max : 0.0;
+				    r[k].Fs_max) / r[MRLG_CONTROL_PASSIVE].Fs_max : NAN;
 			g = fmax(e->gain[at + MRLG_CONTROL_CONSTANT], e->gain[at + MRLG_CONTROL_PLATEAU]);
 			e->gain_best[(size_t)im * e->n_v + iv] = g;
 			if (!have)
@@ -208,6 +208,43 @@ mrlg_envelope_run(struct mrlg_envelope *e, const struct mrlg_envelope_spec *spec
 		return mrlg_error(cause, "envelope: out of memory");
 	envelope_gains(e);
 	return 0;
+}
+
+void
+mrlg_envelope_stats(const struct mrlg_envelope *e, int k, struct mrlg_envelope_stats *s)
+{
+	const struct mrlg_envelope_run *r;
+	const double *g;
+	double sum = 0.0;
+	int iv, im;
+
+	memset(s, 0, sizeof *s);
+	s->gain_worst = s->gain_mean = s->Fs_max = NAN;
+	for (im = 0; im < e->n_m; im++) {
+		for (iv = 0; iv < e->n_v; iv++) {
+			if (k < MRLG_CONTROL_NSTRATEGIES) {
+				r = &e->run[MRLG_ENVELOPE_AT(e, iv, im, k)];
+				g = &e->gain[MRLG_ENVELOPE_AT(e, iv, im, k)];
+				if (r->ok && (s->n_ok++ == 0 || r->Fs_max > s->Fs_max)) {
+					s->Fs_max = r->Fs_max;
+					s->peak_v = iv;
+					s->peak_m = im;
+				}
+			} else {
+				g = &e->gain_best[(size_t)im * e->n_v + iv];
+			}
+			if (isnan(*g))
+				continue;
+			if (s->n_gain++ == 0 || *g < s->gain_worst) {
+				s->gain_worst = *g;
+				s->worst_v = iv;
+				s->worst_m = im;
+			}
+			sum += *g;
+		}
+	}
+	if (s->n_gain > 0)
+		s->gain_mean = sum / s->n_gain;
 }
 
 void

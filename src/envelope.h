@@ -33,8 +33,10 @@ struct mrlg_envelope {
 	double *vsink;			/* n_v sink speeds, m/s */
 	double *mp;			/* n_m drop masses, kg */
 	struct mrlg_envelope_run *run;	/* [((im n_v) + iv) MRLG_CONTROL_NSTRATEGIES + k] */
-	double *gain;			/* the same, percent of the passive peak saved */
-	double *gain_best;		/* per point: the better MR strategy's gain, percent */
+	double *gain;			/* the same, percent of the passive peak saved (NAN
+					   where a strategy of the point did not finish) */
+	double *gain_best;		/* per point: the better MR strategy's gain, percent
+					   (NAN likewise) */
 	double gain_mean;		/* mean of gain_best over the points where it exists */
 	double gain_worst;		/* least gain_best, percent */
 	int worst_v, worst_m;		/* where it is */
@@ -64,6 +66,24 @@ struct mrlg_envelope_spec {
  * mrlg_envelope_free, also after a failure. */
 int mrlg_envelope_run(struct mrlg_envelope *e, const struct mrlg_envelope_spec *spec,
     const struct mrlg_strut *st, const struct mrlg_impact_params *base, char **cause);
+
+/* What one strategy did over the whole envelope: its gain over the
+ * passive strut (worst and mean over the points where every strategy
+ * finished, and where the worst is), and its largest peak force over the
+ * points where it finished (and where). */
+struct mrlg_envelope_stats {
+	double gain_worst, gain_mean;	/* percent; NAN when no point compares */
+	int worst_v, worst_m;
+	int n_gain;			/* points compared */
+	double Fs_max;			/* N; NAN when no run finished */
+	int peak_v, peak_m;
+	int n_ok;			/* runs that finished */
+};
+
+/* The stats of strategy k of e into *s; k = MRLG_CONTROL_NSTRATEGIES takes
+ * the better MR strategy of each point (gain_best: its gain_worst and
+ * gain_mean are e->gain_worst and e->gain_mean; no peak force). */
+void mrlg_envelope_stats(const struct mrlg_envelope *e, int k, struct mrlg_envelope_stats *s);
 
 void mrlg_envelope_free(struct mrlg_envelope *e);
 

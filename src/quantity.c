@@ -228,6 +228,80 @@ static const struct mrlg_qty sample_table[] = {
 	  "d2zp/dt2", "acceleration", "m/s2", "m/s2", 1, 6, 0, 0, sample_acc },
 };
 
+#define E(name, expr) GET(envelope, struct mrlg_envelope_cell, name, expr)
+#define ERUN(x) (&(x)->e->run[MRLG_ENVELOPE_AT((x)->e, (x)->iv, (x)->im, (x)->k)])
+#define EOK(x, v) (ERUN(x)->ok ? (v) : NAN)
+
+E(vsink, x->e->vsink[x->iv])
+E(mp, x->e->mp[x->im])
+E(ok, ERUN(x)->ok)
+E(bottomed, ERUN(x)->bottomed)
+E(Fs_max, EOK(x, ERUN(x)->Fs_max))
+E(load_factor, EOK(x, ERUN(x)->load_factor))
+E(s_max, EOK(x, ERUN(x)->s_max))
+E(eta, EOK(x, ERUN(x)->eta))
+E(I_max, EOK(x, ERUN(x)->I_max))
+E(P_coil, EOK(x, ERUN(x)->P_coil))
+E(Re_max, EOK(x, ERUN(x)->Re_max))
+E(tau_y, x->k == MRLG_CONTROL_CONSTANT ? ERUN(x)->tau_y : NAN)
+E(gain, x->e->gain[MRLG_ENVELOPE_AT(x->e, x->iv, x->im, x->k)])
+
+/* One landing of the envelope.  A run that did not finish (it bottomed, or
+ * chattered past the step limit) has no peak, stroke or efficiency to show:
+ * those are NAN, never the numbers of a run cut short. */
+static const struct mrlg_qty envelope_table[] = {
+	{ "sink_speed", "sink speed", "Sink speed", "<i>V</i><sub>sink</sub>", "Vsink",
+	  "Vsink", "m/s", "m/s", 1, 4, 0, 0, envelope_vsink },
+	{ "drop_mass", "drop mass", "Drop mass", "<i>m</i><sub>p</sub>", "mp", "mp", "kg", "kg",
+	  1, 5, 0, 0, envelope_mp },
+	{ "finished", "1: ran to the end of the stroke", "Finished", "", "", "finished", "1",
+	  "1", 1, 0, INT, 0, envelope_ok },
+	{ "bottomed", "1: the strut bottomed", "Bottomed", "", "", "bottomed", "1", "1", 1, 0,
+	  INT, 0, envelope_bottomed },
+	{ "peak_force", "peak strut force", "Peak strut force", "<i>F</i><sub>s,max</sub>",
+	  "Fs,max", "Fs max", "N", "kN", 1e-3, 4, 0, 0, envelope_Fs_max },
+	{ "load_factor", "load factor Fs,max / (mp g)", "Load factor", "<i>n</i>", "n",
+	  "load factor", "1", "1", 1, 4, 0, 0, envelope_load_factor },
+	{ "max_stroke", "maximum stroke", "Maximum stroke", "<i>s</i><sub>max</sub>", "smax",
+	  "stroke max", "m", "mm", 1e3, 4, 0, 0, envelope_s_max },
+	{ "efficiency", "shock-strut efficiency", "Shock-strut efficiency", "η", "eta",
+	  "efficiency", "1", "1", 1, 4, 0, 0, envelope_eta },
+	{ "peak_current", "peak coil current", "Peak coil current", "<i>I</i><sub>max</sub>",
+	  "Imax", "I max", "A", "A", 1, 4, 0, 0, envelope_I_max },
+	{ "coil_power", "peak coil power", "Peak coil power", "<i>P</i><sub>coil</sub>",
+	  "Pcoil", "P coil", "W", "W", 1, 4, 0, 0, envelope_P_coil },
+	{ "reynolds_max", "peak Reynolds number of the gap flow", "Peak Reynolds number", "Re",
+	  "Re", "Re max", "1", "1", 1, 4, 0, 0, envelope_Re_max },
+	{ "yield_stress", "best constant yield stress (constant strategy)",
+	  "Best constant yield stress", "τ<sub>y</sub>", "tau_y", "tau_y", "Pa", "kPa", 1e-3, 4,
+	  0, 0, envelope_tau_y },
+	{ "gain", "peak force saved over the passive strut", "Gain over the passive strut",
+	  "", "", "gain", "%", "%", 1, 4, 0, 0, envelope_gain },
+};
+
+#define L(name, expr) GET(coil, struct mrlg_coil_speed_row, name, expr)
+#define LOK(x, v) ((x)->cs->L_ok[(x)->i] ? (v) : NAN)
+
+L(factor, x->cs->L_factor[x->i])
+L(tau, x->cs->L_tau[x->i])
+L(ok, x->cs->L_ok[x->i])
+L(peak, LOK(x, x->cs->L_peak[x->i]))
+L(eta, LOK(x, x->cs->L_eta[x->i]))
+
+/* One run of the coil-speed study. */
+static const struct mrlg_qty coil_speed_table[] = {
+	{ "inductance_factor", "factor on the coil's inductance", "Factor on L", "", "",
+	  "L factor", "1", "1", 1, 4, 0, 0, coil_factor },
+	{ "time_constant", "coil time constant L / R", "Coil time constant",
+	  "<i>L</i>/<i>R</i>", "L/R", "L/R", "s", "ms", 1e3, 4, 0, 0, coil_tau },
+	{ "finished", "1: ran to the end of the stroke", "Finished", "", "", "finished", "1",
+	  "1", 1, 0, INT, 0, coil_ok },
+	{ "peak_force", "peak strut force", "Peak strut force", "<i>F</i><sub>s,max</sub>",
+	  "Fs,max", "Fs max", "N", "kN", 1e-3, 4, 0, 0, coil_peak },
+	{ "efficiency", "shock-strut efficiency", "Shock-strut efficiency", "η", "eta",
+	  "efficiency", "1", "1", 1, 4, 0, 0, coil_eta },
+};
+
 /* The units of values shown outside the tables, by kind. */
 static const struct mrlg_show_unit show_table[MRLG_SHOW_KINDS] = {
 	[MRLG_SHOW_LENGTH] = { "m", "mm", 1e3 },
@@ -286,6 +360,20 @@ mrlg_qty_sample(size_t *n)
 {
 	*n = sizeof sample_table / sizeof sample_table[0];
 	return sample_table;
+}
+
+const struct mrlg_qty *
+mrlg_qty_envelope(size_t *n)
+{
+	*n = sizeof envelope_table / sizeof envelope_table[0];
+	return envelope_table;
+}
+
+const struct mrlg_qty *
+mrlg_qty_coil_speed(size_t *n)
+{
+	*n = sizeof coil_speed_table / sizeof coil_speed_table[0];
+	return coil_speed_table;
 }
 
 const struct mrlg_qty *

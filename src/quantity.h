@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 
+#include "control-study.h"
 #include "impact.h"
 #include "requirements.h"
 #include "sizing.h"
@@ -110,6 +111,30 @@ const struct mrlg_qty *mrlg_qty_impact(size_t *n);
 
 /* The columns of a time series (of struct mrlg_impact_sample). */
 const struct mrlg_qty *mrlg_qty_sample(size_t *n);
+
+/* One landing of the envelope: point (iv, im) of e under strategy k. */
+struct mrlg_envelope_cell {
+	const struct mrlg_envelope *e;
+	int iv, im, k;
+};
+
+/* The results of one landing of the envelope (of struct mrlg_envelope_cell):
+ * its sink speed and drop mass, whether it finished, its peak force, load
+ * factor, stroke, efficiency, current, coil power, Reynolds number, the
+ * constant strategy's yield stress (NAN for the others) and its gain over
+ * the passive strut (NAN where a strategy of the point did not finish). */
+const struct mrlg_qty *mrlg_qty_envelope(size_t *n);
+
+/* One run of the coil-speed study: run i < MRLG_STUDY_N_L of cs. */
+struct mrlg_coil_speed_row {
+	const struct mrlg_control_study *cs;
+	int i;
+};
+
+/* The results of one run of the coil-speed study (of struct
+ * mrlg_coil_speed_row): the factor on L, the time constant, whether it
+ * finished, the peak force and the efficiency (NAN when it did not). */
+const struct mrlg_qty *mrlg_qty_coil_speed(size_t *n);
 
 /* The quantity of table (t, n) with key, or NULL. */
 const struct mrlg_qty *mrlg_qty_find(const struct mrlg_qty *t, size_t n, const char *key);

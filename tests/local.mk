@@ -52,6 +52,8 @@ EXTRA_DIST += tests/test-plot-output.sh
 # mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).
 TESTS += tests/test-report.sh
 EXTRA_DIST += tests/test-report.sh tests/report-read.py
+TESTS += tests/test-envelope.sh
+EXTRA_DIST += tests/test-envelope.sh
 
 # The faults of hostile testing (issue 14), run as they were found.
 TESTS += tests/test-reliability.sh

@@ -192,6 +192,9 @@ test_summary_rows(void)
 		    q[i].of != NULL && (strncmp(q[i].key, "valve.", 6) != 0 || q[i].q != NULL);
 	check_true(n > 60 && all, "every --summary row resolves to a label, a unit and, for "
 	    "the valve, its quantity");
+	for (i = 0, all = 1; i < n && i < 256; i++)
+		all &= strncmp(q[i].key, "envelope.", 9) != 0;
+	check_true(all, "a flow without the envelope has no envelope.* rows");
 	f->sel_ok = 0;
 	check_true(mrlg_flow_quantities(f, q, 256) < n, "without a chosen design, no sizing.* "
 	    "or final.* rows");
@@ -211,6 +214,10 @@ main(void)
 	test_table("impact", t, n);
 	t = mrlg_qty_sample(&n);
 	test_table("sample", t, n);
+	t = mrlg_qty_envelope(&n);
+	test_table("envelope", t, n);
+	t = mrlg_qty_coil_speed(&n);
+	test_table("coil speed", t, n);
 	test_show();
 	for (i = 0; i < MRLG_FIG8_PANELS; i++)
 		all &= mrlg_qty_fig8(i, NULL) != NULL;

@@ -98,13 +98,18 @@ for u in '1/mm' '9mm' 'mm 2' 'mm since 2000' 'lg(re mm)' 'mm^' 'mm/'; do
 	refuse "not a plain unit: '$u'" "valve.h: '$u' $plain" --summary --set "valve.h=0.59 $u"
 done
 refuse "an offset unit (bar @ 1)" "strut.Pa0: 'bar @ 1' $plain" --summary --set "strut.Pa0=9.5 bar @ 1"
-# The spellings people write are all read, to the same value.
-run --summary > units-ref.sum
+# The spellings people write are all read, to the same value.  The
+# envelope.* rows are left out of the comparison: 0.59 mm and 590 um differ
+# in the last bit, and the plateau law at some points of the envelope
+# (outside the worst case, whose control.* rows are compared) moves by
+# ~1e-6 relative on that, which shows in the 6 digits of --summary (open,
+# issue 10: the law is well-posed to 1e-11 at the worst case only).
+run --summary | grep -v '^envelope\.' > units-ref.sum
 for a in 'fluid.rho=3290 kg/m3' 'fluid.rho=3290 kg m-3' 'fluid.rho=3290 kg*m^-3' \
     'fluid.rho=3.29 g/cm3' 'fluid.mu=0.1 Pa s' 'fluid.mu=0.1 Pa.s' 'fluid.mu=100 mPa*s' \
     'impact.g=9.81 m/s2' 'impact.g=9.81 m s-2' 'impact.g=9.81 m/s^2' 'valve.h=590 um' \
     'valve.h=590 µm' 'valve.h=0.59mm' 'strut.va0=170 cm³' 'valve.resistivity=1.7241e-8 ohm m'; do
-	run --summary --set "$a" > units.sum 2>units.err
+	run --summary --set "$a" 2>units.err | grep -v '^envelope\.' > units.sum
 	check "unit spelling '$a' reads as the template's value ($(cat units.err))" \
 	    cmp -s units-ref.sum units.sum
 done
@@ -252,11 +257,20 @@ check "solver.rtol=$max, the maximum of --keys, is accepted (exit $rc: $(cat rto
 # and then by the engine: a refusal may only come from a rule between keys
 # (the valve's geometry, the sweep's bounds).  impact.r = 0.5 was refused by
 # the engine ("tyre needs r >= 1").
+# The landing envelope runs only for the [envelope] keys, on a grid one
+# point wide in the other direction (1000 x 7 points would take minutes).
 run --keys | tail -n +2 | while IFS="$tab" read -r key unit def lo hi help; do
+	case $key in
+	envelope.n_vsink) env="--set envelope.n_mass=1" ;;
+	envelope.n_mass) env="--set envelope.n_vsink=1" ;;
+	envelope.*) env= ;;
+	*) env=--no-envelope ;;
+	esac
 	for v in "$lo" "$hi"; do
 		case $v in -|'>'*) continue ;; esac
 		u=" $unit"; [ "$unit" = - ] && u=
-		run --summary --set "$key=$v$u" 2>&1 >/dev/null |
+		# shellcheck disable=SC2086
+		run --summary $env --set "$key=$v$u" 2>&1 >/dev/null |
 		    grep -Ev 'must be at least sizing|valve\.[A-Za-z_]+: [0-9]+ wraps, [0-9]+ stages' |
 		    sed "s/^/$key=$v$u: /"
 	done
@@ -339,8 +353,11 @@ fi
 # was refused.  Now the run goes on with the stiff stepper, and the review
 # judges what happens: the stroke stops early and goes on (the gear rings
 # on its tyre), a design requirement not met.
+# The landing envelope is left out: with such a gap every plateau landing of
+# it runs to its step limit (~30 s CPU for the 77 points), and it is not
+# what this test is about.
 for h in 3 4.5 8; do
-	run --check --set "valve.h=${h}mm" >wide.sum 2>wide.err; rc=$?
+	run --check --no-envelope --set "valve.h=${h}mm" >wide.sum 2>wide.err; rc=$?
 	check "valve.h=${h}mm: the review runs, --check exits 3 (got $rc: $(head -c 200 wide.err))" \
 	    [ "$rc" = 3 ]
 	check "valve.h=${h}mm: no step limit, results in the summary" \

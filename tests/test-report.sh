@@ -41,14 +41,14 @@ check "Table 1: strut.stroke as used, 122.7 mm from the volumes" \
 check "Table 1: the tyre constant in N/m^r, 8e+06" grep -Eq '^impact\.c +c +8e\+06 N/m\^r' "$W/table1.txt"
 # The option table: --help lists the names of the figure and CSV tables.
 check "--help: the figures by name, from the figure table" sh -c \
-    "'$report' --help | grep -q -- '--figure N .*one figure only: 7, 8, 9, 10, 11, failsafe or cert'"
+    "'$report' --help | grep -q -- '--figure N .*one figure only: 7, 8, 9, 10, 11, envelope, gain, drives, coil, failsafe or cert'"
 check "--help: the PNG resolution range, 36-1200" sh -c "'$report' --help | grep -q -- '--dpi N .*36-1200'"
 
 # ---- the PDF ----
 check "the review PDF is written" "$report" -q -o "$W/r.pdf"
 pages=$(pdfinfo "$W/r.pdf" | awk '/^Pages:/ { print $2 }')
-# cover, Table 1 (5 pages), Table 2, Figures 7-11, fail-safe, requirements
-check "the PDF has 14 pages (got $pages)" [ "$pages" = 14 ]
+# cover, Table 1 (5 pages), Table 2, Figures 7-11, the envelope's 4, fail-safe, requirements
+check "the PDF has 18 pages (got $pages)" [ "$pages" = 18 ]
 check "the PDF is A4" sh -c "pdfinfo '$W/r.pdf' | grep -q 'Page size: *595.* x 842'"
 pdftotext -layout "$W/r.pdf" "$W/r.txt"
 for want in "Table 1:" "Table 2:" "Figure 7:" "Figure 8:" "Figure 9:" "Figure 10:" \
