@@ -94,8 +94,8 @@ env_mark(struct plot_panel *p, const struct mrlg_envelope *e, double vsink, doub
 }
 
 /* One contour panel of field z (n_v x n_m) at levels lv: axes, the lines,
- * the runs of strategy k that did not finish crossed out (k < 0: none),
- * the worst case and the Figure 11 impacts marked. */
+ * the runs of strategy k that did not finish crossed out, the worst case
+ * and the Figure 11 impacts marked. */
 static int
 env_panel(struct plot_panel *p, const struct report_run *r, const char *title, const double *z,
     const double *lv, char (*names)[48], size_t nl, int k, char **cause)
@@ -112,34 +112,33 @@ env_panel(struct plot_panel *p, const struct report_run *r, const char *title, c
 	if (plot_panel_set_title(p, title, cause) != 0 ||
 	    plot_panel_set_xlabel(p, "<i>V</i><sub>sink</sub> / m/s", cause) != 0 ||
 	    plot_panel_set_ylabel(p, "<i>m</i><sub>p</sub> / kg", cause) != 0 ||
-	    plot_panel_set_xrange(p, e->vsink[0], e->vsink[e->n_v - 1], cause) != 0 ||
-	    plot_panel_set_yrange(p, e->mp[0], e->mp[e->n_m - 1], cause) != 0)
+	    (e->n_v > 1 && plot_panel_set_xrange(p, e->vsink[0], e->vsink[e->n_v - 1],
+	    cause) != 0) ||
+	    (e->n_m > 1 && plot_panel_set_yrange(p, e->mp[0], e->mp[e->n_m - 1], cause) != 0))
 		return -1;
 	plot_panel_set_legend(p, PLOT_LEGEND_BELOW);
 	if (plot_panel_add_contour(p, e->vsink, (size_t)e->n_v, e->mp, (size_t)e->n_m, z, lv, nl,
 	    labels, cause) != 0)
 		return -1;
-	if (k >= 0) {
-		x = malloc((size_t)e->n_v * e->n_m * sizeof *x);
-		y = malloc((size_t)e->n_v * e->n_m * sizeof *y);
-		if (x == NULL || y == NULL) {
-			mrlg_error(cause, "out of memory");
-			goto out;
-		}
-		for (im = 0; im < e->n_m; im++) {
-			for (iv = 0; iv < e->n_v; iv++) {
-				if (e->run[MRLG_ENVELOPE_AT(e, iv, im, k)].ok)
-					continue;
-				x[n] = e->vsink[iv];
-				y[n++] = e->mp[im];
-			}
-		}
-		st.dash = PLOT_DASH_NONE;
-		st.marker = PLOT_MARK_CROSS;
-		st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.45;
-		if (n > 0 && plot_panel_add_series(p, x, y, n, &st, "did not finish", cause) != 0)
-			goto out;
+	x = malloc((size_t)e->n_v * e->n_m * sizeof *x);
+	y = malloc((size_t)e->n_v * e->n_m * sizeof *y);
+	if (x == NULL || y == NULL) {
+		mrlg_error(cause, "out of memory");
+		goto out;
 	}
+	for (im = 0; im < e->n_m; im++) {
+		for (iv = 0; iv < e->n_v; iv++) {
+			if (e->run[MRLG_ENVELOPE_AT(e, iv, im, k)].ok)
+				continue;
+			x[n] = e->vsink[iv];
+			y[n++] = e->mp[im];
+		}
+	}
+	st.dash = PLOT_DASH_NONE;
+	st.marker = PLOT_MARK_CROSS;
+	st.rgb[0] = st.rgb[1] = st.rgb[2] = 0.45;
+	if (n > 0 && plot_panel_add_series(p, x, y, n, &st, "did not finish", cause) != 0)
+		goto out;
 	if (env_mark(p, e, r->c.Vsink, r->c.mp, PLOT_MARK_STAR, "worst case", cause) != 0 ||
 	    env_mark(p, e, r->c.soft.Vsink, r->c.soft.mp, PLOT_MARK_CIRCLE, "soft (Fig. 11)",
 	    cause) != 0 ||
@@ -154,15 +153,14 @@ out:
 }
 
 /* Contour panels of quantity key for strategies ks[0, n) in a grid of
- * rows x cols, on common levels; k = MRLG_CONTROL_NSTRATEGIES is the
- * better MR strategy's gain (gain_best). */
+ * rows x cols, on common levels. */
 static int
 env_figure(const struct report_run *r, const char *key, const int *ks, const char *const *titles,
     int n, int rows, int cols, struct plot_figure **out, char **cause)
 {
 	const struct mrlg_envelope *e = &r->f.control.env;
 	const struct mrlg_qty *q = env_qty(key);
-	size_t np = (size_t)e->n_v * e->n_m, nl, i;
+	size_t np = (size_t)e->n_v * e->n_m, nl;
 	double *z, lv[LEVELS_MAX];
 	char names[LEVELS_MAX][48];
 	int j, rc = -1;
@@ -172,20 +170,14 @@ env_figure(const struct report_run *r, const char *key, const int *ks, const cha
 		return -1;
 	if ((z = malloc((size_t)n * np * sizeof *z)) == NULL)
 		return mrlg_error(cause, "out of memory");
-	for (j = 0; j < n; j++) {
-		if (ks[j] < MRLG_CONTROL_NSTRATEGIES)
-			env_field(e, ks[j], q, z + (size_t)j * np);
-		else
-			for (i = 0; i < np; i++)
-				z[(size_t)j * np + i] = e->gain_best[i];
-	}
+	for (j = 0; j < n; j++)
+		env_field(e, ks[j], q, z + (size_t)j * np);
 	nl = env_levels(z, (size_t)n * np, mrlg_qty_unit_text(q), lv, names);
 	if ((*out = plot_figure_new(rows, cols, cause)) == NULL)
 		goto out;
 	for (j = 0; j < n; j++)
 		if (env_panel(plot_figure_panel(*out, j / cols, j % cols), r, titles[j],
-		    z + (size_t)j * np, lv, names, nl, ks[j] < MRLG_CONTROL_NSTRATEGIES ? ks[j] : -1,
-		    cause) != 0)
+		    z + (size_t)j * np, lv, names, nl, ks[j], cause) != 0)
 			goto out;
 	rc = 0;
 out:
