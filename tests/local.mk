@@ -90,8 +90,16 @@ TESTS += tests/test-flow
 EXTRA_DIST += tests/i23.h
 
 # mrlg-tui driven in a private tmux server.
-TESTS += tests/test-tui.sh
-EXTRA_DIST += tests/test-tui.sh
+TESTS += tests/test-tui.sh tests/test-tui-envelope.sh
+EXTRA_DIST += tests/test-tui.sh tests/test-tui-envelope.sh tests/tui.sh
+
+# The TUI's envelope worker (no curses in it) against the flow run directly.
+check_PROGRAMS += tests/test-envjob
+tests_test_envjob_SOURCES = tests/test-envjob.c tests/check.h ui/envjob.c ui/envjob.h
+tests_test_envjob_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui
+tests_test_envjob_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
+tests_test_envjob_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-envjob
 
 check_PROGRAMS += tests/test-property
 tests_test_property_SOURCES = tests/test-property.c tests/check.h

@@ -10,7 +10,7 @@ ui_libmrlgcanvas_a_SOURCES = \
 
 if MRLG_TUI
 bin_PROGRAMS += ui/mrlg-tui
-ui_mrlg_tui_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
+ui_mrlg_tui_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS) $(PTHREAD_CFLAGS)
 ui_mrlg_tui_SOURCES = \
 	ui/main.c ui/tui.h \
 	ui/tui-loop.c ui/tui.c \
@@ -21,6 +21,7 @@ ui_mrlg_tui_SOURCES = \
 	ui/workbench.c ui/workbench.h \
 	ui/views.c ui/views.h \
 	ui/view-fig8.c ui/view-fig9.c ui/view-table2.c ui/view-impact.c ui/view-reqs.c \
+	ui/view-envelope.c ui/envjob.c ui/envjob.h \
 	ui/casefile.c ui/recovery.c ui/export.c
 ui_mrlg_tui_LDADD = ui/libmrlgcanvas.a $(MRLG_LIBS) $(NCURSES_LIBS)
 endif

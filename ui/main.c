@@ -115,6 +115,11 @@ main(int argc, char **argv)
 		fprintf(stderr, "mrlg-tui: out of memory\n");
 		return 1;
 	}
+	if ((t.env = envjob_new(&cause)) == NULL) {
+		fprintf(stderr, "mrlg-tui: %s\n", cause ? cause : "out of memory");
+		free(cause);
+		return 1;
+	}
 	t.report_prog = find_report();
 	workbench_init(&t.wb);
 	tui_message(&t, 0, "? shows the keys");
@@ -131,6 +136,7 @@ main(int argc, char **argv)
 		raise(rc - 128);
 	}
 
+	envjob_free(t.env);
 	workbench_free(&t.wb);
 	views_free();
 	editor_free(&t.ed);

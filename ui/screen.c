@@ -18,12 +18,12 @@
 static const char *const help_lines[] = {
 	"mrlg-tui keys",
 	"",
-	"Up Down j k    select a key (editor); an indicator (Fig 8), an impact or",
-	"               drop case (Impact), scroll (Table 2, Reqs) in the view pane",
+	"Up Down j k    select a key (editor); in the view pane an indicator,",
+	"               an impact or drop case, a scroll, an envelope map",
 	"PgUp PgDn g G  page, first, last key",
 	"Left Right h l previous, next view (view pane)",
 	"1 2 3 4        Impact, Fig 8, Fig 9, Table 2",
-	"5              Reqs: the requirements met, conditional, not met, live",
+	"5 6            Reqs (verdicts, live), Envelope (landing heat map)",
 	"Tab            editor <-> view pane",
 	"Enter          edit the value; Esc cancels, Enter accepts",
 	"+ -            step the value by its last digit",
@@ -134,7 +134,7 @@ draw_keys(int y)
 {
 	static const char *const keys[][2] = {
 		{ "?", "help" }, { "Enter", "edit" }, { "+-", "step" }, { "u", "undo" },
-		{ "Tab", "pane" }, { "1-4", "view" }, { "5", "reqs" }, { "r", "rerun" },
+		{ "Tab", "pane" }, { "1-4", "view" }, { "5", "reqs" }, { "6", "env" }, { "r", "rerun" },
 		{ "s", "save" },
 		{ "e", "PDF" }, { "q", "quit" },
 	};

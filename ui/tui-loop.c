@@ -19,6 +19,7 @@
 
 #include "term.h"
 #include "tui.h"
+#include "views.h"
 
 /* A session ends on a signal (or the terminal going away): keep unsaved
  * work in the recovery file, put the terminal back, and die of the signal. */
@@ -90,7 +91,10 @@ full_run(struct tui *t)
 int
 tui_loop(struct tui *t)
 {
-	struct pollfd pfd = { .fd = STDIN_FILENO, .events = POLLIN };
+	struct pollfd pfd[2] = {
+		{ .fd = STDIN_FILENO, .events = POLLIN },
+		{ .fd = -1, .events = POLLIN },	/* the envelope's worker */
+	};
 	int bits = TUI_RECOMPUTE | TUI_REDRAW, key, n, sig;
 
 	nodelay(stdscr, TRUE);
@@ -112,6 +116,8 @@ tui_loop(struct tui *t)
 			workbench_update(&t->wb, &t->c, 0, NULL, NULL);
 		if (bits & TUI_EXPORT)
 			bits |= export_start(t);
+		/* Never waits: the envelope is computed beside the loop. */
+		view_envelope_sync(t);
 		if (bits & (TUI_REDRAW | TUI_RECOMPUTE | TUI_FULL_RUN)) {
 			screen_draw(t);
 			wnoutrefresh(stdscr);
@@ -130,15 +136,18 @@ tui_loop(struct tui *t)
 		}
 		bits = 0;
 
-		n = poll(&pfd, 1, t->export_pid != 0 ? 100 : -1);
+		pfd[1].fd = envjob_fd(t->env);
+		n = poll(pfd, 2, t->export_pid != 0 ? 100 : -1);
 		if (n < 0) {
 			if (errno == EINTR)
 				continue;
 			return end_on_signal(t, SIGHUP);
 		}
-		if (n == 0)
+		if ((pfd[1].revents & POLLIN) && envjob_collect(t->env, tui_now()))
+			bits |= TUI_REDRAW;
+		if (n == 0 || pfd[0].revents == 0)
 			continue;
-		if (pfd.revents & (POLLHUP | POLLERR | POLLNVAL) && !(pfd.revents & POLLIN))
+		if (pfd[0].revents & (POLLHUP | POLLERR | POLLNVAL) && !(pfd[0].revents & POLLIN))
 			return end_on_signal(t, SIGHUP);
 		t->t_key = tui_now();
 		while ((key = getch()) != ERR) {

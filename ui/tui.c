@@ -241,6 +241,7 @@ tui_key_normal(struct tui *t, int key)
 	case '3':
 	case '4':
 	case '5':
+	case '6':
 		t->view = (enum tui_view)(key - '1');
 		return TUI_REDRAW;
 	case 'u':

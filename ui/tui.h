@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "case.h"
+#include "envjob.h"
 #include "history.h"
 #include "workbench.h"
 
@@ -29,6 +30,7 @@ enum tui_pane { TUI_PANE_EDITOR, TUI_PANE_VIEW };
 enum tui_view {
 	TUI_VIEW_IMPACT, TUI_VIEW_FIG8, TUI_VIEW_FIG9, TUI_VIEW_TABLE2,
 	TUI_VIEW_REQS,		/* the verdicts of requirements.h, key 5 */
+	TUI_VIEW_ENVELOPE,	/* the landing envelope's heat map, key 6 */
 	TUI_VIEW_COUNT
 };
 
@@ -87,6 +89,8 @@ struct tui {
 	int impact_group;		/* worst, soft, very soft or a drop case shown */
 	int table_top;			/* first line of Table 2 shown */
 	int req_top;			/* first line of the requirements shown */
+	int env_map;			/* the envelope's map shown */
+	struct envjob *env;		/* the envelope's worker (envjob.h) */
 
 	int ascii;			/* no characters beyond 7 bits */
 	int colour;			/* the terminal has colours */

@@ -18,7 +18,7 @@ views_title(enum tui_view v)
 	static const char *titles[TUI_VIEW_COUNT] = {
 		[TUI_VIEW_IMPACT] = "Impact", [TUI_VIEW_FIG8] = "Fig 8",
 		[TUI_VIEW_FIG9] = "Fig 9", [TUI_VIEW_TABLE2] = "Table 2",
-		[TUI_VIEW_REQS] = "Reqs",
+		[TUI_VIEW_REQS] = "Reqs", [TUI_VIEW_ENVELOPE] = "Envelope",
 	};
 
 	return v < TUI_VIEW_COUNT ? titles[v] : "";
@@ -150,6 +150,9 @@ views_draw(struct tui *t, int y, int x, int h, int w)
 	case TUI_VIEW_FIG9:
 		view_fig9_draw(t, cv, &r);
 		break;
+	case TUI_VIEW_ENVELOPE:
+		view_envelope_draw(t, cv, &r);
+		break;
 	default:
 		break;
 	}
@@ -179,6 +182,8 @@ views_key(struct tui *t, int key)
 			t->table_top--;
 		else if (t->view == TUI_VIEW_REQS && t->req_top > 0)
 			t->req_top--;
+		else if (t->view == TUI_VIEW_ENVELOPE)
+			t->env_map = (t->env_map + view_envelope_maps() - 1) % view_envelope_maps();
 		return TUI_REDRAW;
 	case KEY_DOWN:
 	case 'j':
@@ -190,6 +195,8 @@ views_key(struct tui *t, int key)
 			t->table_top++;
 		else if (t->view == TUI_VIEW_REQS)
 			t->req_top++;
+		else if (t->view == TUI_VIEW_ENVELOPE)
+			t->env_map = (t->env_map + 1) % view_envelope_maps();
 		return TUI_REDRAW;
 	}
 	return 0;

@@ -46,6 +46,13 @@ void view_table2_draw(struct tui *t, int y, int x, int h, int w);
 /* The requirements are text too. */
 void view_reqs_draw(struct tui *t, int y, int x, int h, int w);
 
+/* The envelope is a canvas view; its run is asked for (envjob.h) by
+ * view_envelope_sync whenever it is shown and the case has changed since
+ * its last request.  view_envelope_maps: how many maps Up/Down go through. */
+void view_envelope_draw(struct tui *t, struct canvas *cv, const struct canvas_rect *r);
+void view_envelope_sync(struct tui *t);
+int view_envelope_maps(void);
+
 /* Text into canvas row y of r, clipped to r. */
 void views_text(struct canvas *cv, const struct canvas_rect *r, int y, const char *s,
     int style);

@@ -1,0 +1,110 @@
+/* test-envjob.c - the TUI's envelope worker (ui/envjob.h) against the engine
+ * run directly: its result is the design flow's envelope bit for bit (the
+ * preliminary gap handed over), a request made while a run is under way
+ * supersedes it (the first result collected is the newest request's, never
+ * the older one's), and a case the flow refuses comes back as a failure
+ * with its cause.  A small grid keeps it quick. */
+#include <config.h>
+
+#include <poll.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "design.h"
+#include "envjob.h"
+
+/* Wait (up to a minute) for the worker's descriptor, then collect. */
+static int
+wait_result(struct envjob *j)
+{
+	struct pollfd p = { .fd = envjob_fd(j), .events = POLLIN };
+	int i;
+
+	for (i = 0; i < 600; i++) {
+		if (poll(&p, 1, 100) > 0 && envjob_collect(j, 0.0))
+			return 1;
+	}
+	return 0;
+}
+
+static int
+same_envelope(const struct mrlg_envelope *a, const struct mrlg_envelope *b)
+{
+	size_t n = (size_t)a->n_v * a->n_m;
+
+	return a->n_v == b->n_v && a->n_m == b->n_m &&
+	    memcmp(a->run, b->run, n * MRLG_CONTROL_NSTRATEGIES * sizeof *a->run) == 0 &&
+	    memcmp(a->gain_best, b->gain_best, n * sizeof *a->gain_best) == 0 &&
+	    memcmp(&a->gain_worst, &b->gain_worst, sizeof a->gain_worst) == 0 &&
+	    memcmp(&a->gain_mean, &b->gain_mean, sizeof a->gain_mean) == 0;
+}
+
+int
+main(void)
+{
+	struct mrlg_flow_opts fast = { .no_control = 1 }, full = { .envelope = 1 };
+	struct mrlg_case c, c2, bad;
+	struct mrlg_flow base, direct;
+	const struct envjob_result *r;
+	struct envjob *j;
+	char *cause = NULL;
+
+	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_case_set(&c, "envelope.n_vsink", "3",
+	    &cause) != 0 || mrlg_case_set(&c, "envelope.n_mass", "2", &cause) != 0) {
+		printf("Bail out! %s\n", cause ? cause : "case");
+		return 1;
+	}
+	/* The TUI's own run first (no control study); the worker reuses its gap. */
+	if (mrlg_flow_run(&base, &c, &fast, &cause) != 0) {
+		printf("Bail out! %s\n", cause ? cause : "flow");
+		return 1;
+	}
+	full.reuse = &base;
+	check_true(mrlg_flow_run(&direct, &c, &full, &cause) == 0 &&
+	    direct.control.have_envelope, "the flow lands the 3 x 2 envelope");
+
+	j = envjob_new(&cause);
+	check_true(j != NULL && envjob_fd(j) == -1 && !envjob_busy(j) && envjob_result(j) == NULL,
+	    "a new job has no thread, no result and is not busy");
+	check_true(envjob_request(j, &c, &base.prelim, 1, 0.0, &cause) == 0 && envjob_busy(j) &&
+	    envjob_asked(j) == 1, "request 1 is taken and the job is busy");
+	check_true(wait_result(j), "request 1 finishes");
+	r = envjob_result(j);
+	check_true(r != NULL && r->id == 1 && r->rc == 0 && !envjob_busy(j),
+	    "result 1 is collected and the job is idle");
+	check_true(r != NULL && r->rc == 0 && same_envelope(&r->f.control.env,
+	    &direct.control.env), "the worker's envelope is the flow's, bit for bit");
+
+	/* Two requests back to back: the first is under way or not yet taken
+	 * when the second comes; either way only the second is collected. */
+	c2 = c;
+	c2.Vsink *= 0.9;
+	envjob_request(j, &c, &base.prelim, 2, 0.0, &cause);
+	envjob_request(j, &c2, &base.prelim, 3, 0.0, &cause);
+	check_true(wait_result(j), "request 3 finishes");
+	r = envjob_result(j);
+	check_true(r != NULL && r->id == 3 && !envjob_busy(j),
+	    "the first result after two requests is the newer one's (3)");
+	check_true(r != NULL && r->rc == 0 && r->f.c.Vsink == c2.Vsink,
+	    "... computed on the newer case");
+
+	/* A failing flow: a grid the engine refuses (mrlg_envelope_run). */
+	bad = c;
+	bad.env_n_v = 0;
+	envjob_request(j, &bad, NULL, 4, 0.0, &cause);
+	check_true(wait_result(j), "request 4 finishes");
+	r = envjob_result(j);
+	check_true(r != NULL && r->id == 4 && r->rc != 0 && r->cause[0] != '\0',
+	    "a refused envelope comes back failed, with its cause");
+	if (r != NULL)
+		printf("# cause: %s\n", r->cause);
+
+	/* A request still running when the job is freed: waited for, freed. */
+	envjob_request(j, &c, &base.prelim, 5, 0.0, &cause);
+	envjob_free(j);
+	mrlg_flow_free(&direct);
+	mrlg_flow_free(&base);
+	free(cause);
+	return check_done();
+}
