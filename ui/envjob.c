@@ -22,7 +22,7 @@
 #include "error.h"
 
 /* How much the worker yields to the loop (nice increment). */
-#define ENVJOB_NICE 10
+#define ENVJOB_NICE 19
 
 struct envjob {
 	pthread_mutex_t lock;
