@@ -52,6 +52,8 @@ EXTRA_DIST += tests/test-plot-output.sh
 # mrlg-report's outputs read back (poppler-utils, Debian's python3-openpyxl).
 TESTS += tests/test-report.sh
 EXTRA_DIST += tests/test-report.sh tests/report-read.py
+TESTS += tests/test-envelope.sh
+EXTRA_DIST += tests/test-envelope.sh
 
 # The faults of hostile testing (issue 14), run as they were found.
 TESTS += tests/test-reliability.sh
@@ -90,8 +92,16 @@ TESTS += tests/test-flow
 EXTRA_DIST += tests/i23.h
 
 # mrlg-tui driven in a private tmux server.
-TESTS += tests/test-tui.sh
-EXTRA_DIST += tests/test-tui.sh
+TESTS += tests/test-tui.sh tests/test-tui-envelope.sh
+EXTRA_DIST += tests/test-tui.sh tests/test-tui-envelope.sh tests/tui.sh
+
+# The TUI's envelope worker (no curses in it) against the flow run directly.
+check_PROGRAMS += tests/test-envjob
+tests_test_envjob_SOURCES = tests/test-envjob.c tests/check.h ui/envjob.c ui/envjob.h
+tests_test_envjob_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui
+tests_test_envjob_CFLAGS = $(AM_CFLAGS) $(PTHREAD_CFLAGS)
+tests_test_envjob_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-envjob
 
 check_PROGRAMS += tests/test-property
 tests_test_property_SOURCES = tests/test-property.c tests/check.h
@@ -121,6 +131,11 @@ check_PROGRAMS += tests/test-control
 tests_test_control_SOURCES = tests/test-control.c tests/check.h
 tests_test_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-control
+# The passive orifice's first guess and tuning.
+check_PROGRAMS += tests/test-orifice
+tests_test_orifice_SOURCES = tests/test-orifice.c tests/check.h
+tests_test_orifice_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-orifice
 check_PROGRAMS += tests/test-control-study
 tests_test_control_study_SOURCES = tests/test-control-study.c tests/check.h
 tests_test_control_study_LDADD = $(MRLG_LIBS)

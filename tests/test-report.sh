@@ -41,14 +41,14 @@ check "Table 1: strut.stroke as used, 122.7 mm from the volumes" \
 check "Table 1: the tyre constant in N/m^r, 8e+06" grep -Eq '^impact\.c +c +8e\+06 N/m\^r' "$W/table1.txt"
 # The option table: --help lists the names of the figure and CSV tables.
 check "--help: the figures by name, from the figure table" sh -c \
-    "'$report' --help | grep -q -- '--figure N .*one figure only: 7, 8, 9, 10, 11, failsafe or cert'"
+    "'$report' --help | grep -q -- '--figure N .*one figure only: 7, 8, 9, 10, 11, envelope, gain, drives, coil, failsafe or cert'"
 check "--help: the PNG resolution range, 36-1200" sh -c "'$report' --help | grep -q -- '--dpi N .*36-1200'"
 
 # ---- the PDF ----
 check "the review PDF is written" "$report" -q -o "$W/r.pdf"
 pages=$(pdfinfo "$W/r.pdf" | awk '/^Pages:/ { print $2 }')
-# cover, Table 1 (5 pages), Table 2, Figures 7-11, fail-safe, requirements
-check "the PDF has 14 pages (got $pages)" [ "$pages" = 14 ]
+# cover, Table 1 (5 pages), Table 2, Figures 7-11, the envelope's 4, fail-safe, requirements
+check "the PDF has 18 pages (got $pages)" [ "$pages" = 18 ]
 check "the PDF is A4" sh -c "pdfinfo '$W/r.pdf' | grep -q 'Page size: *595.* x 842'"
 pdftotext -layout "$W/r.pdf" "$W/r.txt"
 for want in "Table 1:" "Table 2:" "Figure 7:" "Figure 8:" "Figure 9:" "Figure 10:" \
@@ -229,6 +229,20 @@ check "a sweep shows the swept values in the unit typed: valve.h (mm) 0.58 0.59 
 	[ "$(cut -d, -f1 "$W/sweep.csv" | tr '\n' ' ')" = "valve.h (mm) 0.58 0.59 0.6 " ]
 # The cap is judged on the point count, slack included: exactly 1000 points
 # run (on every core), 1001 are refused.
+# The columns are every key a point gives: a certification case's drop cases
+# and the chosen design among them, each equal to the single run's.
+f23="$top_srcdir/templates/far23-example.ini"
+"$report" -q --sweep valve.h=0.55mm:0.59mm:0.04mm -o "$W/sweep23.csv" "$f23"
+for key in cert.limit.load_factor final.peak_force sizing.gap; do
+	col=$(head -n1 "$W/sweep23.csv" | tr ',' '\n' | grep -n "^$key (" | cut -d: -f1)
+	i=0
+	for h in 0.55 0.59; do
+		want=$("$report" --summary --set valve.h=${h}mm "$f23" | awk -v k="$key" '$1 == k { print $2 }')
+		got=$(awk -F, -v r=$((i + 2)) -v c="${col:-0}" 'NR == r && c > 0 { printf "%.6g", $c }' "$W/sweep23.csv")
+		check "FAR 23 sweep h = $h mm: $key '$got' equals the single run's '$want'" [ -n "$want" ] && [ "$got" = "$want" ]
+		i=$((i + 1))
+	done
+done
 "$report" -q --sweep 'valve.h=0.5mm:1.499mm:0.001mm' -o "$W/sweep1000.csv"; rc=$?
 check "a sweep of exactly 1000 points runs (exit $rc)" [ "$rc" = 0 ] && \
 	[ "$(wc -l < "$W/sweep1000.csv")" = 1001 ] && \
