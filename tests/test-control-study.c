@@ -102,24 +102,24 @@ pas_force(const struct pas *p, const double y[], double *Ft, double *Q)
 }
 
 static void
-pas_rhs(const struct pas *p, const double y[], double f[])
+pas_rhs(const struct pas *p, const double y[], double dy[])
 {
 	const struct mrlg_impact_params *ip = p->ip;
 	double Ft, Q, Fs = pas_force(p, y, &Ft, &Q), M = ip->mp + ip->mw, sdot, s;
 
-	f[ZP] = y[VP];
-	f[ZW] = y[VW];
+	dy[ZP] = y[VP];
+	dy[ZW] = y[VW];
 	if (p->locked) {
-		f[VP] = f[VW] = ip->g - (ip->lift + Ft) / M;
-		f[X] = f[P2] = 0.0;
+		dy[VP] = dy[VW] = ip->g - (ip->lift + Ft) / M;
+		dy[X] = dy[P2] = 0.0;
 		return;
 	}
 	s = y[ZP] - y[ZW];
 	sdot = y[VP] - y[VW];
-	f[VP] = ip->g - (ip->lift + Fs) / ip->mp;
-	f[VW] = ip->g + (Fs - Ft) / ip->mw;
-	f[X] = Q;
-	f[P2] = p->st->beta / (p->st->v20 - p->st->a2i * s) * (p->st->a2i * sdot - Q);
+	dy[VP] = ip->g - (ip->lift + Fs) / ip->mp;
+	dy[VW] = ip->g + (Fs - Ft) / ip->mw;
+	dy[X] = Q;
+	dy[P2] = p->st->beta / (p->st->v20 - p->st->a2i * s) * (p->st->a2i * sdot - Q);
 }
 
 static void
