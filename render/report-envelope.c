@@ -310,8 +310,8 @@ envelope_build_coil(const struct report_run *r, struct plot_figure **out, char *
 	struct mrlg_coil_speed_row row = { .cs = cs };
 	const struct mrlg_qty *t, *qt, *qf, *qe;
 	struct plot_style st = plot_style_auto(0), ref = PLOT_STYLE_INIT;
-	double x[MRLG_STUDY_N_L], ye[MRLG_STUDY_N_L], yf[MRLG_STUDY_N_L], own = NAN;
-	char label[96], caption[1024];
+	double x[MRLG_STUDY_N_L], ye[MRLG_STUDY_N_L], yf[MRLG_STUDY_N_L], own = NAN, even;
+	char label[96], caption[1024], even_text[96] = "";
 	struct plot_panel *p;
 	size_t n;
 
@@ -349,6 +349,13 @@ envelope_build_coil(const struct report_run *r, struct plot_figure **out, char *
 	    plot_panel_set_xrange(p, 0, NAN, cause) != 0 ||
 	    plot_panel_add_series(p, x, yf, MRLG_STUDY_N_L, &st, "plateau law", cause) != 0)
 		goto fail;
+	if (isfinite(even = mrlg_flow_coil_breakeven(&r->f))) {
+		snprintf(label, sizeof label, "pays off below %.3g ms", mrlg_qty_shown(qt, even));
+		if (plot_panel_add_vline(p, mrlg_qty_shown(qt, even), NULL, label, cause) != 0)
+			goto fail;
+		snprintf(even_text, sizeof even_text, ", at <i>L</i>/<i>R</i> = %.3g ms",
+		    mrlg_qty_shown(qt, even));
+	}
 	snprintf(label, sizeof label, "constant τ<sub>y,max</sub> %.4g kN",
 	    mrlg_show(MRLG_SHOW_FORCE, r->f.worst_run.Fs_max));
 	if (plot_panel_add_hline(p, mrlg_show(MRLG_SHOW_FORCE, r->f.worst_run.Fs_max), &ref, label,
@@ -368,8 +375,9 @@ envelope_build_coil(const struct report_run *r, struct plot_figure **out, char *
 	snprintf(caption, sizeof caption, "<b>Coil speed:</b> the plateau law at the worst case "
 	    "with the coil's inductance scaled by 0 to 8 (its resistance kept), the case's "
 	    "driver and supply: where the peak force rises above the constant strategy's "
-	    "(τ<sub>y,max</sub> throughout), the closed loop has stopped paying off.%s",
-	    cs->n_failed ? " Some runs of the study failed: see the Coil speed sheet." : "");
+	    "(τ<sub>y,max</sub> throughout), the closed loop has stopped paying off%s.%s",
+	    even_text, cs->n_failed ? " Some runs of the study failed: see the Coil speed "
+	    "sheet." : "");
 	if (plot_figure_set_caption(*out, caption, cause) != 0)
 		goto fail;
 	return 0;

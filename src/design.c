@@ -416,7 +416,25 @@ flow_env(const struct mrlg_flow *f, int k)
 	return s;
 }
 
+double
+mrlg_flow_coil_breakeven(const struct mrlg_flow *f)
+{
+	const struct mrlg_control_study *cs = &f->control;
+	double F = f->worst_run.Fs_max;
+	int i;
+
+	for (i = 0; cs->have_envelope && i < MRLG_STUDY_N_L; i++) {
+		if (!cs->L_ok[i])
+			return NAN;
+		if (cs->L_peak[i] >= F)
+			return i == 0 ? cs->L_tau[0] : cs->L_tau[i - 1] + (F - cs->L_peak[i - 1]) *
+			    (cs->L_tau[i] - cs->L_tau[i - 1]) / (cs->L_peak[i] - cs->L_peak[i - 1]);
+	}
+	return NAN;
+}
+
 #define ENV_BEST MRLG_CONTROL_NSTRATEGIES
+F(env_breakeven, mrlg_flow_coil_breakeven(f))
 F(env_points, (double)f->control.env.n_v * f->control.env.n_m)
 F(env_compared, f->control.env.n_gain)
 F(env_bottomed, f->control.env.n_bottomed)
@@ -516,6 +534,7 @@ static const struct flow_row {
 	ENVELOPE("envelope.plateau.gain_mean", "plateau law: mean gain over the passive strut over the envelope", "%", flow_env_p_mean),
 	ENVELOPE("envelope.plateau.gain_worst", "plateau law: least gain over the passive strut over the envelope", "%", flow_env_p_worst),
 	ENVELOPE("envelope.plateau.peak_force_max", "plateau law: largest peak strut force over the envelope", "N", flow_env_p_Fs),
+	ENVELOPE("envelope.coil_breakeven_time_constant", "coil-speed study: coil time constant at which the plateau law's worst-case peak force reaches the constant strategy's", "s", flow_env_breakeven),
 	ENVELOPE("envelope.passive.peak_force_max", "passive orifice strut: largest peak strut force over the envelope", "N", flow_env_o_Fs),
 };
 

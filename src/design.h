@@ -146,6 +146,13 @@ size_t mrlg_flow_quantities(const struct mrlg_flow *f, struct mrlg_quantity *out
 int mrlg_flow_input_used(const struct mrlg_flow *f, const struct mrlg_key *k, double *si,
     const char **from);
 
+/* Where the closed loop stops paying off: the coil time constant L/R, s,
+ * at which the plateau law's worst-case peak force in the coil-speed study
+ * first reaches the constant strategy's (tau_y,max throughout), linear
+ * between the study's runs; NAN without the study, when a run before it
+ * failed, or when it stays below over the whole study. */
+double mrlg_flow_coil_breakeven(const struct mrlg_flow *f);
+
 /* The limits f's designs are judged against (quantity.h). */
 void mrlg_flow_limits(const struct mrlg_flow *f, struct mrlg_limits *lim);
 

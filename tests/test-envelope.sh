@@ -51,11 +51,13 @@ check "--data coil_speed: L/R is the factor times the coil's own time constant" 
     END { for (i in f) { d = t[i] - f[i] * t1; if (d > 1e-9 || d < -1e-9) exit 1 } }' "$W/c.csv"
 
 # ---- the summary keys: recomputed from the CSV's peak forces ----
-sum() { awk -F, -v k="$1" '$1 == k { print $3 }' "$W/s.csv"; }
+# sum KEY: the value of KEY in the summary CSV (the field before the unit:
+# a label may hold a quoted comma).
+sum() { awk -F, -v k="$1" '$1 == k { print $(NF - 1) }' "$W/s.csv"; }
 for k in envelope.gain_mean envelope.gain_worst control.plateau.peak_force control.plateau.efficiency \
     control.plateau.peak_current control.constant.peak_force control.passive.peak_force \
     control.passive.orifice_area envelope.points; do
-	check "--summary has $k" [ -n "$(sum "$k")" ]
+	check "--summary has $k, a number" awk -v v="$(sum "$k")" 'BEGIN { exit !(v != "" && v + 0 == v) }'
 done
 check "envelope.points is 12" [ "$(sum envelope.points)" = 12 ]
 # Gain of strategy k at a point = 100 (Fs_passive - Fs_k) / Fs_passive where all
@@ -80,6 +82,23 @@ check "envelope.gain_worst = the least best gain from the CSV ($worst %)" close 
 pmax=$(awk -F, 'NR > 1 && $1 == "plateau" && $4 == 1 && (m == "" || $6 > m) { m = $6 } END { printf "%.17g\n", m * 1000 }' "$W/e.csv")
 check "envelope.plateau.peak_force_max = the CSV's largest finished plateau peak ($pmax N)" \
     close "$(sum envelope.plateau.peak_force_max)" "$pmax"
+
+# Where the closed loop stops paying off: the first L/R of the coil-speed
+# CSV whose plateau peak reaches control.constant.peak_force, linear between
+# the two runs about it.
+F=$(sum control.constant.peak_force)
+even=$(awk -F, -v F="$F" 'NR > 1 && !done {
+	f = $4 * 1000; t = $2 / 1000
+	if ($3 != 1) { done = 1; next }
+	if (f >= F) { printf "%.17g\n", (NR == 2 ? t : t0 + (F - f0) * (t - t0) / (f - f0)); done = 1 }
+	t0 = t; f0 = f }' "$W/c.csv")
+if [ -n "$even" ]; then
+	check "envelope.coil_breakeven_time_constant = the coil-speed CSV's crossing of the constant peak ($even s)" \
+	    close "$(sum envelope.coil_breakeven_time_constant)" "$even"
+else
+	check "no crossing in the coil-speed CSV: no envelope.coil_breakeven_time_constant" \
+	    [ -z "$(sum envelope.coil_breakeven_time_constant)" ]
+fi
 
 # ---- the XLSX: the Envelope and Coil speed sheets hold the CSV's numbers ----
 cat > "$W/same.py" <<'EOF'
@@ -114,7 +133,8 @@ for want in "Landing envelope: peak strut force" "Landing envelope: gain over th
     "Plateau law: voltage drive against a current driver" \
     "Coil speed: where the closed loop stops paying off" "Envelope gains:" \
     "(a) constant, best" "(b) plateau law" "(c) passive orifice strut" "6.3 V voltage drive" \
-    "28 V current driver" "worst case" "soft (Fig. 11)" "(a) efficiency" "(b) peak strut force"; do
+    "28 V current driver" "worst case" "soft (Fig. 11)" "(a) efficiency" "(b) peak strut force" \
+    "pays off below"; do
 	check "the PDF shows '$want'" grep -qF "$want" "$W/r.txt"
 done
 # row NAME KEY...: the gain table's row NAME shows each summary KEY, as the
@@ -123,7 +143,7 @@ row() {
 	local name=$1 line want k; shift
 	line=$(grep -m1 "^ *$name  " "$W/r.txt")
 	for k in "$@"; do
-		want=$(awk -F, -v k="$k" '$1 == k { v = $3; if (k ~ /peak_force/) v /= 1000; printf "%.4g", v }' "$W/s.csv")
+		want=$(awk -v v="$(sum "$k")" -v k="$k" 'BEGIN { if (k ~ /peak_force/) v /= 1000; printf "%.4g", v }')
 		case " $line " in
 		*" $want "*) ok "the gain table's '$name' row shows $k = $want" ;;
 		*) not_ok "the gain table's '$name' row: want $k = $want, the line is '$line'" ;;
