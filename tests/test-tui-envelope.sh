@@ -15,12 +15,13 @@ value_of() { awk -F'\t' -v k="$1" '$1 == k { print $2 }'; }
 # The view pane: what is right of the editor's vertical line.
 pane() { screen "$1" | sed 's/.*│//'; }
 ready_ms() { pane "$1" | sed -n 's/^ready \([0-9]*\) ms after the key.*/\1/p'; }
-least() { pane "$1" | sed -n 's/^least gain \([-0-9.]*\) % at.*/\1/p'; }
-mean() { pane "$1" | sed -n 's/^mean gain \([-0-9.]*\) %,.*/\1/p'; }
+least() { pane "$1" | sed -n 's/^least gain \([-0-9.e+]*\) % at.*/\1/p'; }
+mean() { pane "$1" | sed -n 's/^mean gain \([-0-9.e+]*\) %,.*/\1/p'; }
 # The map's rows: "mass chars", top (heaviest) first.
-map_rows() { pane "$1" | grep -E '^ *[0-9]+ [-.:=+*#%@x?!]+$'; }
+map_rows() { pane "$1" | grep -E '^ *[0-9.]+ [-.:=+*#%@x?!]+$'; }
 # compare WHAT TUI KEY [--set ...]: the TUI's figure against mrlg-report's
-# summary key to one decimal, skipped while mrlg-report has no such key.
+# summary key to the 4 digits the TUI shows, skipped while mrlg-report has
+# no such key.
 compare() {
 	local what=$1 got=$2 key=$3 want
 	shift 3
@@ -29,7 +30,7 @@ compare() {
 		ok "$what # SKIP mrlg-report --summary has no $key"
 		return
 	fi
-	want=$(printf '%.1f' "$want")
+	want=$(printf '%.4g' "$want")
 	check "$what: $got % as mrlg-report's $key ($want)" [ "$got" = "$want" ]
 }
 
@@ -38,19 +39,21 @@ start a 80x24 C.UTF-8
 check "starts on the built-in case" wait_for a "built-in case"
 check "the key bar lists the envelope key" wait_for a "6env"
 keys a 6
-check "6: the envelope view, best MR gain first" wait_for a "Envelope 1/12: best MR gain over passive, %"
+check "6: the envelope view, the better MR strategy's gain first" \
+    wait_for a "Envelope 1/22: best MR, peak force saved over"
 check "the envelope is computed in the background, then shown" wait_for a "ready [0-9]+ ms after the key" 300
 check "axis: drop mass, kg" wait_for a "│drop mass, kg"
 check "axis: sink speed, m/s" wait_for a "│ +sink speed, m/s"
 check "sink speeds 0.5 to 3 m/s under the map (every other one)" wait_for a "│ +0\.5 +1 +1\.5 +2 +2\.5 +3 *$"
-# The grid's masses, heaviest on top: 50 % to 110 % of the case's mp, 7 rows.
+# The grid's masses, heaviest on top: 50 % to 110 % of the case's mp, 7 rows
+# (to 5 digits, as the envelope's drop_mass quantity shows them).
 mp=$(awk '/^\[/ { s = $1 } s == "[impact]" && $1 == "mp" { print $3 }' "$template")
-want=$(awk -v mp="$mp" 'BEGIN { for (i = 6; i >= 0; i--) printf "%.0f ", mp * (0.5 + 0.1 * i) }')
+want=$(awk -v mp="$mp" 'BEGIN { for (i = 6; i >= 0; i--) printf "%.5g ", mp * (0.5 + 0.1 * i) }')
 got=$(map_rows a | awk '{ printf "%s ", $1 }')
 check "the mass rows are 0.5-1.1 x mp = $mp kg ($got)" [ "$got" = "$want" ]
 check "every row has 11 points, 3 characters each" sh -c \
     "[ \"\$(echo '$(map_rows a | awk '{ print length($2) }' | sort -u)')\" = 33 ]"
-check "legend: the scale, a character from each bound" wait_for a "│scale: \. [-0-9.]+ : [-0-9.]+ - [-0-9.]+"
+check "legend: the scale in %, a character from each bound" wait_for a "│scale \(%\): \. [-0-9.]+ : [-0-9.]+ - [-0-9.]+"
 check "legend: the last bound" wait_for a "@ [-0-9.]+ to [-0-9.]+"
 check "legend: the marks" wait_for a "│x: a strategy failed, reverse: least gain"
 lg=$(least a)
@@ -62,17 +65,17 @@ compare "mean gain" "$mg" envelope.gain_mean
 # The least-gain point is in reverse video (bold too), on the row of the
 # mass the summary names.
 esc=$(printf '\033')
-rev=$(T capture-pane -e -p -t a | grep "$esc\[1;7m" | sed 's/.*│//; s/^ *\([0-9]*\) .*/\1/')
-lm=$(pane a | sed -n 's/^least gain .* m\/s, \([0-9]*\) kg$/\1/p')
+rev=$(T capture-pane -e -p -t a | grep "$esc\[1;7m" | sed 's/.*│//; s/^ *\([0-9.]*\) .*/\1/')
+lm=$(pane a | sed -n 's/^least gain .* m\/s, \([0-9.]*\) kg$/\1/p')
 check "the least-gain point is drawn in reverse on its row (${rev:-none} kg = ${lm:-?} kg)" \
     sh -c "[ -n '$rev' ] && [ '$rev' = '$lm' ]"
 
 # 2. The maps: Up/Down in the view pane.
 keys a Tab j
-check "Down: the plateau law's gain" wait_for a "Envelope 2/12: plateau gain over passive, %"
+check "Down: the plateau law's gain" wait_for a "Envelope 2/22: plateau, peak force saved"
 keys a j j j
-check "the constant strategy's peak force" wait_for a "Envelope 5/12: peak strut force, constant, kN"
-check "... its legend in kN" wait_for a "│scale: \. [0-9.]+ : [0-9.]+"
+check "the constant strategy's peak force" wait_for a "Envelope 5/22: constant, peak strut force"
+check "... its legend in kN" wait_for a "│scale \(kN\): \. [0-9.]+ : [0-9.]+"
 # A harder landing is a larger peak: along every row the characters climb
 # the scale (the ramp's order) from the slowest sink speed to the fastest.
 rows=$(map_rows a | awk '{ print $2 }')
@@ -86,7 +89,7 @@ mono=$(echo "$rows" | awk 'BEGIN { r = ".:-=+*#%@" } {
 	print "yes" }' | sort -u)
 check "constant: the peak force rises with sink speed at every mass" [ "$mono" = yes ]
 keys a k k k k k
-check "Up wraps round to the last map" wait_for a "Envelope 12/12: maximum stroke, passive, mm"
+check "Up wraps round to the last map" wait_for a "Envelope 22/22: constant, best constant yield"
 keys a Tab q
 check "q quits" wait_file "$work/a.exit"
 check "... with status 0" grep -qx "EXIT 0" "$work/a.exit"
@@ -100,8 +103,13 @@ check "the dense case loads" wait_for b "dense.ini"
 keys b 6
 check "dense grid at 80x24: the map does not fit, said so" \
     wait_for b "│The 21 x 13 map needs a pane" 300
-check "... of 25 x 24 characters (5 labels + 21 points, 11 lines + 13 rows)" \
-    wait_for b "│of 25 x 24 characters, this one"
+# Wide enough for the longest mass label, a space and a column a speed; high
+# enough for the 11 lines of text and a line a mass.
+lw=$(awk -v mp="$mp" 'BEGIN { for (i = 0; i < 13; i++) {
+	l = length(sprintf("%.5g", mp * (0.5 + 0.05 * i))); if (l > w) w = l }
+	print w + 1 }')
+check "... of $((lw + 21)) x 24 characters ($lw for the labels + 21 points, 11 lines + 13 rows)" \
+    wait_for b "│of $((lw + 21)) x 24 characters, this one"
 check "... and what to do" wait_for b "│is 45 x 20: enlarge the terminal,"
 T resize-window -t b -x 120 -y 40
 check "at 120x40 the 21 x 13 map is drawn" wait_for b "│ +sink speed, m/s"

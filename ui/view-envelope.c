@@ -1,13 +1,15 @@
 /* view-envelope.c - the landing envelope (issue 10 §3) as a text heat map:
  * sink speed across, drop mass up, one cell per point of the [envelope]
  * grid, its character (and colour) the bin of the value on the legend's
- * scale.  Up and Down choose the map: the best MR strategy's gain over the
- * passive strut, each MR strategy's gain, and the peak force, efficiency
- * and stroke of each strategy.  The point of least gain (the envelope's
- * worst, envelope.gain_worst) is shown in reverse video.
+ * scale.  Up and Down choose the map: the better MR strategy's gain over
+ * the passive strut, each MR strategy's gain, and each strategy's peak
+ * force, load factor, efficiency, stroke, current, coil power, Reynolds
+ * number and (constant) yield stress.  The point of least gain (the
+ * envelope's worst, envelope.gain_worst) is shown in reverse video.
  *
- * Every value is the engine's (envelope.h); the view only bins them for
- * the characters.  The envelope is computed beside the loop (envjob.h):
+ * Every value is the engine's (envelope.h), named, shown and formatted by
+ * the envelope's quantity table (mrlg_qty_envelope); the view only bins
+ * them for the characters.  The envelope is computed beside the loop (envjob.h):
  * until the run of the current case is in, the view says "computing" and
  * shows the last one faintly. */
 #include <config.h>
@@ -34,48 +36,27 @@ static const int ramp_colour[NLEV] = { 5, 5, 0, 0, 2, 1, 1, 4, 4 };
 #define CELL_W_MAX 4
 #define CELL_H_MAX 2
 
-enum map_of { MAP_GAIN_BEST, MAP_GAIN, MAP_RUN };
+/* The better MR strategy of each point, as a map's strategy. */
+#define BEST_MR MRLG_CONTROL_NSTRATEGIES
 
-/* A map: what is shown at each point. */
+/* A map: a quantity of the envelope's table (mrlg_qty_envelope) under a
+ * strategy, or the gain of the better MR strategy. */
 struct map {
-	enum map_of of;
-	int k;			/* the strategy (MAP_GAIN, MAP_RUN) */
-	const char *qty;	/* the impact quantity it is (MAP_RUN) */
-	double (*get)(const struct mrlg_envelope_run *r);	/* SI (MAP_RUN) */
+	const char *qty;
+	int k;
 };
 
-static double
-run_Fs(const struct mrlg_envelope_run *r)
-{
-	return r->Fs_max;
-}
-
-static double
-run_eta(const struct mrlg_envelope_run *r)
-{
-	return r->eta;
-}
-
-static double
-run_s(const struct mrlg_envelope_run *r)
-{
-	return r->s_max;
-}
-
+#define EACH(q) { q, MRLG_CONTROL_PLATEAU }, { q, MRLG_CONTROL_CONSTANT }, \
+	{ q, MRLG_CONTROL_PASSIVE }
 static const struct map maps[] = {
-	{ MAP_GAIN_BEST, 0, NULL, NULL },
-	{ MAP_GAIN, MRLG_CONTROL_PLATEAU, NULL, NULL },
-	{ MAP_GAIN, MRLG_CONTROL_CONSTANT, NULL, NULL },
-	{ MAP_RUN, MRLG_CONTROL_PLATEAU, "peak_force", run_Fs },
-	{ MAP_RUN, MRLG_CONTROL_CONSTANT, "peak_force", run_Fs },
-	{ MAP_RUN, MRLG_CONTROL_PASSIVE, "peak_force", run_Fs },
-	{ MAP_RUN, MRLG_CONTROL_PLATEAU, "efficiency", run_eta },
-	{ MAP_RUN, MRLG_CONTROL_CONSTANT, "efficiency", run_eta },
-	{ MAP_RUN, MRLG_CONTROL_PASSIVE, "efficiency", run_eta },
-	{ MAP_RUN, MRLG_CONTROL_PLATEAU, "max_stroke", run_s },
-	{ MAP_RUN, MRLG_CONTROL_CONSTANT, "max_stroke", run_s },
-	{ MAP_RUN, MRLG_CONTROL_PASSIVE, "max_stroke", run_s },
+	{ "gain", BEST_MR }, { "gain", MRLG_CONTROL_PLATEAU }, { "gain", MRLG_CONTROL_CONSTANT },
+	EACH("peak_force"), EACH("load_factor"), EACH("efficiency"), EACH("max_stroke"),
+	{ "peak_current", MRLG_CONTROL_PLATEAU }, { "peak_current", MRLG_CONTROL_CONSTANT },
+	{ "coil_power", MRLG_CONTROL_PLATEAU }, { "coil_power", MRLG_CONTROL_CONSTANT },
+	{ "reynolds_max", MRLG_CONTROL_PLATEAU }, { "reynolds_max", MRLG_CONTROL_CONSTANT },
+	{ "yield_stress", MRLG_CONTROL_CONSTANT },
 };
+#undef EACH
 #define NMAPS ((int)(sizeof maps / sizeof maps[0]))
 
 /* What a point of a map holds. */
@@ -88,64 +69,51 @@ view_envelope_maps(void)
 }
 
 static const struct mrlg_qty *
-map_qty(const struct map *m)
+qty(const char *key)
 {
 	const struct mrlg_qty *tab;
 	size_t n;
 
-	if (m->of != MAP_RUN)
-		return NULL;
-	tab = mrlg_qty_impact(&n);
-	return mrlg_qty_find(tab, n, m->qty);
+	tab = mrlg_qty_envelope(&n);
+	return mrlg_qty_find(tab, n, key);
 }
 
-/* The value of map m at point (iv, im), in the unit shown, into *v. */
+static int
+is_gain(const struct map *m)
+{
+	return strcmp(m->qty, "gain") == 0;
+}
+
+/* The value of map m at point (iv, im), SI, into *v. */
 static enum point
 map_value(const struct map *m, const struct mrlg_envelope *e, int iv, int im, double *v)
 {
 	const struct mrlg_envelope_run *r = &e->run[MRLG_ENVELOPE_AT(e, iv, im, 0)];
-	int k, all_ok = 1;
+	struct mrlg_envelope_cell x = { .e = e, .iv = iv, .im = im, .k = m->k };
 
-	if (m->of == MAP_RUN) {
-		if (!r[m->k].ok)
-			return r[m->k].bottomed ? POINT_BOTTOMED : POINT_FAILED;
-		*v = mrlg_qty_shown(map_qty(m), m->get(&r[m->k]));
+	/* No gain where a strategy of the point did not finish (NAN). */
+	*v = m->k == BEST_MR ? e->gain_best[(size_t)im * e->n_v + iv] :
+	    mrlg_qty_si(qty(m->qty), &x);
+	if (isfinite(*v))
 		return POINT_VALUE;
-	}
-	/* A gain is the engine's where every strategy landed (envelope.h). */
-	for (k = 0; k < MRLG_CONTROL_NSTRATEGIES; k++)
-		all_ok &= r[k].ok;
-	if (!all_ok)
+	if (is_gain(m))
 		return POINT_NO_GAIN;
-	*v = m->of == MAP_GAIN_BEST ? e->gain_best[(size_t)im * e->n_v + iv] :
-	    e->gain[MRLG_ENVELOPE_AT(e, iv, im, m->k)];
-	return POINT_VALUE;
+	return r[m->k].bottomed ? POINT_BOTTOMED : POINT_FAILED;
 }
 
-/* The map's title with its unit, and a value in that unit as text. */
+/* The map's title: strategy and quantity. */
 static void
 map_title(const struct map *m, char *buf, size_t size)
 {
-	const struct mrlg_qty *q = map_qty(m);
-
-	if (m->of == MAP_GAIN_BEST)
-		snprintf(buf, size, "best MR gain over passive, %%");
-	else if (m->of == MAP_GAIN)
-		snprintf(buf, size, "%s gain over passive, %%", mrlg_control_strategy_name(m->k));
-	else
-		snprintf(buf, size, "%s, %s, %s", q->label, mrlg_control_strategy_name(m->k),
-		    mrlg_qty_unit_text(q));
+	snprintf(buf, size, "%s, %s", m->k == BEST_MR ? "best MR" :
+	    mrlg_control_strategy_name(m->k), qty(m->qty)->label);
 }
 
+/* An SI value of map m as text in the unit shown. */
 static void
-map_format(const struct map *m, double shown, char *buf, size_t size)
+map_format(const struct map *m, double si, char *buf, size_t size)
 {
-	const struct mrlg_qty *q = map_qty(m);
-
-	if (q == NULL)
-		snprintf(buf, size, "%.1f", shown);
-	else
-		snprintf(buf, size, "%.*g", q->digits, shown);
+	mrlg_qty_format(qty(m->qty), si, buf, size);
 }
 
 /* The range of the map's values; 0 when it has none. */
@@ -189,13 +157,22 @@ struct layout {
 static void
 mass_label(const struct mrlg_envelope *e, int im, char *buf, size_t size)
 {
-	snprintf(buf, size, "%.0f", e->mp[im]);
+	mrlg_qty_format(qty("drop_mass"), e->mp[im], buf, size);
 }
 
 static void
 speed_label(const struct mrlg_envelope *e, int iv, char *buf, size_t size)
 {
-	snprintf(buf, size, "%.3g", e->vsink[iv]);
+	mrlg_qty_format(qty("sink_speed"), e->vsink[iv], buf, size);
+}
+
+/* "drop mass, kg": an axis's quantity and unit. */
+static void
+axis_label(const char *key, char *buf, size_t size)
+{
+	const struct mrlg_qty *q = qty(key);
+
+	snprintf(buf, size, "%s, %s", q->label, mrlg_qty_unit_text(q));
 }
 
 /* 0 if the map fits r, else -1 with the pane size it needs in *need_w, *need_h. */
@@ -268,12 +245,10 @@ static void
 draw_axes(struct canvas *cv, const struct canvas_rect *r, const struct layout *l,
     const struct mrlg_envelope *e)
 {
-	const struct mrlg_key *kv = mrlg_case_key_find("impact.Vsink");
-	const struct mrlg_key *km = mrlg_case_key_find("impact.mp");
 	int iv, x, len = 0, stride, y = r->y + l->top + e->n_m * l->ch, mapw = e->n_v * l->cw;
 	char lab[64];
 
-	snprintf(lab, sizeof lab, "drop mass, %s", km->unit);
+	axis_label("drop_mass", lab, sizeof lab);
 	canvas_text(cv, r, r->x, r->y + 2, lab, CANVAS_STYLE_LABEL);
 	/* A speed under every stride-th column, the first and the last among
 	 * them, the stride the least at which the labels keep a space apart. */
@@ -292,7 +267,7 @@ draw_axes(struct canvas *cv, const struct canvas_rect *r, const struct layout *l
 			x = r->x + l->lw;
 		canvas_text(cv, r, x, y, lab, CANVAS_STYLE_LABEL);
 	}
-	snprintf(lab, sizeof lab, "sink speed, %s", kv->unit);
+	axis_label("sink_speed", lab, sizeof lab);
 	len = (int)strlen(lab);
 	x = r->x + l->lw + (mapw - len) / 2;
 	canvas_text(cv, r, x > r->x ? x : r->x, y + 1, lab, CANVAS_STYLE_LABEL);
@@ -321,7 +296,8 @@ draw_legend(struct canvas *cv, const struct canvas_rect *r, int row, const struc
 	if (!map_range(m, e, &lo, &hi)) {
 		legend_add(line, &li, r->w, "scale: no value on this map");
 	} else {
-		legend_add(line, &li, r->w, "scale:");
+		snprintf(item, sizeof item, "scale (%s):", mrlg_qty_unit_text(qty(m->qty)));
+		legend_add(line, &li, r->w, item);
 		for (i = 0; i < NLEV; i++) {
 			item[0] = ramp[i];
 			item[1] = ' ';
@@ -334,7 +310,7 @@ draw_legend(struct canvas *cv, const struct canvas_rect *r, int row, const struc
 	}
 	for (i = 0; i < LEGEND_LINES; i++)
 		views_text(cv, r, row + i, line[i], CANVAS_STYLE_NORMAL);
-	views_text(cv, r, row + LEGEND_LINES, m->of == MAP_RUN ? "!: bottomed, ?: failed, "
+	views_text(cv, r, row + LEGEND_LINES, !is_gain(m) ? "!: bottomed, ?: failed, "
 	    "reverse: least gain" : "x: a strategy failed, reverse: least gain",
 	    CANVAS_STYLE_NORMAL);
 	return row + LEGEND_LINES + 1;
@@ -345,22 +321,24 @@ static void
 draw_summary(struct canvas *cv, const struct canvas_rect *r, int row,
     const struct mrlg_envelope *e)
 {
-	const struct mrlg_key *kv = mrlg_case_key_find("impact.Vsink");
-	const struct mrlg_key *km = mrlg_case_key_find("impact.mp");
-	char line[256], v[32], mass[32];
+	const struct mrlg_qty *g = qty("gain");
+	char line[256], v[32], mass[32], least[32], mean[32];
 
+	mrlg_qty_format(g, e->gain_worst, least, sizeof least);
+	mrlg_qty_format(g, e->gain_mean, mean, sizeof mean);
 	if (e->n_gain == 0) {
 		views_text(cv, r, row, "no point where every strategy landed: no gain",
 		    CANVAS_STYLE_LIMIT);
 	} else {
 		speed_label(e, e->worst_v, v, sizeof v);
 		mass_label(e, e->worst_m, mass, sizeof mass);
-		snprintf(line, sizeof line, "least gain %.1f %% at %s %s, %s %s",
-		    e->gain_worst, v, kv->unit, mass, km->unit);
+		snprintf(line, sizeof line, "least gain %s %s at %s %s, %s %s", least,
+		    mrlg_qty_unit_text(g), v, mrlg_qty_unit_text(qty("sink_speed")), mass,
+		    mrlg_qty_unit_text(qty("drop_mass")));
 		views_text(cv, r, row, line, CANVAS_STYLE_NORMAL);
 	}
-	snprintf(line, sizeof line, "mean gain %.1f %%, %d of %d points, %d bottomed",
-	    e->gain_mean, e->n_gain, e->n_v * e->n_m, e->n_bottomed);
+	snprintf(line, sizeof line, "mean gain %s %s, %d/%d points, %d bottomed", mean,
+	    mrlg_qty_unit_text(g), e->n_gain, e->n_v * e->n_m, e->n_bottomed);
 	views_text(cv, r, row + 1, line, CANVAS_STYLE_NORMAL);
 }
 
