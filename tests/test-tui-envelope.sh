@@ -40,7 +40,7 @@ check "starts on the built-in case" wait_for a "built-in case"
 check "the key bar lists the envelope key" wait_for a "6env"
 keys a 6
 check "6: the envelope view, the better MR strategy's gain first" \
-    wait_for a "Envelope 1/22: best MR, peak force saved over"
+    wait_for a "Envelope 1/20: best MR, peak force saved over"
 check "the envelope is computed in the background, then shown" wait_for a "ready [0-9]+ ms after the key" 300
 check "axis: drop mass, kg" wait_for a "│drop mass, kg"
 check "axis: sink speed, m/s" wait_for a "│ +sink speed, m/s"
@@ -72,9 +72,9 @@ check "the least-gain point is drawn in reverse on its row (${rev:-none} kg = ${
 
 # 2. The maps: Up/Down in the view pane.
 keys a Tab j
-check "Down: the plateau law's gain" wait_for a "Envelope 2/22: plateau, peak force saved"
+check "Down: the plateau law's gain" wait_for a "Envelope 2/20: plateau, peak force saved"
 keys a j j j
-check "the constant strategy's peak force" wait_for a "Envelope 5/22: constant, peak strut force"
+check "the constant strategy's peak force" wait_for a "Envelope 5/20: constant, peak strut force"
 check "... its legend in kN" wait_for a "│scale \(kN\): \. [0-9.]+ : [0-9.]+"
 # A harder landing is a larger peak: along every row the characters climb
 # the scale (the ramp's order) from the slowest sink speed to the fastest.
@@ -89,7 +89,17 @@ mono=$(echo "$rows" | awk 'BEGIN { r = ".:-=+*#%@" } {
 	print "yes" }' | sort -u)
 check "constant: the peak force rises with sink speed at every mass" [ "$mono" = yes ]
 keys a k k k k k
-check "Up wraps round to the last map" wait_for a "Envelope 22/22: constant, best constant yield"
+check "Up wraps round to the last map" wait_for a "Envelope 20/20: constant, best constant yield"
+# Every map is drawn, with its scale.
+keys a j
+wait_for a "Envelope 1/20: " >/dev/null
+i=1
+while [ $i -lt 20 ]; do
+	keys a j
+	i=$((i + 1))
+	wait_for a "Envelope $i/20: " >/dev/null && wait_for a "│scale \([^)]+\): " >/dev/null || break
+done
+check "Down goes through all 20 maps, each with its scale (to $i)" [ "$i" = 20 ]
 keys a Tab q
 check "q quits" wait_file "$work/a.exit"
 check "... with status 0" grep -qx "EXIT 0" "$work/a.exit"

@@ -51,8 +51,8 @@ struct map {
 static const struct map maps[] = {
 	{ "gain", BEST_MR }, { "gain", MRLG_CONTROL_PLATEAU }, { "gain", MRLG_CONTROL_CONSTANT },
 	EACH("peak_force"), EACH("load_factor"), EACH("efficiency"), EACH("max_stroke"),
-	{ "peak_current", MRLG_CONTROL_PLATEAU }, { "peak_current", MRLG_CONTROL_CONSTANT },
-	{ "coil_power", MRLG_CONTROL_PLATEAU }, { "coil_power", MRLG_CONTROL_CONSTANT },
+	/* The constant strategy's runs have no coil in them (its current is 0). */
+	{ "peak_current", MRLG_CONTROL_PLATEAU }, { "coil_power", MRLG_CONTROL_PLATEAU },
 	{ "reynolds_max", MRLG_CONTROL_PLATEAU }, { "reynolds_max", MRLG_CONTROL_CONSTANT },
 	{ "yield_stress", MRLG_CONTROL_CONSTANT },
 };
@@ -295,6 +295,11 @@ draw_legend(struct canvas *cv, const struct canvas_rect *r, int row, const struc
 
 	if (!map_range(m, e, &lo, &hi)) {
 		legend_add(line, &li, r->w, "scale: no value on this map");
+	} else if (!(hi > lo)) {
+		snprintf(item, sizeof item, "scale (%s): every point . ",
+		    mrlg_qty_unit_text(qty(m->qty)));
+		map_format(m, lo, item + strlen(item), sizeof item - strlen(item));
+		legend_add(line, &li, r->w, item);
 	} else {
 		snprintf(item, sizeof item, "scale (%s):", mrlg_qty_unit_text(qty(m->qty)));
 		legend_add(line, &li, r->w, item);
