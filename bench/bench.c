@@ -9,7 +9,9 @@
  * example, whose certification drop cases add impacts), and a sweep of 10,000
  * impacts on all processors against the same sweep on one, with step and RHS
  * counts and the error against a tight-tolerance run, and one controlled
- * impact against one uncontrolled with the landing envelope's time.
+ * impact against one uncontrolled with the landing envelope's time and
+ * the floor of both: how many of their steps sit at the stability limit of
+ * the valve's pressure relaxation.
  * Wall-clock times. */
 #include <config.h>
 
@@ -26,6 +28,7 @@
 #include "impact.h"
 #include "i23.h"
 #include "impact-sweep.h"
+#include "strut.h"
 
 #define NSWEEP	10000
 
@@ -263,11 +266,98 @@ bench_sweep(enum mrlg_impact_end end, const char *what)
 	    NSWEEP, what, bench_median(t, 3), ts, same ? "yes" : "NO", steps / NSWEEP, rhs / NSWEEP);
 }
 
+/* The stability floor.  The valve drop w relaxes through the valve at
+ * λ = ∂(dw/dt)/∂w (negative, the other states held), worked out here at
+ * every accepted step of a run from its time series by a central
+ * difference of the strut's rates (strut.h: w = dP - ki Q - km Q|Q|, the
+ * gas volume from P1 on the polytropic); Cash-Karp is stable for h λ down
+ * to about -3.7 on the real axis.  FLOOR_HL is where a step counts as held
+ * by that limit rather than by the error it makes. */
+#define FLOOR_HL 3.0
+
+struct floor {
+	unsigned long steps, held;	/* accepted steps, those with h |λ| > FLOOR_HL */
+};
+
+static void
+floor_count(const struct mrlg_strut *st, const struct mrlg_impact_params *ip, double rtol,
+    struct floor *fl)
+{
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_opts opts;
+	struct mrlg_impact_result res;
+	struct mrlg_strut_prep p;
+	struct mrlg_strut_rates r;
+	const struct mrlg_impact_sample *o;
+	double w, va, X, y, dw, wp, wm, dwdy, hl;
+	char *cause = NULL;
+	size_t k;
+
+	mrlg_impact_result_init(&res);
+	mrlg_impact_opts_default(&opts);
+	opts.rtol = rtol;
+	opts.series = 1;
+	opts.max_steps = 10000000;
+	if (ws == NULL || mrlg_impact_run(ws, st, ip, &opts, &res, &cause) != 0)
+		die("floor: impact", cause);
+	mrlg_strut_prepare(st, 0.0, &p);
+	memset(fl, 0, sizeof *fl);
+	for (k = 0; k + 1 < res.n; k++) {
+		o = &res.series[k];
+		y = p.y_per_tau * o->tau_y;
+		w = o->dP - p.ki * o->Q - p.km * o->Q * fabs(o->Q);
+		va = st->va0 * pow(st->Pa0 / o->P1, 1.0 / st->m);
+		X = st->va0 - (st->a2o - st->a2i) * o->s - va;
+		dw = 1e-6 * fmax(fabs(w), 1e3);
+		if (mrlg_strut_rates_y(&p, y, o->s, o->sdot, w + dw, X, o->P1,
+		    o->P2 <= MRLG_STRUT_PV, &r, &dwdy) != 0)
+			continue;
+		wp = r.wdot;
+		if (mrlg_strut_rates_y(&p, y, o->s, o->sdot, w - dw, X, o->P1,
+		    o->P2 <= MRLG_STRUT_PV, &r, &dwdy) != 0)
+			continue;
+		wm = r.wdot;
+		hl = (res.series[k + 1].t - o->t) * (wp - wm) / (2.0 * dw);
+		fl->steps++;
+		fl->held += -hl > FLOOR_HL;
+	}
+	mrlg_impact_result_free(&res);
+	mrlg_impact_ws_free(ws);
+}
+
+/* The floor of one run at rtol 1e-6 and what it would take without it:
+ * the steps of the loosest of rtol 1e-7 .. 1e-9 whose run has no more than
+ * 1 % of its steps held, scaled to 1e-6 as a 5th-order pair's steps go,
+ * tol^(-1/5). */
+static void
+floor_print(const char *what, const struct mrlg_strut *st, const struct mrlg_impact_params *ip)
+{
+	struct floor f6, f;
+	double rtol = 1e-7, est = 0.0;
+
+	floor_count(st, ip, 1e-6, &f6);
+	for (; rtol >= 1e-9; rtol *= 0.1) {
+		floor_count(st, ip, rtol, &f);
+		if (f.held <= f.steps / 100) {
+			est = f.steps * pow(rtol / 1e-6, 0.2);
+			break;
+		}
+	}
+	printf("  %s: at rtol 1e-6 %lu of %lu steps held by w's stability "
+	    "(h |lambda| > %.1f);\n", what, f6.held, f6.steps, FLOOR_HL);
+	if (est > 0.0)
+		printf("    accuracy alone: %lu steps at rtol %.0e (%lu held) -> about %.0f at "
+		    "1e-6\n", f.steps, rtol, f.held, est);
+	else
+		printf("    held at every rtol down to 1e-9\n");
+}
+
 /* The semi-active control (issue 10): one controlled worst-case impact (the
  * plateau law with the built-in case's 28 V current driver and 18.7 ms
  * coil) against one uncontrolled (constant tau_y,max), the two timed in
- * turn, round after round, on the case's final valve; and the landing
- * envelope (the case's 11 x 7 grid, every strategy) on all processors. */
+ * turn, round after round, on the case's final valve, with the stability
+ * floor of each; and the landing envelope (the case's 11 x 7 grid, every
+ * strategy) on all processors. */
 static void
 bench_control(void)
 {
@@ -300,19 +390,25 @@ bench_control(void)
 	mrlg_case_impact_opts(&c, 0, &opts);
 	for (k = 0; k < 2; k++)
 		mrlg_impact_result_init(&res[k]);
+	/* The thread's CPU time, not the wall clock: on a loaded machine a
+	 * 3 ms run is mostly preempted at least once and a 0.2 ms one mostly
+	 * not, so wall-clock medians made the ratio 1.5-2 times too large. */
 	for (i = 0; i < ROUNDS; i++)
 		for (k = 0; k < 2; k++) {
-			t0 = bench_clock(CLOCK_MONOTONIC);
+			t0 = bench_clock(CLOCK_THREAD_CPUTIME_ID);
 			if (mrlg_impact_run(ws, &st, &ip[k], &opts, &res[k], &cause) != 0)
 				die("control: impact", cause);
-			t[k][i] = bench_clock(CLOCK_MONOTONIC) - t0;
+			t[k][i] = bench_clock(CLOCK_THREAD_CPUTIME_ID) - t0;
 		}
 	printf("\nSemi-active control, the worst case on the case's valve, median of %d runs "
-	    "each, timed in turn:\n  uncontrolled (tau_y,max): %7.1f us  %4lu steps %5lu RHS\n"
+	    "each, timed in turn (thread CPU time):\n"
+	    "  uncontrolled (tau_y,max): %7.1f us  %4lu steps %5lu RHS\n"
 	    "  plateau law (28 V current driver, 18.7 ms coil): %7.1f us  %4lu steps %5lu RHS"
 	    "  (%.1f x, target 2 x)\n", ROUNDS, 1e6 * bench_median(t[0], ROUNDS), res[0].nsteps,
 	    res[0].nrhs, 1e6 * bench_median(t[1], ROUNDS), res[1].nsteps, res[1].nrhs,
 	    bench_median(t[1], ROUNDS) / bench_median(t[0], ROUNDS));
+	floor_print("uncontrolled", &st, &ip[0]);
+	floor_print("plateau law", &st, &ip[1]);
 	es = (struct mrlg_envelope_spec){
 		.v_min = c.env_v_min, .v_max = c.env_v_max, .n_v = c.env_n_v,
 		.m_min = c.env_m_min * c.mp, .m_max = c.env_m_max * c.mp, .n_m = c.env_n_m,
