@@ -356,8 +356,8 @@ floor_print(const char *what, const struct mrlg_strut *st, const struct mrlg_imp
  * plateau law with the built-in case's 28 V current driver and 18.7 ms
  * coil) against one uncontrolled (constant tau_y,max), the two timed in
  * turn, round after round, on the case's final valve, with the stability
- * floor of each; and the landing envelope (the case's 11 x 7 grid, every
- * strategy) on all processors. */
+ * floor of each; the passive orifice's tuning; and the landing envelope
+ * (the case's 11 x 7 grid, every strategy) on all processors. */
 static void
 bench_control(void)
 {
@@ -374,7 +374,8 @@ bench_control(void)
 	struct mrlg_strut st;
 	struct mrlg_valve v;
 	const struct mrlg_control_study *cs;
-	double te[3], t0;
+	struct mrlg_orifice_result orf;
+	double te[3], to[7], t0;
 	char *cause = NULL;
 	int i, k;
 
@@ -409,6 +410,19 @@ bench_control(void)
 	    bench_median(t[1], ROUNDS) / bench_median(t[0], ROUNDS));
 	floor_print("uncontrolled", &st, &ip[0]);
 	floor_print("plateau law", &st, &ip[1]);
+	/* The passive orifice's tuning, as the study runs it. */
+	ip[0].tau_y = 0.0;
+	for (i = 0; i < 7; i++) {
+		t0 = bench_clock(CLOCK_MONOTONIC);
+		if (mrlg_orifice_tune(ws, &st, &ip[0], c.rho, c.Cd, f->worst_run.Q_max, &orf,
+		    &cause) != 0)
+			die("control: orifice", cause);
+		to[i] = bench_clock(CLOCK_MONOTONIC) - t0;
+	}
+	printf("  passive orifice tuning (worst case): %.1f ms (median of 7), %u runs, %lu steps; "
+	    "A %.4f mm2 (first guess %.2f), Fs,max %.1f N\n", 1e3 * bench_median(to, 7),
+	    orf.evals, orf.steps, 1e6 * orf.A, 1e6 * orf.A0, orf.Fs_max);
+	ip[0].tau_y = c.tau_y_max;
 	es = (struct mrlg_envelope_spec){
 		.v_min = c.env_v_min, .v_max = c.env_v_max, .n_v = c.env_n_v,
 		.m_min = c.env_m_min * c.mp, .m_max = c.env_m_max * c.mp, .n_m = c.env_n_m,

@@ -16,7 +16,7 @@
 enum {
 	O_OUTPUT = 'o', O_QUIET = 'q', O_HELP = 'h', O_VERSION = 'V',
 	O_SUMMARY = 256, O_TABLE, O_SET, O_SWEEP, O_FORMAT, O_FIGURE, O_DPI, O_DATA,
-	O_CHECK, O_KEYS, O_SERIES, O_FIT, O_STDIN_NAME,
+	O_CHECK, O_KEYS, O_SERIES, O_FIT, O_STDIN_NAME, O_NO_ENVELOPE,
 };
 
 /* The choices of an option, from the table of what it names. */
@@ -30,7 +30,7 @@ static const struct opt_def opt_table[] = {
 	{ "output", required_argument, O_OUTPUT, "PATH", "write to PATH: .pdf .png .xlsx .csv, or a directory DIR/ (repeatable)", NULL },
 	{ "format", required_argument, O_FORMAT, "LIST", "kinds written into a directory or device (default pdf):", format_choices },
 	{ "figure", required_argument, O_FIGURE, "N", "one figure only:", figure_choices },
-	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output (default 150):", dpi_choices },
+	{ "dpi", required_argument, O_DPI, "N", "resolution of PNG output:", dpi_choices },
 	{ "series", required_argument, O_SERIES, "FILE.csv", "the worst case's time series, with units (-o FILE.csv --data worst)", NULL },
 	{ "data", required_argument, O_DATA, "WHAT", "one CSV table only:", data_choices },
 	{ "set", required_argument, O_SET, "KEY=VALUE", "override a case value, e.g. valve.h=0.6mm (repeatable)", NULL },
@@ -40,6 +40,7 @@ static const struct opt_def opt_table[] = {
 	{ "table", required_argument, O_TABLE, "1|2", "print Table 1 (inputs) or Table 2 (valve)", NULL },
 	{ "keys", no_argument, O_KEYS, NULL, "list every case-file key with its unit, default and range", NULL },
 	{ "check", no_argument, O_CHECK, NULL, "exit 3 if a requirement of the design is not met; print those not met and the conditional ones", NULL },
+	{ "no-envelope", no_argument, O_NO_ENVELOPE, NULL, "leave out the landing envelope and the coil-speed study (their figures, sheets, tables and envelope.* keys): quicker", NULL },
 	{ "stdin-name", required_argument, O_STDIN_NAME, "FILE", "the case given as - (read from standard input) is named FILE: shown so, its data files read beside FILE", NULL },
 	{ "quiet", no_argument, O_QUIET, NULL, "no progress or notes on standard error", NULL },
 	{ "help", no_argument, O_HELP, NULL, "print this help", NULL },
@@ -89,7 +90,7 @@ format_choices(char *buf, size_t size)
 static void
 dpi_choices(char *buf, size_t size)
 {
-	snprintf(buf, size, "%d-%d", PAGE_DPI_MIN, PAGE_DPI_MAX);
+	snprintf(buf, size, "%d-%d (default %d)", PAGE_DPI_MIN, PAGE_DPI_MAX, PAGE_DPI_DEFAULT);
 }
 
 void
@@ -216,12 +217,11 @@ options_parse(struct report_opts *o, int argc, char **argv)
 {
 	struct option longopts[N_OPTS + 1];
 	const struct figure_def *fig;
-	char *end, choices[128];
-	long v;
+	char choices[128];
 	int ch;
 
 	memset(o, 0, sizeof *o);
-	o->dpi = 150;
+	o->dpi = PAGE_DPI_DEFAULT;
 	opt_table_longopts(opt_table, N_OPTS, longopts);
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":o:qhV", longopts, NULL)) != -1) {
@@ -244,11 +244,9 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			o->figure = fig->id;
 			break;
 		case O_DPI:
-			v = strtol(optarg, &end, 10);
-			if (end == optarg || *end != '\0' || v < PAGE_DPI_MIN || v > PAGE_DPI_MAX)
+			if (page_dpi_parse(optarg, &o->dpi) != 0)
 				return bad("dpi", optarg, "expected a whole number from %d to %d",
 				    PAGE_DPI_MIN, PAGE_DPI_MAX);
-			o->dpi = (int)v;
 			o->dpi_given = 1;
 			break;
 		case O_DATA:
@@ -296,6 +294,9 @@ options_parse(struct report_opts *o, int argc, char **argv)
 			break;
 		case O_CHECK:
 			o->check = 1;
+			break;
+		case O_NO_ENVELOPE:
+			o->no_envelope = 1;
 			break;
 		case O_KEYS:
 			o->keys = 1;

@@ -4,11 +4,13 @@
 #include <config.h>
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "case-model.h"
 #include "check.h"
 #include "coil.h"
 #include "control.h"
+#include "control-study.h"
 #include "magnet.h"
 #include "orifice.h"
 #include "sizing.h"
@@ -201,6 +203,7 @@ control_default(struct mrlg_control *ctl)
 		.strategy = MRLG_CONTROL_PLATEAU, .driver = MRLG_DRIVER_CURRENT,
 		.V_supply = 28.0, .I_max = c.I_short, .R = map.R, .L = map.L,
 		.w_loop = 2 * M_PI * 500, .delay = 0.0, .t_fluid = 1e-3, .map = &map,
+		.v_contact = c.Vsink,
 	};
 }
 
@@ -242,6 +245,67 @@ test_plateau(void)
 	    "plateau, 6.3 V: energy balance, residual / impact energy");
 	check_true(res.Fs_max > 1.02 * F28,
 	    "the 18.7 ms coil at 6.3 V is measurably worse than the 28 V current driver (> 2 %)");
+	mrlg_impact_result_free(&res);
+}
+
+/* Issue 10's tests of the plateau law at the worst case.  With a coil and
+ * a fluid of no response (L = 0, response time 0) and an unlimited supply it
+ * reaches an efficiency of at least 0.95 with a peak force within 5 % of
+ * the ideal bound (mrlg_control_bound, its energy books checked by hand in
+ * test_bound).  Under the seed's 6.3 V voltage drive Table 2's coil
+ * (18.7 ms) is measurably worse (> 5 % more peak force), and the peak force
+ * rises strictly with the coil's time constant over the coil-speed study's
+ * factors on L (0 to 8: 0 to 149 ms). */
+static void
+test_ideal(void)
+{
+	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
+	struct mrlg_control ctl;
+	struct mrlg_impact_result res;
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu);
+	double bound, F_ideal, prev = 0.0;
+	char what[160];
+	int rc, i, rising = 1, ok = 1;
+
+	mrlg_case_strut(&c, &v, &st);
+	mrlg_case_impact(&c, MRLG_WORST, 0.0, &ip);
+	bound = mrlg_control_bound(&st, &ip, 1.0, NULL);
+	mrlg_impact_result_init(&res);
+	control_default(&ctl);
+	ctl.L = 0.0;
+	ctl.t_fluid = 0.0;
+	ctl.V_supply = HUGE_VAL;
+	rc = run(&ctl, &res, 0, NULL);
+	printf("# plateau, ideal coil and fluid, unlimited supply: peak %.1f N (bound %.1f N, "
+	    "%+.2f %%), eta %.4f, stroke %.2f mm\n", res.Fs_max, bound,
+	    100.0 * (res.Fs_max / bound - 1.0), res.eta, res.s_max * 1e3);
+	check_true(rc == 0 && !res.bottomed, "plateau, ideal coil and fluid: the worst case runs");
+	check_true(res.eta >= 0.95, "plateau, ideal coil and fluid: efficiency at least 0.95");
+	check_true(res.Fs_max >= bound && res.Fs_max <= 1.05 * bound,
+	    "plateau, ideal coil and fluid: peak force from the ideal bound to 5 % above it");
+	F_ideal = res.Fs_max;
+	for (i = 0; i < MRLG_STUDY_N_L; i++) {
+		control_default(&ctl);
+		ctl.driver = MRLG_DRIVER_VOLTAGE;
+		ctl.V_supply = 6.3;
+		ctl.L = map.L * factors[i];
+		rc = run(&ctl, &res, 0, NULL);
+		printf("# plateau, 6.3 V voltage drive, L x %g (%.1f ms): peak %.1f N, eta %.4f\n",
+		    factors[i], 1e3 * ctl.L / ctl.R, res.Fs_max, res.eta);
+		ok &= rc == 0 && !res.bottomed;
+		rising &= i == 0 || res.Fs_max > prev;
+		prev = res.Fs_max;
+		if (factors[i] == 1.0) {
+			snprintf(what, sizeof what, "6.3 V voltage drive, Table 2's %.1f ms coil: peak "
+			    "force more than 5 %% above the ideal coil's", 1e3 * ctl.L / ctl.R);
+			check_true(res.Fs_max > 1.05 * F_ideal, what);
+		}
+	}
+	check_true(ok, "6.3 V voltage drive: every coil of the study runs without bottoming");
+	check_true(rising, "6.3 V voltage drive: the peak force rises strictly with the coil's "
+	    "time constant (L x 0 ... 8)");
 	mrlg_impact_result_free(&res);
 }
 
@@ -335,7 +399,7 @@ test_energy_all(void)
 		}
 		mrlg_control_setup(&ctl, &st, &ip, 0.97);
 		if (k == 4) {
-			rc = mrlg_orifice_tune(ws, &st, &ip, c.rho, c.Cd, &orf, NULL);
+			rc = mrlg_orifice_tune(ws, &st, &ip, c.rho, c.Cd, 0.0, &orf, NULL);
 			mrlg_orifice_control(&ctl, c.rho, c.Cd, orf.A);
 		}
 		ip.control = k == 0 ? NULL : &ctl;
@@ -351,30 +415,47 @@ test_energy_all(void)
 }
 
 /* valve.K_minor: with K = 0 the law path (mrlg_strut_rates_y) is the seed's
- * path bit for bit; with K > 0 the drop gains exactly km Q|Q|. */
+ * path bit for bit, every row of the time series of the worst case, the
+ * fail-safe case (no field) and the soft impact at Figure 11's 6 kPa; with
+ * K > 0 the drop gains exactly km Q|Q|. */
 static void
 test_minor(void)
 {
+	static const struct { int kind; double tau; const char *what; } runs[] = {
+		{ MRLG_WORST, -1.0, "worst case" },
+		{ MRLG_WORST, 0.0, "fail-safe case" },
+		{ MRLG_SOFT, 6e3, "soft impact at 6 kPa" },
+	};
 	struct mrlg_control ctl = { .strategy = MRLG_CONTROL_CONSTANT };
 	struct mrlg_impact_result a, b;
 	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_opts o;
 	struct mrlg_strut st;
 	struct mrlg_impact_params ip;
 	struct mrlg_valve v = mrlg_geometry_valve(&d.geo, c.mu), vk;
 	double q = 2e-3, km, worst = 0.0, dp;
+	char what[160];
+	size_t r;
 	int k, same;
 
 	mrlg_case_strut(&c, &v, &st);
-	mrlg_case_impact(&c, MRLG_WORST, c.tau_y_max, &ip);
+	mrlg_case_impact_opts(&c, 1, &o);
 	mrlg_impact_result_init(&a);
 	mrlg_impact_result_init(&b);
-	mrlg_impact_run(ws, &st, &ip, NULL, &a, NULL);
-	ip.control = &ctl;
-	mrlg_impact_run(ws, &st, &ip, NULL, &b, NULL);
-	same = a.Fs_max == b.Fs_max && a.s_max == b.s_max && a.eta == b.eta &&
-	    a.Q_max == b.Q_max && a.E_dissipated == b.E_dissipated && a.nrhs == b.nrhs &&
-	    a.t_end == b.t_end;
-	check_true(same, "K_minor = 0 through the law's path: the worst case bit for bit");
+	for (r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+		mrlg_case_impact(&c, runs[r].kind, runs[r].tau < 0.0 ? c.tau_y_max : runs[r].tau,
+		    &ip);
+		mrlg_impact_run(ws, &st, &ip, &o, &a, NULL);
+		ip.control = &ctl;
+		mrlg_impact_run(ws, &st, &ip, &o, &b, NULL);
+		same = a.Fs_max == b.Fs_max && a.s_max == b.s_max && a.eta == b.eta &&
+		    a.Q_max == b.Q_max && a.E_dissipated == b.E_dissipated && a.nrhs == b.nrhs &&
+		    a.t_end == b.t_end && a.n == b.n && a.n > 0 &&
+		    memcmp(a.series, b.series, a.n * sizeof a.series[0]) == 0;
+		snprintf(what, sizeof what, "K_minor = 0 through the law's path: the %s bit for bit "
+		    "(metrics and all %zu rows of its time series)", runs[r].what, a.n);
+		check_true(same, what);
+	}
 	vk = v;
 	vk.K = 1.5;
 	vk.rho = c.rho;
@@ -402,6 +483,7 @@ main(void)
 	test_law();
 	test_minor();
 	test_plateau();
+	test_ideal();
 	test_last_bit();
 	test_energy_all();
 	mrlg_materials_free(&mat);
