@@ -104,7 +104,7 @@ static void
 test_builtin(void)
 {
 	static const double Q[] = { 2.05e-3, 0.0, 1e-2, 1e-4 };
-	struct mrlg_orifice_result res, first;
+	struct mrlg_orifice_result res, first = { 0 };
 	char buf[160];
 	size_t k;
 

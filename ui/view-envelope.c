@@ -303,15 +303,18 @@ draw_legend(struct canvas *cv, const struct canvas_rect *r, int row, const struc
 	} else {
 		snprintf(item, sizeof item, "scale (%s):", mrlg_qty_unit_text(qty(m->qty)));
 		legend_add(line, &li, r->w, item);
+		/* The last step and the top bound are one item: a line break
+		 * between them would leave the top off the legend's last line. */
 		for (i = 0; i < NLEV; i++) {
 			item[0] = ramp[i];
 			item[1] = ' ';
 			map_format(m, lo + (hi - lo) * i / NLEV, item + 2, sizeof item - 2);
+			if (i == NLEV - 1) {
+				strncat(item, " to ", sizeof item - strlen(item) - 1);
+				map_format(m, hi, item + strlen(item), sizeof item - strlen(item));
+			}
 			legend_add(line, &li, r->w, item);
 		}
-		snprintf(item, sizeof item, "to ");
-		map_format(m, hi, item + 3, sizeof item - 3);
-		legend_add(line, &li, r->w, item);
 	}
 	for (i = 0; i < LEGEND_LINES; i++)
 		views_text(cv, r, row + i, line[i], CANVAS_STYLE_NORMAL);
