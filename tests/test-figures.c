@@ -111,7 +111,7 @@ main(void)
 	int legends;
 
 	if (mrlg_case_builtin(&c, &cause) != 0 ||
-	    run_case(&r, &c, NULL, 0, RUN_IMPACTS, NULL, NULL, &cause) != 0) {
+	    run_case(&r, &c, NULL, 0, RUN_IMPACTS | RUN_ENVELOPE, NULL, NULL, &cause) != 0) {
 		printf("Bail out! built-in case: %s\n", cause);
 		return 1;
 	}
