@@ -11,6 +11,7 @@
 #include "error.h"
 #include "page-table.h"
 #include "report-envelope.h"
+#include "report-figures.h"
 
 #define LEVELS_MAX 8	/* contour levels of a panel: the palette's distinct styles */
 
@@ -232,34 +233,31 @@ envelope_build_gain(const struct report_run *r, struct plot_figure **out, char *
 	return plot_figure_set_caption(*out, caption, cause);
 }
 
-/* A series of y(sample) against time of res in style st named label. */
+static double
+sample_current(const struct mrlg_impact_sample *o)
+{
+	return o->I;
+}
+
+static double
+sample_yield_stress(const struct mrlg_impact_sample *o)
+{
+	return mrlg_show(MRLG_SHOW_STRESS, o->tau_y);
+}
+
+/* What the drives' panels draw against time: current (A), tau_y (kPa), Fs (kN). */
+static double (*const drive_y[])(const struct mrlg_impact_sample *) = {
+	sample_current, sample_yield_stress, figures_sample_force,
+};
+
+/* Panel what of the drives' figure: res's drive_y[what] against time. */
 static int
 series_add(struct plot_panel *p, const struct mrlg_impact_result *res, int what,
     const struct plot_style *st, const char *label, char **cause)
 {
-	double *x, *y;
-	size_t i;
-	int rc;
-
 	if (res->n == 0)
 		return mrlg_error(cause, "the plateau law's runs have no time series");
-	x = malloc(res->n * sizeof *x);
-	y = malloc(res->n * sizeof *y);
-	if (x == NULL || y == NULL) {
-		free(x);
-		free(y);
-		return mrlg_error(cause, "out of memory");
-	}
-	for (i = 0; i < res->n; i++) {
-		x[i] = res->series[i].t;
-		y[i] = what == 0 ? res->series[i].I : what == 1 ?
-		    mrlg_show(MRLG_SHOW_STRESS, res->series[i].tau_y) :
-		    mrlg_show(MRLG_SHOW_FORCE, res->series[i].Fs);
-	}
-	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
-	free(x);
-	free(y);
-	return rc;
+	return figures_add_samples(p, res, figures_sample_time, drive_y[what], st, label, cause);
 }
 
 int

@@ -263,30 +263,57 @@ fail:
 enum impact_x { X_TIME, X_STROKE };
 
 int
-figures_add_impact(struct plot_panel *p, const struct mrlg_impact_result *res, int stroke,
+figures_add_samples(struct plot_panel *p, const struct mrlg_impact_result *res,
+    double (*xf)(const struct mrlg_impact_sample *), double (*yf)(const struct mrlg_impact_sample *),
     const struct plot_style *st, const char *label, char **cause)
 {
 	double *x, *y;
 	size_t i;
 	int rc;
 
-	if (res->n == 0)
-		return 0;
-	x = malloc(res->n * sizeof *x);
-	y = malloc(res->n * sizeof *y);
+	x = malloc((res->n ? res->n : 1) * sizeof *x);
+	y = malloc((res->n ? res->n : 1) * sizeof *y);
 	if (x == NULL || y == NULL) {
 		free(x);
 		free(y);
 		return mrlg_error(cause, "out of memory");
 	}
 	for (i = 0; i < res->n; i++) {
-		x[i] = stroke ? mrlg_show(MRLG_SHOW_LENGTH, res->series[i].s) : res->series[i].t;
-		y[i] = mrlg_show(MRLG_SHOW_FORCE, res->series[i].Fs);
+		x[i] = xf(&res->series[i]);
+		y[i] = yf(&res->series[i]);
 	}
 	rc = plot_panel_add_series(p, x, y, res->n, st, label, cause);
 	free(x);
 	free(y);
 	return rc;
+}
+
+double
+figures_sample_time(const struct mrlg_impact_sample *o)
+{
+	return o->t;
+}
+
+double
+figures_sample_force(const struct mrlg_impact_sample *o)
+{
+	return mrlg_show(MRLG_SHOW_FORCE, o->Fs);
+}
+
+static double
+sample_stroke(const struct mrlg_impact_sample *o)
+{
+	return mrlg_show(MRLG_SHOW_LENGTH, o->s);
+}
+
+int
+figures_add_impact(struct plot_panel *p, const struct mrlg_impact_result *res, int stroke,
+    const struct plot_style *st, const char *label, char **cause)
+{
+	if (res->n == 0)
+		return 0;
+	return figures_add_samples(p, res, stroke ? sample_stroke : figures_sample_time,
+	    figures_sample_force, st, label, cause);
 }
 
 /* One run's Fs (kN) against time (s) or stroke (mm). */

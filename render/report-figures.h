@@ -47,6 +47,16 @@ void figures_landing(const struct report_run *r, const struct mrlg_review_run *x
 int figures_add_impact(struct plot_panel *p, const struct mrlg_impact_result *res, int stroke,
     const struct plot_style *st, const char *label, char **cause);
 
+/* The rows of impact res as a series of p in style st named label: xf and
+ * yf give each row's x and y as drawn.  Returns 0, or -1 with *cause. */
+int figures_add_samples(struct plot_panel *p, const struct mrlg_impact_result *res,
+    double (*xf)(const struct mrlg_impact_sample *), double (*yf)(const struct mrlg_impact_sample *),
+    const struct plot_style *st, const char *label, char **cause);
+
+/* A row's time (s) and strut force (kN), for figures_add_samples. */
+double figures_sample_time(const struct mrlg_impact_sample *o);
+double figures_sample_force(const struct mrlg_impact_sample *o);
+
 /* The figures in report order, and their count. */
 const struct figure_def *figures_table(size_t *n);
 
