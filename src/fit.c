@@ -22,6 +22,13 @@
 #define FIT_H_PARAM	1e-2	/* forward-difference step in x (a relative step) */
 #define FIT_H_OFFSET	1e-6	/* ... in an offset, s */
 #define FIT_FAIL_RES	1e3	/* residual of a row where the impact failed */
+/* A trial's run that needs more steps than this fails (and the trust region
+ * shrinks), as the envelope's and the orifice tuning's do: the fit's steps
+ * in log-space can try 1e8 N of friction, which locks the strut so stiffly
+ * that the run goes on to the stiff stepper at ~1 ns steps and costs ~0.3 s
+ * (five such trials were 80 % of a one-drop fit).  A drop the strut can
+ * take needs ~600 steps. */
+#define FIT_MAX_STEPS	20000
 #define FIT_OF		"fit to the measured drop tests"
 
 /* The keys that change a simulated drop, with their bounds: the schema's
@@ -128,7 +135,7 @@ fit_f(const gsl_vector *x, void *arg, gsl_vector *f)
 		off = ctx->off_index[j] >= 0 ? gsl_vector_get(x, (size_t)ctx->off_index[j]) :
 		    t->offset;
 		if (!same) {
-			ctx->failed[j] = mrlg_validate_simulate(v, t, &ctx->c, off, &why) != 0;
+			ctx->failed[j] = mrlg_validate_simulate(v, t, &ctx->c, off, FIT_MAX_STEPS, &why) != 0;
 			if (ctx->failed[j] && ctx->cause == NULL)
 				ctx->cause = why;
 			else

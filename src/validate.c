@@ -97,7 +97,7 @@ mrlg_validate_tau(const struct mrlg_case *c, int i, const struct mrlg_geometry *
 
 int
 mrlg_validate_simulate(struct mrlg_validation *v, struct mrlg_test *t,
-    const struct mrlg_case *c, double offset, char **cause)
+    const struct mrlg_case *c, double offset, unsigned long max_steps, char **cause)
 {
 	struct mrlg_impact_params ip;
 	struct mrlg_impact_opts o;
@@ -114,6 +114,8 @@ mrlg_validate_simulate(struct mrlg_validation *v, struct mrlg_test *t,
 	ip.lift = t->ip.lift;
 	t->ip = ip;
 	mrlg_case_impact_opts(c, 1, &o);
+	if (max_steps > 0)
+		o.max_steps = max_steps;
 	if ((ws = mrlg_impact_ws_new()) == NULL)
 		return mrlg_error(cause, "out of memory");
 	rc = mrlg_impact_run(ws, &st, &ip, &o, &t->run, cause);
@@ -435,7 +437,7 @@ mrlg_validate_run(struct mrlg_validation *v, const struct mrlg_case *c,
 		t->ip = ip;
 		if (test_offset(c, t, i, cause) != 0)
 			return -1;
-		if (mrlg_validate_simulate(v, t, c, t->offset_est, cause) != 0) {
+		if (mrlg_validate_simulate(v, t, c, t->offset_est, 0, cause) != 0) {
 			char *inner = *cause;
 
 			*cause = NULL;

@@ -75,9 +75,10 @@ int mrlg_validate_run(struct mrlg_validation *v, const struct mrlg_case *c,
 
 /* Simulate test t again for case c (parameters possibly changed) at time
  * offset `offset`, refilling t->run and t->sim; metrics are not touched.
- * Returns 0, or -1 with *cause if the impact fails. */
+ * max_steps caps the run's steps (0: the impact's own limit).  Returns 0,
+ * or -1 with *cause if the impact fails. */
 int mrlg_validate_simulate(struct mrlg_validation *v, struct mrlg_test *t,
-    const struct mrlg_case *c, double offset, char **cause);
+    const struct mrlg_case *c, double offset, unsigned long max_steps, char **cause);
 
 /* Refill t->sim from t->run at time offset `offset`. */
 void mrlg_validate_align(struct mrlg_test *t, double offset);

@@ -50,14 +50,13 @@ write_drop(char *path, double noise, unsigned long seed, double mp, double vsink
 /* Run the flow with the fit on the built-in case and the given
  * [measurement] assignments. */
 static void
-run_fit(struct mrlg_flow *f, const char *const *sets, size_t n)
+run_fit(struct mrlg_flow *f, struct mrlg_case *c, const char *const *sets, size_t n)
 {
 	struct mrlg_flow_opts o = { .fit = 1 };
-	struct mrlg_case c;
 	char *cause = NULL;
 
-	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_case_set_all(&c, sets, n, &cause) != 0 ||
-	    mrlg_flow_run(f, &c, &o, &cause) != 0 || f->fit == NULL) {
+	if (mrlg_case_builtin(c, &cause) != 0 || mrlg_case_set_all(c, sets, n, &cause) != 0 ||
+	    mrlg_flow_run(f, c, &o, &cause) != 0 || f->fit == NULL) {
 		printf("Bail out! %s\n", cause ? cause : "no fit");
 		exit(1);
 	}
@@ -93,11 +92,13 @@ one_drop(double noise, double tol)
 	const char *sets[] = { file, "measurement.tau_y=55 kPa",
 	    "measurement.fit=fluid.beta, fluid.mu, strut.friction" };
 	struct mrlg_flow f;
-	const struct mrlg_test *t;
+	struct mrlg_case c;
+	struct mrlg_test *t;
+	char *cause = NULL;
 
 	write_drop(path, noise, 20261216, 0, 0, 0.0523, 55e3);
 	snprintf(file, sizeof file, "measurement.file=%s", path);
-	run_fit(&f, sets, 3);
+	run_fit(&f, &c, sets, 3);
 	check_recovered(f.fit, tol, noise > 0, noise > 0 ? "2 % noise" : "noise-free");
 	t = &f.fitval->test[0];
 	check_abs(t->offset, 0.0523, noise > 0 ? 2e-4 : 1e-7, "time offset recovered");
@@ -112,6 +113,15 @@ one_drop(double noise, double tol)
 	    "the fitted force is closer than the case's");
 	printf("# %d iterations, %lu impacts, corr(beta, mu) %.3f\n", f.fit->iterations,
 	    f.fit->impacts, f.fit->corr[0][1]);
+	/* A fit's trial runs carry a step budget: over it, the run fails. */
+	check_true(mrlg_validate_simulate(f.fitval, t, &c, t->offset, 50, &cause) != 0 &&
+	    cause != NULL && strstr(cause, "step limit (50)") != NULL,
+	    "a simulated test over its step budget fails, naming the limit");
+	free(cause);
+	cause = NULL;
+	check_true(mrlg_validate_simulate(f.fitval, t, &c, t->offset, 0, &cause) == 0,
+	    "the same test within the impact's own limit runs");
+	free(cause);
 	mrlg_flow_free(&f);
 	unlink(path);
 }
@@ -126,12 +136,13 @@ three_drops(void)
 	    "measurement.time_offset=auto, 0.03 s, auto",
 	    "measurement.fit=fluid.beta, fluid.mu, strut.friction" };
 	struct mrlg_flow f;
+	struct mrlg_case c;
 
 	write_drop(p1, 0.02, 1, 473, 2.43, 0.0523, 55e3);
 	write_drop(p2, 0.02, 2, 400, 2.0, 0.03, 30e3);
 	write_drop(p3, 0.02, 3, 473, 1.5, 0.011, 55e3);
 	snprintf(file, sizeof file, "measurement.file=%s, %s, %s", p1, p2, p3);
-	run_fit(&f, sets, 6);
+	run_fit(&f, &c, sets, 6);
 	check_recovered(f.fit, 0.05, 1, "three drops");
 	check_abs(f.fit->noffsets, 2, 0, "two offsets fitted, one given");
 	printf("# three drops: %d iterations, %lu impacts\n", f.fit->iterations, f.fit->impacts);
