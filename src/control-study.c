@@ -71,6 +71,27 @@ study_impact(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
 }
 
 int
+mrlg_control_study_orifice(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
+    const struct mrlg_case *c, const struct mrlg_geometry *g,
+    const struct mrlg_impact_result *worst, char **cause)
+{
+	struct mrlg_valve v = mrlg_geometry_valve(g, c->mu);
+	struct mrlg_impact_params ip;
+	struct mrlg_strut st;
+
+	mrlg_case_strut(c, &v, &st);
+	mrlg_case_impact(c, MRLG_WORST, 0.0, &ip);
+	/* From the worst run's peak flow, not the design flow: the kink found
+	 * depends on where the search starts (issue 12's design-only flow met
+	 * an area on the edge of cavitation from the design flow). */
+	if (mrlg_orifice_tune(ws, &st, &ip, c->rho, c->Cd, worst->Q_max, &cs->orifice,
+	    cause) != 0)
+		return -1;
+	mrlg_orifice_control(&cs->passive, c->rho, c->Cd, cs->orifice.A);
+	return 0;
+}
+
+int
 mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
     const struct mrlg_geometry *g, const struct mrlg_materials *mat,
     const struct mrlg_impact_result *worst, int series, int study, char **cause)
@@ -120,11 +141,8 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	    cause) != 0)
 		goto done;
 
-	/* The passive strut: its orifice tuned at the worst case. */
-	if (mrlg_orifice_tune(ws, &st, &ip, c->rho, c->Cd, worst->Q_max, &cs->orifice,
-	    cause) != 0)
+	if (mrlg_control_study_orifice(cs, ws, c, g, worst, cause) != 0)
 		goto done;
-	mrlg_orifice_control(&cs->passive, c->rho, c->Cd, cs->orifice.A);
 	ip.control = &cs->passive;
 	if (study_impact(cs, ws, &st, &ip, &o, &cs->passive_run, "passive strut, worst case",
 	    cause) != 0)

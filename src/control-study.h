@@ -59,6 +59,14 @@ void mrlg_control_study_law(const struct mrlg_case *c, const struct mrlg_coil_ma
 int mrlg_case_control(const struct mrlg_case *c, const struct mrlg_coil_map *map, double A,
     const struct mrlg_strut *st, const struct mrlg_impact_params *ip, struct mrlg_control *ctl);
 
+/* The passive strut of case c with valve geometry g: its orifice tuned at
+ * the worst case (from worst's peak flow: worst is the worst case at
+ * τy,max), into cs->orifice and cs->passive, as mrlg_control_study_run
+ * tunes it, bit for bit.  ws is the caller's.  0, or -1 with *cause. */
+int mrlg_control_study_orifice(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
+    const struct mrlg_case *c, const struct mrlg_geometry *g,
+    const struct mrlg_impact_result *worst, char **cause);
+
 /* Run the study of case c with valve geometry g and materials mat; worst is
  * the worst case at τy,max (for the Reynolds number).  study non-zero
  * runs the coil-speed study and the envelope too (the heavy part: some

@@ -232,6 +232,24 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	return 0;
 }
 
+/* What a design-only flow lands of the control study: only what the case's
+ * strategy needs for its law, the passive strut's orifice (tuned from the
+ * worst case's peak flow, as the full study tunes it); the plateau law and
+ * constant yield stress need nothing of it. */
+static int
+flow_strategy(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+
+	if (mrlg_control_strategy_parse(c->strategy) != MRLG_CONTROL_PASSIVE)
+		return 0;
+	if (flow_landing(ws, f, c->tau_y_max, "worst case", &f->worst_run, &f->worst_bottoms,
+	    f->worst_cause, sizeof f->worst_cause, cause) != 0)
+		return -1;
+	return mrlg_control_study_orifice(&f->control, ws, c, &f->valve.geo, &f->worst_run,
+	    cause);
+}
+
 /* [measurement]: the case's valve against the measured tests, and the fit. */
 static int
 flow_measured(struct mrlg_flow *f, const struct mrlg_flow_opts *opts, char **cause)
@@ -302,7 +320,10 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	if ((opts == NULL || !opts->design_only) && flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "semi-active control";
-	if (opts == NULL || !opts->no_control) {
+	if (opts != NULL && opts->design_only) {
+		if (flow_strategy(f, ws, cause) != 0)
+			goto done;
+	} else if (opts == NULL || !opts->no_control) {
 		if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
 		    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
 			goto done;

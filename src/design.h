@@ -58,7 +58,12 @@ struct mrlg_flow_opts {
 	 * mrlg-survey needs it: the case's own valve is evaluated (Table 2)
 	 * but not landed (no worst, soft, very soft, fail-safe or
 	 * certification runs), the measured tests are left out and nothing
-	 * is judged (n_req 0); done lacks MRLG_FLOW_IMPACTS. */
+	 * is judged (n_req 0); done lacks MRLG_FLOW_IMPACTS.  Of the control
+	 * study only what the case's strategy needs is run (done lacks
+	 * MRLG_FLOW_CONTROL): for the passive strategy the worst case
+	 * (worst_run) and the tuned orifice (control.orifice and
+	 * control.passive, bit for bit the full study's); nothing for the
+	 * others. */
 	int design_only;
 	/* Non-zero: leave out the semi-active control study (control-study.h:
 	 * three plateau runs and the tuned passive strut, tens of

@@ -365,6 +365,65 @@ test_survey(void)
 	free(why);
 }
 
+/* mrlg-survey's design-only flow under each strategy against the full flow:
+ * under passive it tunes the orifice as the full control study does (from
+ * the worst run's peak flow), bit for bit, and a sample lands the same; the
+ * others run nothing of the study. */
+static void
+test_design_only(void)
+{
+	static const char *const strategy[] = { "passive", "plateau", "constant" };
+	const struct mrlg_flow_opts design = { .design_only = 1 };
+	struct mrlg_flow *f = calloc(1, sizeof *f), *g = calloc(1, sizeof *g);
+	struct mrlg_survey *s = malloc(sizeof *s), *t = malloc(sizeof *t);
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_survey_row a, b;
+	struct mrlg_case c;
+	char set[64], what[200], *why = NULL;
+	const char *one[1] = { set };
+	size_t k;
+	int rc;
+
+	for (k = 0; k < sizeof strategy / sizeof strategy[0]; k++) {
+		snprintf(set, sizeof set, "control.strategy=%s", strategy[k]);
+		rc = mrlg_case_builtin(&c, &why) || mrlg_case_set_all(&c, one, 1, &why) ||
+		    mrlg_flow_run(g, &c, &design, &why);
+		check_true(rc == 0, set);
+		if (k > 0) {
+			snprintf(what, sizeof what, "%s: the design-only flow tunes no orifice and "
+			    "lands no worst case of the case's valve", strategy[k]);
+			check_true(g->control.orifice.A == 0 && g->worst_run.nsteps == 0, what);
+			mrlg_flow_free(g);
+			continue;
+		}
+		rc = mrlg_flow_run(f, &c, NULL, &why);
+		printf("# passive: full study A %.17g m2 (%u runs), design-only A %.17g m2, "
+		    "worst Q_max %.6g m3/s, design Q_max %.6g m3/s\n", f->control.orifice.A,
+		    f->control.orifice.evals, g->control.orifice.A, f->worst_run.Q_max, f->Q_max);
+		check_true(rc == 0 && g->control.orifice.A == f->control.orifice.A &&
+		    g->control.orifice.evals == f->control.orifice.evals &&
+		    g->control.orifice.Fs_max == f->control.orifice.Fs_max &&
+		    memcmp(&g->control.passive, &f->control.passive, sizeof g->control.passive) == 0,
+		    "passive: the design-only flow's tuned orifice is the full study's, bit for bit");
+		one_value_survey(s, f, &c, c.Vsink);
+		one_value_survey(t, g, &c, c.Vsink);
+		mrlg_survey_sample(s, ws, 0, &a);
+		mrlg_survey_sample(t, ws, 0, &b);
+		check_true(a.status == MRLG_SURVEY_OK && b.status == a.status &&
+		    a.Fs_max == b.Fs_max && a.Ft_max == b.Ft_max && a.s_max == b.s_max &&
+		    a.eta == b.eta, "passive: a sample of the design-only flow is the full "
+		    "flow's, bit for bit");
+		mrlg_flow_free(f);
+		mrlg_flow_free(g);
+	}
+	mrlg_impact_ws_free(ws);
+	free(f);
+	free(g);
+	free(s);
+	free(t);
+	free(why);
+}
+
 int
 main(void)
 {
@@ -372,5 +431,6 @@ main(void)
 	test_dist();
 	test_quantiles();
 	test_survey();
+	test_design_only();
 	return check_done();
 }
