@@ -1,6 +1,11 @@
 /* units.c - the udunits2 wrapper: split the number off with strtod, parse only
  * the unit, check it against the key's SI unit, convert.
  *
+ * Loading udunits2's XML database costs some 25 million instructions, most
+ * of a short process's start (mrlg-survey's), so the units the engine and
+ * its case files use are converted from a table without it (units_fast),
+ * and the database is loaded only for any other unit.
+ *
  * udunits2's parser is not reentrant and costs some microseconds a unit, so
  * every call into udunits2 holds units_lock, and the converters of the unit
  * pairs met so far are kept in a small table (units_cache): a case file of
@@ -38,6 +43,33 @@ struct units_pair {
 	char from[UNITS_CACHE_NAME], to[UNITS_CACHE_NAME];
 	enum units_outcome outcome;
 	cv_converter *cv;	/* with UNITS_OK */
+};
+
+/* The SI units of the case keys and the measured tests, and the units
+ * people write them in, each with udunits2's own factors to and from its
+ * SI unit, as udunits2 computes them (cm3 is 0.01 cubed, 1.0000000000000002e-06,
+ * not 1e-6), so that x times a factor here is bit for bit udunits2's
+ * conversion of x (test-units checks every entry against udunits2).  An
+ * SI unit converts to itself by 1, as udunits2's trivial converter does. */
+static const struct mrlg_units_fast units_fast[] = {
+	{ "1", "1", 1, 1 }, { "A", "A", 1, 1 }, { "A/m", "A/m", 1, 1 }, { "Hz", "Hz", 1, 1 },
+	{ "N", "N", 1, 1 }, { "Pa", "Pa", 1, 1 }, { "Pa s", "Pa s", 1, 1 }, { "T", "T", 1, 1 },
+	{ "V", "V", 1, 1 }, { "W", "W", 1, 1 }, { "kg", "kg", 1, 1 },
+	{ "kg/m3", "kg/m3", 1, 1 }, { "m", "m", 1, 1 }, { "m/s", "m/s", 1, 1 },
+	{ "m/s2", "m/s2", 1, 1 }, { "m2", "m2", 1, 1 }, { "m3", "m3", 1, 1 },
+	{ "m3/s", "m3/s", 1, 1 }, { "ohm m", "ohm m", 1, 1 }, { "s", "s", 1, 1 },
+	{ "%", "1", 0.01, 100 },
+	{ "kA/m", "A/m", 1000, 0.001 },
+	{ "kN", "N", 1000, 0.001 },
+	{ "kPa", "Pa", 1000, 0.001 }, { "MPa", "Pa", 1e6, 1e-6 }, { "GPa", "Pa", 1e9, 1e-9 },
+	{ "bar", "Pa", 1e5, 1e-5 },
+	{ "mT", "T", 0.001, 1000 },
+	{ "g", "kg", 0.001, 1000 },
+	{ "mm", "m", 0.001, 1000 }, { "cm", "m", 0.01, 100 },
+	{ "mm2", "m2", 1e-6, 1e6 }, { "cm2", "m2", 1e-4, 1e4 },
+	{ "mm3", "m3", 1.0000000000000001e-09, 999999999.99999988 },
+	{ "cm3", "m3", 1.0000000000000002e-06, 999999.99999999988 },
+	{ "ms", "s", 0.001, 1000 },
 };
 
 static ut_system *units_system;
@@ -204,15 +236,50 @@ units_slot(const char *from, const char *to, int *found)
 	return spare != NULL ? spare : &units_cache[h];
 }
 
+/* The factor of the pair (from, to) from units_fast into *factor; 0 if the
+ * pair is not there (udunits2 converts it). */
 static int
-units_convert(ut_system *sys, double value, const char *from, const char *to, double *out,
-    char **cause)
+units_fast_factor(const char *from, const char *to, double *factor)
+{
+	const struct mrlg_units_fast *u;
+
+	for (u = units_fast; u < units_fast + sizeof units_fast / sizeof units_fast[0]; u++) {
+		if (strcmp(u->unit, from) == 0 && strcmp(u->si, to) == 0) {
+			*factor = u->to_si;
+			return 1;
+		}
+		if (strcmp(u->si, from) == 0 && strcmp(u->unit, to) == 0) {
+			*factor = u->from_si;
+			return 1;
+		}
+	}
+	return 0;
+}
+
+const struct mrlg_units_fast *
+mrlg_units_fast(size_t i)
+{
+	return i < sizeof units_fast / sizeof units_fast[0] ? &units_fast[i] : NULL;
+}
+
+/* Convert value from unit from to unit to: from units_fast, else with
+ * udunits2 (its database loaded on first use). */
+static int
+units_convert(double value, const char *from, const char *to, double *out, char **cause)
 {
 	enum units_outcome outcome;
 	struct units_pair *slot;
 	cv_converter *cv;
+	ut_system *sys;
+	double factor;
 	int found;
 
+	if (units_fast_factor(from, to, &factor)) {
+		*out = value * factor;
+		return 0;
+	}
+	if ((sys = units_get(cause)) == NULL)
+		return -1;
 	pthread_mutex_lock(&units_lock);
 	slot = units_slot(from, to, &found);
 	if (found) {
@@ -250,14 +317,11 @@ units_convert(ut_system *sys, double value, const char *from, const char *to, do
 int
 mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **cause)
 {
-	ut_system *sys = units_get(cause);
 	const char *p = text, *unit, *end, *num_end;
 	char *copy;
 	double v;
 	int rc;
 
-	if (sys == NULL)
-		return -1;
 	while (isspace((unsigned char)*p))
 		p++;
 	if (*p == '\0')
@@ -293,7 +357,7 @@ mrlg_units_to_si(const char *text, const char *si_unit, double *value, char **ca
 		free(copy);
 		return -1;
 	}
-	rc = units_convert(sys, v, copy, si_unit, value, cause);
+	rc = units_convert(v, copy, si_unit, value, cause);
 	free(copy);
 	if (rc == 0 && !isfinite(*value))
 		return mrlg_error(cause, "'%s' is out of range", text);
@@ -304,9 +368,5 @@ int
 mrlg_units_from_si(double value, const char *si_unit, const char *to, double *out,
     char **cause)
 {
-	ut_system *sys = units_get(cause);
-
-	if (sys == NULL)
-		return -1;
-	return units_convert(sys, value, si_unit, to, out, cause);
+	return units_convert(value, si_unit, to, out, cause);
 }

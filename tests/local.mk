@@ -18,6 +18,12 @@ tests_test_case_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-sizing tests/test-case tests/test-case-errors.sh
 EXTRA_DIST += tests/tap.sh tests/test-case-errors.sh
 
+check_PROGRAMS += tests/test-units
+tests_test_units_SOURCES = tests/test-units.c tests/check.h
+tests_test_units_CFLAGS = $(AM_CFLAGS) $(UDUNITS_CFLAGS)
+tests_test_units_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-units
+
 check_PROGRAMS += tests/test-canvas
 tests_test_canvas_SOURCES = tests/test-canvas.c tests/check.h
 tests_test_canvas_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/ui
