@@ -253,6 +253,18 @@ store_value(struct mrlg_case *c, const struct mrlg_key *k, const char *text, cha
 	return mrlg_error(cause, "unknown kind of key");
 }
 
+/* The entry of c->vary that holds key, or c->n_vary: where it is stored. */
+static int
+vary_index(const struct mrlg_case *c, const char *key)
+{
+	int i;
+
+	for (i = 0; i < c->n_vary; i++)
+		if (strcasecmp(c->vary[i].key, key) == 0)
+			break;
+	return i;
+}
+
 /* Store "key = dist" of the [survey] section (line: its line, -1 by hand):
  * a new key is added, a key given by hand replaces the file's. */
 static int
@@ -268,9 +280,7 @@ vary_store(struct mrlg_case *c, const char *key, const char *dist, int line, cha
 		return mrlg_error(cause, "longer than a case-file line holds");
 	if ((why = text_unwritable(dist)) != NULL)
 		return mrlg_error(cause, "holds %s, which a case file cannot carry", why);
-	for (i = 0; i < c->n_vary; i++)
-		if (strcasecmp(c->vary[i].key, key) == 0)
-			break;
+	i = vary_index(c, key);
 	if (i < c->n_vary && line > 0 && c->vary[i].line > 0)
 		return mrlg_error(cause, "given twice (first on line %d)", c->vary[i].line);
 	if (i == MRLG_VARY_MAX)
@@ -923,14 +933,67 @@ mrlg_case_set(struct mrlg_case *c, const char *dotted, const char *value, char *
 	return rc;
 }
 
-/* Store one "section.key=value" into c without the checks between keys. */
+/* What one assignment overwrites in a case: its slot (a key's value or a
+ * [survey] entry) and the count or the line that goes with it, so that it
+ * can be put back. */
+struct case_undo {
+	void *slot;
+	size_t size;
+	int *count;		/* c->line[] of the key, or c->n_vary */
+	int count_was;
+	union {
+		char text[MRLG_TEXT_MAX];
+		int n;
+		double v;
+		struct mrlg_list list;
+		struct mrlg_case_vary vary;
+	} was;
+};
+
+/* Keep in *u what the assignment to slot (size bytes) and *count overwrites. */
+static void
+case_undo_keep(struct case_undo *u, void *slot, size_t size, int *count)
+{
+	u->slot = slot;
+	u->size = size;
+	u->count = count;
+	u->count_was = *count;
+	memcpy(&u->was, slot, size);
+}
+
+static void
+case_undo(const struct case_undo *u)
+{
+	memcpy(u->slot, &u->was, u->size);
+	*u->count = u->count_was;
+}
+
+/* The bytes of key k's slot. */
+static size_t
+key_size(const struct mrlg_key *k)
+{
+	switch (k->kind) {
+	case MRLG_KEY_TEXT:
+		return MRLG_TEXT_MAX;
+	case MRLG_KEY_INT:
+		return sizeof(int);
+	case MRLG_KEY_LIST:
+		return sizeof(struct mrlg_list);
+	default:
+		return sizeof(double);
+	}
+}
+
+/* Store one "section.key=value" into c without the checks between keys,
+ * what it overwrites kept in *u; on failure c is as it was. */
 static int
-case_assign(struct mrlg_case *c, const char *assignment, char **cause)
+case_assign(struct mrlg_case *c, const char *assignment, struct case_undo *u, char **cause)
 {
 	const char *eq = strchr(assignment, '=');
 	const struct mrlg_key *k;
 	char dotted[128], *why = NULL;
 	size_t len;
+	int i;
 
 	len = eq ? (size_t)(eq - assignment) : 0;
 	if (eq == NULL || len == 0 || len >= sizeof dotted)
@@ -938,6 +1001,8 @@ case_assign(struct mrlg_case *c, const char *assignment, char **cause)
 	memcpy(dotted, assignment, len);
 	dotted[len] = '\0';
 	if (strncasecmp(dotted, "survey.", 7) == 0 && vary_key("survey", dotted + 7)) {
+		if ((i = vary_index(c, dotted + 7)) < MRLG_VARY_MAX)
+			case_undo_keep(u, &c->vary[i], sizeof c->vary[i], &c->n_vary);
 		if (vary_store(c, dotted + 7, eq + 1, -1, &why) != 0) {
 			mrlg_error(cause, "%s: %s", dotted, why ? why : "invalid");
 			free(why);
@@ -947,6 +1012,7 @@ case_assign(struct mrlg_case *c, const char *assignment, char **cause)
 	}
 	if ((k = mrlg_case_key_find(dotted)) == NULL)
 		return mrlg_error(cause, "%s: unknown key", dotted);
+	case_undo_keep(u, key_slot(c, k), key_size(k), &c->line[key_index(k)]);
 	if (store_value(c, k, eq + 1, &why) != 0) {
 		mrlg_error(cause, "%s.%s: %s", k->section, k->name, why ? why : "invalid");
 		free(why);
@@ -956,24 +1022,23 @@ case_assign(struct mrlg_case *c, const char *assignment, char **cause)
 	return 0;
 }
 
+/* Assign a[0..n-1] in order, then check the whole case; on failure each
+ * assignment is undone, the last first, from the record its own call
+ * keeps: what an assignment overwrote is copied, not the whole case
+ * (9.6 kB, once for each --sweep point and editor change before). */
 int
-mrlg_case_set_all(struct mrlg_case *c, const char *const *assignments, size_t n, char **cause)
+mrlg_case_set_all(struct mrlg_case *c, const char *const *a, size_t n, char **cause)
 {
-	struct mrlg_case *copy;
-	int rc = 0;
-	size_t i;
+	struct case_undo u;
 
-	if ((copy = malloc(sizeof *copy)) == NULL)
-		return mrlg_error(cause, "out of memory");
-	*copy = *c;
-	for (i = 0; i < n && rc == 0; i++)
-		rc = case_assign(copy, assignments[i], cause);
-	if (rc == 0)
-		rc = mrlg_case_check(copy, cause);
-	if (rc == 0)
-		*c = *copy;
-	free(copy);
-	return rc;
+	if (n == 0)
+		return mrlg_case_check(c, cause);
+	if (case_assign(c, a[0], &u, cause) != 0)
+		return -1;
+	if (mrlg_case_set_all(c, a + 1, n - 1, cause) == 0)
+		return 0;
+	case_undo(&u);
+	return -1;
 }
 
 /* A number in the unit people read it in, to 15 significant digits. */

@@ -269,6 +269,61 @@ test_round_trip(void)
 	free(cause);
 }
 
+/* Assignments a[0..n-1] to c are refused and leave it byte for byte was. */
+static void
+set_all_refused(struct mrlg_case *c, const struct mrlg_case *was, const char *const *a,
+    size_t n, const char *what)
+{
+	char text[160], *why = NULL;
+	int rc = mrlg_case_set_all(c, a, n, &why);
+
+	snprintf(text, sizeof text, "%s: the case is as it was, byte for byte", what);
+	check_true(rc != 0 && memcmp(c, was, sizeof *c) == 0, text);
+	printf("# %s\n", why ? why : "(no cause)");
+	free(why);
+}
+
+/* A set of assignments that fails, at its last assignment or at the check
+ * of the whole case, leaves the case as it was, byte for byte: values, the
+ * lines they came from, the [survey] entries, a key assigned twice. */
+static void
+test_set_all_undone(void)
+{
+	static const char *const fail_last[] = {
+		"strut.Pa0=12 bar", "survey.impact.Vsink=normal(2 m/s, 0.4 m/s)",
+		"case.name=changed", "impact.r=1.5", "strut.Pa0=13 bar",
+		"survey.impact.Vsink=uniform(1 m/s, 3 m/s)", "survey.impact.mp=uniform(400, 500 kg)",
+		"impact.Vsink=fast",
+	};
+	static const char *const fail_check[] = {
+		"preliminary.h_min=0.9 mm", "survey.fluid.mu=list(0.1 Pa s, 0.2 Pa s)",
+		"preliminary.h_max=0.8 mm",
+	};
+	static const char *const good[] = {
+		"strut.Pa0=12 bar", "survey.impact.Vsink=normal(2 m/s, 0.4 m/s)", "strut.Pa0=13 bar",
+	};
+	struct mrlg_case *c = malloc(sizeof *c), *was = malloc(sizeof *was);
+	char *why = NULL;
+	int rc;
+
+	if (mrlg_case_builtin(c, &why) != 0) {
+		printf("Bail out! %s\n", why);
+		exit(1);
+	}
+	memcpy(was, c, sizeof *c);
+	set_all_refused(c, was, fail_last, sizeof fail_last / sizeof fail_last[0],
+	    "8 assignments, the last refused");
+	set_all_refused(c, was, fail_check, sizeof fail_check / sizeof fail_check[0],
+	    "3 assignments that fail the case's check");
+	rc = mrlg_case_set_all(c, good, sizeof good / sizeof good[0], &why);
+	check_true(rc == 0 && c->Pa0 == 13e5 && c->n_vary == was->n_vary + 1 &&
+	    strcmp(c->vary[c->n_vary - 1].dist, "normal(2 m/s, 0.4 m/s)") == 0,
+	    "3 assignments that hold: the last of a key given twice stays, the entry added");
+	free(why);
+	free(c);
+	free(was);
+}
+
 int
 main(void)
 {
@@ -277,5 +332,6 @@ main(void)
 	test_curves_kept();
 	test_builtin_kept();
 	test_round_trip();
+	test_set_all_undone();
 	return check_done();
 }
