@@ -70,6 +70,25 @@ study_impact(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
 	return 0;
 }
 
+/* A copy of run src in dst (an initialised result, empty): its series
+ * copied too, so that each is freed once.  0, or -1 when out of memory. */
+static int
+study_copy(struct mrlg_impact_result *dst, const struct mrlg_impact_result *src)
+{
+	*dst = *src;
+	dst->series = NULL;
+	dst->alloc = 0;
+	if (src->n == 0)
+		return 0;
+	if ((dst->series = malloc(src->n * sizeof *src->series)) == NULL) {
+		dst->n = 0;
+		return -1;
+	}
+	memcpy(dst->series, src->series, src->n * sizeof *src->series);
+	dst->alloc = src->n;
+	return 0;
+}
+
 int
 mrlg_control_study_orifice(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
     const struct mrlg_case *c, const struct mrlg_geometry *g,
@@ -105,7 +124,7 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	struct mrlg_control law;
 	struct mrlg_envelope_spec es;
 	struct mrlg_impact_result r;
-	int i, rc = -1;
+	int i, plateau_failed, rc = -1;
 
 	memset(cs, 0, sizeof *cs);
 	cs->strategy = mrlg_control_strategy_parse(c->strategy);
@@ -127,6 +146,7 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	ip.control = &cs->plateau;
 	if (study_impact(cs, ws, &st, &ip, &o, &cs->plateau_run, "plateau, worst case", cause) != 0)
 		goto done;
+	plateau_failed = cs->n_failed;
 	law = cs->plateau;
 	law.driver = MRLG_DRIVER_VOLTAGE;
 	law.V_supply = STUDY_V_SERIES;
@@ -137,8 +157,15 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	law = cs->plateau;
 	law.driver = MRLG_DRIVER_CURRENT;
 	law.V_supply = STUDY_V_BUS;
-	if (study_impact(cs, ws, &st, &ip, &o, &cs->curr_run, "plateau, 28 V current driver",
-	    cause) != 0)
+	if (cs->plateau.driver == law.driver && cs->plateau.V_supply == law.V_supply) {
+		/* The case's own law is this drive: the same run again. */
+		if (study_copy(&cs->curr_run, &cs->plateau_run) != 0) {
+			mrlg_error(cause, "out of memory");
+			goto done;
+		}
+		cs->n_failed += plateau_failed;
+	} else if (study_impact(cs, ws, &st, &ip, &o, &cs->curr_run,
+	    "plateau, 28 V current driver", cause) != 0)
 		goto done;
 
 	if (mrlg_control_study_orifice(cs, ws, c, g, worst, cause) != 0)

@@ -256,6 +256,67 @@ test_reynolds(void)
 	mrlg_flow_free(&f2);
 }
 
+/* The 28 V current-driver run of the study where the case's own law is that
+ * drive (the built-in case's): reused from the plateau run, not run again,
+ * it is bit for bit a run of that law made here, time series and all, in
+ * a copy of its own (each freed once: run under ASan); at 24 V it is run. */
+static void
+test_current_run(void)
+{
+	static const char *const v24[] = { "control.supply_voltage=24 V" };
+	struct mrlg_flow_opts o = { .series = 1 };
+	struct mrlg_flow *g = calloc(1, sizeof *g);
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	const struct mrlg_control_study *cs = &g->control;
+	struct mrlg_valve v;
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	struct mrlg_impact_opts io;
+	struct mrlg_impact_result res;
+	struct mrlg_control law;
+	struct mrlg_case c;
+	char *cause = NULL;
+	int k, rc;
+
+	for (k = 0; k < 2; k++) {
+		rc = mrlg_case_builtin(&c, &cause) || (k == 1 &&
+		    mrlg_case_set_all(&c, v24, 1, &cause)) || mrlg_flow_run(g, &c, &o, &cause);
+		if (rc != 0) {
+			printf("Bail out! %s\n", cause);
+			exit(1);
+		}
+		v = mrlg_geometry_valve(&g->valve.geo, c.mu);
+		mrlg_case_strut(&c, &v, &st);
+		mrlg_case_impact(&c, MRLG_WORST, 0.0, &ip);
+		mrlg_case_impact_opts(&c, 1, &io);
+		law = cs->plateau;
+		law.driver = MRLG_DRIVER_CURRENT;
+		law.V_supply = 28.0;
+		ip.control = &law;
+		mrlg_impact_result_init(&res);
+		rc = mrlg_impact_run(ws, &st, &ip, &io, &res, NULL);
+		printf("# %s: 28 V current driver %.3f N, %lu steps; plateau run %.3f N\n",
+		    k ? "24 V case" : "built-in case", cs->curr_run.Fs_max, cs->curr_run.nsteps,
+		    cs->plateau_run.Fs_max);
+		check_true(rc == 0 && cs->curr_run.Fs_max == res.Fs_max &&
+		    cs->curr_run.eta == res.eta && cs->curr_run.I_max == res.I_max &&
+		    cs->curr_run.nsteps == res.nsteps && cs->curr_run.nrhs == res.nrhs &&
+		    cs->curr_run.n == res.n && res.n > 0 &&
+		    memcmp(cs->curr_run.series, res.series, res.n * sizeof *res.series) == 0,
+		    k ? "24 V case: the study's 28 V current-driver run is that law's run, bit "
+		    "for bit, series and all" : "built-in case (28 V current driver): the study's "
+		    "28 V current-driver run is that law's run, bit for bit, series and all");
+		check_true(k == 1 ? cs->curr_run.Fs_max != cs->plateau_run.Fs_max :
+		    cs->curr_run.series != cs->plateau_run.series,
+		    k ? "24 V case: the 28 V run is not the case's own" : "built-in case: the "
+		    "reused run holds a series of its own");
+		mrlg_impact_result_free(&res);
+		mrlg_flow_free(g);
+	}
+	mrlg_impact_ws_free(ws);
+	free(g);
+}
+
 int
 main(void)
 {
@@ -263,6 +324,7 @@ main(void)
 	test_constant();
 	test_passive();
 	test_reynolds();
+	test_current_run();
 	mrlg_flow_free(&f);
 	return check_done();
 }
