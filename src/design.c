@@ -90,10 +90,11 @@ flow_no_flow(const struct mrlg_strut *st, const struct mrlg_impact_params *ip, c
 	    weight - ip->lift, preload);
 }
 
-/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target. */
+/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target; land
+ * non-zero repeats the worst case at the gap found (prelim_run). */
 static int
 flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
-    const struct mrlg_flow *reuse, char **cause)
+    const struct mrlg_flow *reuse, int land, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_gaptune_spec spec;
@@ -109,8 +110,8 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	else if (mrlg_gaptune_run(ws, &st, &ip, &spec, flow_progress_cb, p, &f->prelim, cause) != 0)
 		return -1;
 	f->prelim_valve.h = f->prelim.h;
-	if (flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max, &f->prelim_run,
-	    cause) != 0)
+	if (land && flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max,
+	    &f->prelim_run, cause) != 0)
 		return -1;
 	f->target_given = c->Q_max > 0;
 	f->Q_max = f->target_given ? c->Q_max : f->prelim.Q_max;
@@ -121,10 +122,11 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	return 0;
 }
 
-/* Steps F-I: sweep, choose, tune the gap, repeat the worst case.  No
- * admissible design, or none that reaches the target, is recorded in sel_why. */
+/* Steps F-I: sweep, choose, tune the gap, repeat the worst case (land
+ * non-zero: final_run).  No admissible design, or none that reaches the
+ * target, is recorded in sel_why. */
 static int
-flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
+flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, int land, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	char *why = NULL;
@@ -143,7 +145,7 @@ flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
 	mrlg_design_eval(&f->selected, c, &f->mat, f->sel_stages, f->sel_wraps, f->sel_h,
 	    f->Q_max);
 	f->sel_valve = mrlg_geometry_valve(&f->selected.geo, c->mu);
-	if (flow_impact(ws, f, &f->sel_valve, MRLG_WORST, c->tau_y_max, &f->final_run,
+	if (land && flow_impact(ws, f, &f->sel_valve, MRLG_WORST, c->tau_y_max, &f->final_run,
 	    cause) != 0)
 		return -1;
 	f->done |= MRLG_FLOW_SELECTED;
@@ -297,7 +299,7 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	struct flow_progress p = { opts, 0.0, 0.0 };
 	struct mrlg_impact_ws *ws;
 	const char *step = "";
-	int rc = -1;
+	int design_only = opts != NULL && opts->design_only, rc = -1;
 
 	memset(f, 0, sizeof *f);
 	f->c = *c;
@@ -310,17 +312,17 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 		return mrlg_error(cause, "out of memory");
 	step = "preliminary design (steps A-E)";
 	flow_progress(&p, 0.0, 0.5);
-	if (flow_preliminary(f, ws, &p, opts ? opts->reuse : NULL, cause) != 0)
+	if (flow_preliminary(f, ws, &p, opts ? opts->reuse : NULL, !design_only, cause) != 0)
 		goto done;
 	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
 	f->case_valve = mrlg_geometry_valve(&f->valve.geo, c->mu);
 	f->done |= MRLG_FLOW_VALVE;
 	step = "the case's valve";
 	flow_progress(&p, 0.5, 0.55);
-	if ((opts == NULL || !opts->design_only) && flow_case_valve(f, ws, &p, cause) != 0)
+	if (!design_only && flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "semi-active control";
-	if (opts != NULL && opts->design_only) {
+	if (design_only) {
 		if (flow_strategy(f, ws, cause) != 0)
 			goto done;
 	} else if (opts == NULL || !opts->no_control) {
@@ -331,9 +333,9 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	}
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.92, 1.0);
-	if (flow_optimal(f, ws, cause) != 0)
+	if (flow_optimal(f, ws, !design_only, cause) != 0)
 		goto done;
-	if (opts != NULL && opts->design_only) {
+	if (design_only) {
 		rc = 0;
 		goto done;
 	}

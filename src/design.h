@@ -54,11 +54,13 @@ struct mrlg_flow_opts {
 	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
 	int fit;
 	/* Non-zero: the design alone, steps A-E and F-I (the preliminary gap,
-	 * the sweep, the chosen and tuned design and its worst case), as
-	 * mrlg-survey needs it: the case's own valve is evaluated (Table 2)
-	 * but not landed (no worst, soft, very soft, fail-safe or
-	 * certification runs), the measured tests are left out and nothing
-	 * is judged (n_req 0); done lacks MRLG_FLOW_IMPACTS.  Of the control
+	 * the sweep, the chosen and tuned design), as mrlg-survey needs it,
+	 * whose samples are its landings: neither the preliminary nor the
+	 * chosen design's worst case is landed (prelim_run and final_run
+	 * empty); the case's own valve is evaluated (Table 2) but not landed
+	 * (no worst, soft, very soft, fail-safe or certification runs), the
+	 * measured tests are left out and nothing is judged (n_req 0); done
+	 * lacks MRLG_FLOW_IMPACTS.  Of the control
 	 * study only what the case's strategy needs is run (done lacks
 	 * MRLG_FLOW_CONTROL): for the passive strategy the worst case
 	 * (worst_run) and the tuned orifice (control.orifice and
@@ -74,11 +76,13 @@ struct mrlg_flow_opts {
 
 /* The steps of the flow, as bits of mrlg_flow.done once each has finished. */
 enum mrlg_flow_step {
-	MRLG_FLOW_PRELIM = 1 << 0,	/* steps A-E: prelim_valve, prelim, prelim_run, target */
+	MRLG_FLOW_PRELIM = 1 << 0,	/* steps A-E: prelim_valve, prelim, prelim_run (not
+					 * design_only), target */
 	MRLG_FLOW_VALVE = 1 << 1,	/* the case's valve evaluated: valve (Table 2) */
 	MRLG_FLOW_IMPACTS = 1 << 2,	/* its impacts: worst_run, soft, vsoft, failsafe_run */
 	MRLG_FLOW_SWEEP = 1 << 3,	/* the Figure 8 sweep: sweep */
-	MRLG_FLOW_SELECTED = 1 << 4,	/* steps F-I chose and tuned a design: selected, final_run */
+	MRLG_FLOW_SELECTED = 1 << 4,	/* steps F-I chose and tuned a design: selected,
+					 * final_run (not design_only) */
 	MRLG_FLOW_CONTROL = 1 << 5,	/* the semi-active control study: control */
 };
 

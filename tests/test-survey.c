@@ -265,12 +265,14 @@ test_survey(void)
 
 		rc = mrlg_flow_run(g, &c, &design, &why);
 		check_true(rc == 0 && g->sel_ok && memcmp(&g->selected.geo, &f->selected.geo,
-		    sizeof g->selected.geo) == 0 && g->final_run.Fs_max == f->final_run.Fs_max &&
-		    g->final_run.nsteps == f->final_run.nsteps, "the design-only flow chooses the "
-		    "same design, bit for bit, and lands its worst case the same");
+		    sizeof g->selected.geo) == 0 && g->prelim.h == f->prelim.h &&
+		    g->Q_max == f->Q_max && g->dP_target == f->dP_target, "the design-only flow "
+		    "finds the same preliminary gap and target and chooses the same design, bit "
+		    "for bit");
 		check_true(!(g->done & MRLG_FLOW_IMPACTS) && g->worst_run.nsteps == 0 &&
-		    g->n_req == 0, "the design-only flow lands nothing of the case's valve and "
-		    "judges nothing");
+		    g->prelim_run.nsteps == 0 && g->final_run.nsteps == 0 && g->n_req == 0,
+		    "the design-only flow lands nothing of the case's valve, neither the "
+		    "preliminary nor the final worst case, and judges nothing");
 		mrlg_flow_free(g);
 		free(g);
 	}
