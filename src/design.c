@@ -90,17 +90,25 @@ flow_no_flow(const struct mrlg_strut *st, const struct mrlg_impact_params *ip, c
 	    weight - ip->lift, preload);
 }
 
-/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target; land
- * non-zero repeats the worst case at the gap found (prelim_run). */
+/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target.  full
+ * non-zero: the review's, which repeats the worst case at the gap found
+ * (prelim_run) and searches the gap even when the case gives the target;
+ * the design alone then needs no preliminary at all. */
 static int
 flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
-    const struct mrlg_flow *reuse, int land, char **cause)
+    const struct mrlg_flow *reuse, int full, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_gaptune_spec spec;
 	struct mrlg_impact_params ip;
 	struct mrlg_strut st;
 
+	if (!full && c->Q_max > 0) {
+		f->target_given = 1;
+		f->Q_max = c->Q_max;
+		f->dP_target = c->dP_target;
+		return 0;
+	}
 	mrlg_strut_valve_set(&f->prelim_valve, c->l, c->d_pre, c->alpha_pre, c->h_min, c->mu);
 	mrlg_case_strut(c, &f->prelim_valve, &st);
 	mrlg_case_impact(c, MRLG_WORST, c->tau_y_max, &ip);
@@ -110,7 +118,7 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	else if (mrlg_gaptune_run(ws, &st, &ip, &spec, flow_progress_cb, p, &f->prelim, cause) != 0)
 		return -1;
 	f->prelim_valve.h = f->prelim.h;
-	if (land && flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max,
+	if (full && flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max,
 	    &f->prelim_run, cause) != 0)
 		return -1;
 	f->target_given = c->Q_max > 0;

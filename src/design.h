@@ -57,7 +57,9 @@ struct mrlg_flow_opts {
 	 * the sweep, the chosen and tuned design), as mrlg-survey needs it,
 	 * whose samples are its landings: neither the preliminary nor the
 	 * chosen design's worst case is landed (prelim_run and final_run
-	 * empty); the case's own valve is evaluated (Table 2) but not landed
+	 * empty), and where the case gives the target (sizing.Q_max and
+	 * dP_target) the preliminary gap is not searched (done lacks
+	 * MRLG_FLOW_PRELIM; prelim empty); the case's own valve is evaluated (Table 2) but not landed
 	 * (no worst, soft, very soft, fail-safe or certification runs), the
 	 * measured tests are left out and nothing is judged (n_req 0); done
 	 * lacks MRLG_FLOW_IMPACTS.  Of the control

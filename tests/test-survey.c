@@ -274,6 +274,24 @@ test_survey(void)
 		    "the design-only flow lands nothing of the case's valve, neither the "
 		    "preliminary nor the final worst case, and judges nothing");
 		mrlg_flow_free(g);
+		/* Given the target the preliminary found, the design alone
+		 * searches no preliminary gap and chooses the same design. */
+		{
+			char q[64], dp[64];
+			const char *target[2] = { q, dp };
+			struct mrlg_case ct = c;
+
+			snprintf(q, sizeof q, "sizing.Q_max=%.17g", f->Q_max);
+			snprintf(dp, sizeof dp, "sizing.dP_target=%.17g", f->dP_target);
+			rc = mrlg_case_set_all(&ct, target, 2, &why) ||
+			    mrlg_flow_run(g, &ct, &design, &why);
+			check_true(rc == 0 && g->sel_ok && g->target_given &&
+			    !(g->done & MRLG_FLOW_PRELIM) && g->prelim.h == 0 &&
+			    memcmp(&g->selected.geo, &f->selected.geo, sizeof g->selected.geo) == 0,
+			    "given the target, the design-only flow searches no preliminary gap "
+			    "and chooses the same design, bit for bit");
+			mrlg_flow_free(g);
+		}
 		free(g);
 	}
 	mrlg_flow_free(f);
