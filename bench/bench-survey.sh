@@ -8,7 +8,8 @@
 # (user + system) are given too, since a loaded machine stretches the wall
 # clock but not the work.
 # Usage: bench-survey.sh MRLG-SURVEY [N_STROKE [N_REBOUND]]
-#   (defaults 1000000 and 100000: the issue's targets, 60 s and 15 s)
+#   (defaults 1000000 and 100000: the issue's targets, 60 s and 15 s;
+#   N_STROKE 0: the start figures alone)
 set -u
 survey=$1
 n_stroke=${2:-1000000}
@@ -39,8 +40,15 @@ print(round((r.ru_utime + r.ru_stime) * 1e6))' "$@" >> "$tmp/c" || exit 2
 	echo "$name, $runs runs: CPU $(median < "$tmp/c"); wall (with the timer's python) $(median < "$tmp/w")"
 }
 starts "mrlg-survey --version (process start, engine only)" 21 "$survey" --version
-starts "start to first sample (case read, udunits2 load, design alone, one landing), 1 thread" 21 \
+starts "start to first sample (case read, design alone, one landing), 1 thread" 21 \
     "$survey" -q --vary "$V" --samples 1 --threads 1
+# The design alone runs what the strategy needs: nothing more for constant
+# yield stress, the passive strut's orifice tuning for passive.
+for strategy in constant passive; do
+	starts "start to first sample, control.strategy = $strategy, 1 thread" 21 \
+	    "$survey" -q --vary "$V" --samples 1 --threads 1 --set control.strategy=$strategy
+done
+[ "$n_stroke" -gt 0 ] || exit 0
 
 # run NAME N THREADS END: one timed survey; prints wall, CPU and memory.
 run() {
