@@ -90,16 +90,25 @@ flow_no_flow(const struct mrlg_strut *st, const struct mrlg_impact_params *ip, c
 	    weight - ip->lift, preload);
 }
 
-/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target. */
+/* Steps A-E: the preliminary gap and the (ΔPmax, Qmax) target.  full
+ * non-zero: the review's, which repeats the worst case at the gap found
+ * (prelim_run) and searches the gap even when the case gives the target;
+ * the design alone then needs no preliminary at all. */
 static int
 flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_progress *p,
-    const struct mrlg_flow *reuse, char **cause)
+    const struct mrlg_flow *reuse, int full, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	struct mrlg_gaptune_spec spec;
 	struct mrlg_impact_params ip;
 	struct mrlg_strut st;
 
+	if (!full && c->Q_max > 0) {
+		f->target_given = 1;
+		f->Q_max = c->Q_max;
+		f->dP_target = c->dP_target;
+		return 0;
+	}
 	mrlg_strut_valve_set(&f->prelim_valve, c->l, c->d_pre, c->alpha_pre, c->h_min, c->mu);
 	mrlg_case_strut(c, &f->prelim_valve, &st);
 	mrlg_case_impact(c, MRLG_WORST, c->tau_y_max, &ip);
@@ -109,8 +118,8 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	else if (mrlg_gaptune_run(ws, &st, &ip, &spec, flow_progress_cb, p, &f->prelim, cause) != 0)
 		return -1;
 	f->prelim_valve.h = f->prelim.h;
-	if (flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max, &f->prelim_run,
-	    cause) != 0)
+	if (full && flow_impact(ws, f, &f->prelim_valve, MRLG_WORST, c->tau_y_max,
+	    &f->prelim_run, cause) != 0)
 		return -1;
 	f->target_given = c->Q_max > 0;
 	f->Q_max = f->target_given ? c->Q_max : f->prelim.Q_max;
@@ -121,10 +130,11 @@ flow_preliminary(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_pro
 	return 0;
 }
 
-/* Steps F-I: sweep, choose, tune the gap, repeat the worst case.  No
- * admissible design, or none that reaches the target, is recorded in sel_why. */
+/* Steps F-I: sweep, choose, tune the gap, repeat the worst case (land
+ * non-zero: final_run).  No admissible design, or none that reaches the
+ * target, is recorded in sel_why. */
 static int
-flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
+flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, int land, char **cause)
 {
 	const struct mrlg_case *c = &f->c;
 	char *why = NULL;
@@ -143,7 +153,7 @@ flow_optimal(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
 	mrlg_design_eval(&f->selected, c, &f->mat, f->sel_stages, f->sel_wraps, f->sel_h,
 	    f->Q_max);
 	f->sel_valve = mrlg_geometry_valve(&f->selected.geo, c->mu);
-	if (flow_impact(ws, f, &f->sel_valve, MRLG_WORST, c->tau_y_max, &f->final_run,
+	if (land && flow_impact(ws, f, &f->sel_valve, MRLG_WORST, c->tau_y_max, &f->final_run,
 	    cause) != 0)
 		return -1;
 	f->done |= MRLG_FLOW_SELECTED;
@@ -232,6 +242,24 @@ flow_case_valve(struct mrlg_flow *f, struct mrlg_impact_ws *ws, struct flow_prog
 	return 0;
 }
 
+/* What a design-only flow lands of the control study: only what the case's
+ * strategy needs for its law, the passive strut's orifice (tuned from the
+ * worst case's peak flow, as the full study tunes it); the plateau law and
+ * constant yield stress need nothing of it. */
+static int
+flow_strategy(struct mrlg_flow *f, struct mrlg_impact_ws *ws, char **cause)
+{
+	const struct mrlg_case *c = &f->c;
+
+	if (mrlg_control_strategy_parse(c->strategy) != MRLG_CONTROL_PASSIVE)
+		return 0;
+	if (flow_landing(ws, f, c->tau_y_max, "worst case", &f->worst_run, &f->worst_bottoms,
+	    f->worst_cause, sizeof f->worst_cause, cause) != 0)
+		return -1;
+	return mrlg_control_study_orifice(&f->control, ws, c, &f->valve.geo, &f->worst_run,
+	    cause);
+}
+
 /* [measurement]: the case's valve against the measured tests, and the fit. */
 static int
 flow_measured(struct mrlg_flow *f, const struct mrlg_flow_opts *opts, char **cause)
@@ -279,7 +307,7 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	struct flow_progress p = { opts, 0.0, 0.0 };
 	struct mrlg_impact_ws *ws;
 	const char *step = "";
-	int rc = -1;
+	int design_only = opts != NULL && opts->design_only, rc = -1;
 
 	memset(f, 0, sizeof *f);
 	f->c = *c;
@@ -292,17 +320,20 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 		return mrlg_error(cause, "out of memory");
 	step = "preliminary design (steps A-E)";
 	flow_progress(&p, 0.0, 0.5);
-	if (flow_preliminary(f, ws, &p, opts ? opts->reuse : NULL, cause) != 0)
+	if (flow_preliminary(f, ws, &p, opts ? opts->reuse : NULL, !design_only, cause) != 0)
 		goto done;
 	mrlg_design_eval(&f->valve, c, &f->mat, c->stages, c->wraps, c->h, f->Q_max);
 	f->case_valve = mrlg_geometry_valve(&f->valve.geo, c->mu);
 	f->done |= MRLG_FLOW_VALVE;
 	step = "the case's valve";
 	flow_progress(&p, 0.5, 0.55);
-	if ((opts == NULL || !opts->design_only) && flow_case_valve(f, ws, &p, cause) != 0)
+	if (!design_only && flow_case_valve(f, ws, &p, cause) != 0)
 		goto done;
 	step = "semi-active control";
-	if (opts == NULL || !opts->no_control) {
+	if (design_only) {
+		if (flow_strategy(f, ws, cause) != 0)
+			goto done;
+	} else if (opts == NULL || !opts->no_control) {
 		if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
 		    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
 			goto done;
@@ -310,9 +341,9 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	}
 	step = "optimal design (steps F-I)";
 	flow_progress(&p, 0.92, 1.0);
-	if (flow_optimal(f, ws, cause) != 0)
+	if (flow_optimal(f, ws, !design_only, cause) != 0)
 		goto done;
-	if (opts != NULL && opts->design_only) {
+	if (design_only) {
 		rc = 0;
 		goto done;
 	}
