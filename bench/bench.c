@@ -371,6 +371,7 @@ bench_control(void)
 	struct mrlg_impact_opts opts;
 	struct mrlg_envelope env;
 	struct mrlg_envelope_spec es;
+	struct mrlg_envelope_stats pl;
 	struct mrlg_strut st;
 	struct mrlg_valve v;
 	const struct mrlg_control_study *cs;
@@ -438,10 +439,13 @@ bench_control(void)
 		if (i < 2)
 			mrlg_envelope_free(&env);
 	}
+	mrlg_envelope_stats(&env, MRLG_CONTROL_PLATEAU, &pl);
 	printf("  envelope, %d x %d points x %d strategies, all processors: %.3f s "
-	    "(median of 3, target 0.5 s); gain over passive: worst %.1f %%, mean %.1f %%\n",
+	    "(median of 3, target 0.5 s); gain over passive: worst %.1f %%, mean %.1f %%;\n"
+	    "    the plateau law alone: worst %.1f %% (at %.2f m/s, %.0f kg), mean %.1f %%\n",
 	    env.n_v, env.n_m, MRLG_CONTROL_NSTRATEGIES, bench_median(te, 3), env.gain_worst,
-	    env.gain_mean);
+	    env.gain_mean, pl.gain_worst, env.vsink[pl.worst_v], env.mp[pl.worst_m],
+	    pl.gain_mean);
 	mrlg_envelope_free(&env);
 	for (k = 0; k < 2; k++)
 		mrlg_impact_result_free(&res[k]);

@@ -48,6 +48,7 @@ mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
 
 	mrlg_strut_prepare(st, 0.0, &p);
 	c->mp = ip->mp;
+	c->v_contact = ip->vsink;
 	c->W = ip->mp * ip->g - ip->lift;
 	c->s_target = stroke_use * mrlg_strut_stroke_limit(st);
 	c->Pa0 = st->Pa0;

@@ -103,13 +103,16 @@ struct mrlg_control {
 	double tyre_c, tyre_r;	/* tyre law Ft = c zw^r */
 	double F_top;		/* the gas force at the target stroke, N */
 	double v_contact;	/* drop mass's speed the observer starts from at first
-				 * contact, m/s: the gear's design sink speed (the
-				 * caller's to set; 0: the gear assumes it at rest) */
+				 * contact, m/s: the sink speed the aircraft measures
+				 * as it touches down (its radio altimeter's rate or
+				 * inertial vertical speed; mrlg_control_setup takes
+				 * the impact's, 0: the gear assumes it at rest) */
 };
 
 /* Fill the plateau law's model of strut st and impact ip, aiming at the
- * fraction stroke_use of the usable stroke; the coil and driver fields are
- * the caller's to set. */
+ * fraction stroke_use of the usable stroke, the observer starting from ip's
+ * sink speed (measured at touchdown); the coil and driver fields are the
+ * caller's to set. */
 void mrlg_control_setup(struct mrlg_control *c, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double stroke_use);
 
