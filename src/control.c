@@ -217,14 +217,6 @@ round_pos(double v, double d)
 	return (v + d) * (v + d) / (4.0 * d);
 }
 
-/* v clamped to [0, hi], the corners rounded over d (C1); hi may be HUGE_VAL. */
-static double
-round_clamp(double v, double hi, double d)
-{
-	v = round_pos(v, d);
-	return isfinite(hi) ? hi - round_pos(hi - v, d) : v;
-}
-
 /* The most current the law can use, A: the driver's limit or the top of
  * the coil's table (the yield stress is flat above it). */
 static double
@@ -270,35 +262,76 @@ mrlg_control_law(const struct mrlg_control *c, double s, double sdot, double F)
 	return fade * mrlg_coil_map_current(c->map, hold_tau(c, F, s, fmax(sdot, 0.0)));
 }
 
-/* The rates of the law's own states (see control.h). */
+/* The observer over one sample period with its inputs held: the drop
+ * mass's acceleration a and, when closed (off the top stop), its measured
+ * travel y.  Exact for the held inputs: the deviation from the observer's
+ * rest (travel y + a/ω², speed 2ζa/ω) decays as exp(A T), A its matrix
+ * [-2ζω 1; -ω² 0] with eigenvalues -ζω ± iωd (an explicit Euler step of
+ * the 20 Hz observer at 5 kHz took 0.4 % off the ideal coil's efficiency). */
 static void
-law_rates(const struct mrlg_control *c, const double x[], double s, double sdot, double Fs,
-    double dx[])
+observe(struct mrlg_control_held *hd, double y, double a, int closed)
 {
-	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), e, want;
-	double w = MRLG_CONTROL_OBSERVER_W;
+	const double T = MRLG_CONTROL_SAMPLE_TIME, w = MRLG_CONTROL_OBSERVER_W;
+	const double z = MRLG_CONTROL_OBSERVER_ZETA, wd = w * sqrt(1.0 - z * z);
+	double ex, cs, sn, p0, v0;
 
-	dx[MRLG_CTL_RATE] = (sdot - x[MRLG_CTL_RATE]) / MRLG_CONTROL_RATE_TIME;
+	if (!closed) {
+		hd->pos += T * (hd->speed + 0.5 * a * T);
+		hd->speed += a * T;
+		return;
+	}
+	ex = exp(-z * w * T);
+	cs = cos(wd * T);
+	sn = sin(wd * T) / wd;
+	p0 = hd->pos - y - a / (w * w);
+	v0 = hd->speed - 2.0 * z * a / w;
+	/* exp(A T) = e^(-ζωT) (cos(ωd T) I + sin(ωd T) / ωd (A + ζω I)) */
+	hd->pos = y + a / (w * w) + ex * ((cs - sn * z * w) * p0 + sn * v0);
+	hd->speed = 2.0 * z * a / w + ex * (-sn * w * w * p0 + (cs + sn * z * w) * v0);
+}
+
+/* The factor on a first-order lag's error over one sample period, for a
+ * time constant T: the lag exact under a held input. */
+static double
+lag_gain(double T)
+{
+	return -expm1(-MRLG_CONTROL_SAMPLE_TIME / T);
+}
+
+void
+mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
+    double s, double sdot, double Fs)
+{
+	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), want, top;
+
+	hd->rate += lag_gain(MRLG_CONTROL_RATE_TIME) * (sdot - hd->rate);
 	/* The drop mass's travel and speed, observed: its own dynamics under
 	 * the measured strut force, corrected by its travel as measured, the
 	 * stroke plus the tyre's deflection at the strut force (only off the
 	 * top stop: topped out the chamber pressures do not see the tyre). */
-	e = s > 0.0 ? s + zw - x[MRLG_CTL_POS] : 0.0;
-	dx[MRLG_CTL_POS] = x[MRLG_CTL_SPEED] + 2.0 * MRLG_CONTROL_OBSERVER_ZETA * w * e;
-	dx[MRLG_CTL_SPEED] = (c->W - Fs) / c->mp + w * w * e;
+	observe(hd, s + zw, (c->W - Fs) / c->mp, s > 0.0);
 	/* Past the target stroke the level is unbounded: it is held to the
 	 * gas force there (the law then asks for the most the valve gives). */
-	want = fmin(level_near(c, s, energy_at(c, x[MRLG_CTL_SPEED], zw, Et), x[MRLG_CTL_LEVEL]),
-	    c->F_top);
-	dx[MRLG_CTL_LEVEL] = (want - x[MRLG_CTL_LEVEL]) / MRLG_CONTROL_LEVEL_TIME;
+	want = fmin(level_near(c, s, energy_at(c, hd->speed, zw, Et), hd->level), c->F_top);
+	hd->level += lag_gain(MRLG_CONTROL_LEVEL_TIME) * (want - hd->level);
+	/* The law's current is >= 0: only the top corner is needed. */
+	top = current_top(c);
+	hd->u = top - round_pos(top - mrlg_control_law(c, s, hd->rate, hd->level),
+	    CORNER_CURRENT * top);
 }
 
 void
-mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX])
+mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
+    struct mrlg_control_held *hd)
 {
+	double top = current_top(c);
+
 	memset(x, 0, MRLG_CTL_NX * sizeof x[0]);
-	x[MRLG_CTL_SPEED] = c->v_contact;
-	x[MRLG_CTL_LEVEL] = mrlg_control_level(c, 0.0, 0.0);
+	memset(hd, 0, sizeof *hd);
+	hd->speed = c->v_contact;
+	hd->level = mrlg_control_level(c, 0.0, 0.0);
+	hd->u = top - round_pos(top - mrlg_control_law(c, 0.0, 0.0, hd->level),
+	    CORNER_CURRENT * top);
 }
 
 /* v limited to [-hi, hi], the corners rounded over d (C1). */
@@ -308,62 +341,55 @@ round_limit(double v, double hi, double d)
 	return v >= 0.0 ? hi - round_pos(hi - v, d) : -hi + round_pos(hi + v, d);
 }
 
-/* The command after the driver's limit and the delay (the corners
- * rounded); *u the law's. */
+/* The slope of round_pos at v. */
 static double
-command(const struct mrlg_control *c, const double x[], double s, double *u)
+round_pos_slope(double v, double d)
 {
-	double top = current_top(c), d = CORNER_CURRENT * top;
+	if (v <= -d)
+		return 0.0;
+	return v >= d ? 1.0 : (v + d) / (2.0 * d);
+}
 
-	/* The law's current is >= 0: only the top corner is needed. */
-	*u = top - round_pos(top - mrlg_control_law(c, s, x[MRLG_CTL_RATE], x[MRLG_CTL_LEVEL]), d);
-	if (c->delay > 0.0)
-		return round_clamp(2.0 * x[MRLG_CTL_DELAY] - *u, top, d);
-	return *u;
+/* The command after the delay and the driver's limit (the corners
+ * rounded: clamped to [0, top]), and its slope in the delay's state, *dxd. */
+static double
+command(const struct mrlg_control *c, const struct mrlg_control_held *hd, const double x[],
+    double *dxd)
+{
+	double top = current_top(c), d = CORNER_CURRENT * top, v;
+
+	*dxd = 0.0;
+	if (!(c->delay > 0.0))
+		return hd->u;
+	v = 2.0 * x[MRLG_CTL_DELAY] - hd->u;
+	*dxd = 2.0 * round_pos_slope(v, d);
+	v = round_pos(v, d);
+	if (!isfinite(top))
+		return v;
+	*dxd *= round_pos_slope(top - v, d);
+	return top - round_pos(top - v, d);
 }
 
 double
-mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX], double s,
-    double *I)
+mrlg_control_tau(const struct mrlg_control *c, const struct mrlg_control_held *hd,
+    const double x[MRLG_CTL_NX], double *I)
 {
-	double u;
+	double dxd;
 
-	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, x, s, &u);
+	*I = c->L > 0.0 ? x[MRLG_CTL_I] : command(c, hd, x, &dxd);
 	if (c->t_fluid > 0.0)
 		return x[MRLG_CTL_TAU];
 	return mrlg_coil_map_tau(c->map, *I, NULL);
 }
 
-/* d icmd / dt of an ideal coil, by a central difference of the command
- * along the motion: s moved by ds/dt and the law's states by their rates
- * dx.  The command is a function of these only (and continuously
- * differentiable), so this is its rate to O(LAW_DT²). */
-#define LAW_DT 1e-7	/* s */
-
-static double
-command_rate(const struct mrlg_control *c, const double x[], double s, double sdot,
-    const double dx[])
-{
-	double xp[MRLG_CTL_NX], xm[MRLG_CTL_NX], u;
-	int k;
-
-	for (k = 0; k < MRLG_CTL_NX; k++) {
-		xp[k] = x[k] + LAW_DT * dx[k];
-		xm[k] = x[k] - LAW_DT * dx[k];
-	}
-	return (command(c, xp, s + LAW_DT * sdot, &u) - command(c, xm, s - LAW_DT * sdot, &u)) /
-	    (2.0 * LAW_DT);
-}
-
 void
-mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double Fs, double dx[MRLG_CTL_NX], double *taudot, double *v)
+mrlg_control_rates(const struct mrlg_control *c, const struct mrlg_control_held *hd,
+    const double x[MRLG_CTL_NX], double dx[MRLG_CTL_NX], double *taudot, double *v)
 {
-	double u, icmd, i, e, vu, Vs = c->V_supply, d = CORNER_VOLTAGE * Vs, tss, slope;
+	double icmd, i, e, vu, Vs = c->V_supply, d = CORNER_VOLTAGE * Vs, tss, slope, dxd;
 
-	icmd = command(c, x, s, &u);
-	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
-	law_rates(c, x, s, sdot, Fs, dx);
+	icmd = command(c, hd, x, &dxd);
+	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (hd->u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
 	if (c->L > 0.0) {
 		i = x[MRLG_CTL_I];
 		if (c->driver == MRLG_DRIVER_VOLTAGE) {
@@ -390,8 +416,11 @@ mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
 		dx[MRLG_CTL_TAU] = (tss - x[MRLG_CTL_TAU]) / c->t_fluid;
 		*taudot = dx[MRLG_CTL_TAU];
 	} else {
+		/* An ideal coil follows the held command: only the delay moves
+		 * it between samples (the step at a sample is the driver's,
+		 * impact-model.c). */
 		dx[MRLG_CTL_TAU] = 0.0;
-		*taudot = slope * (c->L > 0.0 ? dx[MRLG_CTL_I] : command_rate(c, x, s, sdot, dx));
+		*taudot = slope * (c->L > 0.0 ? dx[MRLG_CTL_I] : dxd * dx[MRLG_CTL_DELAY]);
 	}
 }
 

@@ -1,9 +1,12 @@
 /* control.h - semi-active control of the MR strut: the coil as a dynamic
  * element and the laws that command it (issue 10; derivation in mrlg-model(7)).
  *
- * The chain, all of it ODE states of the impact (mrlg_control_rates):
- *	law:	u = current commanded from the measured stroke s, stroke rate
- *		ds/dt and strut force Fs (see mrlg_control_law)
+ * The controller is digital: every MRLG_CONTROL_SAMPLE_TIME it samples the
+ * stroke s, the stroke rate ds/dt and the strut force Fs, updates its own
+ * states (mrlg_control_sample) and sets the command it then holds until the
+ * next sample (zero-order hold).  The rest of the chain is continuous, ODE
+ * states of the impact (mrlg_control_rates):
+ *	law:	u = current commanded, held between samples (mrlg_control_law)
  *	delay:	the command seen through the sensor delay d, first-order Padé
  *		e^(-pd) ~ (1 - pd/2) / (1 + pd/2):  dxd/dt = 2 (u - xd) / d,
  *		icmd = lim(2 xd - u, 0, Imax)  (d = 0: icmd = lim(u, 0, Imax))
@@ -47,12 +50,23 @@ int mrlg_control_driver_parse(const char *name);
 const char *mrlg_control_strategy_name(int k);
 
 /* The extra ODE states of a controlled impact: coil current, the PI
- * driver's integral, the lagging yield stress, the delayed command, and the
- * plateau law's own: the stroke rate through its sensor's filter, the drop
- * mass's travel and speed as its observer has them, and the level the law
- * holds. */
-enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_RATE, MRLG_CTL_POS,
-	MRLG_CTL_SPEED, MRLG_CTL_LEVEL, MRLG_CTL_NX };
+ * driver's integral, the lagging yield stress and the delayed command. */
+enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_NX };
+
+/* The controller's sample period, s (5 kHz: the least of 1, 2, 3 and
+ * 5 kHz at which the ideal coil keeps an efficiency of 0.95, mrlg-model(7);
+ * the wheel's 270-560 Hz ringing is well below its Nyquist frequency). */
+#define MRLG_CONTROL_SAMPLE_TIME 2e-4
+
+/* What the sampled controller holds between samples: the stroke rate
+ * through its sensor's filter, the drop mass's travel and speed as its
+ * observer has them, the level the law holds, and the command. */
+struct mrlg_control_held {
+	double rate;		/* filtered stroke rate, m/s */
+	double pos, speed;	/* the observer's drop-mass travel (m) and speed (m/s) */
+	double level;		/* the strut force level held, N */
+	double u;		/* the current commanded, A (the law's, before the delay) */
+};
 
 /* The time constant of the first-order filter on the stroke rate that the
  * valve's inversion uses, s (it keeps the wheel's 270-560 Hz ringing out of
@@ -140,22 +154,29 @@ double mrlg_control_level(const struct mrlg_control *c, double s, double K);
  * that absorbs ½ mp v² + W (se - s)).  The law takes v from its observer. */
 double mrlg_control_energy(const struct mrlg_control *c, double v, double Fs);
 
-/* The states at first contact (no current, nothing in the loop, the
- * observer's drop mass at rest travel-wise and at v_contact, the held level
- * that of the gear at rest, mrlg_control_level(0, 0)). */
-void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX]);
+/* The states at first contact (no current, nothing in the loop) and the
+ * controller's first sample (the observer's drop mass at rest travel-wise
+ * and at v_contact, the held level that of the gear at rest,
+ * mrlg_control_level(0, 0), and its command at rest). */
+void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
+    struct mrlg_control_held *hd);
+
+/* One sample of the controller at stroke s, stroke rate sdot and strut
+ * force Fs (the chamber pressures' P1 a2o + (P2 - P1) a2i, as transducers
+ * on the gear measure it): all the law measures.  Its filter, observer and
+ * level advance by one sample period and *hd gets the command to hold. */
+void mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
+    double s, double sdot, double Fs);
 
 /* The current in the coil and the yield stress the valve sees now, from the
- * states x at stroke s: τ (Pa) returned, *I (A). */
-double mrlg_control_tau(const struct mrlg_control *c, const double x[MRLG_CTL_NX], double s,
-    double *I);
+ * states x and the command held: τ (Pa) returned, *I (A). */
+double mrlg_control_tau(const struct mrlg_control *c, const struct mrlg_control_held *hd,
+    const double x[MRLG_CTL_NX], double *I);
 
-/* The rates of the states dx and of the yield stress *taudot (Pa/s) at
- * stroke s, stroke rate sdot and strut force Fs (the chamber pressures'
- * P1 a2o + (P2 - P1) a2i, as transducers on the gear measure it): all the
- * law measures; *v the drive voltage (V). */
-void mrlg_control_rates(const struct mrlg_control *c, const double x[MRLG_CTL_NX],
-    double s, double sdot, double Fs, double dx[MRLG_CTL_NX], double *taudot, double *v);
+/* The rates of the states dx and of the yield stress *taudot (Pa/s) under
+ * the command held; *v the drive voltage (V). */
+void mrlg_control_rates(const struct mrlg_control *c, const struct mrlg_control_held *hd,
+    const double x[MRLG_CTL_NX], double dx[MRLG_CTL_NX], double *taudot, double *v);
 
 /* The ideal bound: the least peak strut force that can stop impact ip on
  * strut st within the fraction stroke_use of its usable stroke, all the

@@ -40,9 +40,8 @@
 _Static_assert(Y_CTL + MRLG_CTL_NX <= MRLG_IMPACT_NY_MAX, "room for the control states");
 
 /* Their absolute scales: current (A), its integral (A s), yield stress (Pa),
- * delayed command (A), filtered stroke rate (m/s) and acceleration (m/s²),
- * held level (N). */
-static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1, 1.0, 1e-2, 1.0, 1e3 };
+ * delayed command (A). */
+static const double ctl_scale[MRLG_CTL_NX] = { 0.1, 1e-3, 1e3, 0.1 };
 
 /* Absolute scales for the error control, per component: a tolerance
  * rtol allows an error rtol (|y| + scale) in each.  The velocities are on
@@ -91,7 +90,7 @@ mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 }
 
 void
-mrlg_impact_model_start(const struct mrlg_impact_ws *ws, double y[])
+mrlg_impact_model_start(struct mrlg_impact_ws *ws, double y[])
 {
 	memset(y, 0, ws->ny * sizeof *y);
 	y[Y_VP] = ws->ip->vsink;
@@ -99,7 +98,7 @@ mrlg_impact_model_start(const struct mrlg_impact_ws *ws, double y[])
 	y[Y_W] = 0.0;	/* P2 = P1 = Pa0 */
 	y[Y_P1] = ws->st->Pa0;
 	if (ws->plateau)
-		mrlg_control_init(ws->law_ctl, y + Y_CTL);
+		mrlg_control_init(ws->law_ctl, y + Y_CTL, &ws->held);
 }
 
 void
@@ -151,7 +150,7 @@ strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
 		return mrlg_strut_rates_orifice(&ws->prep, c->kor, c->klam, s, sdot, y[Y_W], y[Y_X],
 		    y[Y_P1], ws->cav, sr);
 	if (ws->plateau) {
-		ws->law_tau = mrlg_control_tau(c, y + Y_CTL, s, &I);
+		ws->law_tau = mrlg_control_tau(c, &ws->held, y + Y_CTL, &I);
 		ws->law_I = I;
 		yield = ws->prep.y_per_tau * ws->law_tau;
 	}
@@ -246,8 +245,7 @@ model_rhs(struct mrlg_impact_ws *ws, const double y[], double f[], struct mrlg_s
 	f[Y_P1] = sr->P1dot;
 	if (ws->plateau) {
 		/* The law's states, and the yield pressure's rate in dw/dt. */
-		mrlg_control_rates(ws->law_ctl, y + Y_CTL, mrlg_impact_stroke(ws, y), sdot, sr->Fs,
-		    f + Y_CTL, &taudot, &v);
+		mrlg_control_rates(ws->law_ctl, &ws->held, y + Y_CTL, f + Y_CTL, &taudot, &v);
 		f[Y_W] -= dwdy * ws->prep.y_per_tau * taudot;
 		ws->law_V = v;
 	}
@@ -287,6 +285,43 @@ mrlg_impact_rhs(double t, const double y[], double f[], void *arg)
 }
 
 int
+mrlg_impact_law_sample(struct mrlg_impact_ws *ws, const double y[], struct mrlg_control_held *hd)
+{
+	struct mrlg_strut_rates sr;
+	double Ft;
+
+	if (mrlg_impact_strut_at(ws, y, &sr, &Ft) != 0)
+		return -1;
+	mrlg_control_sample(ws->law_ctl, hd, mrlg_impact_stroke(ws, y), ws->mode ==
+	    MRLG_IMPACT_FREE ? y[Y_VP] - y[Y_VW] : 0.0, sr.Fs);
+	return 0;
+}
+
+int
+mrlg_impact_law_take(struct mrlg_impact_ws *ws, double y[], const struct mrlg_control_held *hd)
+{
+	const struct mrlg_control *c = ws->law_ctl;
+	struct mrlg_strut_rates sr;
+	double Ft, I, Q;
+
+	if (hd->u == ws->held.u) {
+		ws->held = *hd;
+		return 0;
+	}
+	/* An ideal coil and fluid take the new command's yield stress at
+	 * once: w is set to carry the valve's drop, and so P2, across it. */
+	if (!(c->L > 0.0) && !(c->t_fluid > 0.0)) {
+		if (mrlg_impact_strut_at(ws, y, &sr, &Ft) != 0)
+			return -1;
+		Q = mrlg_valve_q(&ws->st->valve, sr.dP, mrlg_control_tau(c, hd, y + Y_CTL, &I));
+		y[Y_W] = sr.dP - ws->prep.ki * Q - ws->prep.km * Q * fabs(Q);
+	}
+	ws->held = *hd;
+	ws->cvalid = 0;
+	return 1;
+}
+
+int
 mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const double f[],
     struct mrlg_impact_sample *o, double *Fs_rate, double *dP_rate)
 {
@@ -321,8 +356,8 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 	} else if (ws->plateau) {
 		double dx[MRLG_CTL_NX], taudot;
 
-		o->tau_y = mrlg_control_tau(ws->law_ctl, y + Y_CTL, o->s, &o->I);
-		mrlg_control_rates(ws->law_ctl, y + Y_CTL, o->s, o->sdot, sr.Fs, dx, &taudot, &o->V);
+		o->tau_y = mrlg_control_tau(ws->law_ctl, &ws->held, y + Y_CTL, &o->I);
+		mrlg_control_rates(ws->law_ctl, &ws->held, y + Y_CTL, dx, &taudot, &o->V);
 	}
 	*Fs_rate = p->a2i * sr.P2dot + p->aann * sr.P1dot;
 	*dP_rate = sr.P2dot - sr.P1dot;

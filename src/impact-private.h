@@ -24,6 +24,7 @@
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_roots.h>
 
+#include "control.h"
 #include "impact-control.h"
 #include "impact.h"
 #include "powtab.h"
@@ -93,6 +94,10 @@ struct mrlg_impact_ws {
 	struct mrlg_powtab tyre;	/* zw^r at ip->r, its entries made as needed */
 	const struct mrlg_control *law_ctl;	/* ip->control */
 	int plateau;		/* law_ctl is the plateau law: its states follow the core ones */
+	struct mrlg_control_held held;	/* the plateau law's controller, held between samples */
+	double t_sample;	/* the plateau law's next sample, s */
+	int law_steady;		/* its last sample left the command as it was: the
+				 * steps run across the samples (impact.c) */
 	int law;		/* the strut goes through strut_law (a control or minor losses) */
 	int mode;		/* MRLG_IMPACT_LOCKED or MRLG_IMPACT_FREE */
 	int cav;		/* non-zero while chamber 2 cavitates */
@@ -139,7 +144,7 @@ void mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *s
     const struct mrlg_impact_params *ip);
 
 /* The state at first contact (z = 0, dz/dt = Vsink, the strut at rest) into y. */
-void mrlg_impact_model_start(const struct mrlg_impact_ws *ws, double y[]);
+void mrlg_impact_model_start(struct mrlg_impact_ws *ws, double y[]);
 
 /* The absolute tolerance of each state for rtol (rtol times its scale). */
 void mrlg_impact_model_tolerances(const struct mrlg_impact_ws *ws, double rtol, double tol[]);
@@ -169,6 +174,18 @@ double mrlg_impact_tyre_force(struct mrlg_impact_ws *ws, double zw);
 
 /* The stroke at y in the current mode, m (0 while locked). */
 double mrlg_impact_stroke(const struct mrlg_impact_ws *ws, const double y[]);
+
+/* One sample of the plateau law's controller into *hd (the controller
+ * held so far) at the state y: its stroke, stroke rate and strut force.
+ * 0, or -1 if the strut has no gas or fluid at y. */
+int mrlg_impact_law_sample(struct mrlg_impact_ws *ws, const double y[],
+    struct mrlg_control_held *hd);
+
+/* Hold *hd from the state y on.  Where its command differs from the one
+ * held, y's w is set anew if the yield stress steps with it (an ideal
+ * coil and fluid), the last RHS kept is stale, and 1 is returned; 0 when
+ * the command is the same, -1 if the strut is used up at y. */
+int mrlg_impact_law_take(struct mrlg_impact_ws *ws, double y[], const struct mrlg_control_held *hd);
 
 /* The sample row at (t, y, f) and the rates of the strut force and of the
  * valve drop, whose signs show where the peaks of Fs and Q lie.  0, or -1

@@ -25,7 +25,8 @@
  * (impact-control.c), looks for the earliest event inside an accepted step
  * (impact-events.c), gathers the step's metrics and row here, and then
  * either applies the event, which restarts the solution, or lets the
- * control choose the next step. */
+ * control choose the next step.  Under the plateau law the steps also end
+ * at the controller's samples while its held command moves (control.h). */
 #include <config.h>
 
 #include <math.h>
@@ -311,6 +312,54 @@ run_finish(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *p)
 		res->decel_max = d;
 }
 
+/* The controller's next sample, at point p (its time): the law's states
+ * move on, and where its command moves the solution restarts from there
+ * (the RHS at p again); the steps run across the samples while it does
+ * not.  *n counts the samples taken.  0, or -1 if the strut is used up at
+ * p. */
+static int
+law_sample(struct mrlg_impact_ws *ws, struct mrlg_impact_point *p, unsigned long *n)
+{
+	struct mrlg_control_held hd = ws->held;
+	int moved;
+
+	if (mrlg_impact_law_sample(ws, p->y, &hd) != 0 ||
+	    (moved = mrlg_impact_law_take(ws, p->y, &hd)) < 0)
+		return -1;
+	if (moved) {
+		if (mrlg_impact_rhs(p->t, p->y, p->f, ws) != 0)
+			return -1;
+		mrlg_impact_step_reset(ws);
+	}
+	ws->law_steady = !moved;
+	ws->t_sample = (double)(++*n + 1) * MRLG_CONTROL_SAMPLE_TIME;
+	return 0;
+}
+
+/* The samples inside the step a-b, its states there from the interpolant,
+ * while the command holds: 0 with them taken (*n counts them), or -1,
+ * nothing taken, at the first that moves the command (or finds the strut
+ * used up). */
+static int
+steady_samples(struct mrlg_impact_ws *ws, const struct mrlg_impact_point *a,
+    const struct mrlg_impact_point *b, unsigned long *n)
+{
+	struct mrlg_control_held hd = ws->held;
+	double y[MRLG_IMPACT_NY_MAX], ts = ws->t_sample;
+	unsigned long k = *n;
+
+	while (ts <= b->t) {
+		mrlg_impact_hermite(ws->ny, a, b, ts, y);
+		if (mrlg_impact_law_sample(ws, y, &hd) != 0 || hd.u != ws->held.u)
+			return -1;
+		ts = (double)(++k + 1) * MRLG_CONTROL_SAMPLE_TIME;
+	}
+	ws->held = hd;
+	ws->t_sample = ts;
+	*n = k;
+	return 0;
+}
+
 static int
 finite_state(int ny, const double y[])
 {
@@ -331,9 +380,9 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	struct mrlg_impact_sample so;
 	struct mrlg_impact_point pa, pb, *cur = &pa, *nxt = &pb, *tmp;
 	struct mrlg_impact_run_state r;
-	double tol[MRLG_IMPACT_NY_MAX], t_max, h, hmin, Fs_rate, dP_rate, err;
-	int k_ev, done = 0, rc = 0;
-	unsigned long nev = 0;
+	double tol[MRLG_IMPACT_NY_MAX], t_max, h, h_want, hmin, Fs_rate, dP_rate, err;
+	int k_ev, done = 0, rc = 0, clipped, side[MRLG_IMPACT_NEV];
+	unsigned long nev = 0, nsample = 0;
 
 	if (opts == NULL) {
 		mrlg_impact_opts_default(&defaults);
@@ -360,6 +409,8 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 
 	t_max = opts->t_max;
 	h = fmin(H_FIRST, t_max);
+	ws->t_sample = MRLG_CONTROL_SAMPLE_TIME;
+	ws->law_steady = 0;
 	while (!done) {
 		if (res->nsteps >= opts->max_steps) {
 			rc = mrlg_error(cause, "impact: step limit (%lu) reached at t = %.6f s",
@@ -379,6 +430,12 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		hmin = 1e-14 * fmax(1.0, cur->t);
 		if (cur->t + h > t_max)
 			h = t_max - cur->t;
+		/* A step ends at the controller's next sample, where its held
+		 * command steps. */
+		h_want = h;
+		clipped = ws->plateau && !ws->law_steady && cur->t + h >= ws->t_sample;
+		if (clipped)
+			h = ws->t_sample - cur->t;
 		memcpy(nxt->y, cur->y, ws->ny * sizeof *nxt->y);
 		if (mrlg_impact_step_apply(ws, cur->t, h, nxt->y, cur->f, nxt->f) != 0) {
 			/* The strut ran out of gas or fluid inside the step. */
@@ -406,19 +463,30 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 			h = fmax(hnew, hmin);
 			continue;
 		}
-		nxt->t = cur->t + h;
+		nxt->t = clipped ? ws->t_sample : cur->t + h;
 		res->nsteps++;
 		if (!finite_state(ws->ny, nxt->y)) {
 			rc = mrlg_error(cause, "impact: integration failed at t = %.6f s "
 			    "(non-finite state)", nxt->t);
 			break;
 		}
+		memcpy(side, r.side, sizeof side);
 		if (mrlg_impact_events_find(&r, cur, nxt, hmin, &k_ev) != 0) {
 			/* A strut let go at top-out that locks again within
 			 * the step: take the step again, shorter. */
 			res->nsteps--;
 			res->nrejected++;
 			h = 0.125 * (nxt->t - cur->t);
+			continue;
+		}
+		if (ws->plateau && !clipped && nxt->t >= ws->t_sample &&
+		    steady_samples(ws, cur, nxt, &nsample) != 0) {
+			/* The command moves at a sample inside the step: the
+			 * step is taken again, up to that sample. */
+			memcpy(r.side, side, sizeof side);
+			res->nsteps--;
+			res->nrejected++;
+			ws->law_steady = 0;
 			continue;
 		}
 		if (k_ev >= 0) {
@@ -445,6 +513,18 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 				break;
 		} else {
 			h = mrlg_impact_control_accept(&ws->ctl, h, err);
+			/* A step cut short by the sample does not hold the
+			 * next one back. */
+			if (clipped && h > nxt->t - cur->t)
+				h = fmax(h, h_want);
+		}
+		if (clipped && nxt->t == ws->t_sample) {
+			if (law_sample(ws, nxt, &nsample) != 0) {
+				res->bottomed = 1;
+				rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s",
+				    nxt->t);
+				break;
+			}
 		}
 		tmp = cur;
 		cur = nxt;

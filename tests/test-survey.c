@@ -313,8 +313,8 @@ test_survey(void)
 		    "plateau: sample 0 at the case's values is one controlled impact, bit for bit");
 		printf("# plateau sample: peak %.1f N, eta %.4f; constant final run: %.1f N, %.4f\n",
 		    row.Fs_max, row.eta, f->final_run.Fs_max, f->final_run.eta);
-		check_true(fabs(row.eta - f->final_run.eta) > 1e-3,
-		    "plateau: the sample is not the constant-yield-stress final run");
+		check_true(fabs(row.Fs_max - f->final_run.Fs_max) > 1e-3 * f->final_run.Fs_max,
+		    "plateau: the sample is not the constant-yield-stress final run (peak force)");
 		mrlg_impact_result_free(&res);
 	}
 	/* Full factorial: 3 × 2 cells × 4 draws, the last grid key fastest. */
