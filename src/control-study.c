@@ -73,7 +73,8 @@ study_impact(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
 int
 mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
     const struct mrlg_geometry *g, const struct mrlg_materials *mat,
-    const struct mrlg_impact_result *worst, int series, int study, char **cause)
+    const struct mrlg_impact_result *worst, int series, int study, const atomic_int *cancel,
+    char **cause)
 {
 	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
 	struct mrlg_impact_ws *ws;
@@ -161,6 +162,7 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 		.m_min = c->env_m_min * c->mp, .m_max = c->env_m_max * c->mp,
 		.n_m = c->env_n_m, .plateau = &cs->plateau, .passive = &cs->passive,
 		.tau_max = c->tau_y_max, .re_per_q = cs->re_per_q, .opts = &o,
+		.cancel = cancel,
 	};
 	if (mrlg_envelope_run(&cs->env, &es, &st, &ip, cause) != 0)
 		goto done;

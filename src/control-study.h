@@ -5,6 +5,8 @@
 #ifndef MRLG_CONTROL_STUDY_H
 #define MRLG_CONTROL_STUDY_H
 
+#include <stdatomic.h>
+
 #include "case.h"
 #include "coil.h"
 #include "control.h"
@@ -63,11 +65,13 @@ int mrlg_case_control(const struct mrlg_case *c, const struct mrlg_coil_map *map
  * the worst case at τy,max (for the Reynolds number).  study non-zero
  * runs the coil-speed study and the envelope too (the heavy part: some
  * hundred runs; a design flow without it lands the worst case under each
- * strategy only).  series keeps the time series of the runs.  0, or
- * -1 with *cause.  Free with mrlg_control_study_free, also after a failure. */
+ * strategy only).  series keeps the time series of the runs; cancel (may
+ * be NULL) is the envelope's (envelope.h).  0, or -1 with *cause.  Free
+ * with mrlg_control_study_free, also after a failure. */
 int mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
     const struct mrlg_geometry *g, const struct mrlg_materials *mat,
-    const struct mrlg_impact_result *worst, int series, int study, char **cause);
+    const struct mrlg_impact_result *worst, int series, int study, const atomic_int *cancel,
+    char **cause);
 
 void mrlg_control_study_free(struct mrlg_control_study *cs);
 

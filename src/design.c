@@ -304,7 +304,8 @@ mrlg_flow_run(struct mrlg_flow *f, const struct mrlg_case *c,
 	step = "semi-active control";
 	if (opts == NULL || !opts->no_control) {
 		if (mrlg_control_study_run(&f->control, c, &f->valve.geo, &f->mat, &f->worst_run,
-		    opts != NULL && opts->series, opts != NULL && opts->envelope, cause) != 0)
+		    opts != NULL && opts->series, opts != NULL && opts->envelope,
+		    opts != NULL ? opts->cancel : NULL, cause) != 0)
 			goto done;
 		f->done |= MRLG_FLOW_CONTROL;
 	}

@@ -15,6 +15,7 @@
 #ifndef MRLG_DESIGN_H
 #define MRLG_DESIGN_H
 
+#include <stdatomic.h>
 #include <stddef.h>
 
 #include "case.h"
@@ -50,6 +51,10 @@ struct mrlg_flow_opts {
 	 * grid under every strategy (control-study.h; a few hundred
 	 * milliseconds), for envelope.* results. */
 	int envelope;
+	/* NULL, or a flag another thread may raise to stop the envelope at
+	 * its next point, the flow then failing (envelope.h; the TUI's
+	 * superseded runs). */
+	const atomic_int *cancel;
 	/* Non-zero: fit measurement.fit to the measured tests when the case
 	 * asks for it (the report); zero leaves the fit out (the TUI's edits). */
 	int fit;

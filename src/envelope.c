@@ -24,6 +24,7 @@ struct job {
 	pthread_mutex_t lock;
 	size_t next;		/* the next point to take */
 	int oom;
+	int cancelled;		/* spec->cancel was seen raised */
 };
 
 /* One run into *out from its result. */
@@ -96,7 +97,10 @@ worker(void *arg)
 	}
 	for (;;) {
 		pthread_mutex_lock(&j->lock);
-		p = j->next++;
+		if (j->spec->cancel != NULL &&
+		    atomic_load_explicit(j->spec->cancel, memory_order_relaxed))
+			j->cancelled = 1;
+		p = j->cancelled ? n : j->next++;
 		pthread_mutex_unlock(&j->lock);
 		if (p >= n)
 			break;
@@ -206,6 +210,8 @@ mrlg_envelope_run(struct mrlg_envelope *e, const struct mrlg_envelope_spec *spec
 	pthread_mutex_destroy(&j.lock);
 	if (j.oom)
 		return mrlg_error(cause, "envelope: out of memory");
+	if (j.cancelled)
+		return mrlg_error(cause, "envelope: cancelled");
 	envelope_gains(e);
 	return 0;
 }

@@ -11,6 +11,8 @@
 #ifndef MRLG_ENVELOPE_H
 #define MRLG_ENVELOPE_H
 
+#include <stdatomic.h>
+
 #include "control.h"
 #include "impact.h"
 
@@ -55,6 +57,9 @@ struct mrlg_envelope_spec {
 	double re_per_q;	/* ρ / (μ b): Reynolds number per unit flow, s/m³ */
 	const struct mrlg_impact_opts *opts;	/* NULL: defaults (end of stroke is forced) */
 	int nthreads;		/* 0: the number of processors */
+	/* NULL, or a flag another thread may raise: the threads then start
+	 * no further point and the run fails ("cancelled"). */
+	const atomic_int *cancel;
 };
 
 /* The index of point (iv, im) and strategy k in e->run and e->gain. */

@@ -2,13 +2,17 @@
  * run directly: its result is the design flow's envelope bit for bit (the
  * preliminary gap handed over), a request made while a run is under way
  * supersedes it (the first result collected is the newest request's, never
- * the older one's), and a case the flow refuses comes back as a failure
- * with its cause.  A small grid keeps it quick. */
+ * the older one's), a run superseded midway is cancelled (the flow's
+ * cancel flag stops the envelope: raised, the flow fails; lowered, it is
+ * the flow's envelope bit for bit), and a case the flow refuses comes back
+ * as a failure with its cause.  Small grids keep it quick. */
 #include <config.h>
 
 #include <poll.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "check.h"
 #include "design.h"
@@ -24,6 +28,23 @@ wait_result(struct envjob *j)
 	for (i = 0; i < 600; i++) {
 		if (poll(&p, 1, 100) > 0 && envjob_collect(j, 0.0))
 			return 1;
+	}
+	return 0;
+}
+
+/* Wait (up to a minute) until the worker runs request id. */
+static int
+wait_running(struct envjob *j, unsigned long id)
+{
+	struct timespec ms = { 0, 1000000 };
+	unsigned long running, cancelled;
+	int i;
+
+	for (i = 0; i < 60000; i++) {
+		envjob_worker(j, &running, &cancelled);
+		if (running == id)
+			return 1;
+		nanosleep(&ms, NULL);
 	}
 	return 0;
 }
@@ -48,6 +69,7 @@ main(void)
 	struct mrlg_flow base, direct;
 	const struct envjob_result *r;
 	struct envjob *j;
+	unsigned long running, cancelled;
 	char *cause = NULL;
 
 	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_case_set(&c, "envelope.n_vsink", "3",
@@ -89,19 +111,55 @@ main(void)
 	check_true(r != NULL && r->rc == 0 && r->f.c.Vsink == c2.Vsink,
 	    "... computed on the newer case");
 
+	/* The cancel flag: raised, the envelope stops and the flow fails;
+	 * lowered, nothing changes. */
+	{
+		struct mrlg_flow_opts o = full;
+		struct mrlg_flow fc;
+		atomic_int flag;
+		char *why = NULL;
+
+		atomic_init(&flag, 1);
+		o.cancel = &flag;
+		check_true(mrlg_flow_run(&fc, &c, &o, &why) != 0 && why != NULL &&
+		    strstr(why, "cancelled") != NULL, "a raised cancel flag fails the flow");
+		printf("# cause: %s\n", why ? why : "");
+		mrlg_flow_free(&fc);
+		atomic_store(&flag, 0);
+		check_true(mrlg_flow_run(&fc, &c, &o, &why) == 0 && fc.control.have_envelope &&
+		    same_envelope(&fc.control.env, &direct.control.env),
+		    "a lowered cancel flag: the flow's envelope bit for bit");
+		mrlg_flow_free(&fc);
+		free(why);
+	}
+
+	/* A run under way (the default 11 x 7 grid, some tenths of a second)
+	 * superseded: cancelled, not finished, and the newer one collected. */
+	c2 = c;
+	c2.env_n_v = 11;
+	c2.env_n_m = 7;
+	envjob_request(j, &c2, &base.prelim, 10, 0.0, &cause);
+	check_true(wait_running(j, 10), "request 10 is under way");
+	envjob_request(j, &c, &base.prelim, 11, 0.0, &cause);
+	check_true(wait_result(j), "request 11 finishes");
+	r = envjob_result(j);
+	envjob_worker(j, &running, &cancelled);
+	check_true(r != NULL && r->id == 11 && r->rc == 0 && cancelled == 1,
+	    "request 11 cancels run 10 midway and is collected");
+
 	/* A failing flow: a grid the engine refuses (mrlg_envelope_run). */
 	bad = c;
 	bad.env_n_v = 0;
-	envjob_request(j, &bad, NULL, 4, 0.0, &cause);
-	check_true(wait_result(j), "request 4 finishes");
+	envjob_request(j, &bad, NULL, 12, 0.0, &cause);
+	check_true(wait_result(j), "request 12 finishes");
 	r = envjob_result(j);
-	check_true(r != NULL && r->id == 4 && r->rc != 0 && r->cause[0] != '\0',
+	check_true(r != NULL && r->id == 12 && r->rc != 0 && r->cause[0] != '\0',
 	    "a refused envelope comes back failed, with its cause");
 	if (r != NULL)
 		printf("# cause: %s\n", r->cause);
 
 	/* A request still running when the job is freed: waited for, freed. */
-	envjob_request(j, &c, &base.prelim, 5, 0.0, &cause);
+	envjob_request(j, &c, &base.prelim, 13, 0.0, &cause);
 	envjob_free(j);
 	mrlg_flow_free(&direct);
 	mrlg_flow_free(&base);

@@ -12,6 +12,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +41,12 @@ struct envjob {
 	unsigned long want_id;
 	double want_t0;
 	struct envjob_result *ready;	/* finished, not yet collected */
+	unsigned long running;		/* the run under way's request, or 0 */
+	unsigned long cancelled;	/* runs cancelled midway */
+
+	/* Raised under lock when the run under way is superseded, lowered
+	 * when the worker takes a request; the flow reads it (design.h). */
+	atomic_int cancel;
 
 	/* The worker's own. */
 	struct mrlg_case run_case;
@@ -73,6 +80,7 @@ job_run(struct envjob *j, int reuse, unsigned long id, double t0)
 	r->t0 = t0;
 	if (reuse)
 		o.reuse = j->reuse;
+	o.cancel = &j->cancel;
 	r->rc = mrlg_flow_run(&r->f, &j->run_case, &o, &cause);
 	if (r->rc == 0 && !r->f.control.have_envelope) {
 		r->rc = -1;
@@ -110,11 +118,16 @@ worker(void *arg)
 		id = j->want_id;
 		t0 = j->want_t0;
 		j->want = 0;
+		j->running = id;
+		atomic_store_explicit(&j->cancel, 0, memory_order_relaxed);
 		pthread_mutex_unlock(&j->lock);
 
 		r = job_run(j, reuse, id, t0);
 
 		pthread_mutex_lock(&j->lock);
+		j->running = 0;
+		if (r != NULL && r->rc != 0 && atomic_load_explicit(&j->cancel, memory_order_relaxed))
+			j->cancelled++;
 		if (j->want || j->stop || r == NULL) {
 			result_free(r);	/* superseded, or no memory to say so */
 			continue;
@@ -148,6 +161,7 @@ envjob_new(char **cause)
 	}
 	pthread_mutex_init(&j->lock, NULL);
 	pthread_cond_init(&j->cond, NULL);
+	atomic_init(&j->cancel, 0);
 	return j;
 }
 
@@ -159,6 +173,7 @@ envjob_free(struct envjob *j)
 	if (j->started) {
 		pthread_mutex_lock(&j->lock);
 		j->stop = 1;
+		atomic_store_explicit(&j->cancel, 1, memory_order_relaxed);
 		pthread_cond_signal(&j->cond);
 		pthread_mutex_unlock(&j->lock);
 		pthread_join(j->tid, NULL);
@@ -193,6 +208,9 @@ envjob_request(struct envjob *j, const struct mrlg_case *c,
 	j->want_id = id;
 	j->want_t0 = t0;
 	j->want = 1;
+	/* The run under way is of an older case: stop it. */
+	if (j->running != 0)
+		atomic_store_explicit(&j->cancel, 1, memory_order_relaxed);
 	pthread_cond_signal(&j->cond);
 	pthread_mutex_unlock(&j->lock);
 	j->asked = id;
@@ -241,4 +259,13 @@ int
 envjob_busy(const struct envjob *j)
 {
 	return j->asked != 0 && (j->shown == NULL || j->shown->id != j->asked);
+}
+
+void
+envjob_worker(struct envjob *j, unsigned long *running, unsigned long *cancelled)
+{
+	pthread_mutex_lock(&j->lock);
+	*running = j->running;
+	*cancelled = j->cancelled;
+	pthread_mutex_unlock(&j->lock);
 }

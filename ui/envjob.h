@@ -4,8 +4,8 @@
  * milliseconds) is too slow for the edit-to-redraw path, so one worker
  * thread runs it on a copy of the case and tells the loop through a file
  * descriptor when it is done.  A newer request supersedes an older one: a
- * run cannot be stopped midway (the engine has no cancel), so a superseded
- * run finishes and its result is dropped, and the newest request runs next.
+ * run under way is cancelled (the envelope, the bulk of it, stops at its
+ * next landing; design.h's cancel flag), and the newest request runs next.
  * A collected result belongs to the loop's thread alone.  No curses here. */
 #ifndef MRLG_ENVJOB_H
 #define MRLG_ENVJOB_H
@@ -29,7 +29,7 @@ struct envjob;
  * *cause when out of memory or out of file descriptors. */
 struct envjob *envjob_new(char **cause);
 
-/* Stop the worker (waiting for a run under way to finish) and free
+/* Stop the worker (a run under way cancelled, and waited for) and free
  * everything, the results too; NULL is allowed. */
 void envjob_free(struct envjob *j);
 
@@ -56,5 +56,10 @@ const struct envjob_result *envjob_result(const struct envjob *j);
 
 /* 1 while the newest request has no result collected. */
 int envjob_busy(const struct envjob *j);
+
+/* What the worker is doing: *running the id of the request whose run is
+ * under way (0 while it waits), *cancelled how many runs a newer request
+ * has cancelled midway. */
+void envjob_worker(struct envjob *j, unsigned long *running, unsigned long *cancelled);
 
 #endif
