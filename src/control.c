@@ -111,7 +111,7 @@ level_residual(const struct mrlg_control *c, double s, double K, double F, doubl
 	return (F - c->W) * (se - s) - (c->W + c->mwg) * zw + Et - K;
 }
 
-/* The level from a guess F near it (the level held): Newton to 1e-13, or
+/* The level from a guess F near it (the last sample's): Newton to 1e-13, or
  * the bracketed solve where that does not converge at once. */
 static double
 level_near(const struct mrlg_control *c, double s, double K, double F)
@@ -312,7 +312,10 @@ mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
 	observe(hd, s + zw, (c->W - Fs) / c->mp, s > 0.0);
 	/* Past the target stroke the level is unbounded: it is held to the
 	 * gas force there (the law then asks for the most the valve gives). */
-	want = fmin(level_near(c, s, energy_at(c, hd->speed, zw, Et), hd->level), c->F_top);
+	/* Newton from the last sample's root, which moves little in a sample
+	 * (from the held level, 3 ms behind, it took a residual more). */
+	want = fmin(level_near(c, s, energy_at(c, hd->speed, zw, Et), hd->want), c->F_top);
+	hd->want = want;
 	hd->level += lag_gain(MRLG_CONTROL_LEVEL_TIME) * (want - hd->level);
 	/* The law's current is >= 0: only the top corner is needed. */
 	top = current_top(c);
@@ -330,6 +333,7 @@ mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
 	memset(hd, 0, sizeof *hd);
 	hd->speed = c->v_contact;
 	hd->level = mrlg_control_level(c, 0.0, 0.0);
+	hd->want = hd->level;
 	hd->u = top - round_pos(top - mrlg_control_law(c, 0.0, 0.0, hd->level),
 	    CORNER_CURRENT * top);
 }

@@ -65,6 +65,7 @@ struct mrlg_control_held {
 	double rate;		/* filtered stroke rate, m/s */
 	double pos, speed;	/* the observer's drop-mass travel (m) and speed (m/s) */
 	double level;		/* the strut force level held, N */
+	double want;		/* the level the last sample's measurements called for, N */
 	double u;		/* the current commanded, A (the law's, before the delay) */
 };
 
