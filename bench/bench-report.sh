@@ -4,7 +4,9 @@
 # in the same run, the PDF alone and the XLSX alone: the full review writes
 # them side by side (two processes), so it should cost about the longer of
 # the two, not their sum.  Prints each run's wall time, the best and the
-# median; exits 1 if the full review's median misses the target.
+# median, and whether the full review's median met the target: a missed
+# target is a figure like the others (exit 0, so that make bench goes on to
+# print the rest); exit 2 only if a run failed.
 # Usage: bench-report.sh MRLG-REPORT [RUNS]
 set -u
 report=$1
@@ -37,5 +39,5 @@ time_runs "PDF alone" -o "$tmp/review.pdf"
 time_runs "XLSX alone" -o "$tmp/review.xlsx"
 time_runs "full review (PDF+XLSX)" -o "$tmp/review.pdf" -o "$tmp/review.xlsx"
 full=$median
-echo "  full review: median ${full} ms; target ${target_ms} ms"
-[ "$full" -le "$target_ms" ]
+if [ "$full" -le "$target_ms" ]; then verdict=met; else verdict=MISSED; fi
+echo "  full review: median ${full} ms; target ${target_ms} ms: $verdict"
