@@ -234,8 +234,12 @@ write_file(const char *path, const struct job *j)
 	progress_step(NULL, path, 0, 0);
 	switch (j->kind) {
 	case OUT_PDF:
+		/* Level 1 for cairo's page streams too: 18 ms less for a PDF
+		 * 12 % larger, every page drawn the same (zip-level.h). */
+		zip_level_set(1);
 		rc = j->figure ? report_figure_write(a.tmp, OUT_PDF, j->r, j->figure, j->o->dpi,
 		    &cause) : report_pdf_write(a.tmp, j->r, &cause);
+		zip_level_set(-1);
 		break;
 	case OUT_PNG:
 		rc = report_figure_write(a.tmp, OUT_PNG, j->r, j->figure, j->o->dpi, &cause);

@@ -182,6 +182,13 @@ check "the time-series sheet says its values are rounded to 7 digits" \
 check "PDF + XLSX together: the same workbook as XLSX alone" cmp -s "$W/r.xlsx" "$W/lanes.xlsx"
 check "PDF + XLSX together: the PDF has its $pages pages" \
 	sh -c "pdfinfo '$W/lanes.pdf' | grep -q '^Pages: *$pages\$'"
+# The lanes, the fonts loaded beside the engine and the PDF's deflate level
+# change when the work is done, not what is drawn: the PDF drawn beside the
+# workbook is the PDF drawn alone, byte for byte (at a fixed date).
+SOURCE_DATE_EPOCH=1700000000 "$report" -q -o "$W/alone.pdf"
+SOURCE_DATE_EPOCH=1700000000 "$report" -q -o "$W/lanes4.pdf" -o "$W/lanes4.xlsx"
+check "PDF + XLSX together: the same PDF as PDF alone, byte for byte" \
+	cmp -s "$W/alone.pdf" "$W/lanes4.pdf"
 # A case's files appear together or not at all (issue 14): a failing lane
 # leaves no file of the other lane either.
 expect 2 "no/such/dir" -q -o "$W/lanes2.pdf" -o "$W/no/such/dir/x.xlsx"
