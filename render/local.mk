@@ -44,7 +44,9 @@ render_libmrlgreport_a_SOURCES = \
 	render/key-list.c render/key-list.h
 # zip-level.c defines zlib's deflateInit2_ (see zip-level.h): it belongs to
 # the program, where the dynamic linker finds it before zlib's.
-render_mrlg_report_SOURCES = render/mrlg-report.c render/zip-level.c render/zip-level.h
+# xlsx-cells.c defines two of libxlsxwriter's functions, for the same reason.
+render_mrlg_report_SOURCES = render/mrlg-report.c render/zip-level.c render/zip-level.h \
+	render/xlsx-cells.c
 render_mrlg_report_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(XLSX_CFLAGS)
 render_mrlg_report_LDADD = render/libmrlgreport.a $(MRLG_PLOT_LIBS) $(XLSX_LIBS) $(MRLG_LIBS)
 

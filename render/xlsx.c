@@ -584,6 +584,7 @@ static double
 series_value(double v)
 {
 	double a = fabs(v), p;
+	char text[32];
 	int e;
 
 	if (a == 0.0 || !isfinite(v))
@@ -599,7 +600,9 @@ series_value(double v)
 		p = pow(10.0, (SERIES_DIGITS - 1) - e);
 		return nearbyint(v * p) / p;
 	}
-	return v;
+	/* Beyond the exact powers (a residue of 1e-34): through the decimal. */
+	snprintf(text, sizeof text, "%.*e", SERIES_DIGITS - 1, v);
+	return strtod(text, NULL);
 }
 
 /* Run i's time series on a sheet of its own, in the units shown. */

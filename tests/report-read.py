@@ -9,6 +9,8 @@
   report-read.py xlsx-rows FILE SHEET the number of rows below the header
   report-read.py xlsx-requirements FILE   kind and verdict of each Requirements row
   report-read.py xlsx-cell FILE SHEET CELL   "formula<TAB>cached value" of a cell
+  report-read.py xlsx-digits FILE SHEET   the most significant digits of a number
+      cell of the sheet, as its XML writes them
   report-read.py xlsx-read FILE DIR QUERY...  the workbook read once, each query's
       answer written to DIR/QUERY: "sheets", "header:SHEET", "rows:SHEET",
       "summary", "table2", "requirements", "cell:SHEET!CELL" (as the commands above)
@@ -120,10 +122,29 @@ def read_queries(path, outdir):
             answer(wb, cached, 'xlsx-' + cmd, args, out)
 
 
+def xlsx_digits(path, sheet):
+    """The most significant digits of a number cell of sheet, as written."""
+    import re
+    import zipfile
+    z = zipfile.ZipFile(path)
+    rid = re.search(r'<sheet name="%s" sheetId="\d+" r:id="(\w+)"' % re.escape(sheet),
+                    z.read('xl/workbook.xml').decode()).group(1)
+    part = re.search(r'Id="%s" Type="[^"]*" Target="([^"]+)"' % rid,
+                     z.read('xl/_rels/workbook.xml.rels').decode()).group(1)
+    xml = z.read('xl/' + part).decode()
+    most = 0
+    for v in re.findall(r'<c r="[A-Z]+\d+"(?: s="\d+")?><v>([^<]*)</v>', xml):
+        mantissa = re.sub(r'[eE].*', '', v).replace('-', '').replace('.', '')
+        most = max(most, len(mantissa.strip('0')))
+    print(most)
+
+
 def main():
     cmd, path = sys.argv[1], sys.argv[2]
     if cmd == 'png-info':
         png_info(path)
+    elif cmd == 'xlsx-digits':
+        xlsx_digits(path, sys.argv[3])
     elif cmd == 'xlsx-read':
         read_queries(path, sys.argv[3])
     else:

@@ -176,6 +176,14 @@ check "a time-series cell (Fs $1 kN) is the engine's $fs kN to 7 digits" \
 	awk -v a="$1" -v b="$fs" 'BEGIN { exit !(a == b && length(a) <= 9) }'
 check "the time-series sheet says its values are rounded to 7 digits" \
 	grep -q "rounded to 7 significant digits" "$X/header:TS 6 Worst final"
+# As written: the series' 7 digits, not %.16G's noise after them (render/
+# xlsx-cells.c), and the summary's values to all their 16 or 17.
+ts_digits=$($read_back xlsx-digits "$W/r.xlsx" "TS 6 Worst final")
+check "the time-series cells are written with at most 7 significant digits (most: $ts_digits)" \
+	[ "$ts_digits" -le 7 ]
+sum_digits=$($read_back xlsx-digits "$W/r.xlsx" Summary)
+check "the Summary's cells keep their full precision (most: $sum_digits digits)" \
+	[ "$sum_digits" -ge 16 ]
 # PDF and XLSX at once: the tables are written by a second process while the
 # PDF is drawn; the workbook is the same, a failing lane fails the run.
 "$report" -q -o "$W/lanes.pdf" -o "$W/lanes.xlsx"
