@@ -141,14 +141,70 @@ box_overlap(const struct plot_box *a, const struct plot_box *b)
 	    a->y < b->y + b->h && b->y < a->y + a->h;
 }
 
+/* The page positions of p's points, made once for all the places a legend
+ * or an annotation is tried at (each place looks at every point: some 200
+ * places for a reference line's label).  A series without its row (no
+ * memory) has its points computed again where they are needed. */
+struct place_point {
+	double x, y;
+	int ok;
+};
+
+struct place_points {
+	const struct plot_panel *p;
+	const struct plot_frame *f;
+	struct place_point **row;	/* per series, or NULL */
+};
+
+static void
+points_make(struct place_points *pp, const struct plot_panel *p, const struct plot_frame *f)
+{
+	size_t i, j;
+
+	pp->p = p;
+	pp->f = f;
+	pp->row = p->nseries > 0 ? calloc(p->nseries, sizeof *pp->row) : NULL;
+	for (i = 0; pp->row != NULL && i < p->nseries; i++) {
+		if ((pp->row[i] = malloc((p->series[i].n + 1) * sizeof **pp->row)) == NULL)
+			continue;
+		for (j = 0; j < p->series[i].n; j++)
+			pp->row[i][j].ok = plot_series_point(f, &p->series[i], j,
+			    &pp->row[i][j].x, &pp->row[i][j].y);
+	}
+}
+
+static void
+points_free(struct place_points *pp)
+{
+	size_t i;
+
+	for (i = 0; pp->row != NULL && i < pp->p->nseries; i++)
+		free(pp->row[i]);
+	free(pp->row);
+}
+
+/* Point j of series i, as plot_series_point gives it. */
+static int
+point_at(const struct place_points *pp, size_t i, size_t j, double *x, double *y)
+{
+	const struct place_point *q;
+
+	if (pp->row == NULL || pp->row[i] == NULL)
+		return plot_series_point(pp->f, &pp->p->series[i], j, x, y);
+	q = &pp->row[i][j];
+	*x = q->x;
+	*y = q->y;
+	return q->ok;
+}
+
 /* The drawn data of p that box b covers: every segment crossing b (grown
  * by half the line's width and CLEARANCE), by its length, and every marker
  * touching it. */
 static double
-data_cost(const struct plot_panel *p, const struct plot_frame *f,
-    const struct plot_box *b)
+data_cost(const struct place_points *pp, const struct plot_box *b)
 {
-	double ax = 0, ay = 0, bx, by, cx0, cy0, cx1, cy1, g, r, cost = 0;
+	const struct plot_panel *p = pp->p;
+	double ax = 0, ay = 0, bx, by, cx0, cy0, cx1, cy1, g, r, cost = 0, xl, yt, xr, yb;
 	size_t i, j, every;
 	int have_a, have_b, line;
 
@@ -157,13 +213,15 @@ data_cost(const struct plot_panel *p, const struct plot_frame *f,
 
 		line = s->style.dash != PLOT_DASH_NONE;
 		g = plot_line_width(&s->style) / 2 + CLEARANCE;
+		xl = b->x - g, yt = b->y - g, xr = b->x + b->w + g, yb = b->y + b->h + g;
 		have_a = 0;
 		for (j = 0; line && j < s->n; j++) {
-			have_b = plot_series_point(f, s, j, &bx, &by);
-			if (have_a && have_b) {
+			have_b = point_at(pp, i, j, &bx, &by);
+			/* Both ends past one edge: the clip's own first test, inline. */
+			if (have_a && have_b && !((ax < xl && bx < xl) || (ax > xr && bx > xr) ||
+			    (ay < yt && by < yt) || (ay > yb && by > yb))) {
 				cx0 = ax, cy0 = ay, cx1 = bx, cy1 = by;
-				if (mrlg_axis_clip(&cx0, &cy0, &cx1, &cy1, b->x - g,
-				    b->y - g, b->x + b->w + g, b->y + b->h + g))
+				if (mrlg_axis_clip(&cx0, &cy0, &cx1, &cy1, xl, yt, xr, yb))
 					cost += 1 + hypot(cx1 - cx0, cy1 - cy0) / COST_LENGTH;
 			}
 			ax = bx, ay = by, have_a = have_b;
@@ -173,7 +231,7 @@ data_cost(const struct plot_panel *p, const struct plot_frame *f,
 		every = s->style.marker_every > 0 ? s->style.marker_every : 1;
 		r = plot_marker_radius(&s->style) + MARKER_CLEARANCE;
 		for (j = 0; j < s->n; j += every) {
-			if (plot_series_point(f, s, j, &bx, &by) &&
+			if (point_at(pp, i, j, &bx, &by) &&
 			    bx > b->x - r && bx < b->x + b->w + r &&
 			    by > b->y - r && by < b->y + b->h + r)
 				cost += COST_MARKER;
@@ -184,9 +242,10 @@ data_cost(const struct plot_panel *p, const struct plot_frame *f,
 
 /* How bad a legend or annotation at b would be. */
 static double
-cover_cost(const struct plot_panel *p, const struct plot_frame *f,
-    const struct plot_box *b, const struct plot_box *taken, size_t ntaken)
+cover_cost(const struct place_points *pp, const struct plot_box *b,
+    const struct plot_box *taken, size_t ntaken)
 {
+	const struct plot_frame *f = pp->f;
 	double cost = 0;
 	size_t i;
 
@@ -197,7 +256,7 @@ cover_cost(const struct plot_panel *p, const struct plot_frame *f,
 		if (box_overlap(b, &taken[i]))
 			cost += COST_LABEL;
 	}
-	return cost + data_cost(p, f, b);
+	return cost + data_cost(pp, b);
 }
 
 /* The corner of the area a corner legend takes. */
@@ -219,13 +278,17 @@ plot_place_legend(const struct plot_panel *p, const struct plot_frame *f,
     const struct plot_legend_rows *lg, const struct plot_box *taken,
     size_t ntaken, struct plot_box *b)
 {
+	struct place_points pp;
 	struct plot_box c, tr, bl;
 	double cost, best_cost = INFINITY, d, best_d = INFINITY, fx, fy;
 	int i, j;
 
+	points_make(&pp, p, f);
 	if (p->legend != PLOT_LEGEND_BEST) {
 		legend_corner(f, lg, p->legend, b);
-		return cover_cost(p, f, b, taken, ntaken) < 1;
+		cost = cover_cost(&pp, b, taken, ntaken);
+		points_free(&pp);
+		return cost < 1;
 	}
 	/* The grid of places, from the top right corner to the bottom left;
 	 * of the places equally good, the one nearest a corner (the top
@@ -243,7 +306,7 @@ plot_place_legend(const struct plot_panel *p, const struct plot_frame *f,
 			c.y = tr.y + fy * (bl.y - tr.y);
 			d = fmin(fx, 1 - fx) + fmin(fy, 1 - fy) +
 			    0.01 * (fx > 0.5) + 0.02 * (fy > 0.5);
-			cost = cover_cost(p, f, &c, taken, ntaken);
+			cost = cover_cost(&pp, &c, taken, ntaken);
 			if (cost < best_cost || (cost == best_cost && d < best_d)) {
 				best_cost = cost;
 				best_d = d;
@@ -251,6 +314,7 @@ plot_place_legend(const struct plot_panel *p, const struct plot_frame *f,
 			}
 		}
 	}
+	points_free(&pp);
 	return best_cost < 1;
 }
 
@@ -326,18 +390,21 @@ plot_place_annotation(const struct plot_panel *p, const struct plot_frame *f,
     const struct plot_mark *m, double w, double h, const struct plot_box *taken,
     size_t ntaken, struct plot_box *b)
 {
+	struct place_points pp;
 	struct plot_box c;
 	double cost, best_cost = INFINITY;
 	int k;
 
 	memset(b, 0, sizeof *b);
+	points_make(&pp, p, f);
 	for (k = 0; annotation_candidate(m, f, w, h, k, &c); k++) {
-		cost = cover_cost(p, f, &c, taken, ntaken);
+		cost = cover_cost(&pp, &c, taken, ntaken);
 		if (cost < best_cost) {
 			best_cost = cost;
 			*b = c;
 		}
 	}
+	points_free(&pp);
 }
 
 void
