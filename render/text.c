@@ -13,21 +13,30 @@
 #include "error.h"
 #include "text.h"
 
-int
-text_markup_check(const char *markup, const char *what, char **cause)
+/* Parse markup into its attributes and text (each may be NULL: not
+ * wanted).  0, or -1 with *cause saying what was wrong with it. */
+static int
+markup_parse(const char *markup, const char *what, PangoAttrList **attrs, char **text,
+    char **cause)
 {
 	GError *gerr = NULL;
 	int status;
 
 	if (markup == NULL)
 		return mrlg_error(cause, "%s: no text", what);
-	if (pango_parse_markup(markup, -1, 0, NULL, NULL, NULL, &gerr))
+	if (pango_parse_markup(markup, -1, 0, attrs, text, NULL, &gerr))
 		return 0;
 	status = mrlg_error(cause, "%s: bad markup \"%s\": %s", what, markup,
 	    gerr != NULL ? gerr->message : "unknown error");
 	if (gerr != NULL)
 		g_error_free(gerr);
 	return status;
+}
+
+int
+text_markup_check(const char *markup, const char *what, char **cause)
+{
+	return markup_parse(markup, what, NULL, NULL, cause);
 }
 
 int
@@ -156,9 +165,13 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 {
 	PangoFontDescription *fd;
 	PangoLayout *layout;
+	PangoAttrList *attrs;
+	char *text;
 
 	(void)cr;
-	if (text_markup_check(markup, "text", cause) != 0)
+	/* Checked and parsed at once: pango_layout_set_markup would parse it
+	 * a second time. */
+	if (markup_parse(markup, "text", &attrs, &text, cause) != 0)
 		return NULL;
 	/*
 	 * Lay out in points with an identity matrix and let cairo's CTM scale
@@ -196,7 +209,10 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 		pango_layout_set_alignment(layout, PANGO_ALIGN_LEFT);
 		break;
 	}
-	pango_layout_set_markup(layout, markup, -1);
+	pango_layout_set_text(layout, text, -1);
+	pango_layout_set_attributes(layout, attrs);
+	pango_attr_list_unref(attrs);
+	g_free(text);
 	return layout;
 }
 
