@@ -234,8 +234,12 @@ write_file(const char *path, const struct job *j)
 	progress_step(NULL, path, 0, 0);
 	switch (j->kind) {
 	case OUT_PDF:
+		/* Level 1 for cairo's page streams too: 18 ms less for a PDF
+		 * 12 % larger, every page drawn the same (zip-level.h). */
+		zip_level_set(1);
 		rc = j->figure ? report_figure_write(a.tmp, OUT_PDF, j->r, j->figure, j->o->dpi,
 		    &cause) : report_pdf_write(a.tmp, j->r, &cause);
+		zip_level_set(-1);
 		break;
 	case OUT_PNG:
 		rc = report_figure_write(a.tmp, OUT_PNG, j->r, j->figure, j->o->dpi, &cause);
@@ -820,6 +824,11 @@ main(int argc, char **argv)
 	count = o.n_cases ? o.n_cases : 1;
 	if (same_stems(&o, outs) != 0)
 		return EXIT_INVALID;
+	/* The fonts load on the second processor while the engine starts on
+	 * the first (its envelope, later, takes both). */
+	for (i = 0; i < o.n_outputs; i++)
+		if (outs[i].kinds & LANE_DRAW)
+			text_preload();
 	for (i = 0; i < count && !progress_interrupted; i++)
 		status = worse(status, one_case(&o, outs, i, count));
 	progress_clear();
