@@ -15,7 +15,11 @@
  *    function and keeps its 16 digits;
  *  - a cell name ("B12") is the library's, made without snprintf.
  * Where the program is linked so that the library's functions come first,
- * the workbook holds the same numbers, only written more slowly. */
+ * the workbook holds the same numbers, only written more slowly.
+ * _write_number_cell is not part of the library's interface, so it is
+ * replaced only when the headers are those of 1.1.4, whose signature and
+ * XML this copies; with any other version the file defines nothing and
+ * the library writes every cell itself. */
 #include <config.h>
 
 #include <dlfcn.h>
@@ -24,6 +28,8 @@
 #include <string.h>
 
 #include <xlsxwriter.h>
+
+#if LXW_VERSION_ID == 114
 
 /* Significant digits of the decimals written here. */
 #define SHORT_DIGITS 8
@@ -176,3 +182,4 @@ lxw_rowcol_to_cell(char *cell_name, lxw_row_t row, lxw_col_t col)
 		*cell_name++ = rev[--n];
 	cell_name[digits((long long)row + 1, cell_name)] = '\0';
 }
+#endif /* LXW_VERSION_ID == 114 */
