@@ -16,6 +16,7 @@ src_libmrlg_a_SOURCES = \
 	src/powtab.c src/powtab.h \
 	src/coil.c src/coil.h \
 	src/control.c src/control.h \
+	src/kink.c src/kink.h \
 	src/orifice.c src/orifice.h \
 	src/envelope.c src/envelope.h \
 	src/control-study.c src/control-study.h \
