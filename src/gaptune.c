@@ -1,6 +1,7 @@
 /* gaptune.c - gap tuning (Fig. 3, steps A-E) and the best constant yield
- * stress for a milder impact, by repeated impact runs and GSL's Brent
- * minimiser. */
+ * stress for a milder impact: the kink of the peak force (kink.h), and for
+ * the yield stress GSL's Brent minimiser where the late peak has a least of
+ * its own before the kink. */
 #include <config.h>
 
 #include <math.h>
@@ -11,13 +12,18 @@
 
 #include "error.h"
 #include "gaptune.h"
+#include "kink.h"
 
-#define SCAN		8	/* intervals of the coarse scan */
+#define GAP_STEPS	16	/* the gap's first bracketing step: the bracket / GAP_STEPS */
+#define GAP_EVALS	60	/* the gap search's runs at most; it takes about ten */
+#define TAU_STEPS	16	/* the yield stress's first step from 0: the range / TAU_STEPS */
+#define WARM_STEPS	64	/* and from a neighbour's answer */
+#define RUNS		60	/* its bracketing and kink search's runs at most */
 #define MAX_ITER	100	/* Brent iterations */
-#define EXPECT		(SCAN + 1 + 25)	/* runs a search usually takes, for progress */
+#define EXPECT		20	/* runs a search usually takes, for progress */
 #define PENALTY		1e15	/* the objective of a run that fails (bottoms), N */
 
-/* One search: what the objective needs and what it has found. */
+/* One search: what a run needs and what the runs have found. */
 struct search {
 	struct mrlg_impact_ws *ws;
 	struct mrlg_strut st;		/* the strut being varied */
@@ -26,9 +32,19 @@ struct search {
 	mrlg_progress_fn progress;
 	void *arg;
 	unsigned evals;
-	unsigned failures;		/* runs that failed (the strut bottomed) */
-	char *first_cause;		/* why the first of them failed */
+	int early;			/* the last run finished, its peak at the flow's */
+	double top, F_top;		/* τy search: the top of the range, the peak there
+					   (NAN: not run) */
+	double x[RUNS], f[RUNS];	/* τy search: its runs before Brent's */
+	int nrun;
+	double x_best;			/* the finished run of least peak (NAN: none yet) */
+	struct mrlg_impact_result best;	/* its metrics */
+	char *first_cause;		/* why the first failed run failed */
 };
+
+#define SEARCH(w, s, i, sp, pr, a) { .ws = (w), .st = *(s), .ip = *(i), .spec = (sp), \
+	.progress = (pr), .arg = (a), .top = NAN, .F_top = NAN, \
+	.x_best = NAN }
 
 int
 mrlg_gaptune_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
@@ -51,16 +67,21 @@ mrlg_gaptune_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	return rc;
 }
 
-/* The objective at x: the gap (m) or the yield stress (Pa).  A run that
- * fails, typically by bottoming the strut, scores PENALTY so that the search
- * moves away from it (GSL's minimiser must see finite values). */
+/* The peak force of the run at x, the gap (m) or the yield stress (Pa).  A
+ * run that fails, typically by bottoming the strut, scores PENALTY, so that
+ * a search moves away from it (GSL's minimiser must see finite values).
+ * sr->early tells whether the peak came early, at the flow's peak: before
+ * halfway from there to the end of the stroke (the other peak is the gas
+ * spring's, late in the stroke), or the valve held the strut closed (as
+ * too narrow a gap or too high a stress does). */
 static double
 objective(double x, void *arg)
 {
 	struct search *sr = arg;
 	const struct mrlg_gaptune_spec *spec = sr->spec;
+	struct mrlg_impact_result r;
 	char *cause = NULL;
-	double F;
+	double F = PENALTY;
 
 	if (spec != NULL)
 		mrlg_strut_valve_set(&sr->st.valve, spec->l, spec->d, spec->alpha, x,
@@ -68,74 +89,143 @@ objective(double x, void *arg)
 	else
 		sr->ip.tau_y = x;
 	sr->evals++;
-	if (mrlg_gaptune_peak(sr->ws, &sr->st, &sr->ip, &F, NULL, &cause) != 0) {
-		if (sr->failures++ == 0)
-			sr->first_cause = cause;
-		else
-			free(cause);
+	sr->early = 0;
+	if (mrlg_gaptune_peak(sr->ws, &sr->st, &sr->ip, &F, &r, &cause) == 0 &&
+	    r.t_s_max > 0.0) {
+		sr->early = !(r.Q_max > 0.0) || r.t_Fs_max < 0.5 * (r.t_Qmax + r.t_s_max);
+		if (isnan(sr->x_best) || F < sr->best.Fs_max) {
+			mrlg_impact_result_free(&sr->best);
+			sr->best = r;
+			sr->x_best = x;
+			r.series = NULL;
+		}
+	} else {
 		F = PENALTY;
+		if (sr->first_cause == NULL) {
+			sr->first_cause = cause;
+			cause = NULL;
+		}
 	}
+	if (x == sr->top)
+		sr->F_top = F;
+	if (spec == NULL && sr->nrun < RUNS) {
+		sr->x[sr->nrun] = x;
+		sr->f[sr->nrun++] = F;
+	}
+	free(cause);
+	mrlg_impact_result_free(&r);
 	if (sr->progress != NULL)
 		sr->progress(sr->arg, fmin(0.99, (double)sr->evals / EXPECT));
 	return F;
 }
 
-/* Minimise the objective over [lo, hi] to tol: a scan of SCAN intervals
- * finds the best sampled point; if it is inside, Brent refines within its
- * two neighbouring intervals; if it is an end, a point a quarter of the way
- * into the first interval decides between the end and an interior minimum
- * there.  Leaves the best point and value in *xbest, *fbest, and the values
- * at the two ends in *flo, *fhi. */
-static int
-minimise(struct search *sr, double lo, double hi, double tol, double *xbest,
-    double *fbest, double *flo, double *fhi, char **cause)
+/* The gap search's run at h: an early peak is on the falling branch (too
+ * narrow a gap), a late one or a failed run on the rising one. */
+static struct mrlg_kink_point
+gap_at(void *arg, double h)
 {
-	double x[SCAN + 1], f[SCAN + 1], a, b, m, fa, fb, fm;
+	struct search *sr = arg;
+	struct mrlg_kink_point p = { h, objective(h, sr), 1, 0 };
+
+	p.ok = p.F < PENALTY;
+	p.side = p.ok && sr->early ? -1 : 1;
+	return p;
+}
+
+static int
+all_failed(struct search *sr, char **cause)
+{
+	return mrlg_error(cause, "gaptune: every run failed; the first: %s",
+	    sr->first_cause != NULL ? sr->first_cause : "?");
+}
+
+int
+mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip, const struct mrlg_gaptune_spec *spec,
+    mrlg_progress_fn progress, void *arg, struct mrlg_gaptune_result *res, char **cause)
+{
+	struct search sr = SEARCH(ws, st, ip, spec, progress, arg);
+	struct mrlg_kink_spec ks = {
+		.lo = spec->h_lo, .hi = spec->h_hi, .x0 = 0.5 * (spec->h_lo + spec->h_hi),
+		.step = (spec->h_hi - spec->h_lo) / GAP_STEPS, .tol = spec->h_tol,
+		.max_evals = GAP_EVALS,
+	};
+	struct mrlg_impact_result *out = &sr.best;
+	struct mrlg_kink_point best;
+	unsigned n;
+	double F;
+	int rc;
+
+	if (!(spec->l > 0.0 && spec->d > 0.0 && spec->alpha > 0.0 && spec->alpha <= 1.0))
+		return mrlg_error(cause, "gaptune: need l, d > 0 and 0 < alpha <= 1 "
+		    "(got l %g m, d %g m, alpha %g)", spec->l, spec->d, spec->alpha);
+	if (!(spec->h_lo > 0.0 && spec->h_hi > spec->h_lo && spec->h_tol > 0.0))
+		return mrlg_error(cause, "gaptune: need 0 < h_lo < h_hi and h_tol > 0 "
+		    "(got %g, %g, %g m)", spec->h_lo, spec->h_hi, spec->h_tol);
+	mrlg_impact_result_init(&sr.best);
+	rc = mrlg_kink_search(&ks, gap_at, &sr, &best, &n);
+	if (rc != 0)
+		all_failed(&sr, cause);
+	free(sr.first_cause);
+	/* The optimum's own run, for the valve requirement: the least peak of
+	 * the search, which it nearly always is. */
+	if (rc == 0 && sr.x_best != best.x) {
+		mrlg_impact_result_free(&sr.best);
+		mrlg_strut_valve_set(&sr.st.valve, spec->l, spec->d, spec->alpha, best.x,
+		    st->valve.mu);
+		rc = mrlg_gaptune_peak(ws, &sr.st, ip, &F, out, cause);
+		sr.evals++;
+	}
+	res->h = best.x;
+	res->Fs_max = out->Fs_max;
+	res->t_Fs_max = out->t_Fs_max;
+	res->s_max = out->s_max;
+	res->Q_max = out->Q_max;
+	res->dP_Qmax = out->dP_Qmax;
+	res->evals = sr.evals;
+	mrlg_impact_result_free(&sr.best);
+	if (rc != 0)
+		return -1;
+	if (progress != NULL)
+		progress(arg, 1.0);
+	return 0;
+}
+
+/* A bracketed yield stress: a < m < b with fm below fa and fb, or, when an
+ * end of the range is the best found, that end and its neighbour. */
+struct bracket {
+	double a, m, b, fa, fm, fb;
+};
+
+/* Refine the bracket to tol with Brent into *xbest, *fbest (which hold the
+ * best run so far).  An end of the range best found (m at a or b) is tried
+ * against a point a quarter of the way into the interval next to it, and
+ * kept unless that point brackets a minimum. */
+static int
+refine(struct search *sr, struct bracket *k, double tol, double *xbest, double *fbest,
+    char **cause)
+{
 	gsl_function F = { objective, sr };
 	gsl_min_fminimizer *mn;
-	int i, best = 0, iter;
+	int iter;
 
-	for (i = 0; i <= SCAN; i++) {
-		x[i] = lo + (hi - lo) * i / SCAN;
-		f[i] = objective(x[i], sr);
-		if (f[i] < f[best])
-			best = i;
-	}
-	*flo = f[0];
-	*fhi = f[SCAN];
-	*xbest = x[best];
-	*fbest = f[best];
-	if (best == 0 || best == SCAN) {
-		/* The minimum is at an end or in the interval next to it. */
-		a = best == 0 ? x[0] : x[SCAN - 1];
-		b = best == 0 ? x[1] : x[SCAN];
-		fa = best == 0 ? f[0] : f[SCAN - 1];
-		fb = best == 0 ? f[1] : f[SCAN];
-		m = best == 0 ? a + 0.25 * (b - a) : b - 0.25 * (b - a);
-		fm = objective(m, sr);
-		if (!(fm < fa && fm < fb)) {
-			if (fm < *fbest) {
-				*xbest = m;
-				*fbest = fm;
-			}
-			goto out;
+	if (k->m == k->a || k->m == k->b) {
+		k->m = k->m == k->a ? k->a + 0.25 * (k->b - k->a) : k->b - 0.25 * (k->b - k->a);
+		k->fm = objective(k->m, sr);
+		if (k->fm < *fbest) {
+			*xbest = k->m;
+			*fbest = k->fm;
 		}
-	} else {
-		a = x[best - 1];
-		b = x[best + 1];
-		fa = f[best - 1];
-		fb = f[best + 1];
-		m = x[best];
-		fm = f[best];
-		/* A flat objective (a locked strut feels no yield stress) has no
-		 * bracket: the scan's best is then as good as any. */
-		if (!(fm < fa && fm < fb))
-			goto out;
 	}
+	/* A flat objective (a locked strut feels no yield stress) has no
+	 * bracket: the best run is then as good as any. */
+	if (!(k->fm < k->fa && k->fm < k->fb))
+		return 0;
 	mn = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
 	if (mn == NULL)
 		return mrlg_error(cause, "gaptune: out of memory");
-	if (gsl_min_fminimizer_set_with_values(mn, &F, m, fm, a, fa, b, fb) != GSL_SUCCESS) {
+	if (gsl_min_fminimizer_set_with_values(mn, &F, k->m, k->fm, k->a, k->fa, k->b,
+	    k->fb) != GSL_SUCCESS) {
 		gsl_min_fminimizer_free(mn);
 		return mrlg_error(cause, "gaptune: no bracket for the minimum");
 	}
@@ -151,44 +241,109 @@ minimise(struct search *sr, double lo, double hi, double tol, double *xbest,
 		*fbest = gsl_min_fminimizer_f_minimum(mn);
 	}
 	gsl_min_fminimizer_free(mn);
-out:
-	if (*fbest >= PENALTY)
-		return mrlg_error(cause, "gaptune: every run failed; the first: %s",
-		    sr->first_cause != NULL ? sr->first_cause : "?");
 	return 0;
 }
 
-int
-mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
-    const struct mrlg_impact_params *ip, const struct mrlg_gaptune_spec *spec,
-    mrlg_progress_fn progress, void *arg, struct mrlg_gaptune_result *res, char **cause)
+/* The bracket about the least of the runs so far: it and its nearest
+ * neighbours, stepping on downhill past the runs' ends while the range goes
+ * on (itself at an end of the range, when it is there). */
+static void
+bracket_least(struct search *sr, double lo, double hi, struct bracket *k)
 {
-	struct search sr = { ws, *st, *ip, spec, progress, arg, 0, 0, NULL };
-	struct mrlg_impact_result out;
-	double flo, fhi, F;
+	double x, f;
+	int i, b = 0;
+
+	for (i = 1; i < sr->nrun; i++)
+		if (sr->f[i] < sr->f[b])
+			b = i;
+	*k = (struct bracket){ sr->x[b], sr->x[b], sr->x[b], sr->f[b], sr->f[b], sr->f[b] };
+	for (i = 0; i < sr->nrun; i++) {
+		if (sr->x[i] < k->m && (k->a == k->m || sr->x[i] > k->a)) {
+			k->a = sr->x[i];
+			k->fa = sr->f[i];
+		}
+		if (sr->x[i] > k->m && (k->b == k->m || sr->x[i] < k->b)) {
+			k->b = sr->x[i];
+			k->fb = sr->f[i];
+		}
+	}
+	while (k->a == k->m && k->m > lo && k->b > k->m) {
+		x = fmax(lo, k->m - 2.0 * (k->b - k->m));
+		f = objective(x, sr);
+		*k = f > k->fm ? (struct bracket){ x, k->m, k->b, f, k->fm, k->fb } :
+		    (struct bracket){ x, x, k->m, f, f, k->fm };
+	}
+	while (k->b == k->m && k->m < hi && k->a < k->m) {
+		x = fmin(hi, k->m + 2.0 * (k->m - k->a));
+		f = objective(x, sr);
+		*k = f > k->fm ? (struct bracket){ k->a, k->m, x, k->fa, k->fm, f } :
+		    (struct bracket){ k->m, x, x, k->fm, f, f };
+	}
+}
+
+/* The yield stress search's run at x: an early peak is on the rising
+ * branch (too high a stress), a late one or a failed run on the falling
+ * one. */
+static struct mrlg_kink_point
+tau_at(void *arg, double x)
+{
+	struct search *sr = arg;
+	struct mrlg_kink_point p = { x, objective(x, sr), -1, 0 };
+
+	p.ok = p.F < PENALTY;
+	p.side = p.ok && sr->early ? 1 : -1;
+	return p;
+}
+
+int
+mrlg_gaptune_best_tau_from(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip, double tau_max, double tau_tol, double tau0,
+    mrlg_progress_fn progress, void *arg, struct mrlg_tau_result *res, char **cause)
+{
+	struct search sr = SEARCH(ws, st, ip, NULL, progress, arg);
+	struct mrlg_kink_spec ks = {
+		.lo = 0.0, .hi = tau_max, .x0 = tau0,
+		.step = tau_max / (tau0 < 0.0 ? TAU_STEPS : WARM_STEPS), .tol = tau_tol,
+		.max_evals = RUNS, .v_only = 1,
+	};
+	struct mrlg_kink_point best;
+	struct bracket k;
+	unsigned n;
 	int rc;
 
-	if (!(spec->l > 0.0 && spec->d > 0.0 && spec->alpha > 0.0 && spec->alpha <= 1.0))
-		return mrlg_error(cause, "gaptune: need l, d > 0 and 0 < alpha <= 1 "
-		    "(got l %g m, d %g m, alpha %g)", spec->l, spec->d, spec->alpha);
-	if (!(spec->h_lo > 0.0 && spec->h_hi > spec->h_lo && spec->h_tol > 0.0))
-		return mrlg_error(cause, "gaptune: need 0 < h_lo < h_hi and h_tol > 0 "
-		    "(got %g, %g, %g m)", spec->h_lo, spec->h_hi, spec->h_tol);
-	rc = minimise(&sr, spec->h_lo, spec->h_hi, spec->h_tol, &res->h, &res->Fs_max,
-	    &flo, &fhi, cause);
+	if (!(tau_max > 0.0 && isfinite(tau_max) && tau_tol > 0.0))
+		return mrlg_error(cause, "gaptune: need tau_max > 0 and tau_tol > 0 "
+		    "(got %g, %g Pa)", tau_max, tau_tol);
+	mrlg_impact_result_init(&sr.best);
+	sr.top = tau_max;
+	/* Mostly the kink, where the early peak meets the late; but the late
+	 * peak may have a least of its own before it (a soft landing): then
+	 * Brent, from the least run of the search and its neighbours. */
+	rc = mrlg_kink_search(&ks, tau_at, &sr, &best, &n);
+	res->tau_y = best.x;
+	res->Fs_max = best.F;
+	if (rc == 1) {
+		bracket_least(&sr, 0.0, tau_max, &k);
+		res->tau_y = k.m;
+		res->Fs_max = k.fm;
+		rc = refine(&sr, &k, tau_tol, &res->tau_y, &res->Fs_max, cause);
+	} else if (rc != 0) {
+		rc = all_failed(&sr, cause);
+	}
+	/* A second least: a yield stress that holds the strut closed (a slow,
+	 * light landing), the peak then the same up to the top. */
+	if (rc == 0 && isnan(sr.F_top))
+		objective(tau_max, &sr);
+	if (rc == 0 && sr.F_top < res->Fs_max) {
+		res->tau_y = tau_max;
+		res->Fs_max = sr.F_top;
+	}
+	res->Fs_zero = sr.nrun > 0 && sr.x[0] == 0.0 ? sr.f[0] : NAN;
+	res->Fs_top = sr.F_top;
 	free(sr.first_cause);
+	mrlg_impact_result_free(&sr.best);
 	if (rc != 0)
 		return -1;
-	/* The optimum's own run, for the valve requirement. */
-	mrlg_strut_valve_set(&sr.st.valve, spec->l, spec->d, spec->alpha, res->h, st->valve.mu);
-	if (mrlg_gaptune_peak(ws, &sr.st, ip, &F, &out, cause) != 0)
-		return -1;
-	sr.evals++;
-	res->Fs_max = out.Fs_max;
-	res->t_Fs_max = out.t_Fs_max;
-	res->s_max = out.s_max;
-	res->Q_max = out.Q_max;
-	res->dP_Qmax = out.dP_Qmax;
 	res->evals = sr.evals;
 	if (progress != NULL)
 		progress(arg, 1.0);
@@ -200,19 +355,6 @@ mrlg_gaptune_best_tau(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double tau_max, double tau_tol,
     mrlg_progress_fn progress, void *arg, struct mrlg_tau_result *res, char **cause)
 {
-	struct search sr = { ws, *st, *ip, NULL, progress, arg, 0, 0, NULL };
-	int rc;
-
-	if (!(tau_max > 0.0 && isfinite(tau_max) && tau_tol > 0.0))
-		return mrlg_error(cause, "gaptune: need tau_max > 0 and tau_tol > 0 "
-		    "(got %g, %g Pa)", tau_max, tau_tol);
-	rc = minimise(&sr, 0.0, tau_max, tau_tol, &res->tau_y, &res->Fs_max,
-	    &res->Fs_zero, &res->Fs_top, cause);
-	free(sr.first_cause);
-	if (rc != 0)
-		return -1;
-	res->evals = sr.evals;
-	if (progress != NULL)
-		progress(arg, 1.0);
-	return 0;
+	return mrlg_gaptune_best_tau_from(ws, st, ip, tau_max, tau_tol, -1.0, progress, arg, res,
+	    cause);
 }

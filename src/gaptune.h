@@ -6,11 +6,16 @@
  * impact (§4.2).  And, for a less severe impact, the constant yield stress
  * in [0, τy,max] that minimises the peak force (§4.4, Fig. 11).
  *
- * Both minimise with GSL's Brent minimiser after a coarse scan that finds the
- * basin, and compare against the ends of the interval, so an optimum at a
- * bound (τy = 0 for a very soft impact) is found as such.  Each evaluation is
- * one impact run to the end of the compression stroke (the peak force of a
- * landing falls in the compression stroke). */
+ * The peak force of either is the larger of two peaks: one at the flow's
+ * peak, falling with the gap and rising with the yield stress, and the gas
+ * spring's late in the stroke, the other way round.  The optimum is where
+ * they cross, a kink, which both find by a bracket and a secant search on
+ * the two branches (kink.h), each run saying which peak it has; an optimum
+ * at a bound (τy = 0 for a very soft impact) is found as such, in a run or
+ * two.  The late peak of a soft landing can have a least of its own below
+ * the kink's yield stress: Brent's minimiser then takes over.  Each run goes
+ * to the end of the compression stroke (the peak force of a landing falls in
+ * the compression stroke). */
 #ifndef MRLG_GAPTUNE_H
 #define MRLG_GAPTUNE_H
 
@@ -41,7 +46,8 @@ struct mrlg_gaptune_result {
 struct mrlg_tau_result {
 	double tau_y;		/* the constant yield stress minimising the peak force, Pa */
 	double Fs_max;		/* that peak force, N */
-	double Fs_zero;		/* peak force at τy = 0, N */
+	double Fs_zero;		/* peak force at τy = 0, N (NAN: not run, by a
+				   search from elsewhere) */
 	double Fs_top;		/* peak force at the top of the range, N */
 	unsigned evals;		/* impact runs used */
 };
@@ -54,10 +60,18 @@ int mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     mrlg_progress_fn progress, void *arg, struct mrlg_gaptune_result *res, char **cause);
 
 /* The constant yield stress in [0, tau_max] (Pa) that minimises the peak
- * strut force of impact ip (its tau_y is ignored), to within tau_tol (Pa).
- * 0, or -1 and *cause. */
+ * strut force of impact ip (its tau_y is ignored), to within tau_tol (Pa),
+ * searched from 0.  0, or -1 and *cause. */
 int mrlg_gaptune_best_tau(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double tau_max, double tau_tol,
+    mrlg_progress_fn progress, void *arg, struct mrlg_tau_result *res, char **cause);
+
+/* The same search from tau0, the answer of a like impact (a neighbour of
+ * the landing envelope), with a finer first step; tau0 < 0 searches from 0
+ * as mrlg_gaptune_best_tau does, to the same answer.  Fs_zero is NAN when
+ * the search did not start at 0. */
+int mrlg_gaptune_best_tau_from(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip, double tau_max, double tau_tol, double tau0,
     mrlg_progress_fn progress, void *arg, struct mrlg_tau_result *res, char **cause);
 
 /* The peak strut force of one impact run to the end of the compression
