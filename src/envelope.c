@@ -1,5 +1,6 @@
 /* envelope.c - every landing of the envelope under every strategy, on
- * threads that take points from a shared counter. */
+ * threads that take rows of points (one drop mass each) from a shared
+ * counter. */
 #include <config.h>
 
 #include <math.h>
@@ -14,6 +15,7 @@
 
 #define ENVELOPE_MAX_THREADS 64
 #define ENVELOPE_MAX_STEPS 20000	/* a landing needing more chatters: recorded as failed */
+#define TAU_TOL 1.0	/* the best yield stress to 1 Pa, as Figure 11's (design.c) */
 
 struct job {
 	struct mrlg_envelope *e;
@@ -22,7 +24,7 @@ struct job {
 	const struct mrlg_impact_params *base;
 	struct mrlg_impact_opts opts;
 	pthread_mutex_t lock;
-	size_t next;		/* the next point to take */
+	size_t next;		/* the next row to take */
 	int oom;
 };
 
@@ -42,12 +44,14 @@ run_keep(const struct job *j, const struct mrlg_impact_params *ip, int rc,
 	out->Re_max = j->spec->re_per_q * r->Q_max;
 }
 
-/* Every strategy at point p. */
+/* Every strategy at point (iv, im); the constant strategy's search starts
+ * from tau0, the best yield stress of the point before in the row (< 0: the
+ * first, searched from 0 as Figure 11's are). */
 static void
-point_run(struct job *j, struct mrlg_impact_ws *ws, size_t p)
+point_run(struct job *j, struct mrlg_impact_ws *ws, int iv, int im, double tau0)
 {
 	struct mrlg_envelope *e = j->e;
-	int iv = (int)(p % (size_t)e->n_v), im = (int)(p / (size_t)e->n_v), rc;
+	int rc;
 	struct mrlg_envelope_run *out = &e->run[MRLG_ENVELOPE_AT(e, iv, im, 0)];
 	struct mrlg_impact_params ip = *j->base;
 	struct mrlg_impact_result r;
@@ -60,12 +64,14 @@ point_run(struct job *j, struct mrlg_impact_ws *ws, size_t p)
 	/* constant: the best yield stress, then its run */
 	ip.control = NULL;
 	ip.tau_y = 0.0;
-	if (mrlg_gaptune_best_tau(ws, j->st, &ip, j->spec->tau_max, 1.0, NULL, NULL, &best,
-	    NULL) == 0)
+	best.evals = 0;
+	if (mrlg_gaptune_best_tau_from(ws, j->st, &ip, j->spec->tau_max, TAU_TOL, tau0, NULL,
+	    NULL, &best, NULL) == 0)
 		ip.tau_y = best.tau_y;
 	rc = mrlg_impact_run(ws, j->st, &ip, &j->opts, &r, NULL);
 	run_keep(j, &ip, rc, &r, &out[MRLG_CONTROL_CONSTANT]);
 	out[MRLG_CONTROL_CONSTANT].tau_y = ip.tau_y;
+	out[MRLG_CONTROL_CONSTANT].search_runs = best.evals;
 	/* plateau: the law with the point's mass and lift */
 	law = *j->spec->plateau;
 	mrlg_control_setup(&law, j->st, &ip, law.s_target / mrlg_strut_stroke_limit(j->st));
@@ -86,7 +92,9 @@ worker(void *arg)
 {
 	struct job *j = arg;
 	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
-	size_t n = (size_t)j->e->n_v * j->e->n_m, p;
+	const struct mrlg_envelope *e = j->e;
+	size_t im;
+	int iv;
 
 	if (ws == NULL) {
 		pthread_mutex_lock(&j->lock);
@@ -96,11 +104,15 @@ worker(void *arg)
 	}
 	for (;;) {
 		pthread_mutex_lock(&j->lock);
-		p = j->next++;
+		im = j->next++;
 		pthread_mutex_unlock(&j->lock);
-		if (p >= n)
+		if (im >= (size_t)e->n_m)
 			break;
-		point_run(j, ws, p);
+		/* Along the row in order, so that each point's start, and so
+		 * its result, is the same on any number of threads. */
+		for (iv = 0; iv < e->n_v; iv++)
+			point_run(j, ws, iv, (int)im, iv == 0 ? -1.0 : e->run[MRLG_ENVELOPE_AT(e,
+			    iv - 1, im, MRLG_CONTROL_CONSTANT)].tau_y);
 	}
 	mrlg_impact_ws_free(ws);
 	return NULL;
@@ -193,8 +205,8 @@ mrlg_envelope_run(struct mrlg_envelope *e, const struct mrlg_envelope_spec *spec
 	nt = spec->nthreads > 0 ? spec->nthreads : ncpu > 0 ? (int)ncpu : 1;
 	if (nt > ENVELOPE_MAX_THREADS)
 		nt = ENVELOPE_MAX_THREADS;
-	if ((size_t)nt > n)
-		nt = (int)n;
+	if (nt > e->n_m)
+		nt = e->n_m;
 	for (i = 1; i < nt; i++) {
 		if (pthread_create(&tid[i], NULL, worker, &j) != 0)
 			break;

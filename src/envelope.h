@@ -2,12 +2,13 @@
  * point landed with every strategy of control.h (issue 10 §3).
  *
  * The constant strategy finds each point's best constant yield stress (as
- * Figure 11 does), the plateau law runs with its model set to the point's
+ * Figure 11 does, to 1 Pa; along each row of sink speeds from the answer of
+ * the point before), the plateau law runs with its model set to the point's
  * mass and lift, the passive strut keeps the orifice tuned at the worst
  * case.  Each run goes to the end of the compression stroke, where a
- * landing's peak force, stroke and efficiency are all known.  The points
- * run on several threads, each with its own workspace, and the results do
- * not depend on how many. */
+ * landing's peak force, stroke and efficiency are all known.  The rows of
+ * points run on several threads, each with its own workspace, and the
+ * results do not depend on how many. */
 #ifndef MRLG_ENVELOPE_H
 #define MRLG_ENVELOPE_H
 
@@ -26,6 +27,7 @@ struct mrlg_envelope_run {
 	double P_coil;		/* peak coil power, W */
 	double Re_max;		/* peak Reynolds number of the gap (orifice: 0), - */
 	double tau_y;		/* constant: the best yield stress, Pa (else 0) */
+	unsigned search_runs;	/* constant: the impacts its search took (else 0) */
 };
 
 struct mrlg_envelope {
