@@ -6,6 +6,8 @@
  * the Reynolds number of the gap flow along the impacts, and its finding. */
 #include <config.h>
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,6 +15,7 @@
 #include "check.h"
 #include "design.h"
 #include "envelope.h"
+#include "gaptune.h"
 
 static struct mrlg_flow f;
 
@@ -68,6 +71,123 @@ test_constant(void)
 		    r->eta == fig[k]->best_run.eta, what);
 		mrlg_envelope_free(&e);
 	}
+}
+
+/* The least peak of impact ip over yield stresses [0, tau_max], found
+ * another way than the engine's search: a scan in 1 kPa steps, then golden
+ * sections down to 1 Pa about its least. */
+static double
+reference_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    struct mrlg_impact_params ip, double tau_max)
+{
+	const double g = 0.5 * (sqrt(5.0) - 1.0);
+	double x, F, best = HUGE_VAL, xb = 0.0, a, b, c, d, Fc, Fd;
+	int i, n = (int)ceil(tau_max / 1e3);
+
+	for (i = 0; i <= n; i++) {
+		ip.tau_y = fmin(tau_max, 1e3 * i);
+		if (mrlg_gaptune_peak(ws, st, &ip, &F, NULL, NULL) == 0 && F < best) {
+			best = F;
+			xb = ip.tau_y;
+		}
+	}
+	a = fmax(0.0, xb - 1e3);
+	b = fmin(tau_max, xb + 1e3);
+	c = b - g * (b - a);
+	d = a + g * (b - a);
+	ip.tau_y = c;
+	Fc = mrlg_gaptune_peak(ws, st, &ip, &Fc, NULL, NULL) == 0 ? Fc : HUGE_VAL;
+	ip.tau_y = d;
+	Fd = mrlg_gaptune_peak(ws, st, &ip, &Fd, NULL, NULL) == 0 ? Fd : HUGE_VAL;
+	while (b - a > 1.0) {
+		if (Fc < Fd) {
+			b = d;
+			d = c;
+			Fd = Fc;
+			c = b - g * (b - a);
+			x = c;
+		} else {
+			a = c;
+			c = d;
+			Fc = Fd;
+			d = a + g * (b - a);
+			x = d;
+		}
+		ip.tau_y = x;
+		F = mrlg_gaptune_peak(ws, st, &ip, &F, NULL, NULL) == 0 ? F : HUGE_VAL;
+		if (x == c)
+			Fc = F;
+		else
+			Fd = F;
+	}
+	return fmin(best, fmin(Fc, Fd));
+}
+
+/* The constant strategy over a 6 x 4 envelope (the case's ranges): each
+ * point's peak at its best yield stress, searched from the point before it,
+ * within 0.01 % of the reference's least (a search to 1 Pa: on the steep
+ * side of the kink some 0.1 N a pascal), so the gains move by at most 0.01
+ * points; and the same on 1 thread as on 3. */
+static void
+test_constant_reference(void)
+{
+	const struct mrlg_case *c = &f.c;
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_envelope e1, e3;
+	struct mrlg_envelope_spec es;
+	struct mrlg_impact_params ip, p;
+	const struct mrlg_envelope_run *r;
+	struct mrlg_strut st;
+	double Fref, worst = -HUGE_VAL;
+	char what[160], *cause = NULL;
+	int iv, im, runs = 0, same = 1;
+
+	mrlg_case_strut(c, &f.case_valve, &st);
+	mrlg_case_impact(c, MRLG_WORST, 0.0, &ip);
+	es = (struct mrlg_envelope_spec){
+		.v_min = c->env_v_min, .v_max = c->env_v_max, .n_v = 6,
+		.m_min = c->env_m_min * c->mp, .m_max = c->env_m_max * c->mp, .n_m = 4,
+		.plateau = &f.control.plateau, .passive = &f.control.passive,
+		.tau_max = c->tau_y_max, .re_per_q = f.control.re_per_q, .opts = &f.opts,
+		.nthreads = 1,
+	};
+	if (ws == NULL || mrlg_envelope_run(&e1, &es, &st, &ip, &cause) != 0) {
+		printf("Bail out! %s\n", cause != NULL ? cause : "out of memory");
+		exit(1);
+	}
+	es.nthreads = 3;
+	if (mrlg_envelope_run(&e3, &es, &st, &ip, &cause) != 0) {
+		printf("Bail out! %s\n", cause);
+		exit(1);
+	}
+	for (im = 0; im < e1.n_m; im++)
+		for (iv = 0; iv < e1.n_v; iv++) {
+			r = &e1.run[MRLG_ENVELOPE_AT(&e1, iv, im, MRLG_CONTROL_CONSTANT)];
+			same &= memcmp(r, &e3.run[MRLG_ENVELOPE_AT(&e3, iv, im,
+			    MRLG_CONTROL_CONSTANT)], sizeof *r) == 0;
+			runs += r->search_runs;
+			p = ip;
+			p.vsink = e1.vsink[iv];
+			p.mp = e1.mp[im];
+			p.control = NULL;
+			Fref = reference_peak(ws, &st, p, es.tau_max);
+			printf("# (%.2f m/s, %.0f kg): tau_y %.1f Pa in %u runs, peak %.3f N, "
+			    "reference %.3f N\n", p.vsink, p.mp, r->tau_y, r->search_runs, r->Fs_max,
+			    Fref);
+			if (r->ok)
+				worst = fmax(worst, (r->Fs_max - Fref) / Fref);
+			else
+				worst = HUGE_VAL;
+		}
+	printf("# %d search runs for %d points\n", runs, e1.n_v * e1.n_m);
+	snprintf(what, sizeof what, "constant, 6 x 4 envelope: every point's peak within 0.01 %% "
+	    "of a 1 kPa scan refined to 1 Pa (worst %+.2g)", worst);
+	check_true(worst <= 1e-4, what);
+	check_true(same, "constant, 6 x 4 envelope: 1 and 3 threads give the same runs, bit for "
+	    "bit");
+	mrlg_envelope_free(&e1);
+	mrlg_envelope_free(&e3);
+	mrlg_impact_ws_free(ws);
 }
 
 /* The passive strut, integrated here: the two masses of Eqs. 1, 2 and 4 (the
@@ -261,6 +381,7 @@ main(void)
 {
 	load();
 	test_constant();
+	test_constant_reference();
 	test_passive();
 	test_reynolds();
 	mrlg_flow_free(&f);
