@@ -377,6 +377,7 @@ bench_control(void)
 	struct mrlg_orifice_result orf;
 	double te[3], to[7], t0;
 	char *cause = NULL;
+	unsigned long runs;
 	int i, k;
 
 	if (f == NULL || ws == NULL || mrlg_case_builtin(&c, &cause) != 0 ||
@@ -438,10 +439,13 @@ bench_control(void)
 		if (i < 2)
 			mrlg_envelope_free(&env);
 	}
+	for (k = 0, runs = 0; k < env.n_v * env.n_m; k++)
+		runs += env.run[(size_t)k * MRLG_CONTROL_NSTRATEGIES + MRLG_CONTROL_CONSTANT].search_runs;
 	printf("  envelope, %d x %d points x %d strategies, all processors: %.3f s "
-	    "(median of 3, target 0.5 s); gain over passive: worst %.1f %%, mean %.1f %%\n",
+	    "(median of 3, target 0.5 s); gain over passive: worst %.2f %%, mean %.2f %%;\n"
+	    "    the constant strategy's best yield stress searches: %lu impacts\n",
 	    env.n_v, env.n_m, MRLG_CONTROL_NSTRATEGIES, bench_median(te, 3), env.gain_worst,
-	    env.gain_mean);
+	    env.gain_mean, runs);
 	mrlg_envelope_free(&env);
 	for (k = 0; k < 2; k++)
 		mrlg_impact_result_free(&res[k]);
