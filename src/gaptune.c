@@ -1,7 +1,8 @@
 /* gaptune.c - gap tuning (Fig. 3, steps A-E) and the best constant yield
- * stress for a milder impact: the kink of the peak force (kink.h), and for
- * the yield stress GSL's Brent minimiser where the late peak has a least of
- * its own before the kink. */
+ * stress for a milder impact, each where the early peak force meets the
+ * late: the gap by the kink search of kink.h, the yield stress by regula
+ * falsi on the difference of the peaks, and GSL's Brent minimiser where the
+ * late peak has a least of its own before the crossing. */
 #include <config.h>
 
 #include <math.h>
@@ -18,7 +19,7 @@
 #define GAP_EVALS	60	/* the gap search's runs at most; it takes about ten */
 #define TAU_STEPS	16	/* the yield stress's first step from 0: the range / TAU_STEPS */
 #define WARM_STEPS	64	/* and from a neighbour's answer */
-#define RUNS		60	/* its bracketing and kink search's runs at most */
+#define RUNS		60	/* its runs at most, before Brent's */
 #define MAX_ITER	100	/* Brent iterations */
 #define EXPECT		20	/* runs a search usually takes, for progress */
 #define PENALTY		1e15	/* the objective of a run that fails (bottoms), N */
@@ -35,8 +36,10 @@ struct search {
 	int early;			/* the last run finished, its peak at the flow's */
 	double top, F_top;		/* τy search: the top of the range, the peak there
 					   (NAN: not run) */
-	double x[RUNS], f[RUNS];	/* τy search: its runs before Brent's */
+	double x[RUNS], f[RUNS];	/* τy search: its runs (the first RUNS) */
 	int nrun;
+	double g;			/* τy search: the last run's early less late peak */
+	struct mrlg_impact_result run;	/* τy search: its runs, with their series */
 	double x_best;			/* the finished run of least peak (NAN: none yet) */
 	struct mrlg_impact_result best;	/* its metrics */
 	char *first_cause;		/* why the first failed run failed */
@@ -67,6 +70,31 @@ mrlg_gaptune_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	return rc;
 }
 
+/* The early peak less the late of a finished run: the largest strut force
+ * before halfway from the flow's peak to the end of the stroke, less the
+ * largest after (PENALTY when the valve held the strut closed: all early). */
+static double
+peaks_apart(const struct mrlg_impact_result *r)
+{
+	double ts = 0.5 * (r->t_Qmax + r->t_s_max), E = -HUGE_VAL, L = -HUGE_VAL;
+	size_t i;
+
+	if (!(r->Q_max > 0.0))
+		return PENALTY;
+	for (i = 0; i < r->n; i++) {
+		if (r->series[i].t <= ts)
+			E = fmax(E, r->series[i].Fs);
+		else
+			L = fmax(L, r->series[i].Fs);
+	}
+	/* The peak itself as the run located it, between steps. */
+	if (r->t_Fs_max < ts)
+		E = r->Fs_max;
+	else
+		L = r->Fs_max;
+	return E == -HUGE_VAL ? -PENALTY : L == -HUGE_VAL ? PENALTY : E - L;
+}
+
 /* The peak force of the run at x, the gap (m) or the yield stress (Pa).  A
  * run that fails, typically by bottoming the strut, scores PENALTY, so that
  * a search moves away from it (GSL's minimiser must see finite values).
@@ -79,7 +107,8 @@ objective(double x, void *arg)
 {
 	struct search *sr = arg;
 	const struct mrlg_gaptune_spec *spec = sr->spec;
-	struct mrlg_impact_result r;
+	struct mrlg_impact_result one, *r = spec != NULL ? &one : &sr->run;
+	struct mrlg_impact_opts opts;
 	char *cause = NULL;
 	double F = PENALTY;
 
@@ -90,21 +119,27 @@ objective(double x, void *arg)
 		sr->ip.tau_y = x;
 	sr->evals++;
 	sr->early = 0;
-	if (mrlg_gaptune_peak(sr->ws, &sr->st, &sr->ip, &F, &r, &cause) == 0 &&
-	    r.t_s_max > 0.0) {
-		sr->early = !(r.Q_max > 0.0) || r.t_Fs_max < 0.5 * (r.t_Qmax + r.t_s_max);
-		if (isnan(sr->x_best) || F < sr->best.Fs_max) {
+	sr->g = -PENALTY;
+	mrlg_impact_opts_default(&opts);
+	opts.end = MRLG_IMPACT_END_STROKE;
+	opts.series = spec == NULL;
+	if (spec != NULL)
+		mrlg_impact_result_init(&one);
+	if (mrlg_impact_run(sr->ws, &sr->st, &sr->ip, &opts, r, &cause) == 0 &&
+	    r->t_s_max > 0.0) {
+		F = r->Fs_max;
+		sr->early = !(r->Q_max > 0.0) || r->t_Fs_max < 0.5 * (r->t_Qmax + r->t_s_max);
+		if (spec == NULL) {
+			sr->g = peaks_apart(r);
+		} else if (isnan(sr->x_best) || F < sr->best.Fs_max) {
 			mrlg_impact_result_free(&sr->best);
-			sr->best = r;
+			sr->best = one;
 			sr->x_best = x;
-			r.series = NULL;
+			one.series = NULL;
 		}
-	} else {
-		F = PENALTY;
-		if (sr->first_cause == NULL) {
-			sr->first_cause = cause;
-			cause = NULL;
-		}
+	} else if (sr->first_cause == NULL) {
+		sr->first_cause = cause;
+		cause = NULL;
 	}
 	if (x == sr->top)
 		sr->F_top = F;
@@ -113,7 +148,8 @@ objective(double x, void *arg)
 		sr->f[sr->nrun++] = F;
 	}
 	free(cause);
-	mrlg_impact_result_free(&r);
+	if (spec != NULL)
+		mrlg_impact_result_free(&one);
 	if (sr->progress != NULL)
 		sr->progress(sr->arg, fmin(0.99, (double)sr->evals / EXPECT));
 	return F;
@@ -281,18 +317,84 @@ bracket_least(struct search *sr, double lo, double hi, struct bracket *k)
 	}
 }
 
-/* The yield stress search's run at x: an early peak is on the rising
- * branch (too high a stress), a late one or a failed run on the falling
- * one. */
-static struct mrlg_kink_point
-tau_at(void *arg, double x)
-{
-	struct search *sr = arg;
-	struct mrlg_kink_point p = { x, objective(x, sr), -1, 0 };
+/* g is a sentinel, not a difference of peaks. */
+#define SENTINEL(g)	(fabs(g) >= 0.5 * PENALTY)
 
-	p.ok = p.F < PENALTY;
-	p.side = p.ok && sr->early ? 1 : -1;
-	return p;
+/* The yield stress where the early peak meets the late (sr->g crosses 0)
+ * over [lo, hi], from x0: out in doubling steps (or past the secant's root
+ * of the last two, once it has them) until g changes sign, then regula
+ * falsi, Illinois' way, to a bracket tol wide; into *x, *F the bracket's
+ * end of least peak.  0, or 1 when the least is not there but on the late
+ * peak's own: when g stays below 0 up to hi, or when a run 20 tol further
+ * on the late side peaks lower. */
+static int
+crossing(struct search *sr, double lo, double hi, double x0, double step, double tol,
+    double *x, double *F)
+{
+	double a = fmin(hi, fmax(lo, x0)), fa, ga, p = a, gp = NAN, b, fb, gb, xs, m;
+	double xl, fl, gl, xr, fr, gr;
+	int dir, last = 0;
+
+	fa = objective(a, sr);
+	ga = sr->g;
+	dir = ga > 0.0 ? -1 : 1;
+	for (;;) {
+		if ((dir < 0 && a <= lo) || (dir > 0 && a >= hi)) {
+			*x = a;
+			*F = fa;
+			return dir > 0;
+		}
+		b = a + dir * step;
+		if (!isnan(gp) && !SENTINEL(ga) && !SENTINEL(gp) && ga != gp) {
+			xs = a - ga * (a - p) / (ga - gp);
+			if ((xs - a) * dir > 0.0)
+				b = a + fmin(1.5 * fabs(xs - a), 4.0 * step) * dir;
+		}
+		b = fmin(hi, fmax(lo, b));
+		fb = objective(b, sr);
+		gb = sr->g;
+		if ((gb > 0.0) != (ga > 0.0))
+			break;
+		p = a;
+		gp = ga;
+		a = b;
+		fa = fb;
+		ga = gb;
+		step *= 2.0;
+	}
+	xl = ga > 0.0 ? b : a;	/* the late side, g <= 0 */
+	fl = ga > 0.0 ? fb : fa;
+	gl = ga > 0.0 ? gb : ga;
+	xr = ga > 0.0 ? a : b;
+	fr = ga > 0.0 ? fa : fb;
+	gr = ga > 0.0 ? ga : gb;
+	while (fabs(xr - xl) > tol && sr->evals < RUNS) {
+		m = SENTINEL(gl) || SENTINEL(gr) ? 0.5 * (xl + xr) : xl - gl * (xr - xl) / (gr - gl);
+		/* At least nearly tol/2 inside, so that the bracket closes. */
+		if (fabs(xr - xl) > tol)
+			m = fmin(fmax(xl, xr) - 0.45 * tol, fmax(fmin(xl, xr) + 0.45 * tol, m));
+		fb = objective(m, sr);
+		if (sr->g > 0.0) {
+			xr = m;
+			fr = fb;
+			gr = sr->g;
+			if (last > 0)
+				gl *= 0.5;
+			last = 1;
+		} else {
+			xl = m;
+			fl = fb;
+			gl = sr->g;
+			if (last < 0)
+				gr *= 0.5;
+			last = -1;
+		}
+	}
+	*x = fl < fr ? xl : xr;
+	*F = fmin(fl, fr);
+	/* The late peak falling into the crossing, or a least of its own? */
+	m = fmin(hi, fmax(lo, xl + (xl < xr ? -20.0 : 20.0) * tol));
+	return m != xl && objective(m, sr) < fl;
 }
 
 int
@@ -301,34 +403,24 @@ mrlg_gaptune_best_tau_from(struct mrlg_impact_ws *ws, const struct mrlg_strut *s
     mrlg_progress_fn progress, void *arg, struct mrlg_tau_result *res, char **cause)
 {
 	struct search sr = SEARCH(ws, st, ip, NULL, progress, arg);
-	struct mrlg_kink_spec ks = {
-		.lo = 0.0, .hi = tau_max, .x0 = tau0,
-		.step = tau_max / (tau0 < 0.0 ? TAU_STEPS : WARM_STEPS), .tol = tau_tol,
-		.max_evals = RUNS, .v_only = 1,
-	};
-	struct mrlg_kink_point best;
 	struct bracket k;
-	unsigned n;
-	int rc;
+	int rc = 0;
 
 	if (!(tau_max > 0.0 && isfinite(tau_max) && tau_tol > 0.0))
 		return mrlg_error(cause, "gaptune: need tau_max > 0 and tau_tol > 0 "
 		    "(got %g, %g Pa)", tau_max, tau_tol);
 	mrlg_impact_result_init(&sr.best);
+	mrlg_impact_result_init(&sr.run);
 	sr.top = tau_max;
-	/* Mostly the kink, where the early peak meets the late; but the late
-	 * peak may have a least of its own before it (a soft landing): then
-	 * Brent, from the least run of the search and its neighbours. */
-	rc = mrlg_kink_search(&ks, tau_at, &sr, &best, &n);
-	res->tau_y = best.x;
-	res->Fs_max = best.F;
-	if (rc == 1) {
+	/* Mostly where the early peak meets the late; but the late peak may
+	 * have a least of its own before that (a soft landing): then Brent,
+	 * from the least run of the search and its neighbours. */
+	if (crossing(&sr, 0.0, tau_max, tau0, tau_max / (tau0 < 0.0 ? TAU_STEPS : WARM_STEPS),
+	    tau_tol, &res->tau_y, &res->Fs_max) != 0) {
 		bracket_least(&sr, 0.0, tau_max, &k);
 		res->tau_y = k.m;
 		res->Fs_max = k.fm;
 		rc = refine(&sr, &k, tau_tol, &res->tau_y, &res->Fs_max, cause);
-	} else if (rc != 0) {
-		rc = all_failed(&sr, cause);
 	}
 	/* A second least: a yield stress that holds the strut closed (a slow,
 	 * light landing), the peak then the same up to the top. */
@@ -338,10 +430,13 @@ mrlg_gaptune_best_tau_from(struct mrlg_impact_ws *ws, const struct mrlg_strut *s
 		res->tau_y = tau_max;
 		res->Fs_max = sr.F_top;
 	}
+	if (rc == 0 && res->Fs_max >= PENALTY)
+		rc = all_failed(&sr, cause);
 	res->Fs_zero = sr.nrun > 0 && sr.x[0] == 0.0 ? sr.f[0] : NAN;
 	res->Fs_top = sr.F_top;
 	free(sr.first_cause);
 	mrlg_impact_result_free(&sr.best);
+	mrlg_impact_result_free(&sr.run);
 	if (rc != 0)
 		return -1;
 	res->evals = sr.evals;

@@ -9,11 +9,13 @@
  * The peak force of either is the larger of two peaks: one at the flow's
  * peak, falling with the gap and rising with the yield stress, and the gas
  * spring's late in the stroke, the other way round.  The optimum is where
- * they cross, a kink, which both find by a bracket and a secant search on
- * the two branches (kink.h), each run saying which peak it has; an optimum
- * at a bound (τy = 0 for a very soft impact) is found as such, in a run or
- * two.  The late peak of a soft landing can have a least of its own below
- * the kink's yield stress: Brent's minimiser then takes over.  Each run goes
+ * they cross, a kink: the gap's by a bracket and a secant search on the
+ * two branches (kink.h), each run saying which peak it has; the yield
+ * stress's by regula falsi on the early peak less the late, both of which
+ * each run gives from its time series.  An optimum at a bound (τy = 0 for a
+ * very soft impact) is found as such, in a run or two.  The late peak of a
+ * soft landing can have a least of its own below the crossing's yield
+ * stress: Brent's minimiser then takes over.  Each run goes
  * to the end of the compression stroke (the peak force of a landing falls in
  * the compression stroke). */
 #ifndef MRLG_GAPTUNE_H

@@ -1,7 +1,6 @@
 /* kink.h - the least of a peak force that is the larger of two smooth
  * branches, one falling and one rising in the variable searched: a V whose
- * kink is the optimum (the passive orifice's area, the preliminary gap, the
- * best constant yield stress).  Each run says which branch its peak is on,
+ * kink is the optimum (the passive orifice's area, the preliminary gap).  Each run says which branch its peak is on,
  * so the search is for the crossing of the branches: a bracket from a first
  * guess outwards, then the kink of the secant lines through the two runs
  * nearest it on each side, with bisection as the safeguard. */
@@ -26,16 +25,12 @@ struct mrlg_kink_spec {
 	double step;		/* the first bracketing step, doubled at each next */
 	double tol;		/* the width of the final bracket */
 	unsigned max_evals;	/* runs at most */
-	int v_only;		/* non-zero: give up (return 1) when a branch's two
-				   runs nearest the kink slope the wrong way (the
-				   least is then not at the kink but on that branch) */
 };
 
 /* Search for the kink of eval over spec's range.  *best gets the finished
  * run with the least peak of the two nearest the kink on either side (the
  * end of the range the kink lies beyond, when it does); *evals the runs
- * used.  0, -1 when no run finished, or 1 (spec->v_only) when the runs are
- * not a V. */
+ * used.  0, or -1 when no run finished. */
 int mrlg_kink_search(const struct mrlg_kink_spec *spec, mrlg_kink_eval_fn eval, void *arg,
     struct mrlg_kink_point *best, unsigned *evals);
 
