@@ -325,14 +325,15 @@ bracket_least(struct search *sr, double lo, double hi, struct bracket *k)
  * of the last two, once it has them) until g changes sign, then regula
  * falsi, Illinois' way, to a bracket tol wide; into *x, *F the bracket's
  * end of least peak.  0, or 1 when the least is not there but on the late
- * peak's own: when g stays below 0 up to hi, or when a run 20 tol further
- * on the late side peaks lower. */
+ * peak's own: when g stays below 0 up to hi, when the late peak is higher
+ * at the bracket's early end than at its late one, or when a run 20 tol
+ * further on the late side peaks lower. */
 static int
 crossing(struct search *sr, double lo, double hi, double x0, double step, double tol,
     double *x, double *F)
 {
 	double a = fmin(hi, fmax(lo, x0)), fa, ga, p = a, gp = NAN, b, fb, gb, xs, m;
-	double xl, fl, gl, xr, fr, gr;
+	double xl, fl, gl, xr, fr, gr, Lr;
 	int dir, last = 0;
 
 	fa = objective(a, sr);
@@ -368,7 +369,12 @@ crossing(struct search *sr, double lo, double hi, double x0, double step, double
 	xr = ga > 0.0 ? a : b;
 	fr = ga > 0.0 ? fa : fb;
 	gr = ga > 0.0 ? ga : gb;
+	Lr = fr - gr;
 	while (fabs(xr - xl) > tol && sr->evals < RUNS) {
+		/* The late peak higher at the early end than at the late: it
+		 * rises into the crossing, its least is before it. */
+		if (!SENTINEL(gr) && Lr > fl)
+			return 1;
 		m = SENTINEL(gl) || SENTINEL(gr) ? 0.5 * (xl + xr) : xl - gl * (xr - xl) / (gr - gl);
 		/* At least nearly tol/2 inside, so that the bracket closes. */
 		if (fabs(xr - xl) > tol)
@@ -378,6 +384,7 @@ crossing(struct search *sr, double lo, double hi, double x0, double step, double
 			xr = m;
 			fr = fb;
 			gr = sr->g;
+			Lr = fr - gr;
 			if (last > 0)
 				gl *= 0.5;
 			last = 1;
