@@ -36,7 +36,7 @@ struct search {
 	int early;			/* the last run finished, its peak at the flow's */
 	double top, F_top;		/* τy search: the top of the range, the peak there
 					   (NAN: not run) */
-	double x[RUNS], f[RUNS];	/* τy search: its runs (the first RUNS) */
+	double x[RUNS], f[RUNS];	/* its runs (the first RUNS) */
 	int nrun;
 	double g;			/* τy search: the last run's early less late peak */
 	struct mrlg_impact_result run;	/* τy search: its runs, with their series */
@@ -125,8 +125,7 @@ objective(double x, void *arg)
 	opts.series = spec == NULL;
 	if (spec != NULL)
 		mrlg_impact_result_init(&one);
-	if (mrlg_impact_run(sr->ws, &sr->st, &sr->ip, &opts, r, &cause) == 0 &&
-	    r->t_s_max > 0.0) {
+	if (mrlg_impact_run(sr->ws, &sr->st, &sr->ip, &opts, r, &cause) == 0) {
 		F = r->Fs_max;
 		sr->early = !(r->Q_max > 0.0) || r->t_Fs_max < 0.5 * (r->t_Qmax + r->t_s_max);
 		if (spec == NULL) {
@@ -143,7 +142,7 @@ objective(double x, void *arg)
 	}
 	if (x == sr->top)
 		sr->F_top = F;
-	if (spec == NULL && sr->nrun < RUNS) {
+	if (sr->nrun < RUNS) {
 		sr->x[sr->nrun] = x;
 		sr->f[sr->nrun++] = F;
 	}
@@ -155,79 +154,7 @@ objective(double x, void *arg)
 	return F;
 }
 
-/* The gap search's run at h: an early peak is on the falling branch (too
- * narrow a gap), a late one or a failed run on the rising one. */
-static struct mrlg_kink_point
-gap_at(void *arg, double h)
-{
-	struct search *sr = arg;
-	struct mrlg_kink_point p = { h, objective(h, sr), 1, 0 };
-
-	p.ok = p.F < PENALTY;
-	p.side = p.ok && sr->early ? -1 : 1;
-	return p;
-}
-
-static int
-all_failed(struct search *sr, char **cause)
-{
-	return mrlg_error(cause, "gaptune: every run failed; the first: %s",
-	    sr->first_cause != NULL ? sr->first_cause : "?");
-}
-
-int
-mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
-    const struct mrlg_impact_params *ip, const struct mrlg_gaptune_spec *spec,
-    mrlg_progress_fn progress, void *arg, struct mrlg_gaptune_result *res, char **cause)
-{
-	struct search sr = SEARCH(ws, st, ip, spec, progress, arg);
-	struct mrlg_kink_spec ks = {
-		.lo = spec->h_lo, .hi = spec->h_hi, .x0 = 0.5 * (spec->h_lo + spec->h_hi),
-		.step = (spec->h_hi - spec->h_lo) / GAP_STEPS, .tol = spec->h_tol,
-		.max_evals = GAP_EVALS,
-	};
-	struct mrlg_impact_result *out = &sr.best;
-	struct mrlg_kink_point best;
-	unsigned n;
-	double F;
-	int rc;
-
-	if (!(spec->l > 0.0 && spec->d > 0.0 && spec->alpha > 0.0 && spec->alpha <= 1.0))
-		return mrlg_error(cause, "gaptune: need l, d > 0 and 0 < alpha <= 1 "
-		    "(got l %g m, d %g m, alpha %g)", spec->l, spec->d, spec->alpha);
-	if (!(spec->h_lo > 0.0 && spec->h_hi > spec->h_lo && spec->h_tol > 0.0))
-		return mrlg_error(cause, "gaptune: need 0 < h_lo < h_hi and h_tol > 0 "
-		    "(got %g, %g, %g m)", spec->h_lo, spec->h_hi, spec->h_tol);
-	mrlg_impact_result_init(&sr.best);
-	rc = mrlg_kink_search(&ks, gap_at, &sr, &best, &n);
-	if (rc != 0)
-		all_failed(&sr, cause);
-	free(sr.first_cause);
-	/* The optimum's own run, for the valve requirement: the least peak of
-	 * the search, which it nearly always is. */
-	if (rc == 0 && sr.x_best != best.x) {
-		mrlg_impact_result_free(&sr.best);
-		mrlg_strut_valve_set(&sr.st.valve, spec->l, spec->d, spec->alpha, best.x,
-		    st->valve.mu);
-		rc = mrlg_gaptune_peak(ws, &sr.st, ip, &F, out, cause);
-		sr.evals++;
-	}
-	res->h = best.x;
-	res->Fs_max = out->Fs_max;
-	res->t_Fs_max = out->t_Fs_max;
-	res->s_max = out->s_max;
-	res->Q_max = out->Q_max;
-	res->dP_Qmax = out->dP_Qmax;
-	res->evals = sr.evals;
-	mrlg_impact_result_free(&sr.best);
-	if (rc != 0)
-		return -1;
-	if (progress != NULL)
-		progress(arg, 1.0);
-	return 0;
-}
-
-/* A bracketed yield stress: a < m < b with fm below fa and fb, or, when an
+/* A bracketed minimum: a < m < b with fm below fa and fb, or, when an
  * end of the range is the best found, that end and its neighbour. */
 struct bracket {
 	double a, m, b, fa, fm, fb;
@@ -315,6 +242,89 @@ bracket_least(struct search *sr, double lo, double hi, struct bracket *k)
 		*k = f > k->fm ? (struct bracket){ k->a, k->m, x, k->fa, k->fm, f } :
 		    (struct bracket){ k->m, x, x, k->fm, f, f };
 	}
+}
+
+/* The gap search's run at h: an early peak is on the falling branch (too
+ * narrow a gap), a late one or a failed run on the rising one. */
+static struct mrlg_kink_point
+gap_at(void *arg, double h)
+{
+	struct search *sr = arg;
+	struct mrlg_kink_point p = { h, objective(h, sr), 1, 0 };
+
+	p.ok = p.F < PENALTY;
+	p.side = p.ok && sr->early ? -1 : 1;
+	return p;
+}
+
+static int
+all_failed(struct search *sr, char **cause)
+{
+	return mrlg_error(cause, "gaptune: every run failed; the first: %s",
+	    sr->first_cause != NULL ? sr->first_cause : "?");
+}
+
+int
+mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip, const struct mrlg_gaptune_spec *spec,
+    mrlg_progress_fn progress, void *arg, struct mrlg_gaptune_result *res, char **cause)
+{
+	struct search sr = SEARCH(ws, st, ip, spec, progress, arg);
+	struct mrlg_kink_spec ks = {
+		.lo = spec->h_lo, .hi = spec->h_hi, .x0 = 0.5 * (spec->h_lo + spec->h_hi),
+		.step = (spec->h_hi - spec->h_lo) / GAP_STEPS, .tol = spec->h_tol,
+		.max_evals = GAP_EVALS, .v_only = 1,
+	};
+	struct bracket k;
+	struct mrlg_impact_result *out = &sr.best;
+	struct mrlg_kink_point best;
+	unsigned n;
+	double F;
+	int rc;
+
+	if (!(spec->l > 0.0 && spec->d > 0.0 && spec->alpha > 0.0 && spec->alpha <= 1.0))
+		return mrlg_error(cause, "gaptune: need l, d > 0 and 0 < alpha <= 1 "
+		    "(got l %g m, d %g m, alpha %g)", spec->l, spec->d, spec->alpha);
+	if (!(spec->h_lo > 0.0 && spec->h_hi > spec->h_lo && spec->h_tol > 0.0))
+		return mrlg_error(cause, "gaptune: need 0 < h_lo < h_hi and h_tol > 0 "
+		    "(got %g, %g, %g m)", spec->h_lo, spec->h_hi, spec->h_tol);
+	mrlg_impact_result_init(&sr.best);
+	/* A severe impact can peak late at every gap and still peak lower
+	 * the wider the gap: no V, and Brent from the least run. */
+	rc = mrlg_kink_search(&ks, gap_at, &sr, &best, &n);
+	if (rc == 1) {
+		bracket_least(&sr, spec->h_lo, spec->h_hi, &k);
+		best.x = k.m;
+		best.F = k.fm;
+		rc = refine(&sr, &k, spec->h_tol, &best.x, &best.F, cause);
+	} else if (rc != 0) {
+		rc = all_failed(&sr, cause);
+	}
+	if (rc == 0 && best.F >= PENALTY)
+		rc = all_failed(&sr, cause);
+	free(sr.first_cause);
+	/* The optimum's own run, for the valve requirement: the least peak of
+	 * the search, which it nearly always is. */
+	if (rc == 0 && sr.x_best != best.x) {
+		mrlg_impact_result_free(&sr.best);
+		mrlg_strut_valve_set(&sr.st.valve, spec->l, spec->d, spec->alpha, best.x,
+		    st->valve.mu);
+		rc = mrlg_gaptune_peak(ws, &sr.st, ip, &F, out, cause);
+		sr.evals++;
+	}
+	res->h = best.x;
+	res->Fs_max = out->Fs_max;
+	res->t_Fs_max = out->t_Fs_max;
+	res->s_max = out->s_max;
+	res->Q_max = out->Q_max;
+	res->dP_Qmax = out->dP_Qmax;
+	res->evals = sr.evals;
+	mrlg_impact_result_free(&sr.best);
+	if (rc != 0)
+		return -1;
+	if (progress != NULL)
+		progress(arg, 1.0);
+	return 0;
 }
 
 /* g is a sentinel, not a difference of peaks. */

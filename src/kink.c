@@ -46,6 +46,16 @@ add_at(struct kink *k, double x)
 	return p.side;
 }
 
+/* Whether a branch's two runs nearest the kink slope the wrong way. */
+static int
+not_v(const struct kink *k)
+{
+	const struct mrlg_kink_point *l = k->l, *r = k->r;
+
+	return (k->nl == 2 && !((l[0].F - l[1].F) / (l[0].x - l[1].x) < 0.0)) ||
+	    (k->nr == 2 && !((r[0].F - r[1].F) / (r[0].x - r[1].x) > 0.0));
+}
+
 /* The kink of the two branches' secant lines; 0 when they do not make a V. */
 static int
 kink_of_lines(const struct kink *k, double *x)
@@ -76,7 +86,7 @@ mrlg_kink_search(const struct mrlg_kink_spec *spec, mrlg_kink_eval_fn eval, void
 	/* The bracket: from the guess outwards in doubling steps until the
 	 * peak changes branch or the range ends. */
 	for (side = add_at(&k, x); !(k.have_l && k.have_r); step *= 2.0) {
-		if ((side < 0 && x >= hi) || (side > 0 && x <= lo))
+		if ((side < 0 && x >= hi) || (side > 0 && x <= lo) || (spec->v_only && not_v(&k)))
 			break;
 		x = side < 0 ? fmin(hi, x + step) : fmax(lo, x - step);
 		side = add_at(&k, x);
@@ -87,6 +97,8 @@ mrlg_kink_search(const struct mrlg_kink_spec *spec, mrlg_kink_eval_fn eval, void
 	 * when the bracket has not halved in two runs (a stale line, its
 	 * points far from the kink, keeps the kink on one side). */
 	while (k.have_l && k.have_r && (w = k.xr - k.xl) > tol && k.evals < spec->max_evals) {
+		if (spec->v_only && not_v(&k))
+			break;
 		if (w > 0.5 * w2 || !kink_of_lines(&k, &x) || !(x > k.xl && x < k.xr))
 			x = k.xl + 0.5 * w;
 		/* At least nearly tol from both ends: a kink known to about
@@ -100,6 +112,8 @@ mrlg_kink_search(const struct mrlg_kink_spec *spec, mrlg_kink_eval_fn eval, void
 		add_at(&k, x);
 	}
 	*evals = k.evals;
+	if (spec->v_only && not_v(&k))
+		return 1;
 	/* The least peak is at one of the two runs nearest the kink (or at
 	 * the end of the range the peak falls towards). */
 	if (k.nl > 0)

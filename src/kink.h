@@ -25,12 +25,16 @@ struct mrlg_kink_spec {
 	double step;		/* the first bracketing step, doubled at each next */
 	double tol;		/* the width of the final bracket */
 	unsigned max_evals;	/* runs at most */
+	int v_only;		/* non-zero: give up (return 1) when a branch's two
+				   runs nearest the kink slope the wrong way (the
+				   runs are then no V: the least is elsewhere) */
 };
 
 /* Search for the kink of eval over spec's range.  *best gets the finished
  * run with the least peak of the two nearest the kink on either side (the
  * end of the range the kink lies beyond, when it does); *evals the runs
- * used.  0, or -1 when no run finished. */
+ * used.  0, -1 when no run finished, or 1 (spec->v_only) when the runs are
+ * not a V. */
 int mrlg_kink_search(const struct mrlg_kink_spec *spec, mrlg_kink_eval_fn eval, void *arg,
     struct mrlg_kink_point *best, unsigned *evals);
 
