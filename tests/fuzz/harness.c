@@ -26,7 +26,7 @@
 #include "material.h"
 #include "measure.h"
 
-#define FUZZ_SET_KEY_MAX 128	/* mrlg-report's own limit on a --set key */
+#define FUZZ_SETS_MAX 64	/* mrlg-report's own limit on --set options */
 #define FUZZ_QUANTITIES 128
 
 int fuzz_abort_on_fault;
@@ -263,43 +263,40 @@ out:
 	free(text);
 }
 
-/* Apply the "key=value" lines of the %%set segment. */
+/* Apply the lines of the %%set segment as mrlg-report applies its --set
+ * options: all in one mrlg_case_set_all, so the case is checked once (the
+ * check loads the material curves) and a refusal leaves it as it was.  Empty
+ * lines are skipped, and lines past mrlg-report's limit of options. */
 static void
 apply_sets(struct mrlg_case *c, const struct segment *seg, struct fuzz_result *res)
 {
-	const char *p = (const char *)seg->p, *end = p + seg->len, *nl, *eq;
+	const char *p = (const char *)seg->p, *end = p + seg->len, *nl;
+	char *line[FUZZ_SETS_MAX], *cause = NULL;
 	struct mrlg_case *before;
-	char *line, *cause;
-	size_t len;
+	size_t len, n = 0, i;
 
 	if ((before = malloc(sizeof *before)) == NULL)
 		return;
-	while (p < end) {
+	while (p < end && n < FUZZ_SETS_MAX) {
 		nl = memchr(p, '\n', (size_t)(end - p));
 		len = nl ? (size_t)(nl - p) : (size_t)(end - p);
 		/* An argument cannot hold a NUL: the line ends at the first one. */
-		if ((line = strndup(p, len)) == NULL)
-			break;
+		if (len > 0 && *p != '\0' && (line[n] = strndup(p, len)) != NULL)
+			n++;
 		p += len + (nl != NULL);
-		eq = strchr(line, '=');
-		if (eq == NULL || eq == line || (size_t)(eq - line) >= FUZZ_SET_KEY_MAX) {
-			free(line);
-			continue;	/* mrlg-report refuses these itself */
-		}
-		line[eq - line] = '\0';
-		*before = *c;
-		cause = NULL;
-		if (mrlg_case_set(c, line, eq + 1, &cause) != 0) {
-			if (cause == NULL)
-				fault(res, "--set %s refused without a message", line);
-			else
-				note(res, cause);
-			if (memcmp(before, c, sizeof *c) != 0)
-				fault(res, "a refused --set %s changed the case", line);
-		}
-		free(cause);
-		free(line);
 	}
+	*before = *c;
+	if (n > 0 && mrlg_case_set_all(c, (const char *const *)line, n, &cause) != 0) {
+		if (cause == NULL)
+			fault(res, "--set %s... refused without a message", line[0]);
+		else
+			note(res, cause);
+		if (memcmp(before, c, sizeof *c) != 0)
+			fault(res, "a refused --set %s... changed the case", line[0]);
+	}
+	for (i = 0; i < n; i++)
+		free(line[i]);
+	free(cause);
 	free(before);
 }
 

@@ -3,9 +3,9 @@
  *
  * An input is a case file, optionally followed by sections that each start
  * with a line of their own:
- *	%%set	lines "section.key=value", applied with mrlg_case_set as
- *		mrlg-report --set would (to the built-in case if the file is
- *		refused)
+ *	%%set	lines "section.key=value", applied all at once with
+ *		mrlg_case_set_all as mrlg-report's --set options are (to the
+ *		built-in case if the file is refused; at most 64, its limit)
  *	%%bh	the text of fuzz.bh, a steel curve the case may name
  *	%%bht	the text of fuzz.bht, a fluid curve the case may name
  * The libFuzzer targets and the replay test of make check share this code. */
