@@ -8,7 +8,6 @@
 
 #include <ctype.h>
 #include <errno.h>
-#include <float.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
@@ -30,7 +29,6 @@
 #include "units.h"
 
 #define CASE_LINE_MAX 199	/* inih's INI_MAX_LINE less the NUL */
-#define CASE_MSG_VALUE 48	/* a value with its unit in a message */
 
 _Static_assert(sizeof(((struct mrlg_case *)0)->line) / sizeof(int) >= 92,
     "struct mrlg_case.line must have a slot per schema key");
@@ -521,21 +519,6 @@ fail:
 	return -1;
 }
 
-/* A value for a message: scale times the SI value, in unit; in SI where that
- * would overflow, and as "more than" the largest double where the value
- * itself does (a product of two huge keys).  buf holds CASE_MSG_VALUE bytes. */
-static const char *
-msg_value(char *buf, double si, double scale, const char *unit, const char *si_unit)
-{
-	if (isfinite(si * scale))
-		snprintf(buf, CASE_MSG_VALUE, "%g %s", si * scale, unit);
-	else if (isfinite(si))
-		snprintf(buf, CASE_MSG_VALUE, "%g %s", si, si_unit);
-	else
-		snprintf(buf, CASE_MSG_VALUE, "more than %g %s", DBL_MAX, si_unit);
-	return buf;
-}
-
 /* Fail with "file:line: section.key: reason" for the key named dotted. */
 static int __attribute__((format(printf, 4, 5)))
 case_fail(char **cause, const struct mrlg_case *c, const char *dotted, const char *fmt, ...)
@@ -833,24 +816,24 @@ check_measurement(const struct mrlg_case *c, char **cause)
 int
 mrlg_case_check(const struct mrlg_case *c, char **cause)
 {
-	char a[CASE_MSG_VALUE], b[CASE_MSG_VALUE], d[CASE_MSG_VALUE];
+	char a[MRLG_ERROR_VALUE], b[MRLG_ERROR_VALUE], d[MRLG_ERROR_VALUE];
 	struct mrlg_materials mat;
 
 	if (c->a2o <= c->a2i)
 		return case_fail(cause, c, "strut.a2o", "must exceed strut.a2i (%s)",
-		    msg_value(a, c->a2i, 1e4, "cm2", "m2"));
+		    mrlg_error_value(a, c->a2i, 1e4, "cm2", "m2"));
 	if (c->stroke > 0 && c->stroke * c->a2i >= c->v20)
 		return case_fail(cause, c, "strut.stroke", "%s would empty chamber 2 "
-		    "(v20 / a2i = %s)", msg_value(a, c->stroke, 1e3, "mm", "m"),
-		    msg_value(b, c->v20 / c->a2i, 1e3, "mm", "m"));
+		    "(v20 / a2i = %s)", mrlg_error_value(a, c->stroke, 1e3, "mm", "m"),
+		    mrlg_error_value(b, c->v20 / c->a2i, 1e3, "mm", "m"));
 	if (c->stroke > 0 && c->stroke * c->a2o >= c->va0)
 		return case_fail(cause, c, "strut.va0", "%s of gas is exhausted by the "
 		    "%s stroke at zero load (a2o stroke = %s)",
-		    msg_value(a, c->va0, 1e6, "cm3", "m3"), msg_value(b, c->stroke, 1e3, "mm", "m"),
-		    msg_value(d, c->stroke * c->a2o, 1e6, "cm3", "m3"));
+		    mrlg_error_value(a, c->va0, 1e6, "cm3", "m3"), mrlg_error_value(b, c->stroke, 1e3, "mm", "m"),
+		    mrlg_error_value(d, c->stroke * c->a2o, 1e6, "cm3", "m3"));
 	if (c->d_pre >= c->D)
 		return case_fail(cause, c, "preliminary.d", "must be less than valve.D (%s)",
-		    msg_value(a, c->D, 1e3, "mm", "m"));
+		    mrlg_error_value(a, c->D, 1e3, "mm", "m"));
 	if (c->h_min >= c->h_max)
 		return case_fail(cause, c, "preliminary.h_max", "must exceed preliminary.h_min");
 	if (c->I_short < c->I_rating)

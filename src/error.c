@@ -1,6 +1,8 @@
 /* error.c - heap-allocated error messages for the engine. */
 #include <config.h>
 
+#include <float.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,4 +64,20 @@ mrlg_error(char **cause, const char *fmt, ...)
 	if (*cause != NULL)
 		*cause = printable(*cause);
 	return -1;
+}
+
+const char *
+mrlg_error_value(char *buf, double si, double scale, const char *unit, const char *si_unit)
+{
+	const char *u = isfinite(si * scale) ? unit : si_unit;
+
+	if (isfinite(si * scale))
+		snprintf(buf, MRLG_ERROR_VALUE, "%g", si * scale);
+	else if (isfinite(si))
+		snprintf(buf, MRLG_ERROR_VALUE, "%g", si);
+	else
+		snprintf(buf, MRLG_ERROR_VALUE, "more than %g", DBL_MAX);
+	if (*u != '\0')
+		snprintf(buf + strlen(buf), MRLG_ERROR_VALUE - strlen(buf), " %s", u);
+	return buf;
 }

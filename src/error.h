@@ -11,4 +11,14 @@
 int mrlg_error(char **cause, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
+/* The longest text mrlg_error_value writes, with the NUL. */
+#define MRLG_ERROR_VALUE 48
+
+/* A value for a message, in buf (MRLG_ERROR_VALUE bytes): "%g unit" of
+ * scale times the SI value si, or "%g si_unit" where that would overflow,
+ * or "more than" the largest double where si itself is not finite (a
+ * product of two huge values); no unit where it is "".  Returns buf. */
+const char *mrlg_error_value(char *buf, double si, double scale, const char *unit,
+    const char *si_unit);
+
 #endif

@@ -10,6 +10,7 @@
 int
 mrlg_geometry_solve(struct mrlg_geometry *g, char **cause)
 {
+	char n[MRLG_ERROR_VALUE], wire[MRLG_ERROR_VALUE], hc[MRLG_ERROR_VALUE];
 	double k, disc, layers;
 
 	if (!(g->D > 0 && g->l > 0 && g->h > 0 && g->wire_d > 0 && g->stages >= 1 && g->wraps >= 1))
@@ -18,8 +19,8 @@ mrlg_geometry_solve(struct mrlg_geometry *g, char **cause)
 	k = g->wc + g->h;
 	disc = 0.5 * g->D * g->D - k * k;
 	if (!isfinite(disc))
-		return mrlg_error(cause, "geometry out of range: D = %g m, coil width %g m",
-		    g->D, g->wc);
+		return mrlg_error(cause, "geometry out of range: D = %g m, coil width %s",
+		    g->D, mrlg_error_value(wire, g->wc, 1, "m", "m"));
 	/* Eq. 6a has a positive root only while wc + h < D / 2. */
 	if (disc <= k * k)
 		return mrlg_error(cause, "Eq. 6a has no positive root: coil width %.3g mm plus gap "
@@ -39,12 +40,14 @@ mrlg_geometry_solve(struct mrlg_geometry *g, char **cause)
 	/* A small tolerance keeps an exact fit (hc = k wire_d) from losing a layer. */
 	layers = floor(g->hc / g->wire_d * (1.0 + 1e-12));
 	if (layers < 1)
-		return mrlg_error(cause, "no room for a coil: coil height %.3g mm is less than "
-		    "one wire diameter", g->hc * 1e3);
+		return mrlg_error(cause, "no room for a coil: coil height %s is less than "
+		    "one wire diameter", mrlg_error_value(hc, g->hc, 1e3, "mm", "m"));
 	/* The turns are counted in an int. */
 	if (!(layers <= INT_MAX / g->wraps))
-		return mrlg_error(cause, "%.3g layers of %.3g mm wire in a %.3g mm coil are too "
-		    "many turns to count", layers, g->wire_d * 1e3, g->hc * 1e3);
+		return mrlg_error(cause, "%s layers of %s wire in a %s coil are too many turns "
+		    "to count", mrlg_error_value(n, layers, 1, "", ""),
+		    mrlg_error_value(wire, g->wire_d, 1e3, "mm", "m"),
+		    mrlg_error_value(hc, g->hc, 1e3, "mm", "m"));
 	g->layers = (int)layers;
 	g->turns = g->wraps * g->layers;
 	return 0;
