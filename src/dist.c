@@ -189,6 +189,18 @@ dist_truncnormal(struct mrlg_dist *d, char **cause)
 	return 0;
 }
 
+/* Every draw of d, at any u in (0, 1) a double can hold, must be a number:
+ * normal(0, 1e308) or lognormal(1, 1e300) would draw infinities. */
+static int
+dist_finite(const struct mrlg_dist *d, const struct dist_form *form, char **cause)
+{
+	if (!isfinite(mrlg_dist_quantile(d, DBL_TRUE_MIN)) ||
+	    !isfinite(mrlg_dist_quantile(d, 1 - DBL_EPSILON / 2)))
+		return mrlg_error(cause, "%s: so wide a distribution draws values beyond the "
+		    "range of a double", form->usage);
+	return 0;
+}
+
 int
 mrlg_dist_parse(struct mrlg_dist *d, const char *text, const char *si_unit, double min,
     double max, int min_open, char **cause)
@@ -224,13 +236,13 @@ mrlg_dist_parse(struct mrlg_dist *d, const char *text, const char *si_unit, doub
 			return mrlg_error(cause, "uniform(a, b): a must be below b");
 		d->a = v[0];
 		d->b = v[1];
-		return 0;
+		return dist_finite(d, form, cause);
 	case MRLG_DIST_NORMAL:
 		if (!(v[1] > 0))
 			return mrlg_error(cause, "normal(mean, sd): sd must be greater than 0");
 		d->a = v[0];
 		d->b = v[1];
-		return 0;
+		return dist_finite(d, form, cause);
 	case MRLG_DIST_LOGNORMAL:
 		if (!(v[0] > 0))
 			return mrlg_error(cause, "lognormal(median, factor): median must be "
@@ -240,7 +252,7 @@ mrlg_dist_parse(struct mrlg_dist *d, const char *text, const char *si_unit, doub
 			    "greater than 1 (it is the geometric standard deviation)");
 		d->a = log(v[0]);
 		d->b = log(v[1]);
-		return 0;
+		return dist_finite(d, form, cause);
 	case MRLG_DIST_TRUNCNORMAL:
 		if (!(v[1] > 0))
 			return mrlg_error(cause, "truncnormal(mean, sd, lo, hi): sd must be greater "
