@@ -125,6 +125,10 @@ test_dist(void)
 	refused("uniform(2 m, 1 m)", "m", 0, DBL_MAX, "a must be below b");
 	refused("truncnormal(1 m, 1 m, 3 m, 2 m)", "m", 0, DBL_MAX, "lo must be below hi");
 	refused("lognormal(1 m, 0.5)", "m", 0, DBL_MAX, "factor must be greater than 1");
+	/* Found by fuzz-dist: draws beyond the range of a double. */
+	refused("lognormal(1 m, 3e61)", "m", 0, DBL_MAX, "beyond the range of a double");
+	refused("normal(1 m, 1e307 m)", "m", 0, DBL_MAX, "beyond the range of a double");
+	refused("uniform(-1e308 m, 1e308 m)", "m", -DBL_MAX, DBL_MAX, "beyond the range of a double");
 	refused("uniform(1 kg, 2 kg)", "m", 0, DBL_MAX, "cannot be converted");
 	refused("uniform(0 kg, 2 kg)", "kg", 0, DBL_MAX, "out of the key's range");
 	refused("normal(1 m)", "m", 0, DBL_MAX, "takes 2 values, not 1");
