@@ -988,7 +988,7 @@ format_real(double si, const struct mrlg_key *k, char *buf, size_t size)
 
 	if (k->shown[0] == '\0' || mrlg_units_from_si(si, k->unit, k->shown, &v, NULL) != 0)
 		snprintf(buf, size, "%.15g", si);
-	else if (!isnormal(v) && v != 0)	/* overflows or underflows in that unit */
+	else if (!isnormal(v) && si != 0)	/* overflows or underflows in that unit */
 		snprintf(buf, size, "%.15g %s", si, k->unit);
 	else
 		snprintf(buf, size, "%.15g %s", v, k->shown);
