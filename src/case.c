@@ -826,20 +826,24 @@ check_measurement(const struct mrlg_case *c, char **cause)
 int
 mrlg_case_check(const struct mrlg_case *c, char **cause)
 {
+	char a[MRLG_ERROR_VALUE], b[MRLG_ERROR_VALUE], d[MRLG_ERROR_VALUE];
 	struct mrlg_materials mat;
 
 	if (c->a2o <= c->a2i)
-		return case_fail(cause, c, "strut.a2o", "must exceed strut.a2i (%g cm2)", c->a2i * 1e4);
+		return case_fail(cause, c, "strut.a2o", "must exceed strut.a2i (%s)",
+		    mrlg_error_value(a, c->a2i, 1e4, "cm2", "m2"));
 	if (c->stroke > 0 && c->stroke * c->a2i >= c->v20)
-		return case_fail(cause, c, "strut.stroke", "%g mm would empty chamber 2 "
-		    "(v20 / a2i = %g mm)", c->stroke * 1e3, c->v20 / c->a2i * 1e3);
+		return case_fail(cause, c, "strut.stroke", "%s would empty chamber 2 "
+		    "(v20 / a2i = %s)", mrlg_error_value(a, c->stroke, 1e3, "mm", "m"),
+		    mrlg_error_value(b, c->v20 / c->a2i, 1e3, "mm", "m"));
 	if (c->stroke > 0 && c->stroke * c->a2o >= c->va0)
-		return case_fail(cause, c, "strut.va0", "%g cm3 of gas is exhausted by the "
-		    "%g mm stroke at zero load (a2o stroke = %g cm3)", c->va0 * 1e6,
-		    c->stroke * 1e3, c->stroke * c->a2o * 1e6);
+		return case_fail(cause, c, "strut.va0", "%s of gas is exhausted by the "
+		    "%s stroke at zero load (a2o stroke = %s)",
+		    mrlg_error_value(a, c->va0, 1e6, "cm3", "m3"), mrlg_error_value(b, c->stroke, 1e3, "mm", "m"),
+		    mrlg_error_value(d, c->stroke * c->a2o, 1e6, "cm3", "m3"));
 	if (c->d_pre >= c->D)
-		return case_fail(cause, c, "preliminary.d", "must be less than valve.D (%g mm)",
-		    c->D * 1e3);
+		return case_fail(cause, c, "preliminary.d", "must be less than valve.D (%s)",
+		    mrlg_error_value(a, c->D, 1e3, "mm", "m"));
 	if (c->h_min >= c->h_max)
 		return case_fail(cause, c, "preliminary.h_max", "must exceed preliminary.h_min");
 	if (c->I_short < c->I_rating)
@@ -1049,6 +1053,8 @@ format_real(double si, const struct mrlg_key *k, char *buf, size_t size)
 
 	if (k->shown[0] == '\0' || mrlg_units_from_si(si, k->unit, k->shown, &v, NULL) != 0)
 		snprintf(buf, size, "%.15g", si);
+	else if (!isnormal(v) && si != 0)	/* overflows or underflows in that unit */
+		snprintf(buf, size, "%.15g %s", si, k->unit);
 	else
 		snprintf(buf, size, "%.15g %s", v, k->shown);
 }
