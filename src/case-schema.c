@@ -45,7 +45,11 @@ static const struct mrlg_key case_keys[] = {
 	{ "fluid", "tau_y_max", MRLG_KEY_REAL, "Pa", "kPa", 0, BIG, 1, NULL, "τ<sub>y,max</sub>", "maximum yield stress (Table 1)", AT(tau_y_max) },
 	{ "fluid", "Bf", MRLG_KEY_REAL, "T", "T", 0, BIG, 1, NULL, "<i>B</i><sub>f</sub>", "flux density in the fluid at the maximum yield stress (Table 1)", AT(Bf) },
 	{ "fluid", "Hf", MRLG_KEY_REAL, "A/m", "kA/m", 0, BIG, 1, NULL, "<i>H</i><sub>f</sub>", "field strength in the fluid at the maximum yield stress (Table 1)", AT(Hf) },
-	{ "fluid", "beta", MRLG_KEY_REAL, "Pa", "GPa", 0, BIG, 1, NULL, "β", "bulk modulus (Table 1)", AT(beta) },
+	/* β at most 20 GPa: past any MR fluid's carrier liquid (hydraulic oils
+	 * 1.4-2 GPa, water 2.2, glycols under 3); a stiffer "fluid" makes the
+	 * chamber's pressure relax in nanoseconds, and every impact runs to its
+	 * step limit (0.9 s for a --summary at 50 GPa, 0.07 s at 10). */
+	{ "fluid", "beta", MRLG_KEY_REAL, "Pa", "GPa", 0, 20e9, 1, NULL, "β", "bulk modulus (Table 1)", AT(beta) },
 	{ "fluid", "mu", MRLG_KEY_REAL, "Pa s", "Pa s", 0, BIG, 1, NULL, "μ", "plastic viscosity (Table 1)", AT(mu) },
 	{ "fluid", "rho", MRLG_KEY_REAL, "kg/m3", "kg/m3", 0, BIG, 1, "3290 kg/m3", "ρ", "density, for the Reynolds number (Eq. 8)", AT(rho) },
 	{ "fluid", "curve", MRLG_KEY_TEXT, "1", "", 0, 0, 0, "mr-fluid.bht", "", "H, B, yield-stress data file of the fluid", AT(fluid_curve) },

@@ -41,6 +41,7 @@ refuse malformed "$W/malformed.ini:$L_h: valve.h: 'abc' is not a number" 's/^h =
 refuse nan "$W/nan.ini:$L_h: valve.h: 'nan mm' is not a number" 's/^h = .*/h = nan mm/'
 refuse inf "$W/inf.ini:$L_h: valve.h: 'inf' is not a number" 's/^h = .*/h = inf/'
 refuse huge "$W/huge.ini:$L_h: valve.h: '1e999 mm' is out of range" 's/^h = .*/h = 1e999 mm/'
+refuse stiff-fluid "$W/stiff-fluid.ini:$(line_of beta): fluid.beta: must be greater than 0 and at most 2e+10 Pa" 's/^beta = .*/beta = 25 GPa/'
 refuse wrong-unit "$W/wrong-unit.ini:$L_h: valve.h: unit 'kg' cannot be converted to m" 's/^h = .*/h = 5 kg/'
 refuse unknown-unit "$W/unknown-unit.ini:$L_h: valve.h: unknown unit 'furlongz'" 's/^h = .*/h = 3 furlongz/'
 refuse zero-gap "$W/zero-gap.ini:$L_h: valve.h: must be greater than 0 m" 's/^h = .*/h = 0 mm/'
