@@ -210,8 +210,9 @@ mrlg_survey_design(struct mrlg_survey *s, const struct mrlg_flow *f, enum mrlg_i
 	mrlg_case_impact(&f->c, MRLG_WORST, f->c.tau_y_max, &s->ip);
 	/* Each sample is an impact of the case's control strategy, its law's
 	 * model of the gear the design's (a sample's variations are the
-	 * plant's, not the law's). */
-	if (mrlg_coil_map_init(&s->map, &f->selected.geo, &f->mat, f->c.tau_y_max,
+	 * plant's, not the law's).  Only the plateau law reads the coil table. */
+	if (mrlg_control_strategy_parse(f->c.strategy) == MRLG_CONTROL_PLATEAU &&
+	    mrlg_coil_map_init(&s->map, &f->selected.geo, &f->mat, f->c.tau_y_max,
 	    f->c.resistivity, 1.25 * f->c.I_short, cause) != 0)
 		return -1;
 	if (mrlg_case_control(&f->c, &s->map, f->control.orifice.A, &s->st, &s->ip, &s->law))

@@ -52,7 +52,7 @@ struct mrlg_survey {
 	struct mrlg_strut st;
 	struct mrlg_impact_params ip;
 	struct mrlg_impact_opts opts;
-	struct mrlg_coil_map map;	/* the design's coil table, for law */
+	struct mrlg_coil_map map;	/* the design's coil table, for law (plateau only) */
 	struct mrlg_control law;	/* the case's control (ip.control points here, or NULL) */
 	int designed;
 };
