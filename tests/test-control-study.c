@@ -298,8 +298,13 @@ test_passive(void)
 	printf("# passive, A = %.4g mm2: engine peak %.2f N, stroke %.4f mm; RK4 here %.2f N, "
 	    "%.4f mm\n", f.control.orifice.A * 1e6, f.control.passive_run.Fs_max,
 	    f.control.passive_run.s_max * 1e3, Fs_max, s_max * 1e3);
-	check_true(f.control.passive_run.P2_min > MRLG_STRUT_PV,
-	    "the engine's passive run does not cavitate (the RK4 here has no cavitation)");
+	/* In the compression stroke, which the RK4 is compared over: the run
+	 * goes on to the rebound, where it cavitates at every area near the
+	 * kink, and P2_min is then the vapour pressure give or take rounding. */
+	check_true(f.control.passive_run.t_cav < 0.0 ||
+	    f.control.passive_run.t_cav > f.control.passive_run.t_s_max,
+	    "the engine's passive run does not cavitate in the compression stroke (the RK4 "
+	    "here has no cavitation)");
 	check_rel(f.control.passive_run.Fs_max, Fs_max, 2e-6,
 	    "passive, tuned orifice: the engine's peak strut force is the RK4's, N");
 	check_rel(f.control.passive_run.s_max, s_max, 2e-6,
