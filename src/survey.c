@@ -210,7 +210,9 @@ mrlg_survey_design(struct mrlg_survey *s, const struct mrlg_flow *f, enum mrlg_i
 	mrlg_case_impact(&f->c, MRLG_WORST, f->c.tau_y_max, &s->ip);
 	/* Each sample is an impact of the case's control strategy, its law's
 	 * model of the gear the design's (a sample's variations are the
-	 * plant's, not the law's).  Only the plateau law reads the coil table. */
+	 * plant's, not the law's, but for the sink speed the aircraft measures
+	 * at touchdown: mrlg_survey_sample).  Only the plateau law reads the
+	 * coil table. */
 	if (mrlg_control_strategy_parse(f->c.strategy) == MRLG_CONTROL_PLATEAU &&
 	    mrlg_coil_map_init(&s->map, &f->selected.geo, &f->mat, f->c.tau_y_max,
 	    f->c.resistivity, 1.25 * f->c.I_short, cause) != 0)
@@ -259,6 +261,7 @@ mrlg_survey_sample(const struct mrlg_survey *s, struct mrlg_impact_ws *ws, uint6
 {
 	struct mrlg_strut st = s->st;
 	struct mrlg_impact_params ip = s->ip;
+	struct mrlg_control law;
 	struct mrlg_impact_result res;
 	int j, ok = 1, rc;
 	char *base;
@@ -277,6 +280,15 @@ mrlg_survey_sample(const struct mrlg_survey *s, struct mrlg_impact_ws *ws, uint6
 	if (!ok || mrlg_strut_check(&st, NULL) != 0 || mrlg_impact_params_check(&ip, NULL) != 0) {
 		row->status = MRLG_SURVEY_OUT_OF_RANGE;
 		return;
+	}
+	/* The sink speed at touchdown is what the aircraft measures, so the
+	 * law's observer starts from the sample's (as mrlg_control_setup sets
+	 * it for the envelope's points); the rest of its model stays the
+	 * design's. */
+	if (ip.control == &s->law) {
+		law = s->law;
+		law.v_contact = ip.vsink;
+		ip.control = &law;
 	}
 	mrlg_impact_result_init(&res);
 	rc = mrlg_impact_run(ws, &st, &ip, &s->opts, &res, NULL);

@@ -339,6 +339,21 @@ test_survey(void)
 		    row.Fs_max, row.eta, f->final_run.Fs_max, f->final_run.eta);
 		check_true(fabs(row.Fs_max - f->final_run.Fs_max) > 1e-3 * f->final_run.Fs_max,
 		    "plateau: the sample is not the constant-yield-stress final run (peak force)");
+		/* At another sink speed the law's observer starts from the
+		 * sample's, which the aircraft measures at touchdown; the rest
+		 * of the law's model stays the case's. */
+		one_value_survey(s, f, &c, 1.5);
+		mrlg_survey_sample(s, ws, 0, &row);
+		law.v_contact = 1.5;
+		ip.vsink = 1.5;
+		rc = mrlg_impact_run(ws, &st, &ip, &o, &res, NULL);
+		check_true(rc == 0 && row.status == MRLG_SURVEY_OK && row.Fs_max == res.Fs_max &&
+		    row.s_max == res.s_max && row.eta == res.eta,
+		    "plateau at 1.5 m/s: the observer starts from the sample's sink speed, bit for bit");
+		law.v_contact = c.Vsink;
+		rc = mrlg_impact_run(ws, &st, &ip, &o, &res, NULL);
+		check_true(rc == 0 && row.Fs_max != res.Fs_max,
+		    "plateau at 1.5 m/s: not the run whose observer starts from the case's speed");
 		mrlg_impact_result_free(&res);
 	}
 	/* Full factorial: 3 × 2 cells × 4 draws, the last grid key fastest. */
