@@ -8,7 +8,7 @@ render_libmrlgplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PTHREAD_CFLAGS)
 render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
 	render/plot.c render/plot.h render/plot-int.h \
-	render/plot-ticks.c render/plot-draw.c render/plot-place.c render/plot-contour.c \
+	render/plot-ticks.c render/plot-draw.c render/plot-thin.c render/plot-place.c render/plot-contour.c \
 	render/page-table.c render/page-table.h \
 	render/page.c render/page.h
 

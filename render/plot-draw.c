@@ -93,6 +93,7 @@ static void
 draw_polyline(cairo_t *cr, const struct plot_frame *f, const struct plot_series *s)
 {
 	double ax, ay, bx, by, cx0, cy0, cx1, cy1, lx = 0, ly = 0;
+	struct plot_thin thin = { .pending = 0 };
 	int have_a, have_b, pen = 0;
 	size_t i;
 
@@ -108,8 +109,8 @@ draw_polyline(cairo_t *cr, const struct plot_frame *f, const struct plot_series 
 			    f->x0 - PLOT_CLIP_MARGIN, f->y0 - PLOT_CLIP_MARGIN,
 			    f->x1 + PLOT_CLIP_MARGIN, f->y1 + PLOT_CLIP_MARGIN)) {
 				if (!pen || cx0 != lx || cy0 != ly)
-					cairo_move_to(cr, cx0, cy0);
-				cairo_line_to(cr, cx1, cy1);
+					plot_thin_move(&thin, cr, cx0, cy0);
+				plot_thin_line(&thin, cx1, cy1);
 				lx = cx1, ly = cy1;
 				pen = 1;
 			} else
@@ -118,6 +119,7 @@ draw_polyline(cairo_t *cr, const struct plot_frame *f, const struct plot_series 
 			pen = 0;
 		ax = bx, ay = by, have_a = have_b;
 	}
+	plot_thin_flush(&thin);
 	plot_set_line(cr, &s->style);
 	cairo_stroke(cr);
 }

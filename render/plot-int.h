@@ -43,6 +43,21 @@
 #define PLOT_XTICK_SEP		6.0	/* least space between x tick labels */
 #define PLOT_CLIP_MARGIN	4.0	/* polylines are cut this far outside */
 
+/* A polyline drawn with its points thinned (plot-thin.c): a move, lines,
+ * and a flush before the path is stroked or moved again. */
+struct plot_thin {
+	cairo_t *cr;
+	double ex, ey;		/* the last point kept */
+	double px, py;		/* the point pending, not yet drawn */
+	double d;		/* its distance from the kept point */
+	double ux, uy;		/* the direction angles are measured from */
+	double lo, hi;		/* the window of directions the line may take */
+	int pending;
+};
+void plot_thin_move(struct plot_thin *t, cairo_t *cr, double x, double y);
+void plot_thin_line(struct plot_thin *t, double x, double y);
+void plot_thin_flush(struct plot_thin *t);
+
 /* Legends and annotations. */
 #define PLOT_LEGEND_SAMPLE	24.0	/* line sample of a legend row */
 #define PLOT_LEGEND_TEXT_GAP	4.0	/* sample to text */

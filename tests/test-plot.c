@@ -17,6 +17,7 @@
 #include "check.h"
 #include "page.h"
 #include "plot.h"
+#include "plot-int.h"
 #include "text.h"
 
 static char dir[] = "test-plot.XXXXXX";
@@ -443,6 +444,80 @@ test_font(void)
 	cairo_surface_destroy(s);
 }
 
+/* Distance of (x, y) from the segment (ax, ay)-(bx, by). */
+static double
+seg_dist(double x, double y, double ax, double ay, double bx, double by)
+{
+	double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, u;
+
+	u = l2 > 0 ? ((x - ax) * dx + (y - ay) * dy) / l2 : 0;
+	u = u < 0 ? 0 : u > 1 ? 1 : u;
+	return hypot(x - ax - u * dx, y - ay - u * dy);
+}
+
+/* A polyline's thinning keeps every point it leaves out within 0.001 pt of
+ * the line drawn, keeps the ends and every turn back, and leaves out most
+ * points of a densely sampled smooth curve. */
+static void
+test_thin(void)
+{
+	enum { N = 4000 };
+	static double x[N], y[N];
+	cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10);
+	cairo_t *cr = cairo_create(sf);
+	struct plot_thin t = { .pending = 0 };
+	const double q = 1.0 / 65536;	/* cairo's fixed point, 1/256 of a device unit */
+	cairo_path_t *path;
+	double px[N], py[N], worst = 0, d, best;
+	int i, k, n = 0, seg;
+
+	/* A damped oscillation at 0.1 pt a point, with a turn back, a
+	 * straight run and a repeated point, like a strut's force and stroke. */
+	for (i = 0; i < N; i++) {
+		double s = 0.1 * i;
+
+		x[i] = i < 3000 ? s : 600 - s;
+		y[i] = i >= 1000 && i < 1500 ? 80 : 100 * exp(-s / 150) * sin(s / 20);
+	}
+	x[2000] = x[1999], y[2000] = y[1999];
+	/* cairo keeps a path in 1/256 of its device unit: a device unit of
+	 * 1/256 pt here, so that what is read back is what was drawn. */
+	cairo_scale(cr, 256, 256);
+	plot_thin_move(&t, cr, x[0], y[0]);
+	for (i = 1; i < N; i++)
+		plot_thin_line(&t, x[i], y[i]);
+	plot_thin_flush(&t);
+	path = cairo_copy_path(cr);
+	for (k = 0; k < path->num_data; k += path->data[k].header.length)
+		if (n < N) {
+			px[n] = path->data[k + 1].point.x;
+			py[n] = path->data[k + 1].point.y;
+			n++;
+		}
+	cairo_path_destroy(path);
+	check_true(n > 1 && fabs(px[0] - x[0]) <= q && fabs(py[0] - y[0]) <= q &&
+	    fabs(px[n - 1] - x[N - 1]) <= q && fabs(py[n - 1] - y[N - 1]) <= q,
+	    "thinning: the first and the last point are kept");
+	for (i = 0, seg = 0; i < N; i++) {
+		best = INFINITY;
+		for (k = seg; k + 1 < n; k++) {
+			d = seg_dist(x[i], y[i], px[k], py[k], px[k + 1], py[k + 1]);
+			if (d < best)
+				best = d;
+		}
+		if (best > worst)
+			worst = best;
+	}
+	check_abs(worst, 0, 1e-3 + q, "thinning: every point within 0.001 pt of the line drawn");
+	for (k = 0; k < n && !(fabs(px[k] - x[3000]) <= q && fabs(py[k] - y[3000]) <= q); k++)
+		;
+	check_true(k < n, "thinning: the turn back is kept");
+	printf("# thinning kept %d of %d points\n", n, N);
+	check_true(n < N / 2, "thinning: most points of a dense smooth curve are left out");
+	cairo_destroy(cr);
+	cairo_surface_destroy(sf);
+}
+
 int
 main(void)
 {
@@ -456,6 +531,7 @@ main(void)
 	test_errors();
 	test_figure_blank();
 	test_font();
+	test_thin();
 	rmdir(dir);
 	text_cleanup();
 	return check_done();
