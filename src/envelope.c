@@ -16,6 +16,11 @@
 #define ENVELOPE_MAX_THREADS 64
 #define ENVELOPE_MAX_STEPS 20000	/* a landing needing more chatters: recorded as failed */
 #define TAU_TOL 1.0	/* the best yield stress to 1 Pa, as Figure 11's (design.c) */
+/* A row of the grid (one drop mass) is run in this many pieces, each along
+ * its sink speeds in order, each point's search starting from the point
+ * before it: 7 whole rows on 2 processors left one idle for a seventh of
+ * the run, 14 half rows balance. */
+#define ROW_PIECES 2
 
 struct job {
 	struct mrlg_envelope *e;
@@ -24,7 +29,7 @@ struct job {
 	const struct mrlg_impact_params *base;
 	struct mrlg_impact_opts opts;
 	pthread_mutex_t lock;
-	size_t next;		/* the next row to take */
+	size_t next;		/* the next piece of a row to take */
 	int oom;
 	int cancelled;		/* spec->cancel was seen raised */
 };
@@ -107,8 +112,8 @@ worker(void *arg)
 	struct job *j = arg;
 	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
 	const struct mrlg_envelope *e = j->e;
-	size_t im;
-	int iv;
+	int len = (e->n_v + ROW_PIECES - 1) / ROW_PIECES, im, iv, iv0;
+	size_t piece;
 
 	if (ws == NULL) {
 		pthread_mutex_lock(&j->lock);
@@ -118,15 +123,17 @@ worker(void *arg)
 	}
 	while (!cancel_seen(j)) {
 		pthread_mutex_lock(&j->lock);
-		im = j->next++;
+		piece = j->next++;
 		pthread_mutex_unlock(&j->lock);
-		if (im >= (size_t)e->n_m)
+		if (piece >= (size_t)e->n_m * ROW_PIECES)
 			break;
-		/* Along the row in order, so that each point's start, and so
-		 * its result, is the same on any number of threads; a cancel
-		 * is seen before each point. */
-		for (iv = 0; iv < e->n_v && !cancel_seen(j); iv++)
-			point_run(j, ws, iv, (int)im, iv == 0 ? -1.0 : e->run[MRLG_ENVELOPE_AT(e,
+		/* Along the piece of the row in order, so that each point's
+		 * start, and so its result, is the same on any number of
+		 * threads; a cancel is seen before each point. */
+		im = (int)(piece / ROW_PIECES);
+		iv0 = (int)(piece % ROW_PIECES) * len;
+		for (iv = iv0; iv < iv0 + len && iv < e->n_v && !cancel_seen(j); iv++)
+			point_run(j, ws, iv, im, iv == iv0 ? -1.0 : e->run[MRLG_ENVELOPE_AT(e,
 			    iv - 1, im, MRLG_CONTROL_CONSTANT)].tau_y);
 	}
 	mrlg_impact_ws_free(ws);
@@ -220,8 +227,8 @@ mrlg_envelope_run(struct mrlg_envelope *e, const struct mrlg_envelope_spec *spec
 	nt = spec->nthreads > 0 ? spec->nthreads : ncpu > 0 ? (int)ncpu : 1;
 	if (nt > ENVELOPE_MAX_THREADS)
 		nt = ENVELOPE_MAX_THREADS;
-	if (nt > e->n_m)
-		nt = e->n_m;
+	if (nt > e->n_m * ROW_PIECES)
+		nt = e->n_m * ROW_PIECES;
 	for (i = 1; i < nt; i++) {
 		if (pthread_create(&tid[i], NULL, worker, &j) != 0)
 			break;
