@@ -4,7 +4,7 @@ if MRLG_REPORT
 
 # libmrlgplot: charts, tables and PDF/PNG pages on cairo + pangocairo; no physics.
 noinst_LIBRARIES += render/libmrlgplot.a
-render_libmrlgplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PTHREAD_CFLAGS)
+render_libmrlgplot_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
 render_libmrlgplot_a_SOURCES = \
 	render/text.c render/text.h \
 	render/plot.c render/plot.h render/plot-int.h \

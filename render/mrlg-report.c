@@ -824,11 +824,6 @@ main(int argc, char **argv)
 	count = o.n_cases ? o.n_cases : 1;
 	if (same_stems(&o, outs) != 0)
 		return EXIT_INVALID;
-	/* The fonts load on the second processor while the engine starts on
-	 * the first (its envelope, later, takes both). */
-	for (i = 0; i < o.n_outputs; i++)
-		if (outs[i].kinds & LANE_DRAW)
-			text_preload();
 	for (i = 0; i < count && !progress_interrupted; i++)
 		status = worse(status, one_case(&o, outs, i, count));
 	progress_clear();

@@ -2,11 +2,8 @@
  * module and the page module. */
 #include <config.h>
 
-#include <pthread.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <fontconfig/fontconfig.h>
 
@@ -60,81 +57,10 @@ text_markup_replace(char **slot, const char *markup, const char *what,
 /* 1 once the font map has been asked for: text_cleanup has something to do. */
 static int text_used;
 
-static void text_setup_context(PangoContext *ctx);
-
-/* text_preload's thread, while it runs (preload_pid: the process that
- * started it; a forked child has no such thread), and the font map it
- * filled. */
-static pthread_t preload_thread;
-static pid_t preload_pid;
-static PangoFontMap *preload_map;
-
-/* Every face the report draws in, at every size: the first layout of each
- * is what reads fontconfig's configuration, matches the font and opens the
- * file (some 12 ms of CPU), later ones hit pango's caches. */
-static void *
-preload_run(void *arg)
-{
-	static const double sizes[] = { TEXT_SMALL, TEXT_LABEL, TEXT_BODY, TEXT_HEAD2 - 1,
-		TEXT_HEAD2, TEXT_HEAD1 };
-	PangoFontMap *map = pango_cairo_font_map_new();
-	PangoContext *ctx = pango_font_map_create_context(map);
-	PangoFontDescription *fd;
-	PangoLayout *layout;
-	PangoRectangle logical;
-	size_t i;
-	int bold;
-
-	(void)arg;
-	text_setup_context(ctx);
-	for (i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
-		for (bold = 0; bold <= 1; bold++) {
-			layout = pango_layout_new(ctx);
-			fd = pango_font_description_new();
-			pango_font_description_set_family(fd, TEXT_FAMILY);
-			pango_font_description_set_absolute_size(fd, sizes[i] * PANGO_SCALE);
-			pango_font_description_set_weight(fd,
-			    bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
-			pango_layout_set_font_description(layout, fd);
-			pango_font_description_free(fd);
-			pango_layout_set_markup(layout, "Fs<sub>max</sub> <i>\xcf\x84</i> "
-			    "<tt>0.5</tt> <b>kN</b> \xe2\x80\x94 \xe2\x89\xa4", -1);
-			pango_layout_get_extents(layout, NULL, &logical);
-			g_object_unref(layout);
-		}
-	}
-	g_object_unref(ctx);
-	preload_map = map;
-	return NULL;
-}
-
-void
-text_preload(void)
-{
-	sigset_t all, old;
-
-	if (preload_pid != 0 || text_used)
-		return;
-	/* The thread takes no signals: they stay the main thread's. */
-	sigfillset(&all);
-	pthread_sigmask(SIG_SETMASK, &all, &old);
-	if (pthread_create(&preload_thread, NULL, preload_run, NULL) == 0)
-		preload_pid = getpid();
-	pthread_sigmask(SIG_SETMASK, &old, NULL);
-}
-
-/* Pango's default font map of this thread: text_preload's, once it is
- * done, or one made at the first call. */
+/* Pango's default font map, created at the first call. */
 static PangoFontMap *
 text_font_map(void)
 {
-	if (preload_pid != 0 && preload_pid == getpid()) {
-		pthread_join(preload_thread, NULL);
-		pango_cairo_font_map_set_default(PANGO_CAIRO_FONT_MAP(preload_map));
-		g_object_unref(preload_map);
-		preload_map = NULL;
-	}
-	preload_pid = 0;
 	text_used = 1;
 	return pango_cairo_font_map_get_default();
 }
@@ -318,8 +244,6 @@ text_cleanup(void)
 	 * racing it, aborted in FcCacheFini (seen under load after
 	 * --summary runs).
 	 */
-	if (preload_pid != 0)
-		text_font_map();
 	if (!text_used)
 		return;
 	if (text_context != NULL) {

@@ -61,12 +61,6 @@ void text_draw(cairo_t *cr, PangoLayout *layout, double x, double y,
  * *cause naming the substitute (output would then differ between machines). */
 int text_font_check(char **cause);
 
-/* Find and load the fonts text_layout will use in a thread of its own, for
- * a program that has other work to do before its first layout (mrlg-report
- * runs the engine): that layout then waits for the thread instead of doing
- * the work.  At most once, before any layout; nothing if no thread starts. */
-void text_preload(void);
-
 /* Release the font map, cairo's caches and fontconfig.  Call once at exit,
  * after every cairo context, surface and layout is gone; no text may be
  * drawn afterwards.  Makes leak checkers quiet. */
