@@ -30,8 +30,13 @@ compare() {
 		ok "$what # SKIP mrlg-report --summary has no $key"
 		return
 	fi
-	want=$(printf '%.4g' "$want")
-	check "$what: $got % as mrlg-report's $key ($want)" [ "$got" = "$want" ]
+	# The TUI shows 4 digits of the value, --summary 6: rounding those 6
+	# to 4 again can differ from the TUI's (-15.895026 is -15.9, but
+	# -15.895 rounds to -15.89), so the TUI's figure must be within half a
+	# unit of its 4th digit of the summary's value.
+	check "$what: $got % as mrlg-report's $key ($want)" awk -v g="$got" -v w="$want" \
+	    'BEGIN { a = w < 0 ? -w : w; u = a > 0 ? 10 ^ (int(log(a) / log(10) + 100) - 100 - 3) : 0
+		d = g - w; if (d < 0) d = -d; exit !(g != "" && d <= 0.5 * u * 1.001 + 1e-12) }'
 }
 
 # 1. The built-in case: the map, its axes and legend.
