@@ -371,23 +371,25 @@ finite_state(int ny, const double y[])
 	return 1;
 }
 
-int
-mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
-    const struct mrlg_impact_params *ip, const struct mrlg_impact_opts *opts,
-    struct mrlg_impact_result *res, char **cause)
-{
-	struct mrlg_impact_opts defaults;
-	struct mrlg_impact_sample so;
-	struct mrlg_impact_point pa, pb, *cur = &pa, *nxt = &pb, *tmp;
-	struct mrlg_impact_run_state r;
-	double tol[MRLG_IMPACT_NY_MAX], t_max, h, h_want, hmin, Fs_rate, dP_rate, err;
-	int k_ev, done = 0, rc = 0, clipped, side[MRLG_IMPACT_NEV];
-	unsigned long nev = 0, nsample = 0;
+/* The integrator's stepping: the step being tried and what the run counts. */
+struct stepping {
+	double h;		/* the step being tried, s */
+	double h_want;		/* what the control chose, before a sample cut it short */
+	double hmin;		/* the least step at the current time, s */
+	double err;		/* the tried step's error, in tolerances */
+	int clipped;		/* the step ends at the controller's next sample */
+	unsigned long nev;	/* events so far */
+	unsigned long nsample;	/* controller samples so far */
+};
 
-	if (opts == NULL) {
-		mrlg_impact_opts_default(&defaults);
-		opts = &defaults;
-	}
+enum step_outcome { STEP_TAKEN, STEP_AGAIN, STEP_FAILED };
+
+/* Check the run's inputs and set the model, the stepper and its control up. */
+static int
+run_setup(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip, const struct mrlg_impact_opts *opts, double tol[],
+    char **cause)
+{
 	if (mrlg_strut_check(st, cause) != 0 || mrlg_impact_params_check(ip, cause) != 0)
 		return -1;
 	if (!(opts->rtol > 0.0 && opts->rtol <= MRLG_IMPACT_RTOL_MAX) || !(opts->t_max > 0.0) ||
@@ -399,7 +401,181 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		return -1;
 	mrlg_impact_model_tolerances(ws, opts->rtol, tol);
 	mrlg_impact_control_init(&ws->ctl, ws->ny, opts->rtol, tol);
+	return 0;
+}
 
+/* The next step's size from cur: the step limit, the switch to the stiff
+ * stepper, the stiff step's cap, the end of the run and the controller's
+ * next sample.  0, or -1 with *cause. */
+static int
+step_size(struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, const double tol[],
+    const struct mrlg_impact_point *cur, struct mrlg_impact_result *res, struct stepping *sp,
+    char **cause)
+{
+	if (res->nsteps >= opts->max_steps)
+		return mrlg_error(cause, "impact: step limit (%lu) reached at t = %.6f s",
+		    opts->max_steps, cur->t);
+	if (res->nsteps == STIFF_STEPS && ws->type == NULL) {
+		if (mrlg_impact_step_set(ws, "bsimp", cause) != 0)
+			return -1;
+		mrlg_impact_control_init(&ws->ctl, ws->ny, opts->rtol, tol);
+		res->t_stiff = cur->t;
+	}
+	if (res->t_stiff >= 0.0)
+		sp->h = fmin(sp->h, STIFF_H_MAX);
+	sp->hmin = 1e-14 * fmax(1.0, cur->t);
+	if (cur->t + sp->h > opts->t_max)
+		sp->h = opts->t_max - cur->t;
+	/* A step ends at the controller's next sample, where its held
+	 * command steps. */
+	sp->h_want = sp->h;
+	sp->clipped = ws->plateau && !ws->law_steady && cur->t + sp->h >= ws->t_sample;
+	if (sp->clipped)
+		sp->h = ws->t_sample - cur->t;
+	return 0;
+}
+
+/* One trial step from cur into nxt: taken (its error in sp->err), to be
+ * tried again (sp->h changed), or failed with the run stalled (*rc). */
+static enum step_outcome
+step_try(struct mrlg_impact_ws *ws, const struct mrlg_impact_point *cur,
+    struct mrlg_impact_point *nxt, struct stepping *sp, struct mrlg_impact_result *res,
+    int *rc, char **cause)
+{
+	double hnew;
+
+	memcpy(nxt->y, cur->y, ws->ny * sizeof *nxt->y);
+	if (mrlg_impact_step_apply(ws, cur->t, sp->h, nxt->y, cur->f, nxt->f) != 0) {
+		/* The strut ran out of gas or fluid inside the step. */
+		res->nrejected++;
+		mrlg_impact_step_reset(ws);
+		sp->h *= 0.5;
+		if (sp->h < sp->hmin) {
+			*rc = stalled(ws, cur, 1, sp->hmin, res, cause);
+			return STEP_FAILED;
+		}
+		return STEP_AGAIN;
+	}
+	sp->err = mrlg_impact_control_error(&ws->ctl, nxt->y, ws->yerr);
+	if (!(sp->err <= 1.0)) {
+		/* A step at the floor that still misses the tolerance is not
+		 * taken: accepting it once let the state run away (P2 of
+		 * 1e13 Pa, 1e15 J dissipated) as chamber 2 emptied. */
+		hnew = mrlg_impact_control_reject(&ws->ctl, sp->h, sp->err);
+		res->nrejected++;
+		if (sp->h <= sp->hmin) {
+			*rc = stalled(ws, cur, 0, sp->hmin, res, cause);
+			return STEP_FAILED;
+		}
+		sp->h = fmax(hnew, sp->hmin);
+		return STEP_AGAIN;
+	}
+	return STEP_TAKEN;
+}
+
+/* The step cur-nxt, within its tolerance, checked: its state finite, the
+ * earliest event inside it found (*k_ev, -1: none), and under the plateau
+ * law the samples it runs across holding the command.  Taken, to be tried
+ * again shorter, or failed (*rc). */
+static enum step_outcome
+step_check(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *cur,
+    struct mrlg_impact_point *nxt, struct stepping *sp, int *k_ev, int *rc, char **cause)
+{
+	struct mrlg_impact_ws *ws = r->ws;
+	struct mrlg_impact_result *res = r->res;
+	int side[MRLG_IMPACT_NEV];
+
+	nxt->t = sp->clipped ? ws->t_sample : cur->t + sp->h;
+	res->nsteps++;
+	if (!finite_state(ws->ny, nxt->y)) {
+		*rc = mrlg_error(cause, "impact: integration failed at t = %.6f s "
+		    "(non-finite state)", nxt->t);
+		return STEP_FAILED;
+	}
+	memcpy(side, r->side, sizeof side);
+	if (mrlg_impact_events_find(r, cur, nxt, sp->hmin, k_ev) != 0) {
+		/* A strut let go at top-out that locks again within the step:
+		 * take the step again, shorter. */
+		res->nsteps--;
+		res->nrejected++;
+		sp->h = 0.125 * (nxt->t - cur->t);
+		return STEP_AGAIN;
+	}
+	if (ws->plateau && !sp->clipped && nxt->t >= ws->t_sample &&
+	    steady_samples(ws, cur, nxt, &sp->nsample) != 0) {
+		/* The command moves at a sample inside the step: the step is
+		 * taken again, up to that sample. */
+		memcpy(r->side, side, sizeof side);
+		res->nsteps--;
+		res->nrejected++;
+		ws->law_steady = 0;
+		return STEP_AGAIN;
+	}
+	if (*k_ev >= 0) {
+		res->nevents++;
+		if (++sp->nev > MAX_EVENTS) {
+			*rc = mrlg_error(cause, "impact: more than %d events by t = %.6f s "
+			    "(the gear chatters)", MAX_EVENTS, nxt->t);
+			return STEP_FAILED;
+		}
+	}
+	return STEP_TAKEN;
+}
+
+/* The step cur-nxt taken: its metrics and row kept, then its event applied
+ * (the solution restarts, h kept) or the next step chosen, and the
+ * controller sampled where the step ends at its sample.  0, or -1 with
+ * *cause. */
+static int
+step_keep(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *cur,
+    struct mrlg_impact_point *nxt, struct stepping *sp, int k_ev, int *done, char **cause)
+{
+	struct mrlg_impact_ws *ws = r->ws;
+	struct mrlg_impact_sample so;
+	double Fs_rate, dP_rate;
+
+	if (mrlg_impact_sample(ws, nxt->t, nxt->y, nxt->f, &so, &Fs_rate, &dP_rate) != 0) {
+		r->res->bottomed = 1;
+		return mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
+	}
+	if (account_step(r, cur, nxt, &so, Fs_rate, dP_rate) != 0)
+		return mrlg_error(cause, "impact: out of memory for the time series");
+	if (k_ev >= 0) {
+		if (mrlg_impact_event_apply(r, k_ev, nxt, done, cause) != 0)
+			return -1;
+	} else {
+		sp->h = mrlg_impact_control_accept(&ws->ctl, sp->h, sp->err);
+		/* A step cut short by the sample does not hold the next one
+		 * back. */
+		if (sp->clipped && sp->h > nxt->t - cur->t)
+			sp->h = fmax(sp->h, sp->h_want);
+	}
+	if (sp->clipped && nxt->t == ws->t_sample && law_sample(ws, nxt, &sp->nsample) != 0) {
+		r->res->bottomed = 1;
+		return mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
+	}
+	return 0;
+}
+
+int
+mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
+    const struct mrlg_impact_params *ip, const struct mrlg_impact_opts *opts,
+    struct mrlg_impact_result *res, char **cause)
+{
+	struct mrlg_impact_opts defaults;
+	struct mrlg_impact_point pa, pb, *cur = &pa, *nxt = &pb, *tmp;
+	struct mrlg_impact_run_state r;
+	struct stepping sp = { 0 };
+	double tol[MRLG_IMPACT_NY_MAX];
+	enum step_outcome out;
+	int k_ev, done = 0, rc = 0;
+
+	if (opts == NULL) {
+		mrlg_impact_opts_default(&defaults);
+		opts = &defaults;
+	}
+	if (run_setup(ws, st, ip, opts, tol, cause) != 0)
+		return -1;
 	memset(&r, 0, sizeof r);
 	r.ws = ws;
 	r.opts = opts;
@@ -407,129 +583,25 @@ mrlg_impact_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	if (run_start(&r, cur, cause) != 0)
 		return -1;
 
-	t_max = opts->t_max;
-	h = fmin(H_FIRST, t_max);
+	sp.h = fmin(H_FIRST, opts->t_max);
 	ws->t_sample = MRLG_CONTROL_SAMPLE_TIME;
 	ws->law_steady = 0;
 	while (!done) {
-		if (res->nsteps >= opts->max_steps) {
-			rc = mrlg_error(cause, "impact: step limit (%lu) reached at t = %.6f s",
-			    opts->max_steps, cur->t);
+		if ((rc = step_size(ws, opts, tol, cur, res, &sp, cause)) != 0)
 			break;
-		}
-		if (res->nsteps == STIFF_STEPS && ws->type == NULL) {
-			if (mrlg_impact_step_set(ws, "bsimp", cause) != 0) {
-				rc = -1;
-				break;
-			}
-			mrlg_impact_control_init(&ws->ctl, ws->ny, opts->rtol, tol);
-			res->t_stiff = cur->t;
-		}
-		if (res->t_stiff >= 0.0)
-			h = fmin(h, STIFF_H_MAX);
-		hmin = 1e-14 * fmax(1.0, cur->t);
-		if (cur->t + h > t_max)
-			h = t_max - cur->t;
-		/* A step ends at the controller's next sample, where its held
-		 * command steps. */
-		h_want = h;
-		clipped = ws->plateau && !ws->law_steady && cur->t + h >= ws->t_sample;
-		if (clipped)
-			h = ws->t_sample - cur->t;
-		memcpy(nxt->y, cur->y, ws->ny * sizeof *nxt->y);
-		if (mrlg_impact_step_apply(ws, cur->t, h, nxt->y, cur->f, nxt->f) != 0) {
-			/* The strut ran out of gas or fluid inside the step. */
-			res->nrejected++;
-			mrlg_impact_step_reset(ws);
-			h *= 0.5;
-			if (h < hmin) {
-				rc = stalled(ws, cur, 1, hmin, res, cause);
-				break;
-			}
-			continue;
-		}
-		err = mrlg_impact_control_error(&ws->ctl, nxt->y, ws->yerr);
-		if (!(err <= 1.0)) {
-			double hnew = mrlg_impact_control_reject(&ws->ctl, h, err);
-
-			/* A step at the floor that still misses the tolerance is
-			 * not taken: accepting it once let the state run away
-			 * (P2 of 1e13 Pa, 1e15 J dissipated) as chamber 2 emptied. */
-			res->nrejected++;
-			if (h <= hmin) {
-				rc = stalled(ws, cur, 0, hmin, res, cause);
-				break;
-			}
-			h = fmax(hnew, hmin);
-			continue;
-		}
-		nxt->t = clipped ? ws->t_sample : cur->t + h;
-		res->nsteps++;
-		if (!finite_state(ws->ny, nxt->y)) {
-			rc = mrlg_error(cause, "impact: integration failed at t = %.6f s "
-			    "(non-finite state)", nxt->t);
+		out = step_try(ws, cur, nxt, &sp, res, &rc, cause);
+		if (out == STEP_TAKEN)
+			out = step_check(&r, cur, nxt, &sp, &k_ev, &rc, cause);
+		if (out == STEP_FAILED)
 			break;
-		}
-		memcpy(side, r.side, sizeof side);
-		if (mrlg_impact_events_find(&r, cur, nxt, hmin, &k_ev) != 0) {
-			/* A strut let go at top-out that locks again within
-			 * the step: take the step again, shorter. */
-			res->nsteps--;
-			res->nrejected++;
-			h = 0.125 * (nxt->t - cur->t);
+		if (out == STEP_AGAIN)
 			continue;
-		}
-		if (ws->plateau && !clipped && nxt->t >= ws->t_sample &&
-		    steady_samples(ws, cur, nxt, &nsample) != 0) {
-			/* The command moves at a sample inside the step: the
-			 * step is taken again, up to that sample. */
-			memcpy(r.side, side, sizeof side);
-			res->nsteps--;
-			res->nrejected++;
-			ws->law_steady = 0;
-			continue;
-		}
-		if (k_ev >= 0) {
-			res->nevents++;
-			if (++nev > MAX_EVENTS) {
-				rc = mrlg_error(cause, "impact: more than %d events by t = %.6f s "
-				    "(the gear chatters)", MAX_EVENTS, nxt->t);
-				break;
-			}
-		}
-		if (mrlg_impact_sample(ws, nxt->t, nxt->y, nxt->f, &so, &Fs_rate, &dP_rate) != 0) {
-			res->bottomed = 1;
-			rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
+		if ((rc = step_keep(&r, cur, nxt, &sp, k_ev, &done, cause)) != 0)
 			break;
-		}
-		if (account_step(&r, cur, nxt, &so, Fs_rate, dP_rate) != 0) {
-			rc = mrlg_error(cause, "impact: out of memory for the time series");
-			break;
-		}
-		if (k_ev >= 0) {
-			/* The event restarts the solution; h is kept. */
-			rc = mrlg_impact_event_apply(&r, k_ev, nxt, &done, cause);
-			if (rc != 0)
-				break;
-		} else {
-			h = mrlg_impact_control_accept(&ws->ctl, h, err);
-			/* A step cut short by the sample does not hold the
-			 * next one back. */
-			if (clipped && h > nxt->t - cur->t)
-				h = fmax(h, h_want);
-		}
-		if (clipped && nxt->t == ws->t_sample) {
-			if (law_sample(ws, nxt, &nsample) != 0) {
-				res->bottomed = 1;
-				rc = mrlg_error(cause, "impact: the strut bottoms at t = %.6f s",
-				    nxt->t);
-				break;
-			}
-		}
 		tmp = cur;
 		cur = nxt;
 		nxt = tmp;
-		if (!done && cur->t >= t_max) {
+		if (!done && cur->t >= opts->t_max) {
 			res->stop = MRLG_IMPACT_STOP_TIME;
 			done = 1;
 		}
