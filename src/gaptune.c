@@ -70,13 +70,21 @@ mrlg_gaptune_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	return rc;
 }
 
+/* Where a run's early peak ends and its late one begins: halfway from the
+ * flow's peak to the end of the stroke, s. */
+static double
+early_end(const struct mrlg_impact_result *r)
+{
+	return 0.5 * (r->t_Qmax + r->t_s_max);
+}
+
 /* The early peak less the late of a finished run: the largest strut force
  * before halfway from the flow's peak to the end of the stroke, less the
  * largest after (PENALTY when the valve held the strut closed: all early). */
 static double
 peaks_apart(const struct mrlg_impact_result *r)
 {
-	double ts = 0.5 * (r->t_Qmax + r->t_s_max), E = -HUGE_VAL, L = -HUGE_VAL;
+	double ts = early_end(r), E = -HUGE_VAL, L = -HUGE_VAL;
 	size_t i;
 
 	if (!(r->Q_max > 0.0))
@@ -127,7 +135,7 @@ objective(double x, void *arg)
 		mrlg_impact_result_init(&one);
 	if (mrlg_impact_run(sr->ws, &sr->st, &sr->ip, &opts, r, &cause) == 0) {
 		F = r->Fs_max;
-		sr->early = !(r->Q_max > 0.0) || r->t_Fs_max < 0.5 * (r->t_Qmax + r->t_s_max);
+		sr->early = !(r->Q_max > 0.0) || r->t_Fs_max < early_end(r);
 		if (spec == NULL) {
 			sr->g = peaks_apart(r);
 		} else if (isnan(sr->x_best) || F < sr->best.Fs_max) {
