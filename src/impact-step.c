@@ -28,7 +28,15 @@
  * case to the end of the rebound at rtol 1e-6 with this driver: Cash-Karp
  * 597 steps, 3894 RHS, peak force 4.1e-7 off an rtol 1e-10 run;
  * Dormand-Prince 711 steps, 4572 RHS, 3.3e-7; Tsitouras 627 steps, 4068
- * RHS, 5.9e-7.
+ * RHS, 5.9e-7.  Taking the limit away gains less than it seems: w's error
+ * also sets the steps where stability does not (the largest term of the
+ * error norm in 84 % of the trial steps at rtol 1e-9, 85 % at 1e-6), and with w
+ * left out of the norm the run still needs ~400 steps at 1e-6.  A pair
+ * exponential in w (w's stage sums and weights from the phi functions of
+ * h lambda, lambda = -dw'/dw frozen over the step, Cash-Karp itself at
+ * lambda = 0) took 715 steps for a peak force 3.3e-6 off: Cash-Karp's
+ * coupling conditions (sum b_i a_i2 = 0, its third stage of order 3) hold
+ * for weights that depend on lambda only at lambda = 0.
  *
  * The other names are GSL odeiv2's steppers ("gsl-rkck", "rkf45", "rk8pd",
  * "rk4", "rk2"), kept to check the engine's own against and to compare in
