@@ -336,6 +336,16 @@ plot_figure_set_caption(struct plot_figure *f, const char *markup, char **cause)
 }
 
 int
+plot_figure_finish(struct plot_figure **f, const char *markup, char **cause)
+{
+	if (plot_figure_set_caption(*f, markup, cause) == 0)
+		return 0;
+	plot_figure_free(*f);
+	*f = NULL;
+	return -1;
+}
+
+int
 plot_figure_draw(const struct plot_figure *f, cairo_t *cr, double x, double y,
     double w, double h, char **cause)
 {

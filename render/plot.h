@@ -150,6 +150,9 @@ struct plot_panel *plot_figure_panel(struct plot_figure *f, int row, int col);
  * NULL clears. */
 int plot_figure_set_title(struct plot_figure *f, const char *markup, char **cause);
 int plot_figure_set_caption(struct plot_figure *f, const char *markup, char **cause);
+/* The last step of a figure builder: sets *f's caption, and on failure frees
+ * *f and sets it NULL, so that a failed builder leaves nothing to free. */
+int plot_figure_finish(struct plot_figure **f, const char *markup, char **cause);
 
 /* Draw title, panels and caption inside the box (x, y, w, h), pt.  A panel
  * left untouched (no series, marks, title or labels) stays blank. */

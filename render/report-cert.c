@@ -104,9 +104,7 @@ cert_build_figure(const struct report_run *r, struct plot_figure **out, char **c
 	    "<i>L</i>) <i>W g</i> at which the limit drop would reach <i>n</i><sub>limit</sub> = "
 	    "%.3g (the strut force is the tyre force less the wheel's inertia).",
 	    x->basis, x->n_limit);
-	if (plot_figure_set_caption(*out, caption, cause) != 0)
-		goto fail;
-	return 0;
+	return plot_figure_finish(out, caption, cause);
 fail:
 	plot_figure_free(*out);
 	*out = NULL;

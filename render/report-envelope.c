@@ -210,7 +210,7 @@ envelope_build_force(const struct report_run *r, struct plot_figure **out, char 
 	    "and very soft impacts of Figure 11.", e->n_v, e->n_m, e->vsink[0],
 	    e->vsink[e->n_v - 1], e->mp[0], e->mp[e->n_m - 1], r->f.control.orifice.A * 1e6,
 	    e->n_bottomed);
-	return plot_figure_set_caption(*out, caption, cause);
+	return plot_figure_finish(out, caption, cause);
 }
 
 int
@@ -230,7 +230,7 @@ envelope_build_gain(const struct report_run *r, struct plot_figure **out, char *
 	    "strategy's run did not finish; ★ the worst case, ● and ■ the Figure 11 impacts. "
 	    "The table gives the least and the mean gain and where the least is.",
 	    r->f.control.env.n_gain, r->f.control.env.n_v * r->f.control.env.n_m);
-	return plot_figure_set_caption(*out, caption, cause);
+	return plot_figure_finish(out, caption, cause);
 }
 
 static double
@@ -292,9 +292,7 @@ envelope_build_drives(const struct report_run *r, struct plot_figure **out, char
 	    mrlg_show(MRLG_SHOW_TIME, cs->map.L / cs->map.R),
 	    mrlg_show(MRLG_SHOW_FORCE, cs->volt_run.Fs_max),
 	    mrlg_show(MRLG_SHOW_FORCE, cs->curr_run.Fs_max), mrlg_show(MRLG_SHOW_FORCE, cs->bound));
-	if (plot_figure_set_caption(*out, caption, cause) != 0)
-		goto fail;
-	return 0;
+	return plot_figure_finish(out, caption, cause);
 fail:
 	plot_figure_free(*out);
 	*out = NULL;
@@ -376,9 +374,7 @@ envelope_build_coil(const struct report_run *r, struct plot_figure **out, char *
 	    "(τ<sub>y,max</sub> throughout), the closed loop has stopped paying off%s.%s",
 	    even_text, cs->n_failed ? " Some runs of the study failed: see the Coil speed "
 	    "sheet." : "");
-	if (plot_figure_set_caption(*out, caption, cause) != 0)
-		goto fail;
-	return 0;
+	return plot_figure_finish(out, caption, cause);
 fail:
 	plot_figure_free(*out);
 	*out = NULL;

@@ -398,13 +398,15 @@ fail:
 	return -1;
 }
 
-/* The first measured drop test over both panels of a one-row impact figure. */
+/* The first measured drop test over both panels of a one-row impact figure;
+ * on failure *fig is freed and set NULL. */
 static int
-add_measured_overlay(const struct report_run *r, struct plot_figure *fig, char **cause)
+add_measured_overlay(const struct report_run *r, struct plot_figure **fig, char **cause)
 {
-	if (validation_add_measured(plot_figure_panel(fig, 0, 0), r, 0, cause) != 0 ||
-	    validation_add_measured(plot_figure_panel(fig, 0, 1), r, 1, cause) != 0) {
-		plot_figure_free(fig);
+	if (validation_add_measured(plot_figure_panel(*fig, 0, 0), r, 0, cause) != 0 ||
+	    validation_add_measured(plot_figure_panel(*fig, 0, 1), r, 1, cause) != 0) {
+		plot_figure_free(*fig);
+		*fig = NULL;
 		return -1;
 	}
 	return 0;
@@ -444,7 +446,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		labels[first + i] = names[i];
 	}
 	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
-	    add_measured_overlay(r, *out, cause) != 0)
+	    add_measured_overlay(r, out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 7:</b> Tuning the gap of the "
 		    "preliminary valve for the worst-case landing impact (<i>m</i><sub>p</sub> = "
@@ -457,7 +459,7 @@ build_fig7(const struct report_run *r, struct plot_figure **out, char **cause)
 		    mrlg_show(MRLG_SHOW_LENGTH, r->c.h_max),
 		    mrlg_show(MRLG_SHOW_LENGTH, r->f.prelim.h),
 		    mrlg_show(MRLG_SHOW_FORCE, r->f.prelim.Fs_max), others, validation_caption(r));
-	return plot_figure_set_caption(*out, caption, cause);
+	return plot_figure_finish(out, caption, cause);
 }
 
 static int
@@ -476,7 +478,7 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	labels[rv->worst_pre] = pre;
 	labels[rv->worst_final] = fin;
 	if (impact_figure(r, 1, &first, &count, &best, rt, labels, out, cause) != 0 ||
-	    add_measured_overlay(r, *out, cause) != 0)
+	    add_measured_overlay(r, out, cause) != 0)
 		return -1;
 	snprintf(caption, sizeof caption, "<b>Figure 10:</b> Worst-case landing impact with the "
 	    "final valve (thick; %d stages, %d wraps, <i>h</i> = %.3g mm) and the preliminary "
@@ -488,7 +490,7 @@ build_fig10(const struct report_run *r, struct plot_figure **out, char **cause)
 	    mrlg_show(MRLG_SHOW_STRESS, r->c.tau_y_max),
 	    mrlg_show(MRLG_SHOW_FORCE, rv->runs[rv->worst_final].res->Fs_max),
 	    mrlg_show(MRLG_SHOW_FORCE, rv->runs[rv->worst_pre].res->Fs_max), validation_caption(r));
-	return plot_figure_set_caption(*out, caption, cause);
+	return plot_figure_finish(out, caption, cause);
 }
 
 /* run's strut force at time t, kN, interpolated in its series. */
@@ -559,8 +561,11 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 		int g = i < rv->n_tau ? 0 : 1;
 
 		if (mark_topout(plot_figure_panel(*out, g, 0), run, &st,
-		    named[g] ? NULL : "top-out", cause) != 0)
+		    named[g] ? NULL : "top-out", cause) != 0) {
+			plot_figure_free(*out);
+			*out = NULL;
 			return -1;
+		}
 		named[g] |= run->ok && run->res->t_topout >= 0;
 	}
 	snprintf(caption, sizeof caption, "<b>Figure 11:</b> Landing impacts with less severe "
@@ -589,7 +594,7 @@ build_fig11(const struct report_run *r, struct plot_figure **out, char **cause)
 		    "stop takes the load or, after chamber 2 has cavitated, when its cavity "
 		    "has closed.");
 	}
-	return plot_figure_set_caption(*out, caption, cause);
+	return plot_figure_finish(out, caption, cause);
 }
 
 static int
@@ -651,9 +656,7 @@ build_failsafe(const struct report_run *r, struct plot_figure **out, char **caus
 		snprintf(caption, sizeof caption, "<b>Fail-safe case:</b> the worst-case landing "
 		    "impact with the final valve and no field (power lost, τ<sub>y</sub> = 0) "
 		    "fails: %s.", fs->why);
-	if (plot_figure_set_caption(*out, caption, cause) != 0)
-		goto fail;
-	return 0;
+	return plot_figure_finish(out, caption, cause);
 fail:
 	plot_figure_free(*out);
 	*out = NULL;

@@ -25,6 +25,7 @@ struct figure_def {
 	const char *name;	/* as --figure and file names spell it: "7", "failsafe" */
 	const char *heading;	/* page heading, markup */
 	double height;		/* pt on an A4 page; the PNG is the text column wide */
+	/* Builds the figure into *out; on failure frees what it built, *out NULL. */
 	int (*build)(const struct report_run *r, struct plot_figure **out, char **cause);
 	/* The landings drawn, into out (FIGURE_LANDINGS_MAX); NULL: none. */
 	size_t (*landings)(const struct report_run *r, struct figure_landing *out);

@@ -365,6 +365,13 @@ test_errors(void)
 	check_true(plot_figure_panel(f, 2, 1) != NULL && plot_figure_panel(f, 3, 0) == NULL,
 	    "figure panels: (2,1) exists, (3,0) does not");
 	plot_figure_free(f);
+	f = plot_figure_new(1, 1, NULL);
+	check_true(plot_figure_finish(&f, "<b>fine</b>", NULL) == 0 && f != NULL,
+	    "a figure finished with a good caption is kept");
+	check_true(plot_figure_finish(&f, "<b>bad", &cause) == -1 && f == NULL && cause != NULL,
+	    "a figure whose caption is bad markup is freed and NULL");
+	free(cause);
+	cause = NULL;
 
 	t = page_table_new(2, NULL);
 	check_true(page_table_set_column(t, 2, "x", TEXT_LEFT, NULL) == -1,
