@@ -33,13 +33,13 @@ struct search {
 	mrlg_progress_fn progress;
 	void *arg;
 	unsigned evals;
-	int early;			/* the last run finished, its peak at the flow's */
+	struct mrlg_kink_point pt;	/* the last run's peaks (kink.h) */
 	double top, F_top;		/* τy search: the top of the range, the peak there
 					   (NAN: not run) */
 	double x[RUNS], f[RUNS];	/* its runs (the first RUNS) */
 	int nrun;
 	double g;			/* τy search: the last run's early less late peak */
-	struct mrlg_impact_result run;	/* τy search: its runs, with their series */
+	struct mrlg_impact_result run;	/* the runs, with their series */
 	double x_best;			/* the finished run of least peak (NAN: none yet) */
 	struct mrlg_impact_result best;	/* its metrics */
 	char *first_cause;		/* why the first failed run failed */
@@ -70,55 +70,34 @@ mrlg_gaptune_peak(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	return rc;
 }
 
-/* Where a run's early peak ends and its late one begins: halfway from the
- * flow's peak to the end of the stroke, s. */
+/* The early peak less the late of the last run for the yield stress's
+ * search, PENALTY where the run tells no late peak (the valve held the strut
+ * closed: all early) and -PENALTY where no early one, or where it failed. */
 static double
-early_end(const struct mrlg_impact_result *r)
+peaks_apart(const struct mrlg_kink_point *p)
 {
-	return 0.5 * (r->t_Qmax + r->t_s_max);
-}
-
-/* The early peak less the late of a finished run: the largest strut force
- * before halfway from the flow's peak to the end of the stroke, less the
- * largest after (PENALTY when the valve held the strut closed: all early). */
-static double
-peaks_apart(const struct mrlg_impact_result *r)
-{
-	double ts = early_end(r), E = -HUGE_VAL, L = -HUGE_VAL;
-	size_t i;
-
-	if (!(r->Q_max > 0.0))
-		return PENALTY;
-	for (i = 0; i < r->n; i++) {
-		if (r->series[i].t <= ts)
-			E = fmax(E, r->series[i].Fs);
-		else
-			L = fmax(L, r->series[i].Fs);
-	}
-	/* The peak itself as the run located it, between steps. */
-	if (r->t_Fs_max < ts)
-		E = r->Fs_max;
-	else
-		L = r->Fs_max;
-	return E == -HUGE_VAL ? -PENALTY : L == -HUGE_VAL ? PENALTY : E - L;
+	if (!p->ok)
+		return -PENALTY;
+	if (isnan(p->g))
+		return p->side < 0 ? PENALTY : -PENALTY;
+	return p->g;
 }
 
 /* The peak force of the run at x, the gap (m) or the yield stress (Pa).  A
  * run that fails, typically by bottoming the strut, scores PENALTY, so that
  * a search moves away from it (GSL's minimiser must see finite values).
- * sr->early tells whether the peak came early, at the flow's peak: before
- * halfway from there to the end of the stroke (the other peak is the gas
- * spring's, late in the stroke), or the valve held the strut closed (as
- * too narrow a gap or too high a stress does). */
+ * sr->pt tells whether the peak came early, at the flow's peak (the other
+ * peak is the gas spring's, late in the stroke), or the valve held the
+ * strut closed (as too narrow a gap or too high a stress does), and how far
+ * apart the two peaks are. */
 static double
 objective(double x, void *arg)
 {
 	struct search *sr = arg;
 	const struct mrlg_gaptune_spec *spec = sr->spec;
-	struct mrlg_impact_result one, *r = spec != NULL ? &one : &sr->run;
+	struct mrlg_impact_result *r = &sr->run;
 	struct mrlg_impact_opts opts;
 	char *cause = NULL;
-	double F = PENALTY;
 
 	if (spec != NULL)
 		mrlg_strut_valve_set(&sr->st.valve, spec->l, spec->d, spec->alpha, x,
@@ -126,40 +105,34 @@ objective(double x, void *arg)
 	else
 		sr->ip.tau_y = x;
 	sr->evals++;
-	sr->early = 0;
-	sr->g = -PENALTY;
+	sr->pt = (struct mrlg_kink_point){ x, PENALTY, NAN, 1, 0 };
 	mrlg_impact_opts_default(&opts);
 	opts.end = MRLG_IMPACT_END_STROKE;
-	opts.series = spec == NULL;
-	if (spec != NULL)
-		mrlg_impact_result_init(&one);
+	opts.series = 1;
 	if (mrlg_impact_run(sr->ws, &sr->st, &sr->ip, &opts, r, &cause) == 0) {
-		F = r->Fs_max;
-		sr->early = !(r->Q_max > 0.0) || r->t_Fs_max < early_end(r);
-		if (spec == NULL) {
-			sr->g = peaks_apart(r);
-		} else if (isnan(sr->x_best) || F < sr->best.Fs_max) {
-			mrlg_impact_result_free(&sr->best);
-			sr->best = one;
+		sr->pt = mrlg_kink_run_point(x, r);
+		/* The gap search's best run, its metrics without the series. */
+		if (spec != NULL && (isnan(sr->x_best) || r->Fs_max < sr->best.Fs_max)) {
+			sr->best = *r;
+			sr->best.series = NULL;
+			sr->best.n = sr->best.alloc = 0;
 			sr->x_best = x;
-			one.series = NULL;
 		}
 	} else if (sr->first_cause == NULL) {
 		sr->first_cause = cause;
 		cause = NULL;
 	}
+	sr->g = peaks_apart(&sr->pt);
 	if (x == sr->top)
-		sr->F_top = F;
+		sr->F_top = sr->pt.F;
 	if (sr->nrun < RUNS) {
 		sr->x[sr->nrun] = x;
-		sr->f[sr->nrun++] = F;
+		sr->f[sr->nrun++] = sr->pt.F;
 	}
 	free(cause);
-	if (spec != NULL)
-		mrlg_impact_result_free(&one);
 	if (sr->progress != NULL)
 		sr->progress(sr->arg, fmin(0.99, (double)sr->evals / EXPECT));
-	return F;
+	return sr->pt.F;
 }
 
 /* A bracketed minimum: a < m < b with fm below fa and fb, or, when an
@@ -258,11 +231,9 @@ static struct mrlg_kink_point
 gap_at(void *arg, double h)
 {
 	struct search *sr = arg;
-	struct mrlg_kink_point p = { h, objective(h, sr), 1, 0 };
 
-	p.ok = p.F < PENALTY;
-	p.side = p.ok && sr->early ? -1 : 1;
-	return p;
+	objective(h, sr);
+	return sr->pt;
 }
 
 static int
@@ -297,6 +268,7 @@ mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		return mrlg_error(cause, "gaptune: need 0 < h_lo < h_hi and h_tol > 0 "
 		    "(got %g, %g, %g m)", spec->h_lo, spec->h_hi, spec->h_tol);
 	mrlg_impact_result_init(&sr.best);
+	mrlg_impact_result_init(&sr.run);
 	/* A severe impact can peak late at every gap and still peak lower
 	 * the wider the gap: no V, and Brent from the least run. */
 	rc = mrlg_kink_search(&ks, gap_at, &sr, &best, &n);
@@ -328,6 +300,7 @@ mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	res->dP_Qmax = out->dP_Qmax;
 	res->evals = sr.evals;
 	mrlg_impact_result_free(&sr.best);
+	mrlg_impact_result_free(&sr.run);
 	if (rc != 0)
 		return -1;
 	if (progress != NULL)

@@ -9,10 +9,10 @@
  * The peak force of either is the larger of two peaks: one at the flow's
  * peak, falling with the gap and rising with the yield stress, and the gas
  * spring's late in the stroke, the other way round.  The optimum is where
- * they cross, a kink: the gap's by a bracket and a secant search on the
- * two branches (kink.h), each run saying which peak it has; the yield
- * stress's by regula falsi on the early peak less the late, both of which
- * each run gives from its time series.  An optimum at a bound (τy = 0 for a
+ * they cross, a kink, where the early peak less the late, which each run
+ * gives from its time series, is 0: the gap's by the kink search of kink.h
+ * (a bracket, then false position on that difference), the yield stress's
+ * by regula falsi on it.  An optimum at a bound (τy = 0 for a
  * very soft impact) is found as such, in a run or two.  The late peak of a
  * soft landing can have a least of its own below the crossing's yield
  * stress: Brent's minimiser then takes over.  Each run goes

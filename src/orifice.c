@@ -9,13 +9,9 @@
 #include "kink.h"
 #include "orifice.h"
 
-#define MAX_EVALS	40	/* impact runs; a search takes about ten */
+#define MAX_EVALS	40	/* impact runs; a search takes about five */
 #define TOL		1e-4	/* the width of the final bracket on ln A */
 #define STEP0		0.3	/* the first bracketing step on ln A (a factor 1.35) */
-/* A run's peak is at the end of the compression stroke when it comes in
- * the stroke's last 2 % of time or later (it is some 1e-4 of it before the
- * end on that branch, and half the stroke before it on the other). */
-#define LATE		0.02
 /* A run this long rings on a soft orifice (the stroke stops and goes on):
  * it counts as a too large area. */
 #define TUNE_MAX_STEPS	20000
@@ -55,19 +51,19 @@ struct tune {
 	struct mrlg_control ctl;
 	double rho, Cd;
 	struct mrlg_orifice_result *res;
+	struct mrlg_impact_result run;	/* the last run, its series reused */
 };
 
 /* The run at x = ln A: its peak is on the falling branch (side -1, the
  * orifice too small) when it comes at the flow's peak, on the rising one
- * (+1, too large) when at the end of the stroke or when the run bottomed or
- * failed. */
+ * (+1, too large) when at the end of the stroke (kink.h) or when the run
+ * bottomed or failed. */
 static struct mrlg_kink_point
 eval_at(void *arg, double x)
 {
 	struct tune *t = arg;
-	struct mrlg_impact_result r;
 	struct mrlg_impact_opts o;
-	struct mrlg_kink_point p = { x, 0.0, 1, 0 };
+	struct mrlg_kink_point p = { x, 0.0, NAN, 1, 0 };
 
 	mrlg_orifice_control(&t->ctl, t->rho, t->Cd, exp(x));
 	t->ip.control = &t->ctl;
@@ -75,14 +71,10 @@ eval_at(void *arg, double x)
 	 * lets the stroke stop and go on (the gear rings), its peak later. */
 	mrlg_impact_opts_default(&o);
 	o.max_steps = TUNE_MAX_STEPS;
-	mrlg_impact_result_init(&r);
-	p.ok = mrlg_impact_run(t->ws, t->st, &t->ip, &o, &r, NULL) == 0 && r.t_s_max > 0.0;
-	t->res->steps += r.nsteps;
-	if (p.ok) {
-		p.F = r.Fs_max;
-		p.side = r.t_s_max - r.t_Fs_max > LATE * r.t_s_max ? -1 : 1;
-	}
-	mrlg_impact_result_free(&r);
+	o.series = 1;
+	if (mrlg_impact_run(t->ws, t->st, &t->ip, &o, &t->run, NULL) == 0 && t->run.t_s_max > 0.0)
+		p = mrlg_kink_run_point(x, &t->run);
+	t->res->steps += t->run.nsteps;
 	return p;
 }
 
@@ -97,6 +89,7 @@ mrlg_orifice_tune(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		.tol = TOL, .max_evals = MAX_EVALS,
 	};
 	struct mrlg_kink_point best;
+	int rc;
 
 	res->evals = 0;
 	res->steps = 0;
@@ -104,7 +97,10 @@ mrlg_orifice_tune(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 		Q = st->a2i * ip->vsink;
 	res->A0 = mrlg_orifice_estimate(st, mrlg_control_bound(st, ip, 1.0, NULL), Q, rho, Cd);
 	ks.x0 = log(res->A0);
-	if (mrlg_kink_search(&ks, eval_at, &t, &best, &res->evals) != 0)
+	mrlg_impact_result_init(&t.run);
+	rc = mrlg_kink_search(&ks, eval_at, &t, &best, &res->evals);
+	mrlg_impact_result_free(&t.run);
+	if (rc != 0)
 		return mrlg_error(cause, "passive strut: every orifice area from %g to %g mm2 "
 		    "bottoms the strut", MRLG_ORIFICE_A_MIN * 1e6, MRLG_ORIFICE_A_MAX * 1e6);
 	res->A = exp(best.x);

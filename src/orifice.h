@@ -46,12 +46,14 @@ struct mrlg_orifice_result {
  * minimises the peak strut force of the compression stroke.  That peak is
  * either at the peak flow (a small orifice; it falls as A grows) or at the
  * end of the stroke (a large one; it rises): the least is the kink where
- * the two meet, found to 1e-4 relative in A from the estimate at the ideal
- * bound's force and flow Q (the worst case's peak flow, m³/s; 0: a2i
- * Vsink), bracketed by where the peak falls, then by the kink of the two
- * branches' secant lines.  A run that bottoms or fails counts as a too
- * large orifice.  ws is the caller's.  0, or -1 and *cause when every run
- * bottoms the strut. */
+ * the two meet, found to 1e-4 relative in A (the final bracket's width on
+ * ln A) from the estimate at the ideal bound's force and flow Q (the worst
+ * case's peak flow, m³/s; 0: a2i Vsink), bracketed by where the peak falls,
+ * then by false position on the difference of the two peaks, which each
+ * run gives (kink.h).  Each run goes to the first rebound: a soft orifice
+ * lets the stroke stop and go on, its peak then later.  A run that bottoms
+ * or fails counts as a too large orifice.  ws is the caller's.  0, or -1
+ * and *cause when every run bottoms the strut. */
 int mrlg_orifice_tune(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
     const struct mrlg_impact_params *ip, double rho, double Cd, double Q,
     struct mrlg_orifice_result *res, char **cause);

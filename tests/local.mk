@@ -137,6 +137,11 @@ check_PROGRAMS += tests/test-control
 tests_test_control_SOURCES = tests/test-control.c tests/check.h
 tests_test_control_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-control
+# The kink search the orifice tuning and the gap search share.
+check_PROGRAMS += tests/test-kink
+tests_test_kink_SOURCES = tests/test-kink.c tests/check.h
+tests_test_kink_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-kink
 # The passive orifice's first guess and tuning.
 check_PROGRAMS += tests/test-orifice
 tests_test_orifice_SOURCES = tests/test-orifice.c tests/check.h

@@ -1,9 +1,11 @@
 /* test-orifice.c - the passive orifice's first guess against worked
  * examples, and its tuning: the kink of the peak force found, to its
  * tolerance, from good and bad guesses, on the built-in case and on
- * heavier and lighter ones, and where the earlier tuning put it. */
+ * heavier and lighter ones, against a bisection to 1e-6, and where the
+ * earlier tuning put it. */
 #include <config.h>
 
+#include <math.h>
 #include <stdlib.h>
 
 #include "case-model.h"
@@ -95,18 +97,38 @@ check_kink(const struct mrlg_impact_params *p, const struct mrlg_orifice_result 
 	check_true(late_hi && Fhi > F, buf);
 }
 
+/* The kink near area A, found by bisection on ln A of where the peak
+ * changes branch, to 1e-6: a reference finer than the tuning's 1e-4. */
+static double
+fine_kink(const struct mrlg_impact_params *p, double A)
+{
+	double lo = log(A) - 1e-2, hi = log(A) + 1e-2, x;
+	int late;
+
+	while (hi - lo > 1e-6) {
+		x = 0.5 * (lo + hi);
+		peak(p, exp(x), &late);
+		*(late ? &hi : &lo) = x;
+	}
+	return exp(0.5 * (lo + hi));
+}
+
 /* The built-in case: from the worst case's peak flow (2.05e-3 m³/s), from
  * a2i Vsink (Q = 0), and from guesses 5 times too large and 20 times too
  * small, the same kink; the earlier tuning (a 13-point scan of 1-300 mm²
  * and Brent's minimiser to 1e-4 on ln A, 31 runs) gave 27.9457 mm² and
- * 15100.50 N. */
+ * 15100.50 N.  From the peak flow the search takes five runs: two to
+ * bracket the kink, one false position near it, one nearer and one to
+ * close the bracket. */
 static void
 test_builtin(void)
 {
 	static const double Q[] = { 2.05e-3, 0.0, 1e-2, 1e-4 };
 	struct mrlg_orifice_result res, first = { 0 };
 	char buf[160];
+	double A, F;
 	size_t k;
+	int late;
 
 	for (k = 0; k < sizeof Q / sizeof Q[0]; k++) {
 		check_true(mrlg_orifice_tune(ws, &st, &ip, c.rho, c.Cd, Q[k], &res, NULL) == 0,
@@ -117,9 +139,17 @@ test_builtin(void)
 			    "built-in case: A as the earlier scan and Brent search found, m2");
 			check_rel(res.Fs_max, 15100.50, 1e-4,
 			    "built-in case: its peak as the earlier search's, N");
-			check_true(res.evals <= 12, "built-in case: at most 12 runs from the "
-			    "worst case's peak flow");
+			snprintf(buf, sizeof buf, "built-in case: at most 6 runs from the worst "
+			    "case's peak flow (%u)", res.evals);
+			check_true(res.evals <= 6, buf);
 			check_kink(&ip, &res, "built-in case");
+			A = fine_kink(&ip, res.A);
+			check_rel(res.A, A, 1e-4, "built-in case: A is the kink bisected to 1e-6 "
+			    "on ln A, to the tuning's 1e-4, m2");
+			F = peak(&ip, A, &late);
+			snprintf(buf, sizeof buf, "built-in case: the peak is the least, at the kink, "
+			    "to 3e-4 (%.3f, %.3f at the kink)", res.Fs_max, F);
+			check_true(res.Fs_max > F * (1.0 - 1e-6) && res.Fs_max < F * (1.0 + 3e-4), buf);
 			continue;
 		}
 		snprintf(buf, sizeof buf, "built-in case, Q hint %g m3/s (first guess %.1f mm2): "
