@@ -13,12 +13,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <glib.h>
 
 #include "atomic.h"
 #include "error.h"
 #include "csv.h"
 #include "options.h"
+#include "page.h"
 #include "progress.h"
 #include "report-figures.h"
 #include "report-pdf.h"
@@ -235,14 +240,21 @@ write_file(const char *path, const struct job *j)
 	switch (j->kind) {
 	case OUT_PDF:
 		/* Level 1 for cairo's page streams too: 18 ms less for a PDF
-		 * 12 % larger, every page drawn the same (zip-level.h). */
+		 * 12 % larger, every page drawn the same (zip-level.h).  The
+		 * document is written into a.tmp, which is put in place here:
+		 * a temporary of its own would cost a second sync to the disk
+		 * (4 ms here). */
 		zip_level_set(1);
+		page_doc_in_place(1);
 		rc = j->figure ? report_figure_write(a.tmp, OUT_PDF, j->r, j->figure, j->o->dpi,
 		    &cause) : report_pdf_write(a.tmp, j->r, &cause);
+		page_doc_in_place(0);
 		zip_level_set(-1);
 		break;
 	case OUT_PNG:
+		page_doc_in_place(1);
 		rc = report_figure_write(a.tmp, OUT_PNG, j->r, j->figure, j->o->dpi, &cause);
+		page_doc_in_place(0);
 		break;
 	case OUT_XLSX:
 		/* Level 1: the sheets' XML deflates twice as fast (zip-level.h). */
@@ -801,6 +813,19 @@ same_stems(const struct report_opts *o, const struct output *outs)
 	return 0;
 }
 
+/* The heap is kept, not given back to the kernel as it empties: the engine's
+ * runs and the table writer free and take again megabytes (time series,
+ * sheets, zip buffers), each time faulted in again page by page, which cost
+ * a full review some 1,500 page faults and 20 ms of CPU. */
+static void
+heap_keep(void)
+{
+#if defined(__GLIBC__)
+	mallopt(M_TRIM_THRESHOLD, 64 << 20);
+	mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
+}
+
 int
 main(int argc, char **argv)
 {
@@ -808,6 +833,7 @@ main(int argc, char **argv)
 	struct output outs[OPT_LIST_MAX];
 	int rc, status = 0, i, count;
 
+	heap_keep();
 	rc = options_parse(&o, argc, argv);
 	if (rc != 0)
 		return rc > 0 ? 0 : EXIT_INVALID;

@@ -206,6 +206,25 @@ page_table_widths(const struct page_table *t, cairo_t *cr, double w, double *col
 	return 0;
 }
 
+/* The layout of a cell in a column colw wide: the unwrapped one its width
+ * was measured with (page_table_widths; text_layout gives it again) when
+ * that fits and needs no aligning line by line, else one wrapped at colw. */
+static PangoLayout *
+table_cell_layout(cairo_t *cr, const char *markup, int bold, double colw,
+    enum text_align align, char **cause)
+{
+	PangoLayout *l;
+	double w;
+
+	if ((l = text_layout(cr, markup, TEXT_LABEL, bold, 0, TEXT_LEFT, cause)) == NULL)
+		return NULL;
+	text_size(l, &w, NULL);
+	if (w <= colw && (align == TEXT_LEFT || pango_layout_get_line_count(l) == 1))
+		return l;
+	g_object_unref(l);
+	return text_layout(cr, markup, TEXT_LABEL, bold, colw, align, cause);
+}
+
 /* Layouts of one row (header if cells is NULL) and its height. */
 static int
 table_row_layouts(const struct page_table *t, cairo_t *cr, char *const *cells,
@@ -216,9 +235,9 @@ table_row_layouts(const struct page_table *t, cairo_t *cr, char *const *cells,
 
 	*height = 0;
 	for (i = 0; i < t->ncols; i++) {
-		out[i] = text_layout(cr, cells != NULL ? cells[i] :
-		    (t->header[i] != NULL ? t->header[i] : ""), TEXT_LABEL,
-		    cells == NULL, colw[i], t->align[i], cause);
+		out[i] = table_cell_layout(cr, cells != NULL ? cells[i] :
+		    (t->header[i] != NULL ? t->header[i] : ""), cells == NULL, colw[i],
+		    t->align[i], cause);
 		if (out[i] == NULL) {
 			while (i-- > 0)
 				g_object_unref(out[i]);
@@ -234,11 +253,17 @@ static void
 table_row_draw(const struct page_table *t, cairo_t *cr, PangoLayout **row,
     const double *colw, double x, double y)
 {
+	static const double ax[] = { [TEXT_LEFT] = 0, [TEXT_CENTRE] = 0.5, [TEXT_RIGHT] = 1,
+		[TEXT_JUSTIFY] = 0 };
+	double a;
 	size_t i;
 
 	cairo_set_source_rgb(cr, 0, 0, 0);
 	for (i = 0; i < t->ncols; i++) {
-		text_draw(cr, row[i], x + TABLE_PADX, y + TABLE_PADY, 0, 0, 0);
+		/* A wrapped layout is its column's width, aligned inside; an
+		 * unwrapped one is aligned here. */
+		a = pango_layout_get_width(row[i]) > 0 ? 0 : ax[t->align[i]];
+		text_draw(cr, row[i], x + TABLE_PADX + a * colw[i], y + TABLE_PADY, a, 0, 0);
 		x += colw[i] + 2 * TABLE_PADX;
 	}
 }

@@ -53,12 +53,22 @@ page_doc_write(void *closure, const unsigned char *data, unsigned int length)
 	return CAIRO_STATUS_SUCCESS;
 }
 
-/* A document writing to the temporary file of path. */
+/* 1: documents write to their path, which is someone's temporary file. */
+static int in_place;
+
+void
+page_doc_in_place(int on)
+{
+	in_place = on != 0;
+}
+
+/* A document writing to the temporary file of path, or to path itself. */
 static struct page_doc *
 page_doc_open(const char *path, enum page_kind kind, double w, double h,
     char **cause)
 {
 	struct page_doc *d;
+	const char *to = path;
 
 	if (!(w >= 36 && h >= 36 && w <= 14400 && h <= 14400)) {
 		mrlg_error(cause, "%s: page size %g × %g pt", path, w, h);
@@ -69,11 +79,14 @@ page_doc_open(const char *path, enum page_kind kind, double w, double h,
 		mrlg_error(cause, "%s: out of memory", path);
 		return NULL;
 	}
-	if (mrlg_atomic_begin(&d->out, path, cause) != 0) {
-		page_doc_free(d);
-		return NULL;
+	if (!in_place) {
+		if (mrlg_atomic_begin(&d->out, path, cause) != 0) {
+			page_doc_free(d);
+			return NULL;
+		}
+		to = d->out.tmp;
 	}
-	if ((d->fp = fopen(d->out.tmp, "wb")) == NULL) {
+	if ((d->fp = fopen(to, "wb")) == NULL) {
 		mrlg_error(cause, "cannot write %s: %s", path, strerror(errno));
 		page_doc_free(d);
 		return NULL;
@@ -290,11 +303,9 @@ page_doc_text(struct page_doc *d, const char *markup, double size, int bold,
 	PangoLayout *l;
 	double w = d->w - 2 * d->margin, h;
 
-	if ((l = text_layout(d->cr, markup, size, bold, w - indent, TEXT_LEFT,
-	    cause)) == NULL)
+	if ((l = text_layout(d->cr, markup, size, bold, w - indent,
+	    bold ? TEXT_LEFT : TEXT_JUSTIFY, cause)) == NULL)
 		return -1;
-	if (!bold)
-		pango_layout_set_justify(l, TRUE);
 	text_size(l, NULL, &h);
 	if (d->y <= d->margin + 0.01)
 		before = 0;
@@ -427,7 +438,7 @@ page_doc_close(struct page_doc *d, char **cause)
 		status = mrlg_error(cause, "cannot write %s: %s", d->path,
 		    strerror(errno));
 	d->fp = NULL;
-	if (status == 0)
+	if (status == 0 && d->out.tmp != NULL)
 		status = mrlg_atomic_commit(&d->out, cause);
 	page_doc_free(d);
 	return status;

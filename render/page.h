@@ -25,6 +25,12 @@
 /* An open document. */
 struct page_doc;
 
+/* With on set, the documents opened from then on write to their path itself,
+ * for a caller whose path is already a temporary file of its own that it
+ * puts in place (mrlg-report): one temporary, one sync to the disk.  0
+ * restores the temporary file of each document. */
+void page_doc_in_place(int on);
+
 /* A PDF of pages w × h pt at path, titled title (PDF metadata; may be NULL).
  * NULL with *cause if the file cannot be created. */
 struct page_doc *page_doc_new_pdf(const char *path, double w, double h,

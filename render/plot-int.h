@@ -44,7 +44,9 @@
 #define PLOT_CLIP_MARGIN	4.0	/* polylines are cut this far outside */
 
 /* A polyline drawn with its points thinned (plot-thin.c): a move, lines,
- * and a flush before the path is stroked or moved again. */
+ * and a flush before the path is stroked or moved again.  No point left out
+ * lies farther than PLOT_THIN_TOL from the line drawn. */
+#define PLOT_THIN_TOL		0.01	/* pt */
 struct plot_thin {
 	cairo_t *cr;
 	double ex, ey;		/* the last point kept */

@@ -4,21 +4,20 @@
  * the page, and cairo writes each as a PDF path operator: 22,000 of them
  * were half the PDF writer's instructions.  A point is left out when the
  * line from the last point kept to the next one passes within PLOT_THIN_TOL
- * of it and of every point left out since: each left-out point at distance
- * d from the kept one allows the line's direction a window of
+ * (plot-int.h) of it and of every point left out since: each left-out point
+ * at distance d from the kept one allows the line's direction a window of
  * +-asin(tol / d) about its own, and the next point is taken on only while
  * its direction lies in every window so far (Zhao and Saalfeld's sleeve,
  * 1997) and it is further from the kept point than the last, so a turn
- * back is always drawn.  At 0.001 pt, a thousandth of a point of the page
- * (a 600 dpi printer's dot is 0.12 pt), nothing drawn changes that an eye
- * or a printer could see. */
+ * back is always drawn.  At 0.01 pt, a hundredth of a point of the page and
+ * a sixth of a 1200 dpi printer's dot (0.06 pt), nothing drawn changes that
+ * an eye or a printer could see (against 0.001 pt, the review's PDF is
+ * 190 kB, not 247, and its writer takes 12 % fewer instructions). */
 #include <config.h>
 
 #include <math.h>
 
 #include "plot-int.h"
-
-#define PLOT_THIN_TOL	1e-3	/* pt */
 
 void
 plot_thin_move(struct plot_thin *t, cairo_t *cr, double x, double y)

@@ -85,6 +85,22 @@ text_setup_context(PangoContext *ctx)
  * the review a fifth of its drawing time in font lookups. */
 static PangoContext *text_context;
 
+/* The layouts made so far, by what they were made of (layout_key): the
+ * review asks 3,100 times for 1,300 different ones (tick labels, table
+ * cells measured and then drawn, headers repeated on each page), and a
+ * layout is most of its cost the first time it is measured.  A layout is
+ * never changed once made, so every caller may share it; at most
+ * LAYOUT_CACHE_MAX are kept (then the cache starts again). */
+#define LAYOUT_CACHE_MAX 4096
+static GHashTable *layout_cache;
+
+/* What a layout is made of, as a string: heap. */
+static char *
+layout_key(const char *markup, double size, int bold, double width, enum text_align align)
+{
+	return g_strdup_printf("%a %d %a %d %s", size, bold, width, (int)align, markup);
+}
+
 PangoLayout *
 text_layout(cairo_t *cr, const char *markup, double size, int bold,
     double width, enum text_align align, char **cause)
@@ -92,9 +108,16 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 	PangoFontDescription *fd;
 	PangoLayout *layout;
 	PangoAttrList *attrs;
-	char *text;
+	char *text, *key;
 
 	(void)cr;
+	if (markup != NULL && layout_cache != NULL) {
+		key = layout_key(markup, size, bold, width, align);
+		layout = g_hash_table_lookup(layout_cache, key);
+		g_free(key);
+		if (layout != NULL)
+			return g_object_ref(layout);
+	}
 	/* Checked and parsed at once: pango_layout_set_markup would parse it
 	 * a second time. */
 	if (markup_parse(markup, "text", &attrs, &text, cause) != 0)
@@ -131,6 +154,9 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 	case TEXT_RIGHT:
 		pango_layout_set_alignment(layout, PANGO_ALIGN_RIGHT);
 		break;
+	case TEXT_JUSTIFY:
+		pango_layout_set_justify(layout, TRUE);
+		/* FALLTHROUGH */
 	case TEXT_LEFT:
 		pango_layout_set_alignment(layout, PANGO_ALIGN_LEFT);
 		break;
@@ -139,6 +165,13 @@ text_layout(cairo_t *cr, const char *markup, double size, int bold,
 	pango_layout_set_attributes(layout, attrs);
 	pango_attr_list_unref(attrs);
 	g_free(text);
+	if (layout_cache == NULL)
+		layout_cache = g_hash_table_new_full(g_str_hash, g_str_equal, g_free,
+		    g_object_unref);
+	if (g_hash_table_size(layout_cache) >= LAYOUT_CACHE_MAX)
+		g_hash_table_remove_all(layout_cache);
+	g_hash_table_insert(layout_cache, layout_key(markup, size, bold, width, align),
+	    g_object_ref(layout));
 	return layout;
 }
 
@@ -246,6 +279,10 @@ text_cleanup(void)
 	 */
 	if (!text_used)
 		return;
+	if (layout_cache != NULL) {
+		g_hash_table_destroy(layout_cache);
+		layout_cache = NULL;
+	}
 	if (text_context != NULL) {
 		g_object_unref(text_context);
 		text_context = NULL;

@@ -24,7 +24,8 @@
 enum text_align {
 	TEXT_LEFT,
 	TEXT_CENTRE,
-	TEXT_RIGHT
+	TEXT_RIGHT,
+	TEXT_JUSTIFY		/* from the left, each line but the last filled */
 };
 
 /* 0 if markup is well-formed Pango markup, else -1 with *cause naming what
@@ -36,10 +37,12 @@ int text_markup_check(const char *markup, const char *what, char **cause);
 int text_markup_replace(char **slot, const char *markup, const char *what,
     char **cause);
 
-/* A new layout of markup in TEXT_FAMILY at size pt, bold if bold, wrapped at
+/* A layout of markup in TEXT_FAMILY at size pt, bold if bold, wrapped at
  * width pt (width <= 0: one unwrapped line per paragraph), measured in
  * points whatever cr's matrix (cr is only the target it will be drawn on).
- * The caller unrefs it with g_object_unref.  NULL with *cause on bad markup. */
+ * The same layout for the same arguments: it is shared, so the caller must
+ * not change it, and unrefs it with g_object_unref.  NULL with *cause on
+ * bad markup. */
 PangoLayout *text_layout(cairo_t *cr, const char *markup, double size,
     int bold, double width, enum text_align align, char **cause);
 

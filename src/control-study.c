@@ -3,9 +3,11 @@
 #include <config.h>
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "case-model.h"
 #include "control-study.h"
@@ -49,25 +51,28 @@ mrlg_case_control(const struct mrlg_case *c, const struct mrlg_coil_map *map, do
 	}
 }
 
+/* The runs of the study that failed, of one thread: how many, and why the
+ * first did. */
+struct study_fails {
+	int n;
+	char why[256];
+};
+
 /* One run of the study.  A run that fails (the strut bottoms, the law
  * chatters past the step limit) is a finding of the study, not a failure
- * of the flow: the first such is kept in cs->why. */
-static int
-study_impact(struct mrlg_control_study *cs, struct mrlg_impact_ws *ws,
+ * of the flow: the first such is kept in fails->why. */
+static void
+study_impact(struct study_fails *fails, struct mrlg_impact_ws *ws,
     const struct mrlg_strut *st, const struct mrlg_impact_params *ip,
-    const struct mrlg_impact_opts *o, struct mrlg_impact_result *res, const char *what,
-    char **cause)
+    const struct mrlg_impact_opts *o, struct mrlg_impact_result *res, const char *what)
 {
 	char *why = NULL;
 
-	(void)cause;
 	if (mrlg_impact_run(ws, st, ip, o, res, &why) != 0) {
-		cs->n_failed++;
-		if (cs->why[0] == '\0')
-			snprintf(cs->why, sizeof cs->why, "%s: %s", what, why ? why : "failed");
+		if (fails->n++ == 0)
+			snprintf(fails->why, sizeof fails->why, "%s: %s", what, why ? why : "failed");
 	}
 	free(why);
-	return 0;
 }
 
 /* A copy of run src in dst (an initialised result, empty): its series
@@ -110,22 +115,96 @@ mrlg_control_study_orifice(struct mrlg_control_study *cs, struct mrlg_impact_ws 
 	return 0;
 }
 
+/* The runs of the case's plateau law: the worst case as the case sets it,
+ * under the two drives compared and, when study is set, the coil-speed
+ * study.  They need only the law, not the passive strut's orifice, so they
+ * run on a thread of their own while the orifice is tuned. */
+struct law_runs {
+	struct mrlg_control_study *cs;
+	const struct mrlg_strut *st;
+	struct mrlg_impact_params ip;
+	struct mrlg_impact_opts o;
+	int study;
+	struct study_fails fails;
+	int oom;
+};
+
+static void *
+law_runs(void *arg)
+{
+	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
+	struct law_runs *lr = arg;
+	struct mrlg_control_study *cs = lr->cs;
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_control law;
+	struct mrlg_impact_result r;
+	int i, plateau_failed;
+
+	if (ws == NULL) {
+		lr->oom = 1;
+		return NULL;
+	}
+	lr->ip.control = &cs->plateau;
+	study_impact(&lr->fails, ws, lr->st, &lr->ip, &lr->o, &cs->plateau_run,
+	    "plateau, worst case");
+	plateau_failed = lr->fails.n;
+	law = cs->plateau;
+	law.driver = MRLG_DRIVER_VOLTAGE;
+	law.V_supply = STUDY_V_SERIES;
+	lr->ip.control = &law;
+	study_impact(&lr->fails, ws, lr->st, &lr->ip, &lr->o, &cs->volt_run,
+	    "plateau, 6.3 V voltage drive");
+	law = cs->plateau;
+	law.driver = MRLG_DRIVER_CURRENT;
+	law.V_supply = STUDY_V_BUS;
+	if (cs->plateau.driver == law.driver && cs->plateau.V_supply == law.V_supply) {
+		/* The case's own law is this drive: the same run again. */
+		if (study_copy(&cs->curr_run, &cs->plateau_run) != 0)
+			lr->oom = 1;
+		lr->fails.n += plateau_failed;
+	} else {
+		study_impact(&lr->fails, ws, lr->st, &lr->ip, &lr->o, &cs->curr_run,
+		    "plateau, 28 V current driver");
+	}
+	/* Coil speed: the case's law under the seed's 6.3 V voltage drive,
+	 * the inductance scaled.  Under voltage drive the coil's time constant
+	 * is what the current waits for; a current driver with headroom hides
+	 * it (its loop forces the current) until its supply saturates. */
+	mrlg_impact_result_init(&r);
+	lr->o.series = 0;
+	for (i = 0; lr->study && !lr->oom && i < MRLG_STUDY_N_L; i++) {
+		law = cs->plateau;
+		law.driver = MRLG_DRIVER_VOLTAGE;
+		law.V_supply = STUDY_V_SERIES;
+		law.L = cs->map.L * factors[i];
+		lr->ip.control = &law;
+		cs->L_factor[i] = factors[i];
+		cs->L_tau[i] = law.L / law.R;
+		cs->L_ok[i] = mrlg_impact_run(ws, lr->st, &lr->ip, &lr->o, &r, NULL) == 0;
+		cs->L_peak[i] = r.Fs_max;
+		cs->L_eta[i] = r.eta;
+	}
+	mrlg_impact_result_free(&r);
+	mrlg_impact_ws_free(ws);
+	return NULL;
+}
+
 int
 mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
     const struct mrlg_geometry *g, const struct mrlg_materials *mat,
     const struct mrlg_impact_result *worst, int series, int study, const atomic_int *cancel,
     char **cause)
 {
-	static const double factors[MRLG_STUDY_N_L] = MRLG_STUDY_L_FACTORS;
 	struct mrlg_impact_ws *ws;
 	struct mrlg_impact_opts o;
 	struct mrlg_impact_params ip;
 	struct mrlg_strut st;
 	struct mrlg_valve v = mrlg_geometry_valve(g, c->mu);
-	struct mrlg_control law;
 	struct mrlg_envelope_spec es;
-	struct mrlg_impact_result r;
-	int i, plateau_failed, rc = -1;
+	struct law_runs lr;
+	struct study_fails passive = { 0 };
+	pthread_t tid;
+	int threaded, rc = -1;
 
 	memset(cs, 0, sizeof *cs);
 	cs->strategy = mrlg_control_strategy_parse(c->strategy);
@@ -141,66 +220,46 @@ mrlg_control_study_run(struct mrlg_control_study *cs, const struct mrlg_case *c,
 	cs->re_worst = cs->re_per_q * worst->Q_max;
 	cs->bound = mrlg_control_bound(&st, &ip, 1.0, &cs->bound_stroke);
 
-	/* The plateau law as the case sets it, and the two drives compared. */
+	/* The plateau law as the case sets it; its runs beside the orifice's
+	 * tuning and run (on one processor, after them), with the same
+	 * results either way: each run has its own workspace. */
 	mrlg_control_study_law(c, &cs->map, &cs->plateau);
 	mrlg_control_setup(&cs->plateau, &st, &ip, c->stroke_use);
-	ip.control = &cs->plateau;
-	if (study_impact(cs, ws, &st, &ip, &o, &cs->plateau_run, "plateau, worst case", cause) != 0)
+	memset(&lr, 0, sizeof lr);
+	lr.cs = cs;
+	lr.st = &st;
+	lr.ip = ip;
+	lr.o = o;
+	lr.study = study;
+	threaded = sysconf(_SC_NPROCESSORS_ONLN) > 1 &&
+	    pthread_create(&tid, NULL, law_runs, &lr) == 0;
+	rc = mrlg_control_study_orifice(cs, ws, c, g, worst, cause);
+	if (rc == 0) {
+		ip.control = &cs->passive;
+		study_impact(&passive, ws, &st, &ip, &o, &cs->passive_run,
+		    "passive strut, worst case");
+	}
+	if (threaded)
+		pthread_join(tid, NULL);
+	else
+		law_runs(&lr);
+	if (rc != 0)
 		goto done;
-	plateau_failed = cs->n_failed;
-	law = cs->plateau;
-	law.driver = MRLG_DRIVER_VOLTAGE;
-	law.V_supply = STUDY_V_SERIES;
-	ip.control = &law;
-	if (study_impact(cs, ws, &st, &ip, &o, &cs->volt_run, "plateau, 6.3 V voltage drive",
-	    cause) != 0)
+	rc = -1;
+	if (lr.oom) {
+		mrlg_error(cause, "out of memory");
 		goto done;
-	law = cs->plateau;
-	law.driver = MRLG_DRIVER_CURRENT;
-	law.V_supply = STUDY_V_BUS;
-	if (cs->plateau.driver == law.driver && cs->plateau.V_supply == law.V_supply) {
-		/* The case's own law is this drive: the same run again. */
-		if (study_copy(&cs->curr_run, &cs->plateau_run) != 0) {
-			mrlg_error(cause, "out of memory");
-			goto done;
-		}
-		cs->n_failed += plateau_failed;
-	} else if (study_impact(cs, ws, &st, &ip, &o, &cs->curr_run,
-	    "plateau, 28 V current driver", cause) != 0)
-		goto done;
-
-	if (mrlg_control_study_orifice(cs, ws, c, g, worst, cause) != 0)
-		goto done;
-	ip.control = &cs->passive;
-	if (study_impact(cs, ws, &st, &ip, &o, &cs->passive_run, "passive strut, worst case",
-	    cause) != 0)
-		goto done;
-
+	}
+	/* The failures in the order of the runs: the law's, the passive's. */
+	cs->n_failed = lr.fails.n + passive.n;
+	snprintf(cs->why, sizeof cs->why, "%s", lr.fails.n > 0 ? lr.fails.why : passive.why);
 	if (!study) {
 		rc = 0;
 		goto done;
 	}
-	/* Coil speed: the case's law under the seed's 6.3 V voltage drive,
-	 * the inductance scaled.  Under voltage drive the coil's time constant
-	 * is what the current waits for; a current driver with headroom hides
-	 * it (its loop forces the current) until its supply saturates. */
-	mrlg_impact_result_init(&r);
-	o.series = 0;
-	for (i = 0; i < MRLG_STUDY_N_L; i++) {
-		law = cs->plateau;
-		law.driver = MRLG_DRIVER_VOLTAGE;
-		law.V_supply = STUDY_V_SERIES;
-		law.L = cs->map.L * factors[i];
-		ip.control = &law;
-		cs->L_factor[i] = factors[i];
-		cs->L_tau[i] = law.L / law.R;
-		cs->L_ok[i] = mrlg_impact_run(ws, &st, &ip, &o, &r, NULL) == 0;
-		cs->L_peak[i] = r.Fs_max;
-		cs->L_eta[i] = r.eta;
-	}
-	mrlg_impact_result_free(&r);
 
 	/* The envelope. */
+	o.series = 0;
 	ip.control = NULL;
 	es = (struct mrlg_envelope_spec){
 		.v_min = c->env_v_min, .v_max = c->env_v_max, .n_v = c->env_n_v,

@@ -455,9 +455,9 @@ seg_dist(double x, double y, double ax, double ay, double bx, double by)
 	return hypot(x - ax - u * dx, y - ay - u * dy);
 }
 
-/* A polyline's thinning keeps every point it leaves out within 0.001 pt of
- * the line drawn, keeps the ends and every turn back, and leaves out most
- * points of a densely sampled smooth curve. */
+/* A polyline's thinning keeps every point it leaves out within
+ * PLOT_THIN_TOL of the line drawn, keeps the ends and every turn back, and
+ * leaves out most points of a densely sampled smooth curve. */
 static void
 test_thin(void)
 {
@@ -508,7 +508,8 @@ test_thin(void)
 		if (best > worst)
 			worst = best;
 	}
-	check_abs(worst, 0, 1e-3 + q, "thinning: every point within 0.001 pt of the line drawn");
+	check_abs(worst, 0, PLOT_THIN_TOL + q, "thinning: every point within PLOT_THIN_TOL of the "
+	    "line drawn");
 	for (k = 0; k < n && !(fabs(px[k] - x[3000]) <= q && fabs(py[k] - y[3000]) <= q); k++)
 		;
 	check_true(k < n, "thinning: the turn back is kept");
