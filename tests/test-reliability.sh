@@ -54,11 +54,12 @@ check "sweep of wraps with no geometry at all: exit 0 (got $rc), two refused row
     [ "$rc" = 0 ] && [ "$(grep -c 'Eq. 6a has no positive root' wraps.csv)" = 2 ]
 
 # --- 2. A full disk: the temporary file and rename path on a real filesystem --
-# A 200 kB tmpfs holds the old file and not a new review.  Only root can
-# mount one; the mount point is private to this run and always unmounted.
+# A 100 kB tmpfs holds the old file and not a new review (the PDF is some
+# 190 kB, Figure 8's PNG 260 kB).  Only root can mount one; the mount point
+# is private to this run and always unmounted.
 full=$(mktemp -d "${TMPDIR:-/tmp}/mrlg-full.XXXXXX")
 trap 'umount "$full" 2>/dev/null; rmdir "$full" 2>/dev/null; rm -rf "$work"' EXIT
-if [ "$(id -u)" = 0 ] && mount -t tmpfs -o size=200k mrlg-test "$full" 2>/dev/null; then
+if [ "$(id -u)" = 0 ] && mount -t tmpfs -o size=100k mrlg-test "$full" 2>/dev/null; then
 	for kind in pdf xlsx png csv; do
 		echo "the old $kind" > "$full/keep.$kind"
 		fig=; [ "$kind" = png ] && fig="--figure 8"
