@@ -45,6 +45,15 @@ enum {
 	MRLG_IMPACT_NY_CORE
 };
 
+/* Whether the RHS reads state i: not D, Ef or Vc, integrals of its outputs
+ * (the energy books, and the cavity an event watches), so the stepper
+ * leaves them out of its inner stages (impact-step.c). */
+static inline int
+mrlg_impact_rhs_reads(int i)
+{
+	return i < Y_D || i > Y_VC;
+}
+
 /* Locked (one rigid body: before break-out and after a top-out) or free. */
 enum { MRLG_IMPACT_LOCKED, MRLG_IMPACT_FREE };
 

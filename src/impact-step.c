@@ -12,12 +12,16 @@
  * steps and the metrics within 1e-13 at rtol 1e-6 (7e-11 at 1e-9).  GSL
  * also copies y and dydt_in, calls the RHS through a pointer and loops
  * over heap vectors, about 1300 instructions a step (callgrind) against
- * about 1250 here.  The stages run one after the other and each waits for
- * the last (the machine is mostly waiting on latency, not short of
- * instructions), so what counts is the chain from one RHS to the next.
- * (Loops of constant count that the compiler vectorises cut the count to
- * ~800 but were 10 % slower in time: the vector loads of a stage read the
- * RHS's scalar stores just made, which defeats store forwarding.)
+ * about 1250 here with plain loops.  The stages run one after the other and each waits for
+ * the last, so what counts is the chain from one RHS to the next.  Loops
+ * of constant count that the compiler vectorises cut the count to ~800 but
+ * were 10 % slower in time: the vector loads of a stage read the RHS's
+ * scalar stores just made, which defeats store forwarding.  So the loops
+ * are unrolled in full and kept scalar, at the core model's ten states as
+ * a constant, and the inner stages leave out the three states the RHS
+ * does not read: ~770 instructions a step, the worst case to the end of
+ * the rebound 2.60 -> 2.34 M instructions and 160 -> 151 us of thread CPU
+ * time, every result bit for bit the same.
  *
  * Why Cash-Karp.  In the middle of the worst case's stroke the step is set
  * by stability more than by accuracy (the valve drop w relaxes with a time
@@ -75,44 +79,69 @@
 #define E5	(-277.0 / 14336.0)
 #define E6	(B6 - 0.25)
 
-/* One Cash-Karp step of h from (t, y), k1 = f(t, y); kout receives f at
- * the new y (left as it was if the step fails).  Each stage's sum adds
+/* The stage loops unrolled in full (their count is at most
+ * MRLG_IMPACT_NY_MAX) and kept scalar: see the top of the file.  GCC's
+ * spelling; other compilers get plain loops. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define SCALAR		__attribute__((optimize("no-tree-vectorize")))
+#define UNROLLED	_Pragma("GCC unroll 18")
+#else
+#define SCALAR
+#define UNROLLED
+#endif
+_Static_assert(MRLG_IMPACT_NY_MAX <= 18, "UNROLLED covers every state");
+
+/* One Cash-Karp step of h from (t, y), k1 = f(t, y), n = ws->ny; kout
+ * receives f at the new y (left as it was if the step fails).  The inner
+ * stages leave out the states the RHS does not read (their sums are
+ * needed only at the end, for y and the error).  Each stage's sum adds
  * the newest stage last, onto the older ones already summed with their
  * weights times h: the next RHS waits for one multiply and one add after
  * the last, not for the whole sum (the stages run one after the other, so
  * that latency is the step's; 6 % of an impact). */
-static int
-rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
-    const double *restrict k1, double *restrict kout)
+static inline __attribute__((always_inline)) SCALAR int
+rkck_n(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
+    const double *restrict k1, double *restrict kout, const int n)
 {
 	double *restrict k2 = ws->k[0], *restrict k3 = ws->k[1], *restrict k4 = ws->k[2];
 	double *restrict k5 = ws->k[3], *restrict k6 = ws->k[4];
 	double *restrict yt = ws->ytmp, *restrict err = ws->yerr;
-	int i, n = ws->ny;
+	int i;
 
-	for (i = 0; i < n; i++)
-		yt[i] = y[i] + A21 * h * k1[i];
+	UNROLLED
+	for (i = 0; i < n && i < MRLG_IMPACT_NY_MAX; i++)
+		if (mrlg_impact_rhs_reads(i))
+			yt[i] = y[i] + A21 * h * k1[i];
 	if (mrlg_impact_rhs_stage(t + C2 * h, yt, k2, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++)
-		yt[i] = (y[i] + A31 * h * k1[i]) + A32 * h * k2[i];
+	UNROLLED
+	for (i = 0; i < n && i < MRLG_IMPACT_NY_MAX; i++)
+		if (mrlg_impact_rhs_reads(i))
+			yt[i] = (y[i] + A31 * h * k1[i]) + A32 * h * k2[i];
 	if (mrlg_impact_rhs_stage(t + C3 * h, yt, k3, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++)
-		yt[i] = (y[i] + A41 * h * k1[i] + A42 * h * k2[i]) + A43 * h * k3[i];
+	UNROLLED
+	for (i = 0; i < n && i < MRLG_IMPACT_NY_MAX; i++)
+		if (mrlg_impact_rhs_reads(i))
+			yt[i] = (y[i] + A41 * h * k1[i] + A42 * h * k2[i]) + A43 * h * k3[i];
 	if (mrlg_impact_rhs_stage(t + C4 * h, yt, k4, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++)
-		yt[i] = (y[i] + A51 * h * k1[i] + A52 * h * k2[i] + A53 * h * k3[i]) +
-		    A54 * h * k4[i];
+	UNROLLED
+	for (i = 0; i < n && i < MRLG_IMPACT_NY_MAX; i++)
+		if (mrlg_impact_rhs_reads(i))
+			yt[i] = (y[i] + A51 * h * k1[i] + A52 * h * k2[i] +
+			    A53 * h * k3[i]) + A54 * h * k4[i];
 	if (mrlg_impact_rhs_stage(t + h, yt, k5, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++)
-		yt[i] = (y[i] + A61 * h * k1[i] + A62 * h * k2[i] + A63 * h * k3[i] +
-		    A64 * h * k4[i]) + A65 * h * k5[i];
+	UNROLLED
+	for (i = 0; i < n && i < MRLG_IMPACT_NY_MAX; i++)
+		if (mrlg_impact_rhs_reads(i))
+			yt[i] = (y[i] + A61 * h * k1[i] + A62 * h * k2[i] +
+			    A63 * h * k3[i] + A64 * h * k4[i]) + A65 * h * k5[i];
 	if (mrlg_impact_rhs_stage(t + C6 * h, yt, k6, ws) != GSL_SUCCESS)
 		return -1;
-	for (i = 0; i < n; i++) {
+	UNROLLED
+	for (i = 0; i < n && i < MRLG_IMPACT_NY_MAX; i++) {
 		yt[i] = (y[i] + B1 * h * k1[i] + B3 * h * k3[i] + B4 * h * k4[i]) + B6 * h * k6[i];
 		err[i] = (E1 * h * k1[i] + E3 * h * k3[i] + E4 * h * k4[i] + E5 * h * k5[i]) +
 		    E6 * h * k6[i];
@@ -121,6 +150,16 @@ rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
 		return -1;
 	memcpy(y, yt, n * sizeof *y);
 	return 0;
+}
+
+/* The core model's ten states, a count the compiler knows, or any other. */
+static SCALAR int
+rkck_apply(struct mrlg_impact_ws *ws, double t, double h, double *restrict y,
+    const double *restrict k1, double *restrict kout)
+{
+	if (ws->ny == MRLG_IMPACT_NY_CORE)
+		return rkck_n(ws, t, h, y, k1, kout, MRLG_IMPACT_NY_CORE);
+	return rkck_n(ws, t, h, y, k1, kout, ws->ny);
 }
 
 /* The Jacobian df/dy (row-major) and df/dt at (t, y) by forward differences,

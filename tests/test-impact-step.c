@@ -6,7 +6,8 @@
  * of 2000 steps at rtol 1e-9 came to 7e-11); and the own stepper
  * against GSL's rk8pd at a tight tolerance (an independent method), to the
  * accuracy rtol promises.  The tyre law's tables (src/impact-tyre.c)
- * against pow. */
+ * against pow.  The states the stepper's inner stages leave out
+ * (mrlg_impact_rhs_reads) do not move the RHS. */
 #include <config.h>
 
 #include <math.h>
@@ -15,7 +16,7 @@
 
 #include "check.h"
 #include "i23.h"
-#include "impact.h"
+#include "impact-private.h"
 
 /* The largest relative difference of the metrics of a and b. */
 static double
@@ -32,6 +33,47 @@ metrics_diff(const struct mrlg_impact_result *a, const struct mrlg_impact_result
 		if (va[i] != vb[i])
 			d = fmax(d, fabs(va[i] - vb[i]) / fmax(fabs(va[i]), fabs(vb[i])));
 	return d;
+}
+
+/* The RHS of the worst case mid-stroke (locked, free, free and
+ * cavitating) bit for bit the same when every state it is said not to
+ * read is changed. */
+static void
+test_rhs_reads(struct mrlg_impact_ws *ws)
+{
+	static const char *const modes[] = { "locked", "free", "free, cavitating" };
+	double y[MRLG_IMPACT_NY_MAX], y2[MRLG_IMPACT_NY_MAX];
+	double f[MRLG_IMPACT_NY_MAX], f2[MRLG_IMPACT_NY_MAX];
+	struct mrlg_strut st;
+	struct mrlg_impact_params ip;
+	char what[160];
+	int k, i, unread = 0;
+
+	i23_load(&st, &ip, 0.57e-3, NULL);
+	mrlg_impact_model_set(ws, &st, &ip);
+	for (k = 0; k < 3; k++) {
+		mrlg_impact_model_start(ws, y);
+		ws->mode = k == 0 ? MRLG_IMPACT_LOCKED : MRLG_IMPACT_FREE;
+		ws->cav = k == 2;
+		y[Y_ZP] = 0.08;
+		y[Y_ZW] = 0.02;
+		y[Y_VP] = 1.5;
+		y[Y_VW] = -0.3;
+		y[Y_W] = 4e6;
+		y[Y_X] = 1e-4;
+		y[Y_P1] = 3.0 * st.Pa0;
+		memcpy(y2, y, sizeof y);
+		for (i = 0, unread = 0; i < ws->ny; i++)
+			if (!mrlg_impact_rhs_reads(i)) {
+				y2[i] = 1e3 * (1.0 + i);
+				unread++;
+			}
+		check_true(mrlg_impact_rhs_stage(0.0, y, f, ws) == 0 &&
+		    mrlg_impact_rhs_stage(0.0, y2, f2, ws) == 0, "the RHS evaluates");
+		snprintf(what, sizeof what, "%s: the RHS bit for bit the same with the %d states "
+		    "it does not read changed", modes[k], unread);
+		check_true(unread == 3 && memcmp(f, f2, ws->ny * sizeof *f) == 0, what);
+	}
 }
 
 int
@@ -61,6 +103,7 @@ main(void)
 
 	if (ws == NULL)
 		return 99;
+	test_rhs_reads(ws);
 	mrlg_impact_result_init(&own);
 	mrlg_impact_result_init(&gsl);
 	mrlg_impact_result_init(&ref);
