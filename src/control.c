@@ -302,7 +302,7 @@ void
 mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
     double s, double sdot, double Fs)
 {
-	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), want, top;
+	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), want, top, ahead_s, ahead_rate;
 
 	hd->rate += lag_gain(MRLG_CONTROL_RATE_TIME) * (sdot - hd->rate);
 	/* The drop mass's travel and speed, observed: its own dynamics under
@@ -317,9 +317,15 @@ mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
 	want = fmin(level_near(c, s, energy_at(c, hd->speed, zw, Et), hd->want), c->F_top);
 	hd->want = want;
 	hd->level += lag_gain(MRLG_CONTROL_LEVEL_TIME) * (want - hd->level);
-	/* The law's current is >= 0: only the top corner is needed. */
+	/* The command is held for the period to come: the law's at the
+	 * stroke and the filtered rate one period ahead, along the stroke
+	 * rate and the filter's own slope (mrlg-model(7)).  The law's current
+	 * is >= 0: only the top corner is needed. */
+	ahead_s = s + MRLG_CONTROL_SAMPLE_TIME * sdot;
+	ahead_rate = hd->rate + MRLG_CONTROL_SAMPLE_TIME / MRLG_CONTROL_RATE_TIME *
+	    (sdot - hd->rate);
 	top = current_top(c);
-	hd->u = top - round_pos(top - mrlg_control_law(c, s, hd->rate, hd->level),
+	hd->u = top - round_pos(top - mrlg_control_law(c, ahead_s, ahead_rate, hd->level),
 	    CORNER_CURRENT * top);
 }
 
@@ -391,9 +397,13 @@ mrlg_control_rates(const struct mrlg_control *c, const struct mrlg_control_held 
     const double x[MRLG_CTL_NX], double dx[MRLG_CTL_NX], double *taudot, double *v)
 {
 	double icmd, i, e, vu, Vs = c->V_supply, d = CORNER_VOLTAGE * Vs, tss, slope, dxd;
+	double ddel = 0.0;	/* the delay's rate */
 
 	icmd = command(c, hd, x, &dxd);
-	dx[MRLG_CTL_DELAY] = c->delay > 0.0 ? 2.0 * (hd->u - x[MRLG_CTL_DELAY]) / c->delay : 0.0;
+	if (c->delay > 0.0) {
+		ddel = 2.0 * (hd->u - x[MRLG_CTL_DELAY]) / c->delay;
+		dx[MRLG_CTL_DELAY] = ddel;
+	}
 	if (c->L > 0.0) {
 		i = x[MRLG_CTL_I];
 		if (c->driver == MRLG_DRIVER_VOLTAGE) {
@@ -415,7 +425,7 @@ mrlg_control_rates(const struct mrlg_control *c, const struct mrlg_control_held 
 		dx[MRLG_CTL_I] = 0.0;
 		dx[MRLG_CTL_INT] = 0.0;
 	}
-	tss = mrlg_coil_map_tau(c->map, i, &slope);
+	tss = mrlg_coil_map_tau(c->map, i, c->t_fluid > 0.0 ? NULL : &slope);
 	if (c->t_fluid > 0.0) {
 		dx[MRLG_CTL_TAU] = (tss - x[MRLG_CTL_TAU]) / c->t_fluid;
 		*taudot = dx[MRLG_CTL_TAU];
@@ -424,7 +434,7 @@ mrlg_control_rates(const struct mrlg_control *c, const struct mrlg_control_held 
 		 * it between samples (the step at a sample is the driver's,
 		 * impact-model.c). */
 		dx[MRLG_CTL_TAU] = 0.0;
-		*taudot = slope * (c->L > 0.0 ? dx[MRLG_CTL_I] : dxd * dx[MRLG_CTL_DELAY]);
+		*taudot = slope * (c->L > 0.0 ? dx[MRLG_CTL_I] : dxd * ddel);
 	}
 }
 

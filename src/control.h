@@ -50,13 +50,16 @@ int mrlg_control_driver_parse(const char *name);
 const char *mrlg_control_strategy_name(int k);
 
 /* The extra ODE states of a controlled impact: coil current, the PI
- * driver's integral, the lagging yield stress and the delayed command. */
+ * driver's integral, the lagging yield stress and the delayed command (the
+ * last: without a delay it is neither read nor written, and a caller may
+ * carry only the MRLG_CTL_DELAY states before it). */
 enum { MRLG_CTL_I, MRLG_CTL_INT, MRLG_CTL_TAU, MRLG_CTL_DELAY, MRLG_CTL_NX };
 
-/* The controller's sample period, s (5 kHz: the least of 1, 2, 3 and
- * 5 kHz at which the ideal coil keeps an efficiency of 0.95, mrlg-model(7);
- * the wheel's 270-560 Hz ringing is well below its Nyquist frequency). */
-#define MRLG_CONTROL_SAMPLE_TIME 2e-4
+/* The controller's sample period, s (2 kHz: with the command looking one
+ * period ahead the least of 1, 2 and 5 kHz at which the ideal coil keeps
+ * an efficiency of 0.95, mrlg-model(7); the wheel's 270-560 Hz ringing is
+ * below its 1 kHz Nyquist frequency). */
+#define MRLG_CONTROL_SAMPLE_TIME 5e-4
 
 /* What the sampled controller holds between samples: the stroke rate
  * through its sensor's filter, the drop mass's travel and speed as its
@@ -165,7 +168,8 @@ void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
 /* One sample of the controller at stroke s, stroke rate sdot and strut
  * force Fs (the chamber pressures' P1 a2o + (P2 - P1) a2i, as transducers
  * on the gear measure it): all the law measures.  Its filter, observer and
- * level advance by one sample period and *hd gets the command to hold. */
+ * level advance by one sample period and *hd gets the command to hold: the
+ * law's at the stroke and filtered rate extrapolated one period ahead. */
 void mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
     double s, double sdot, double Fs);
 

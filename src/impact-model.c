@@ -76,8 +76,9 @@ mrlg_impact_model_set(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 	ws->law_ctl = ip->control;
 	ws->plateau = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PLATEAU;
 	ws->law = ws->law_ctl != NULL || ws->prep.km != 0.0;
+	/* Without a delay its state is left out (control.h). */
 	if (ws->plateau)
-		ws->ny = Y_CTL + MRLG_CTL_NX;
+		ws->ny = Y_CTL + (ws->law_ctl->delay > 0.0 ? MRLG_CTL_NX : MRLG_CTL_DELAY);
 	ws->M = ip->mp + ip->mw;
 	ws->imp = 1.0 / ip->mp;
 	ws->imw = 1.0 / ip->mw;

@@ -53,6 +53,11 @@
  * comes near it, so those stay bit for bit the explicit pair's. */
 #define STIFF_STEPS	20000
 #define STIFF_H_MAX	5e-5	/* the stiff stepper's longest step, s */
+/* The step after a controller's sample that moved the command: the
+ * plain error-per-step law on the last such step's error, with its safety
+ * factor and growth limit (impact-control.c's). */
+#define KICK_SAFETY	0.9
+#define KICK_GROW	5.0
 
 struct mrlg_impact_ws *
 mrlg_impact_ws_new(void)
@@ -378,6 +383,9 @@ struct stepping {
 	double hmin;		/* the least step at the current time, s */
 	double err;		/* the tried step's error, in tolerances */
 	int clipped;		/* the step ends at the controller's next sample */
+	int cut;		/* the way to that sample made it other than h_want */
+	int kicked;		/* the step starts at a sample that moved the command */
+	double h_kick;		/* the first step after the next such sample, s (0: none yet) */
 	unsigned long nev;	/* events so far */
 	unsigned long nsample;	/* controller samples so far */
 };
@@ -412,6 +420,8 @@ step_size(struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, const 
     const struct mrlg_impact_point *cur, struct mrlg_impact_result *res, struct stepping *sp,
     char **cause)
 {
+	double gap, n;
+
 	if (res->nsteps >= opts->max_steps)
 		return mrlg_error(cause, "impact: step limit (%lu) reached at t = %.6f s",
 		    opts->max_steps, cur->t);
@@ -426,12 +436,23 @@ step_size(struct mrlg_impact_ws *ws, const struct mrlg_impact_opts *opts, const 
 	sp->hmin = 1e-14 * fmax(1.0, cur->t);
 	if (cur->t + sp->h > opts->t_max)
 		sp->h = opts->t_max - cur->t;
-	/* A step ends at the controller's next sample, where its held
-	 * command steps. */
+	/* Steps end at the controller's next sample, where its held command
+	 * steps: the way there is split into equal steps no longer than h
+	 * (a step clipped there left a short one behind it, and the next
+	 * step, sized from that short one's tiny error, was rejected). */
 	sp->h_want = sp->h;
-	sp->clipped = ws->plateau && !ws->law_steady && cur->t + sp->h >= ws->t_sample;
-	if (sp->clipped)
-		sp->h = ws->t_sample - cur->t;
+	sp->clipped = 0;
+	sp->cut = 0;
+	if (ws->plateau && !ws->law_steady) {
+		gap = ws->t_sample - cur->t;
+		/* Never longer than h: a step to the sample a rounding longer
+		 * than a rejected step's h at the floor was rejected again and
+		 * again (an 8 mm gap's stiff run looped so). */
+		sp->clipped = gap <= sp->h;
+		n = sp->clipped ? 1.0 : fmax(ceil(gap / sp->h), 2.0);
+		sp->h = sp->clipped ? gap : fmin(gap / n, sp->h);
+		sp->cut = sp->h != sp->h_want;
+	}
 	return 0;
 }
 
@@ -544,15 +565,28 @@ step_keep(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *cur,
 		if (mrlg_impact_event_apply(r, k_ev, nxt, done, cause) != 0)
 			return -1;
 	} else {
+		if (sp->kicked)
+			sp->h_kick = fmin(KICK_GROW, KICK_SAFETY * pow(fmax(sp->err, 1e-4), -0.2)) *
+			    sp->h;
 		sp->h = mrlg_impact_control_accept(&ws->ctl, sp->h, sp->err);
 		/* A step cut short by the sample does not hold the next one
 		 * back. */
-		if (sp->clipped && sp->h > nxt->t - cur->t)
+		if (sp->cut && sp->h > nxt->t - cur->t)
 			sp->h = fmax(sp->h, sp->h_want);
 	}
-	if (sp->clipped && nxt->t == ws->t_sample && law_sample(ws, nxt, &sp->nsample) != 0) {
-		r->res->bottomed = 1;
-		return mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
+	sp->kicked = 0;
+	if (sp->clipped && nxt->t == ws->t_sample) {
+		if (law_sample(ws, nxt, &sp->nsample) != 0) {
+			r->res->bottomed = 1;
+			return mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
+		}
+		/* The command's step kicks w's fast relaxation: the first step
+		 * after it is sized from the one after the last sample, not
+		 * from the smooth stretch before (which overshot it 6-8 times
+		 * in error, one rejection a sample). */
+		sp->kicked = k_ev < 0 && !ws->law_steady;
+		if (sp->kicked && sp->h_kick > 0.0)
+			sp->h = fmin(sp->h, sp->h_kick);
 	}
 	return 0;
 }
