@@ -34,7 +34,12 @@
  * "rk4", "rk2"), kept to check the engine's own against and to compare in
  * make bench, and "bsimp", GSL's linearly implicit Bader-Deuflhard
  * extrapolation with the Jacobian by differences, which the driver
- * switches to when a run turns out stiff (impact.c, STIFF_STEPS). */
+ * switches to when a run turns out stiff (impact.c, STIFF_STEPS).
+ *
+ * "expo" is Cash-Karp exponential in w (impact-expo.c), which the passive
+ * orifice's tuning runs use: near each reversal of its flow the orifice's
+ * w relaxes within microseconds and holds Cash-Karp at its stability limit
+ * (a third of the steps there; orifice.c gives the figures). */
 #include <config.h>
 
 #include <math.h>
@@ -43,6 +48,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "error.h"
+#include "impact-expo.h"
 #include "impact-private.h"
 
 /* The Cash-Karp tableau. */
@@ -183,6 +189,10 @@ mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause)
 		ws->type = NULL;
 		return 0;
 	}
+	if (strcmp(name, "expo") == 0) {
+		ws->type = &mrlg_impact_expo_type;
+		return 0;
+	}
 	type = gsl_type(name);
 	if (type == NULL)
 		return mrlg_error(cause, "impact: unknown integration method \"%s\"", name);
@@ -209,7 +219,7 @@ mrlg_impact_step_set(struct mrlg_impact_ws *ws, const char *name, char **cause)
 void
 mrlg_impact_step_reset(struct mrlg_impact_ws *ws)
 {
-	if (ws->type != NULL)
+	if (ws->type != NULL && ws->type != &mrlg_impact_expo_type)
 		gsl_odeiv2_step_reset(ws->step);
 }
 
@@ -219,6 +229,8 @@ mrlg_impact_step_apply(struct mrlg_impact_ws *ws, double t, double h, double y[]
 {
 	if (ws->type == NULL)
 		return rkck_apply(ws, t, h, y, f_in, f_out);
+	if (ws->type == &mrlg_impact_expo_type)
+		return mrlg_impact_expo_apply(ws, t, h, y, f_in, f_out);
 	return gsl_odeiv2_step_apply(ws->step, t, h, y, ws->yerr, f_in, f_out, &ws->sys) ==
 	    GSL_SUCCESS ? 0 : -1;
 }

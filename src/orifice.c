@@ -19,6 +19,13 @@
 /* A run this long rings on a soft orifice (the stroke stops and goes on):
  * it counts as a too large area. */
 #define TUNE_MAX_STEPS	20000
+/* The runs' stepper.  On the built-in case's worst case at the tuned area,
+ * to the first rebound at rtol 1e-6, against Cash-Karp's 2667 steps and
+ * 16140 RHS (11.4 M instructions): 892 steps, 6425 RHS (6.8 M); the peak
+ * force 3.0e-7 off an rtol 1e-10 run (Cash-Karp 3.4e-7), the end of the
+ * compression stroke 2.4e-6 (Cash-Karp 3.8e-9, a step's time there).  The
+ * tuning 123 M -> 69 M instructions, A 27.945114 -> 27.945112 mm2. */
+#define TUNE_METHOD	"expo"
 
 double
 mrlg_orifice_k(double rho, double Cd, double A)
@@ -33,6 +40,14 @@ mrlg_orifice_control(struct mrlg_control *c, double rho, double Cd, double A)
 		.strategy = MRLG_CONTROL_PASSIVE, .kor = mrlg_orifice_k(rho, Cd, A),
 		.klam = mrlg_orifice_k(rho, Cd, A) * MRLG_ORIFICE_Q_LAM,
 	};
+}
+
+void
+mrlg_orifice_run_opts(struct mrlg_impact_opts *o)
+{
+	mrlg_impact_opts_default(o);
+	o->max_steps = TUNE_MAX_STEPS;
+	o->method = TUNE_METHOD;
 }
 
 double
@@ -73,8 +88,7 @@ eval_at(void *arg, double x)
 	t->ip.control = &t->ctl;
 	/* To the first rebound, not the end of the stroke: a soft orifice
 	 * lets the stroke stop and go on (the gear rings), its peak later. */
-	mrlg_impact_opts_default(&o);
-	o.max_steps = TUNE_MAX_STEPS;
+	mrlg_orifice_run_opts(&o);
 	mrlg_impact_result_init(&r);
 	p.ok = mrlg_impact_run(t->ws, t->st, &t->ip, &o, &r, NULL) == 0 && r.t_s_max > 0.0;
 	t->res->steps += r.nsteps;

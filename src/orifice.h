@@ -27,6 +27,14 @@ void mrlg_orifice_control(struct mrlg_control *c, double rho, double Cd, double 
 #define MRLG_ORIFICE_A_MIN 1e-6
 #define MRLG_ORIFICE_A_MAX 3e-4
 
+/* The options of the tuning's runs in o: the defaults, to the first
+ * rebound, with at most 20 000 steps (a run that long rings on a soft
+ * orifice and counts as a too large area) and the exponential Cash-Karp
+ * stepper, "expo" (impact-expo.c): the orifice's drop relaxes within
+ * microseconds near every reversal of the flow, which holds Cash-Karp's
+ * steps there, and the runs need only the peak force and its time. */
+void mrlg_orifice_run_opts(struct mrlg_impact_opts *o);
+
 /* The area whose orifice drops (F - Pa0 a2o) / a2i at flow Q (m³/s): the
  * strut st's force F (N) with the gas at its preload, the first guess of
  * the tuning (F the ideal bound, Q the worst case's peak flow), m². */

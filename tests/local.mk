@@ -167,3 +167,9 @@ tests_test_cert_LDADD = $(MRLG_LIBS)
 TESTS += tests/test-cert
 TESTS += tests/test-cert.sh
 EXTRA_DIST += tests/test-cert.sh
+
+# The exponential Cash-Karp stepper against Cash-Karp at a tight tolerance.
+check_PROGRAMS += tests/test-impact-expo
+tests_test_impact_expo_SOURCES = tests/test-impact-expo.c tests/check.h
+tests_test_impact_expo_LDADD = $(MRLG_LIBS)
+TESTS += tests/test-impact-expo

@@ -52,8 +52,8 @@ test_estimate(void)
 	    "estimate: a preload above F leaves F / a2i to the orifice, m2");
 }
 
-/* The peak force of the first rebound's run at area A; *late 1 when it
- * comes at the end of the compression stroke. */
+/* The peak force of the first rebound's run at area A, run as the tuning
+ * runs it; *late 1 when it comes at the end of the compression stroke. */
 static double
 peak(const struct mrlg_impact_params *p, double A, int *late)
 {
@@ -65,7 +65,7 @@ peak(const struct mrlg_impact_params *p, double A, int *late)
 
 	mrlg_orifice_control(&ctl, c.rho, c.Cd, A);
 	q.control = &ctl;
-	mrlg_impact_opts_default(&o);
+	mrlg_orifice_run_opts(&o);
 	mrlg_impact_result_init(&r);
 	F = mrlg_impact_run(ws, &st, &q, &o, &r, NULL) == 0 ? r.Fs_max : -1.0;
 	*late = r.t_s_max - r.t_Fs_max < 0.02 * r.t_s_max;
