@@ -8,21 +8,24 @@
  * its start, one RHS more), and w' = -lambda (w - w0) + N(y) is integrated
  * by variation of constants: each stage of w and the new w are
  * h sum_j a_ij(z) N_j with N_j = f_w(Y_j) + lambda (W_j - w0), z = -h lambda,
- * and a_ij(z) = sum_k G_ij,k phi_k(c_i z) the weights with the same moments
- * against the kernel e^(c_i z (1 - theta)) as Cash-Karp's a_ij have against
- * 1 (phi_k the phi-functions of exponential integrators, phi_k(0) = 1/k!):
- * so a_ij(0) = a_ij, the step is Cash-Karp's at z = 0 (to rounding), and in
+ * and a_ij(z) = sum_k G_ij,k phi_k(c_i z) the weights whose moments
+ * sum_j a_ij(z) c_j^(k-1) / (k-1)! are Cash-Karp's times k! phi_k(c_i z),
+ * the moment of the kernel e^(z (c_i - s)) over that of 1 (phi_k the
+ * phi-functions of exponential integrators, phi_k(0) = 1/k!): so
+ * a_ij(0) = a_ij, the step is Cash-Karp's at z = 0 (to rounding), and in
  * the stiff limit w takes the quasi-steady value N / lambda instead of
  * growing.  The error of w is the same construction on b - b^.  Below
  * h lambda = EXPO_HL_MIN Cash-Karp is stable and lambda is taken as 0.
  *
  * The coupling conditions of Cash-Karp hold only at z = 0, so the other
- * states lose order where w is stiff: on the MR valve (tau_w ~55 us, h
- * lambda near 3.7) it takes more steps than Cash-Karp and is not used; it
- * pays on the passive orifice's tuning runs, whose metrics (the peak force
- * and its time against the end of the stroke) it gets as well as
- * Cash-Karp (orifice.c gives the figures).  The G tables are exact
- * (rational) solutions of the moment conditions, rounded. */
+ * states lose order where w is stiff.  On the MR valve's worst case
+ * (tau_w ~55 us, h lambda near 3.7) it takes 641 steps and 5487 RHS
+ * against Cash-Karp's 594 and 3930, and under the plateau law 12738 RHS
+ * against 11467, so the landings stay on Cash-Karp; it pays on the
+ * passive orifice's tuning runs, whose metrics (the peak force and its
+ * time against the end of the stroke) it gets as well as Cash-Karp, in a
+ * third of the steps (orifice.c gives the figures).  The G tables are the
+ * exact (rational) solutions of the moment conditions, rounded. */
 #include <config.h>
 
 #include <math.h>
