@@ -33,6 +33,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "impact-ck.h"
 #include "impact-expo.h"
 
 #define EXPO_HL_MIN	3.5	/* h lambda below which Cash-Karp's own weights are used */
@@ -40,21 +41,19 @@
 
 const gsl_odeiv2_step_type mrlg_impact_expo_type = { .name = "expo" };
 
-/* Cash-Karp's nodes and weights of the other states (impact-step.c's). */
-static const double ck_c[6] = { 0.0, 1.0 / 5.0, 0.3, 3.0 / 5.0, 1.0, 7.0 / 8.0 };
+/* Cash-Karp's nodes and weights of the other states (impact-ck.h), as
+ * arrays indexed by stage. */
+static const double ck_c[6] = { 0.0, C2, C3, C4, 1.0, C6 };
 static const double ck_a[6][5] = {
 	{ 0.0 },
-	{ 1.0 / 5.0 },
-	{ 3.0 / 40.0, 9.0 / 40.0 },
-	{ 0.3, -0.9, 1.2 },
-	{ -11.0 / 54.0, 2.5, -70.0 / 27.0, 35.0 / 27.0 },
-	{ 1631.0 / 55296.0, 175.0 / 512.0, 575.0 / 13824.0, 44275.0 / 110592.0, 253.0 / 4096.0 },
+	{ A21 },
+	{ A31, A32 },
+	{ A41, A42, A43 },
+	{ A51, A52, A53, A54 },
+	{ A61, A62, A63, A64, A65 },
 };
-static const double ck_b[6] = { 37.0 / 378.0, 0.0, 250.0 / 621.0, 125.0 / 594.0, 0.0,
-	512.0 / 1771.0 };
-static const double ck_e[6] = { 37.0 / 378.0 - 2825.0 / 27648.0, 0.0,
-	250.0 / 621.0 - 18575.0 / 48384.0, 125.0 / 594.0 - 13525.0 / 55296.0, -277.0 / 14336.0,
-	512.0 / 1771.0 - 0.25 };
+static const double ck_b[6] = { B1, 0.0, B3, B4, 0.0, B6 };
+static const double ck_e[6] = { E1, 0.0, E3, E4, E5, E6 };
 
 /* w's weights: G<i>[j][k - 1] is the factor of phi_k(c_i z) in a_ij(z) for
  * stage i (2..6, over its nodes j = 1 .. i-1), GB of b_j(z) and GE of

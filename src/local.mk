@@ -28,7 +28,7 @@ src_libmrlg_a_SOURCES = \
 	src/review.c src/review.h \
 	src/strut.c src/strut.h src/strut-rates.h \
 	src/impact.c src/impact.h src/impact-private.h \
-	src/impact-model.c src/impact-step.c src/impact-expo.c src/impact-expo.h src/impact-events.c \
+	src/impact-model.c src/impact-step.c src/impact-ck.h src/impact-expo.c src/impact-expo.h src/impact-events.c \
 	src/impact-control.c src/impact-control.h \
 	src/gaptune.c src/gaptune.h \
 	src/impact-sweep.c src/impact-sweep.h \
