@@ -290,6 +290,35 @@ observe(struct mrlg_control_held *hd, double y, double a, int closed)
 	hd->speed = 2.0 * z * a / w + ex * (-sn * w * w * p0 + (cs + sn * z * w) * v0);
 }
 
+/* Whether a field helps at level F, from stroke s with the energy K of the
+ * books: from 0 (no) to 1 (yes).  The tyre brought to Ft = F + mw g leaves
+ * the drop mass ½ mp v² = K + (W + mw g) zw - Et (mrlg_control_level), and
+ * v is the stroke rate the strut then takes up; at zero field the valve
+ * pushes there with Fv = P1 a2o + (ka + ki) a2i² v, the least the strut
+ * can.  Below Fv the plateau is out of the valve's reach: a field would only
+ * lock the strut while the tyre loads, and the tyre would throw the wheel
+ * back into a faster stroke than zero field gives (mrlg-model(7)).  C1 from
+ * 0 to 1 over a margin of CORNER_YIELD of the top yield pressure. */
+static double
+reach(const struct mrlg_control *c, double s, double K, double F)
+{
+	double P1 = gas_pressure(c, s), Et, zw, e, d, m;
+
+	if (!isfinite(P1) || !isfinite(F))
+		return 1.0;
+	zw = tyre_deflection(c, F + c->mwg, &Et);
+	e = K + (c->W + c->mwg) * zw - Et;
+	d = CORNER_YIELD * mrlg_coil_map_tau(c->map, c->map->I_top, NULL) / c->h_2la;
+	m = (F - P1 * c->a2o) / c->a2i - (c->ki + c->ka) * c->a2i *
+	    (e > 0.0 ? sqrt(2.0 * e / c->mp) : 0.0);
+	if (m <= 0.0)
+		return 0.0;
+	if (m >= d)
+		return 1.0;
+	m /= d;
+	return m * m * (3.0 - 2.0 * m);
+}
+
 /* The factor on a first-order lag's error over one sample period, for a
  * time constant T: the lag exact under a held input. */
 static double
@@ -302,7 +331,7 @@ void
 mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
     double s, double sdot, double Fs)
 {
-	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), want, top, ahead_s, ahead_rate;
+	double Et, zw = tyre_deflection(c, Fs + c->mwg, &Et), K, want, top, ahead_s, ahead_rate;
 
 	hd->rate += lag_gain(MRLG_CONTROL_RATE_TIME) * (sdot - hd->rate);
 	/* The drop mass's travel and speed, observed: its own dynamics under
@@ -314,8 +343,16 @@ mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
 	 * gas force there (the law then asks for the most the valve gives). */
 	/* Newton from the last sample's root, which moves little in a sample
 	 * (from the held level, 3 ms behind, it took a residual more). */
-	want = fmin(level_near(c, s, energy_at(c, hd->speed, zw, Et), hd->want), c->F_top);
+	K = energy_at(c, hd->speed, zw, Et);
+	want = fmin(level_near(c, s, K, hd->want), c->F_top);
 	hd->want = want;
+	/* Once within reach it stays so: the test matters while the tyre
+	 * loads; once the strut strokes its rate is measured and the valve's
+	 * inversion gives no field where the viscous drop alone is enough
+	 * (tested at every sample instead: envelope mean 8.41 % against
+	 * 8.34 %, the worst case 1e-6 apart, each sample ~370 instructions). */
+	if (hd->reach < 1.0)
+		hd->reach = fmax(hd->reach, reach(c, s, K, want));
 	hd->level += lag_gain(MRLG_CONTROL_LEVEL_TIME) * (want - hd->level);
 	/* The command is held for the period to come: the law's at the
 	 * stroke and the filtered rate one period ahead, along the stroke
@@ -325,22 +362,24 @@ mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
 	ahead_rate = hd->rate + MRLG_CONTROL_SAMPLE_TIME / MRLG_CONTROL_RATE_TIME *
 	    (sdot - hd->rate);
 	top = current_top(c);
-	hd->u = top - round_pos(top - mrlg_control_law(c, ahead_s, ahead_rate, hd->level),
-	    CORNER_CURRENT * top);
+	hd->u = top - round_pos(top - hd->reach * mrlg_control_law(c, ahead_s, ahead_rate,
+	    hd->level), CORNER_CURRENT * top);
 }
 
 void
 mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
     struct mrlg_control_held *hd)
 {
-	double top = current_top(c);
+	double top = current_top(c), K;
 
 	memset(x, 0, MRLG_CTL_NX * sizeof x[0]);
 	memset(hd, 0, sizeof *hd);
 	hd->speed = c->v_contact;
 	hd->level = mrlg_control_level(c, 0.0, 0.0);
 	hd->want = hd->level;
-	hd->u = top - round_pos(top - mrlg_control_law(c, 0.0, 0.0, hd->level),
+	K = energy_at(c, hd->speed, 0.0, 0.0);
+	hd->reach = reach(c, 0.0, K, mrlg_control_level(c, 0.0, K));
+	hd->u = top - round_pos(top - hd->reach * mrlg_control_law(c, 0.0, 0.0, hd->level),
 	    CORNER_CURRENT * top);
 }
 

@@ -69,6 +69,7 @@ struct mrlg_control_held {
 	double pos, speed;	/* the observer's drop-mass travel (m) and speed (m/s) */
 	double level;		/* the strut force level held, N */
 	double want;		/* the level the last sample's measurements called for, N */
+	double reach;		/* 0-1: the plateau has been within the valve's reach */
 	double u;		/* the current commanded, A (the law's, before the delay) */
 };
 
@@ -161,7 +162,8 @@ double mrlg_control_energy(const struct mrlg_control *c, double v, double Fs);
 /* The states at first contact (no current, nothing in the loop) and the
  * controller's first sample (the observer's drop mass at rest travel-wise
  * and at v_contact, the held level that of the gear at rest,
- * mrlg_control_level(0, 0), and its command at rest). */
+ * mrlg_control_level(0, 0), and its command at rest, none if the plateau
+ * that v_contact calls for is out of the valve's reach, see below). */
 void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
     struct mrlg_control_held *hd);
 
@@ -169,7 +171,10 @@ void mrlg_control_init(const struct mrlg_control *c, double x[MRLG_CTL_NX],
  * force Fs (the chamber pressures' P1 a2o + (P2 - P1) a2i, as transducers
  * on the gear measure it): all the law measures.  Its filter, observer and
  * level advance by one sample period and *hd gets the command to hold: the
- * law's at the stroke and filtered rate extrapolated one period ahead. */
+ * law's at the stroke and filtered rate extrapolated one period ahead, or
+ * none until the level is within the valve's reach: above its zero-field
+ * force at the stroke rate the drop mass's speed will give once the tyre
+ * is at the level (mrlg-model(7)). */
 void mrlg_control_sample(const struct mrlg_control *c, struct mrlg_control_held *hd,
     double s, double sdot, double Fs);
 

@@ -442,6 +442,52 @@ test_current_run(void)
 	free(g);
 }
 
+/* Low sink speeds, where the valve's zero-field force alone is above the
+ * plateau the energy calls for (the best constant yield stress there is
+ * 0): the law, measuring what the gear can, must then do as well as no
+ * field.  It used to lock the strut on the tyre before the break-out and
+ * peak 16 % above the zero-field run at 0.5 m/s and 90 % of mp. */
+static void
+test_plateau_low_speed(void)
+{
+	static const double pt[][2] = { { 0.5, 0.7 }, { 0.5, 0.8 }, { 0.5, 0.9 }, { 0.75, 0.9 } };
+	struct mrlg_impact_ws *ws = mrlg_impact_ws_new();
+	struct mrlg_impact_result r0, r1;
+	struct mrlg_impact_params ip;
+	struct mrlg_impact_opts o = f.opts;
+	struct mrlg_control law;
+	struct mrlg_strut st;
+	char what[160];
+	size_t k;
+	int rc0, rc1;
+
+	mrlg_case_strut(&f.c, &f.case_valve, &st);
+	mrlg_case_impact(&f.c, MRLG_WORST, 0.0, &ip);
+	mrlg_impact_result_init(&r0);
+	mrlg_impact_result_init(&r1);
+	o.end = MRLG_IMPACT_END_STROKE;
+	for (k = 0; k < sizeof pt / sizeof pt[0]; k++) {
+		ip.vsink = pt[k][0];
+		ip.mp = pt[k][1] * f.c.mp;
+		ip.tau_y = 0.0;
+		ip.control = NULL;
+		rc0 = mrlg_impact_run(ws, &st, &ip, &o, &r0, NULL);
+		law = f.control.plateau;
+		mrlg_control_setup(&law, &st, &ip, f.c.stroke_use);
+		ip.control = &law;
+		rc1 = mrlg_impact_run(ws, &st, &ip, &o, &r1, NULL);
+		printf("# %.2f m/s, %.1f kg: zero field %.2f N, plateau %.2f N, %.3f A\n",
+		    ip.vsink, ip.mp, r0.Fs_max, r1.Fs_max, r1.I_max);
+		snprintf(what, sizeof what, "plateau at %.2f m/s, %.0f %% of mp: peak force within "
+		    "0.1 %% of the zero-field run's", ip.vsink, 100.0 * pt[k][1]);
+		check_true(rc0 == 0 && rc1 == 0, "both runs finish");
+		check_rel(r1.Fs_max, r0.Fs_max, 1e-3, what);
+	}
+	mrlg_impact_result_free(&r0);
+	mrlg_impact_result_free(&r1);
+	mrlg_impact_ws_free(ws);
+}
+
 int
 main(void)
 {
@@ -451,6 +497,7 @@ main(void)
 	test_passive();
 	test_reynolds();
 	test_current_run();
+	test_plateau_low_speed();
 	mrlg_flow_free(&f);
 	return check_done();
 }
