@@ -37,71 +37,67 @@ struct step_fn {
 	int what;		/* an event, or -1 for Fs, -2 for Q */
 };
 
+/* The values at y (in the current mode) of the events in armed, a bit
+ * each; the others' are left undefined.  The strut there is looked up once,
+ * into *pt, when an armed event reads it; *rc is then 0, or -1 when the
+ * strut is used up (their values 0).  For the break-out only while locked
+ * (event_value has it free). */
+static void
+events_values(struct mrlg_impact_ws *ws, unsigned armed, const double y[],
+    struct mrlg_impact_strut_pt *pt, int *rc, double g[])
+{
+	const struct mrlg_impact_params *ip = ws->ip;
+	int ok = 0;
+
+	if (armed & (1u << EV_BREAK | 1u << EV_CAV))
+		ok = (*rc = mrlg_impact_strut_pt(ws, y, pt)) == 0;
+	/* Locked, the stop holds the masses together with a reaction
+	 * N = mp a - (mp g - L - Fs), a from Eq. 4; with the strut at rest
+	 * N = 0 is Eq. 5. */
+	g[EV_BREAK] = ok ? pt->sr.Fs + (ip->mw * ip->lift - ip->mp * pt->Ft) / ws->M : 0.0;
+	g[EV_TOP] = y[Y_ZP] - y[Y_ZW];
+	g[EV_SMAX] = y[Y_VP] - y[Y_VW];
+	g[EV_GROUND] = y[Y_ZW];
+	g[EV_APEX] = y[Y_VP];
+	g[EV_BOTTOM] = ws->s_lim - (y[Y_ZP] - y[Y_ZW]);
+	g[EV_CAV] = ok ? pt->sr.P2 - MRLG_STRUT_PV : 0.0;
+	g[EV_FILL] = y[Y_VC];
+}
+
 /* The value of event k at state y (in the current mode). */
 static double
 event_value(struct mrlg_impact_ws *ws, int k, const double y[])
 {
 	const struct mrlg_impact_params *ip = ws->ip;
-	struct mrlg_strut_rates sr;
-	double Ft;
+	struct mrlg_impact_strut_pt pt;
+	double g[MRLG_IMPACT_NEV];
+	int rc;
 
-	switch (k) {
-	case EV_BREAK:
-		/* Locked, the stop holds the masses together with a reaction
-		 * N = mp a - (mp g - L - Fs), a from Eq. 4; with the strut at
-		 * rest N = 0 is Eq. 5. */
-		if (ws->mode == MRLG_IMPACT_LOCKED) {
-			if (mrlg_impact_strut_at(ws, y, &sr, &Ft) != 0)
-				return 0.0;
-		} else {
-			if (mrlg_impact_strut_rest(ws, y, &sr) != 0)
-				return 0.0;
-			Ft = mrlg_impact_tyre_force(ws, y[Y_ZW]);
-		}
-		return sr.Fs + (ip->mw * ip->lift - ip->mp * Ft) / ws->M;
-	case EV_TOP:
-		return y[Y_ZP] - y[Y_ZW];
-	case EV_SMAX:
-		return y[Y_VP] - y[Y_VW];
-	case EV_GROUND:
-		return y[Y_ZW];
-	case EV_APEX:
-		return y[Y_VP];
-	case EV_BOTTOM:
-		return ws->s_lim - (y[Y_ZP] - y[Y_ZW]);
-	case EV_CAV:
-		if (mrlg_impact_strut_at(ws, y, &sr, &Ft) != 0)
+	if (k == EV_BREAK && ws->mode == MRLG_IMPACT_FREE) {
+		/* The reaction with the strut held at rest. */
+		if (mrlg_impact_strut_rest(ws, y, &pt.sr) != 0)
 			return 0.0;
-		return sr.P2 - MRLG_STRUT_PV;
-	case EV_FILL:
-		return y[Y_VC];
+		return pt.sr.Fs + (ip->mw * ip->lift - ip->mp * mrlg_impact_tyre_force(ws,
+		    y[Y_ZW])) / ws->M;
 	}
-	return 0.0;
+	events_values(ws, 1u << k, y, &pt, &rc, g);
+	return g[k];
 }
 
-static int
-event_active(const struct mrlg_impact_run_state *r, int k)
+/* The events armed in the current mode, a bit each. */
+static unsigned
+events_armed(const struct mrlg_impact_run_state *r)
 {
-	int mode = r->ws->mode;
+	int free = r->ws->mode == MRLG_IMPACT_FREE;
+	unsigned m = 1u << EV_GROUND;
 
-	switch (k) {
-	case EV_BREAK:
-		return mode == MRLG_IMPACT_LOCKED;
-	case EV_TOP:
-	case EV_BOTTOM:
-		return mode == MRLG_IMPACT_FREE;
-	case EV_SMAX:
-		return mode == MRLG_IMPACT_FREE && !r->smax_found;
-	case EV_GROUND:
-		return 1;
-	case EV_APEX:
-		return r->smax_found && r->opts->end == MRLG_IMPACT_END_REBOUND;
-	case EV_CAV:
-		return !r->ws->cav;
-	case EV_FILL:
-		return r->ws->cav;
-	}
-	return 0;
+	m |= (free ? 1u << EV_TOP | 1u << EV_BOTTOM : 1u << EV_BREAK);
+	if (free && !r->smax_found)
+		m |= 1u << EV_SMAX;
+	if (r->smax_found && r->opts->end == MRLG_IMPACT_END_REBOUND)
+		m |= 1u << EV_APEX;
+	m |= r->ws->cav ? 1u << EV_FILL : 1u << EV_CAV;
+	return m;
 }
 
 static int
@@ -280,23 +276,28 @@ mrlg_impact_events_find(struct mrlg_impact_run_state *r, const struct mrlg_impac
 {
 	struct mrlg_impact_ws *ws = r->ws;
 	struct mrlg_impact_point pe;
-	int k, sd, side[MRLG_IMPACT_NEV];
-	double t_ev = b->t;
+	unsigned armed = events_armed(r);
+	int k, sd, located = 0, rc = -1, side[MRLG_IMPACT_NEV];
+	double t_ev = b->t, g[MRLG_IMPACT_NEV];
 
 	*k_ev = -1;
 	memcpy(side, r->side, sizeof side);
+	events_values(ws, armed, b->y, &r->end, &rc, g);
 	for (k = 0; k < MRLG_IMPACT_NEV; k++) {
-		if (!event_active(r, k))
+		if (!(armed >> k & 1u))
 			continue;
-		sd = sign_of(event_value(ws, k, b->y), r->side[k]);
+		sd = sign_of(g[k], r->side[k]);
 		if (sd == r->side[k])
 			continue;
 		if (event_dir[k] != 0 && sd != event_dir[k]) {
 			r->side[k] = sd;	/* a crossing the other way */
 			continue;
 		}
+		/* Locating runs the RHS elsewhere: the strut kept at b is gone. */
+		located = 1;
 		if (locate(ws, k, a, b, &pe) != 0 && b->t - a->t > 64.0 * hmin) {
 			memcpy(r->side, side, sizeof side);
+			r->end.kept = 0;
 			return 1;
 		}
 		if (*k_ev < 0 || pe.t < t_ev) {
@@ -304,8 +305,10 @@ mrlg_impact_events_find(struct mrlg_impact_run_state *r, const struct mrlg_impac
 			t_ev = pe.t;
 			*b = pe;
 			/* Later events are looked at again from here. */
+			events_values(ws, armed, b->y, &r->end, &rc, g);
 		}
 	}
+	r->end.kept = !located && rc == 0 && r->end.kept;
 	return 0;
 }
 

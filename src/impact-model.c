@@ -155,8 +155,8 @@ strut_law(struct mrlg_impact_ws *ws, const double y[], double s, double sdot,
 		ws->law_I = I;
 		yield = ws->prep.y_per_tau * ws->law_tau;
 	}
-	return mrlg_strut_rates_y(&ws->prep, yield, s, sdot, y[Y_W], y[Y_X], y[Y_P1], ws->cav,
-	    sr, dwdy);
+	return mrlg_strut_rates_y_inline(&ws->prep, yield, s, sdot, y[Y_W], y[Y_X], y[Y_P1],
+	    ws->cav, sr, dwdy);
 }
 
 /* The strut and the tyre force at state y in the current mode, and the
@@ -200,8 +200,10 @@ cache_at(const struct mrlg_impact_ws *ws, const double y[])
 	    memcmp(y, ws->cy, ws->ny * sizeof *y) == 0;
 }
 
-int
-mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
+/* The strut at y from the last RHS kept there (1), or anew (0, or -1 when
+ * it is used up). */
+static inline int
+strut_lookup(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
     double *Ft)
 {
 	double dwdy;
@@ -209,9 +211,25 @@ mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_st
 	if (cache_at(ws, y)) {
 		*sr = ws->csr;
 		*Ft = ws->cFt;
-		return 0;
+		return 1;
 	}
 	return strut_eval(ws, y, sr, Ft, &dwdy);
+}
+
+int
+mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr,
+    double *Ft)
+{
+	return strut_lookup(ws, y, sr, Ft) < 0 ? -1 : 0;
+}
+
+int
+mrlg_impact_strut_pt(struct mrlg_impact_ws *ws, const double y[], struct mrlg_impact_strut_pt *pt)
+{
+	int rc = strut_lookup(ws, y, &pt->sr, &pt->Ft);
+
+	pt->kept = rc == 1;
+	return rc < 0 ? -1 : 0;
 }
 
 /* The right-hand side at y with the strut and tyre there in *sr, *Ft. */
@@ -324,26 +342,34 @@ mrlg_impact_law_take(struct mrlg_impact_ws *ws, double y[], const struct mrlg_co
 
 int
 mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const double f[],
-    struct mrlg_impact_sample *o, double *Fs_rate, double *dP_rate)
+    const struct mrlg_impact_strut_pt *at, struct mrlg_impact_sample *o, double *Fs_rate,
+    double *dP_rate)
 {
 	const struct mrlg_strut_prep *p = &ws->prep;
-	struct mrlg_strut_rates sr;
-	int kept = ws->plateau && cache_at(ws, y);
+	struct mrlg_impact_strut_pt here;
+	const struct mrlg_strut_rates *sr;
+	int kept;
 
+	if (at == NULL || !at->kept) {
+		if (mrlg_impact_strut_pt(ws, y, &here) != 0)
+			return -1;
+		at = &here;
+	}
+	sr = &at->sr;
+	kept = ws->plateau && at->kept;
 	o->t = t;
 	o->zp = y[Y_ZP];
 	o->zw = y[Y_ZW];
 	o->s = mrlg_impact_stroke(ws, y);
 	o->sdot = ws->mode == MRLG_IMPACT_FREE ? y[Y_VP] - y[Y_VW] : 0.0;
-	if (mrlg_impact_strut_at(ws, y, &sr, &o->Ft) != 0)
-		return -1;
-	o->Fs = sr.Fs;
-	o->P1 = sr.P1;
-	o->P2 = sr.P2;
-	o->dP = sr.dP;
-	o->Q = sr.Q;
+	o->Ft = at->Ft;
+	o->Fs = sr->Fs;
+	o->P1 = sr->P1;
+	o->P2 = sr->P2;
+	o->dP = sr->dP;
+	o->Q = sr->Q;
 	o->Re = ws->law_ctl != NULL && ws->law_ctl->strategy == MRLG_CONTROL_PASSIVE ? 0.0 :
-	    mrlg_valve_reynolds(&ws->st->valve, sr.Q, ws->st->valve.rho);
+	    mrlg_valve_reynolds(&ws->st->valve, sr->Q, ws->st->valve.rho);
 	o->acc = f[Y_VP];
 	o->I = 0.0;
 	o->V = 0.0;
@@ -360,8 +386,8 @@ mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[], const 
 		o->tau_y = mrlg_control_tau(ws->law_ctl, &ws->held, y + Y_CTL, &o->I);
 		mrlg_control_rates(ws->law_ctl, &ws->held, y + Y_CTL, dx, &taudot, &o->V);
 	}
-	*Fs_rate = p->a2i * sr.P2dot + p->aann * sr.P1dot;
-	*dP_rate = sr.P2dot - sr.P1dot;
+	*Fs_rate = p->a2i * sr->P2dot + p->aann * sr->P1dot;
+	*dP_rate = sr->P2dot - sr->P1dot;
 	return 0;
 }
 

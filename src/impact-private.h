@@ -130,6 +130,14 @@ struct mrlg_impact_ws {
 	double cI, ctau, cV;
 };
 
+/* The strut and tyre at a point, and whether they are the last RHS's
+ * (mrlg_impact_strut_at's cache) rather than worked out anew. */
+struct mrlg_impact_strut_pt {
+	struct mrlg_strut_rates sr;
+	double Ft;		/* tyre force, N */
+	int kept;
+};
+
 /* The bookkeeping of one run that the driver and the events share. */
 struct mrlg_impact_run_state {
 	struct mrlg_impact_ws *ws;
@@ -143,6 +151,9 @@ struct mrlg_impact_run_state {
 	double Q_prev;		/* Q there, m³/s */
 	double Fs_rate;		/* dFs/dt there, N/s */
 	double dP_rate;		/* d(P2 - P1)/dt there, Pa/s */
+	/* The strut at the end of the step the events last looked at, for
+	 * its sample row (kept 0: look again). */
+	struct mrlg_impact_strut_pt end;
 };
 
 /* impact-model.c */
@@ -174,6 +185,10 @@ int mrlg_impact_rhs_stage(double t, const double y[], double f[], void *ws);
 int mrlg_impact_strut_at(struct mrlg_impact_ws *ws, const double y[],
     struct mrlg_strut_rates *sr, double *Ft);
 
+/* The same into *pt, with pt->kept set when it came from the last RHS. */
+int mrlg_impact_strut_pt(struct mrlg_impact_ws *ws, const double y[],
+    struct mrlg_impact_strut_pt *pt);
+
 /* The strut at state y held at rest (s = ds/dt = 0), for the break-out
  * reaction.  0, or -1 when the strut is used up. */
 int mrlg_impact_strut_rest(struct mrlg_impact_ws *ws, const double y[], struct mrlg_strut_rates *sr);
@@ -197,10 +212,12 @@ int mrlg_impact_law_sample(struct mrlg_impact_ws *ws, const double y[],
 int mrlg_impact_law_take(struct mrlg_impact_ws *ws, double y[], const struct mrlg_control_held *hd);
 
 /* The sample row at (t, y, f) and the rates of the strut force and of the
- * valve drop, whose signs show where the peaks of Fs and Q lie.  0, or -1
- * when the strut is used up. */
+ * valve drop, whose signs show where the peaks of Fs and Q lie; at, if not
+ * NULL and kept, is the strut at y from the last RHS.  0, or -1 when the
+ * strut is used up. */
 int mrlg_impact_sample(struct mrlg_impact_ws *ws, double t, const double y[],
-    const double f[], struct mrlg_impact_sample *o, double *Fs_rate, double *dP_rate);
+    const double f[], const struct mrlg_impact_strut_pt *at, struct mrlg_impact_sample *o,
+    double *Fs_rate, double *dP_rate);
 
 /* Mechanical energy of the masses and tyre with gravity and lift, J. */
 double mrlg_impact_mech_energy(const struct mrlg_impact_params *ip, const double y[]);
@@ -227,9 +244,10 @@ int mrlg_impact_step_apply(struct mrlg_impact_ws *ws, double t, double h, double
 void mrlg_impact_events_reset(struct mrlg_impact_run_state *r, const double y[]);
 
 /* The earliest event that fires inside the accepted step a-b: *k is it (or
- * -1) and *b becomes the state at it.  Returns 0, or 1 when the step must
- * be taken again shorter (an event that leaves and comes back inside it);
- * the sides are then as they were. */
+ * -1) and *b becomes the state at it; r->end is the strut at b when it is
+ * the last RHS's.  Returns 0, or 1 when the step must be taken again
+ * shorter (an event that leaves and comes back inside it); the sides are
+ * then as they were. */
 int mrlg_impact_events_find(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *a,
     struct mrlg_impact_point *b, double hmin, int *k);
 

@@ -279,7 +279,7 @@ run_start(struct mrlg_impact_run_state *r, struct mrlg_impact_point *p, char **c
 	mrlg_impact_rhs(0.0, p->y, p->f, ws);
 	r->E0 = mrlg_impact_mech_energy(ws->ip, p->y);
 	mrlg_impact_events_reset(r, p->y);
-	if (mrlg_impact_sample(ws, 0.0, p->y, p->f, &so, &Fs_rate, &dP_rate) != 0)
+	if (mrlg_impact_sample(ws, 0.0, p->y, p->f, NULL, &so, &Fs_rate, &dP_rate) != 0)
 		return mrlg_error(cause, "impact: the strut has no gas or fluid at rest");
 	r->Fs_prev = so.Fs;
 	r->Q_prev = so.Q;
@@ -555,7 +555,8 @@ step_keep(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *cur,
 	struct mrlg_impact_sample so;
 	double Fs_rate, dP_rate;
 
-	if (mrlg_impact_sample(ws, nxt->t, nxt->y, nxt->f, &so, &Fs_rate, &dP_rate) != 0) {
+	if (mrlg_impact_sample(ws, nxt->t, nxt->y, nxt->f, &r->end, &so, &Fs_rate,
+	    &dP_rate) != 0) {
 		r->res->bottomed = 1;
 		return mrlg_error(cause, "impact: the strut bottoms at t = %.6f s", nxt->t);
 	}

@@ -1,7 +1,7 @@
 /* strut-rates.h - the strut's rates (mrlg_strut_rates) as inline
  * functions, so that the impact's right-hand side, which calls them about
  * 4000 times an impact, has them inlined (not installed; strut.c's
- * mrlg_strut_rates is this). */
+ * mrlg_strut_rates and mrlg_strut_rates_y are these). */
 #ifndef MRLG_STRUT_RATES_H
 #define MRLG_STRUT_RATES_H
 
@@ -41,6 +41,25 @@ mrlg_strut_buckingham(double ka, double y, double w, double *Q, double *dQdw)
 	*dQdw = u * (u * u + 3.0 * u * y + 3.0 * y * y) / (d2 * uy);
 }
 
+/* The gas, chamber 2 and the force balance once Q and dP are known. */
+static inline void
+mrlg_strut_balance(const struct mrlg_strut_prep *p, double sdot, double P1, double iva,
+    double v2, int cav, struct mrlg_strut_rates *r)
+{
+	r->P1 = P1;
+	r->P2 = r->P1 + r->dP;
+	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
+	mrlg_strut_friction(p, sdot, r);
+	r->P1dot = p->m * P1 * (p->aann * sdot + r->Q) * iva;		/* polytropic */
+	if (cav) {
+		r->P2dot = 0.0;						/* at the vapour pressure */
+		r->Vcdot = r->Q - p->a2i * sdot;
+	} else {
+		r->P2dot = p->beta / v2 * (p->a2i * sdot - r->Q);	/* continuity */
+		r->Vcdot = 0.0;
+	}
+}
+
 /* The strut's rates at (s, ds/dt, w, X, P1): mrlg_strut_rates. */
 static inline int
 mrlg_strut_rates_inline(const struct mrlg_strut_prep *p, double s, double sdot, double w,
@@ -55,21 +74,37 @@ mrlg_strut_rates_inline(const struct mrlg_strut_prep *p, double s, double sdot, 
 	iva = 1.0 / va;
 	r->va = va;
 	r->v2 = v2;
-	r->P1 = P1;
 	r->Q = Q;
 	r->dP = w + p->ki * Q;
-	r->P2 = r->P1 + r->dP;
-	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
-	mrlg_strut_friction(p, sdot, r);
-	r->P1dot = p->m * P1 * (p->aann * sdot + Q) * iva;		/* polytropic */
-	if (cav) {
-		r->P2dot = 0.0;						/* at the vapour pressure */
-		r->Vcdot = Q - p->a2i * sdot;
-	} else {
-		r->P2dot = p->beta / v2 * (p->a2i * sdot - Q);		/* continuity */
-		r->Vcdot = 0.0;
-	}
+	mrlg_strut_balance(p, sdot, P1, iva, v2, cav, r);
 	r->wdot = (r->P2dot - r->P1dot) / (1.0 + p->ki * dQdw);
+	return 0;
+}
+
+/* The strut's rates at yield pressure yield: mrlg_strut_rates_y.  Inline
+ * for the right-hand side under a control law, where the call was 8 % of
+ * a controlled impact's instructions. */
+static inline int
+mrlg_strut_rates_y_inline(const struct mrlg_strut_prep *p, double yield, double s, double sdot,
+    double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy)
+{
+	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
+	double y = yield, u = fabs(w) - y, Q, dQdw, dQdy = 0.0, kt;
+
+	if (!(va > 0.0) || !(v2 > 0.0))
+		return -1;
+	mrlg_strut_buckingham(p->ka, y, w, &Q, &dQdw);
+	/* ∂Q/∂y at fixed w: -(3/2) u (u + 2y) / (ka (u + y)²), signed as Q. */
+	if (u > 0.0)
+		dQdy = copysign(1.5 * u * (u + 2.0 * y) / (p->ka * ((u + y) * (u + y))), -w);
+	r->va = va;
+	r->v2 = v2;
+	r->Q = Q;
+	r->dP = w + p->ki * Q + p->km * Q * fabs(Q);
+	mrlg_strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
+	kt = p->ki + 2.0 * p->km * fabs(Q);
+	r->wdot = (r->P2dot - r->P1dot) / (1.0 + kt * dQdw);
+	*dwdy = kt * dQdy / (1.0 + kt * dQdw);
 	return 0;
 }
 

@@ -153,47 +153,11 @@ mrlg_strut_eval(const struct mrlg_strut *st, double s, double sdot, double P2,
 	return 0;
 }
 
-/* The gas, chamber 2 and the force balance once Q and dP are known. */
-static void
-strut_balance(const struct mrlg_strut_prep *p, double sdot, double P1, double iva, double v2,
-    int cav, struct mrlg_strut_rates *r)
-{
-	r->P1 = P1;
-	r->P2 = r->P1 + r->dP;
-	r->Fs = r->P2 * p->a2i + r->P1 * p->aann;			/* force balance */
-	mrlg_strut_friction(p, sdot, r);
-	r->P1dot = p->m * P1 * (p->aann * sdot + r->Q) * iva;		/* polytropic */
-	if (cav) {
-		r->P2dot = 0.0;						/* at the vapour pressure */
-		r->Vcdot = r->Q - p->a2i * sdot;
-	} else {
-		r->P2dot = p->beta / v2 * (p->a2i * sdot - r->Q);	/* continuity */
-		r->Vcdot = 0.0;
-	}
-}
-
 int
 mrlg_strut_rates_y(const struct mrlg_strut_prep *p, double yield, double s, double sdot,
     double w, double X, double P1, int cav, struct mrlg_strut_rates *r, double *dwdy)
 {
-	double va = p->va0 - p->aann * s - X, v2 = p->v20 - p->a2i * s;
-	double y = yield, u = fabs(w) - y, Q, dQdw, dQdy = 0.0, kt;
-
-	if (!(va > 0.0) || !(v2 > 0.0))
-		return -1;
-	mrlg_strut_buckingham(p->ka, y, w, &Q, &dQdw);
-	/* ∂Q/∂y at fixed w: -(3/2) u (u + 2y) / (ka (u + y)²), signed as Q. */
-	if (u > 0.0)
-		dQdy = copysign(1.5 * u * (u + 2.0 * y) / (p->ka * ((u + y) * (u + y))), -w);
-	r->va = va;
-	r->v2 = v2;
-	r->Q = Q;
-	r->dP = w + p->ki * Q + p->km * Q * fabs(Q);
-	strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
-	kt = p->ki + 2.0 * p->km * fabs(Q);
-	r->wdot = (r->P2dot - r->P1dot) / (1.0 + kt * dQdw);
-	*dwdy = kt * dQdy / (1.0 + kt * dQdw);
-	return 0;
+	return mrlg_strut_rates_y_inline(p, yield, s, sdot, w, X, P1, cav, r, dwdy);
 }
 
 int
@@ -209,7 +173,7 @@ mrlg_strut_rates_orifice(const struct mrlg_strut_prep *p, double kor, double kla
 	/* kor Q² + klam Q = |w|, the root without cancellation. */
 	r->Q = copysign(2.0 * fabs(w) / (klam + sqrt(klam * klam + 4.0 * kor * fabs(w))), w);
 	r->dP = w;
-	strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
+	mrlg_strut_balance(p, sdot, P1, 1.0 / va, v2, cav, r);
 	r->wdot = r->P2dot - r->P1dot;
 	return 0;
 }
