@@ -133,11 +133,14 @@ main(void)
 		free(why);
 	}
 
-	/* A run under way (the default 11 x 7 grid, some tenths of a second)
-	 * superseded: cancelled, not finished, and the newer one collected. */
+	/* A run under way superseded: cancelled, not finished, and the newer
+	 * one collected.  The largest grid the case allows (10,000 points,
+	 * some seconds of work): the default 11 x 7 (0.06 s since 22 December
+	 * 2026) once finished on a loaded machine between the wait below and
+	 * the next request, and nothing was left to cancel. */
 	c2 = c;
-	c2.env_n_v = 11;
-	c2.env_n_m = 7;
+	c2.env_n_v = 100;
+	c2.env_n_m = 100;
 	envjob_request(j, &c2, &base.prelim, 10, 0.0, &cause);
 	check_true(wait_running(j, 10), "request 10 is under way");
 	envjob_request(j, &c, &base.prelim, 11, 0.0, &cause);
