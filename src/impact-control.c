@@ -83,3 +83,9 @@ mrlg_impact_control_accept(struct mrlg_impact_control *c, double h, double err)
 	c->rejected = 0;
 	return hnew;
 }
+
+double
+mrlg_impact_control_plain(double h, double err)
+{
+	return fmin(PI_GROW, PI_SAFETY * pow(fmax(err, PI_ERR_MIN), -0.2)) * h;
+}

@@ -38,4 +38,10 @@ double mrlg_impact_control_reject(struct mrlg_impact_control *c, double h, doubl
  * no more than PI_GROW h, and no more than h right after a rejection. */
 double mrlg_impact_control_accept(struct mrlg_impact_control *c, double h, double err);
 
+/* The next step after an accepted step h of error err by the plain
+ * error-per-step law, without the PI memory (the safety factor, the floor
+ * of err and the growth limit as above): for a step that must not inherit
+ * the smooth stretch's history. */
+double mrlg_impact_control_plain(double h, double err);
+
 #endif

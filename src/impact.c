@@ -53,11 +53,6 @@
  * comes near it, so those stay bit for bit the explicit pair's. */
 #define STIFF_STEPS	20000
 #define STIFF_H_MAX	5e-5	/* the stiff stepper's longest step, s */
-/* The step after a controller's sample that moved the command: the
- * plain error-per-step law on the last such step's error, with its safety
- * factor and growth limit (impact-control.c's). */
-#define KICK_SAFETY	0.9
-#define KICK_GROW	5.0
 
 struct mrlg_impact_ws *
 mrlg_impact_ws_new(void)
@@ -567,8 +562,7 @@ step_keep(struct mrlg_impact_run_state *r, const struct mrlg_impact_point *cur,
 			return -1;
 	} else {
 		if (sp->kicked)
-			sp->h_kick = fmin(KICK_GROW, KICK_SAFETY * pow(fmax(sp->err, 1e-4), -0.2)) *
-			    sp->h;
+			sp->h_kick = mrlg_impact_control_plain(sp->h, sp->err);
 		sp->h = mrlg_impact_control_accept(&ws->ctl, sp->h, sp->err);
 		/* A step cut short by the sample does not hold the next one
 		 * back. */
