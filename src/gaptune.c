@@ -38,7 +38,6 @@ struct search {
 					   (NAN: not run) */
 	double x[RUNS], f[RUNS];	/* its runs (the first RUNS) */
 	int nrun;
-	double g;			/* τy search: the last run's early less late peak */
 	struct mrlg_impact_result run;	/* the runs, with their series */
 	double x_best;			/* the finished run of least peak (NAN: none yet) */
 	struct mrlg_impact_result best;	/* its metrics */
@@ -122,7 +121,6 @@ objective(double x, void *arg)
 		sr->first_cause = cause;
 		cause = NULL;
 	}
-	sr->g = peaks_apart(&sr->pt);
 	if (x == sr->top)
 		sr->F_top = sr->pt.F;
 	if (sr->nrun < RUNS) {
@@ -311,10 +309,10 @@ mrlg_gaptune_run(struct mrlg_impact_ws *ws, const struct mrlg_strut *st,
 /* g is a sentinel, not a difference of peaks. */
 #define SENTINEL(g)	(fabs(g) >= 0.5 * PENALTY)
 
-/* The yield stress where the early peak meets the late (sr->g crosses 0)
- * over [lo, hi], from x0: out in doubling steps (or past the secant's root
- * of the last two, once it has them) until g changes sign, then regula
- * falsi, Illinois' way, to a bracket tol wide; into *x, *F the bracket's
+/* The yield stress where the early peak meets the late (where g, the
+ * runs' peaks_apart, crosses 0) over [lo, hi], from x0: out in doubling
+ * steps (or past the secant's root of the last two, once it has them)
+ * until g changes sign, then regula falsi, Illinois' way, to a bracket tol wide; into *x, *F the bracket's
  * end of least peak.  0, or 1 when the least is not there but on the late
  * peak's own: when g stays below 0 up to hi, when the late peak is higher
  * at the bracket's early end than at its late one, or when a run 20 tol
@@ -328,7 +326,7 @@ crossing(struct search *sr, double lo, double hi, double x0, double step, double
 	int dir, last = 0;
 
 	fa = objective(a, sr);
-	ga = sr->g;
+	ga = peaks_apart(&sr->pt);
 	dir = ga > 0.0 ? -1 : 1;
 	for (;;) {
 		if ((dir < 0 && a <= lo) || (dir > 0 && a >= hi)) {
@@ -344,7 +342,7 @@ crossing(struct search *sr, double lo, double hi, double x0, double step, double
 		}
 		b = fmin(hi, fmax(lo, b));
 		fb = objective(b, sr);
-		gb = sr->g;
+		gb = peaks_apart(&sr->pt);
 		if ((gb > 0.0) != (ga > 0.0))
 			break;
 		p = a;
@@ -371,10 +369,10 @@ crossing(struct search *sr, double lo, double hi, double x0, double step, double
 		if (fabs(xr - xl) > tol)
 			m = fmin(fmax(xl, xr) - 0.45 * tol, fmax(fmin(xl, xr) + 0.45 * tol, m));
 		fb = objective(m, sr);
-		if (sr->g > 0.0) {
+		if (peaks_apart(&sr->pt) > 0.0) {
 			xr = m;
 			fr = fb;
-			gr = sr->g;
+			gr = peaks_apart(&sr->pt);
 			Lr = fr - gr;
 			if (last > 0)
 				gl *= 0.5;
@@ -382,7 +380,7 @@ crossing(struct search *sr, double lo, double hi, double x0, double step, double
 		} else {
 			xl = m;
 			fl = fb;
-			gl = sr->g;
+			gl = peaks_apart(&sr->pt);
 			if (last < 0)
 				gr *= 0.5;
 			last = -1;
