@@ -69,7 +69,7 @@ main(void)
 	struct mrlg_flow base, direct;
 	const struct envjob_result *r;
 	struct envjob *j;
-	unsigned long running, cancelled;
+	unsigned long running, cancelled, cancelled0;
 	char *cause = NULL;
 
 	if (mrlg_case_builtin(&c, &cause) != 0 || mrlg_case_set(&c, "envelope.n_vsink", "3",
@@ -135,20 +135,24 @@ main(void)
 
 	/* A run under way superseded: cancelled, not finished, and the newer
 	 * one collected.  The largest grid the case allows (10,000 points,
-	 * some seconds of work): the default 11 x 7 (0.06 s since 22 December
-	 * 2026) once finished on a loaded machine between the wait below and
-	 * the next request, and nothing was left to cancel. */
+	 * some seconds of work), so that it cannot finish before the next
+	 * request comes (the default 11 x 7 takes 0.06 s).  Cancelled runs are
+	 * counted from here: request 2 above is cancelled too when the worker
+	 * took it before request 3 came, which a loaded machine allows. */
 	c2 = c;
 	c2.env_n_v = 100;
 	c2.env_n_m = 100;
+	envjob_worker(j, &running, &cancelled0);
 	envjob_request(j, &c2, &base.prelim, 10, 0.0, &cause);
 	check_true(wait_running(j, 10), "request 10 is under way");
 	envjob_request(j, &c, &base.prelim, 11, 0.0, &cause);
 	check_true(wait_result(j), "request 11 finishes");
 	r = envjob_result(j);
 	envjob_worker(j, &running, &cancelled);
-	check_true(r != NULL && r->id == 11 && r->rc == 0 && cancelled == 1,
+	check_true(r != NULL && r->id == 11 && r->rc == 0 && cancelled == cancelled0 + 1,
 	    "request 11 cancels run 10 midway and is collected");
+	printf("# result %lu, rc %d, runs cancelled %lu before request 10, %lu after\n",
+	    r ? r->id : 0, r ? r->rc : 0, cancelled0, cancelled);
 
 	/* A failing flow: a grid the engine refuses (mrlg_envelope_run). */
 	bad = c;
